@@ -1,0 +1,147 @@
+cmake_minimum_required(VERSION 3.16)
+project(trench_finder VERSION 0.1.0 LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------
+# Options
+#   TRENCH_FINDER_BUILD_ROS        build the catkin package (needs catkin/roscpp)
+#   TRENCH_FINDER_CORE_ONLY        build only the ROS-free core and its tests
+#                                  (Eigen + the standard library): the firmware build
+#   TRENCH_FINDER_NO_EXCEPTIONS    build with -fno-exceptions -fno-rtti (implies CORE_ONLY)
+#   TRENCH_FINDER_BUILD_TESTS      GoogleTest suites
+#   TRENCH_FINDER_BUILD_BENCHMARKS Google Benchmark programs (when found)
+#   TRENCH_FINDER_SANITIZE         "address;undefined" or "thread" etc.
+# ---------------------------------------------------------------------------
+option(TRENCH_FINDER_BUILD_ROS "Build the ROS 1 (catkin) layer" ON)
+option(TRENCH_FINDER_CORE_ONLY "Build only the ROS-free core" OFF)
+option(TRENCH_FINDER_NO_EXCEPTIONS "Build with -fno-exceptions -fno-rtti (core only)" OFF)
+option(TRENCH_FINDER_BUILD_TESTS "Build the tests" ON)
+option(TRENCH_FINDER_BUILD_BENCHMARKS "Build the benchmarks" ON)
+set(TRENCH_FINDER_SANITIZE "" CACHE STRING "Sanitizers, e.g. address;undefined")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(TRENCH_FINDER_NO_EXCEPTIONS)
+  set(TRENCH_FINDER_CORE_ONLY ON)
+  add_compile_options(-fno-exceptions -fno-rtti)
+endif()
+if(TRENCH_FINDER_CORE_ONLY)
+  set(TRENCH_FINDER_BUILD_ROS OFF)
+endif()
+
+set(TF_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2)
+
+if(TRENCH_FINDER_SANITIZE)
+  string(REPLACE ";" "," _tf_san "${TRENCH_FINDER_SANITIZE}")
+  add_compile_options(-fsanitize=${_tf_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${_tf_san})
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# catkin is optional: without it (or with CORE_ONLY) this is a plain CMake project.
+set(TF_WITH_CATKIN OFF)
+if(TRENCH_FINDER_BUILD_ROS)
+  find_package(catkin QUIET)
+  if(catkin_FOUND)
+    set(TF_WITH_CATKIN ON)
+  else()
+    message(STATUS "trench_finder: catkin not found, building without the ROS layer")
+  endif()
+endif()
+
+if(TF_WITH_CATKIN)
+  catkin_package(
+    INCLUDE_DIRS include
+    LIBRARIES trench_finder_core trench_finder_config
+    DEPENDS EIGEN3)
+endif()
+
+# ---------------------------------------------------------------------------
+# Core: Eigen and the standard library only.
+# ---------------------------------------------------------------------------
+file(GLOB TF_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cc)
+add_library(trench_finder_core ${TF_CORE_SOURCES})
+target_include_directories(trench_finder_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(trench_finder_core PUBLIC Eigen3::Eigen)
+target_compile_options(trench_finder_core PRIVATE ${TF_WARNINGS})
+set_target_properties(trench_finder_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---------------------------------------------------------------------------
+# Config loader (yaml-cpp): outside the core.
+# ---------------------------------------------------------------------------
+if(NOT TRENCH_FINDER_CORE_ONLY)
+  find_package(yaml-cpp REQUIRED)
+  file(GLOB TF_CONFIG_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/config/*.cc)
+  add_library(trench_finder_config ${TF_CONFIG_SOURCES})
+  target_include_directories(trench_finder_config PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(trench_finder_config PUBLIC trench_finder_core yaml-cpp)
+  target_compile_options(trench_finder_config PRIVATE ${TF_WARNINGS})
+  target_compile_definitions(trench_finder_config PUBLIC
+    TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(trench_finder_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+
+# ---------------------------------------------------------------------------
+# Tests: one gtest executable per test file, test/ mirrors src/.
+# ---------------------------------------------------------------------------
+if(TRENCH_FINDER_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  function(tf_add_gtest name source)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_compile_options(${name} PRIVATE ${TF_WARNINGS})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test)
+    target_compile_definitions(${name} PRIVATE
+      TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_test(NAME ${name} COMMAND ${name})
+  endfunction()
+
+  file(GLOB TF_CORE_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/core/*_test.cc)
+  foreach(src ${TF_CORE_TESTS})
+    get_filename_component(n ${src} NAME_WE)
+    tf_add_gtest(core_${n} ${src} trench_finder_core)
+  endforeach()
+
+  if(NOT TRENCH_FINDER_CORE_ONLY)
+    file(GLOB TF_CONFIG_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/config/*_test.cc)
+    foreach(src ${TF_CONFIG_TESTS})
+      get_filename_component(n ${src} NAME_WE)
+      tf_add_gtest(config_${n} ${src} trench_finder_config)
+    endforeach()
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------
+# Benchmarks (Google Benchmark, when installed).
+# ---------------------------------------------------------------------------
+if(TRENCH_FINDER_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB TF_BENCHMARKS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/benchmarks/*_benchmark.cc)
+    foreach(src ${TF_BENCHMARKS})
+      get_filename_component(n ${src} NAME_WE)
+      add_executable(${n} ${src})
+      target_link_libraries(${n} PRIVATE trench_finder_core benchmark::benchmark)
+      target_include_directories(${n} PRIVATE ${PROJECT_SOURCE_DIR}/test)
+      target_compile_options(${n} PRIVATE ${TF_WARNINGS})
+    endforeach()
+  endif()
+endif()
+
+if(TF_WITH_CATKIN)
+  install(TARGETS trench_finder_core trench_finder_config
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(DIRECTORY include/trench_finder/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+  install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()

@@ -1,0 +1,100 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Per-tick cost of the layered-control stack (sensor processing, arbiter,
+// trench_finder and the safety behaviors) on the paper's 180 x 140 cell map
+// (Table I zone, 10 m cells), mid-mission with a populated feature map.
+// Run: build/default/tick_benchmark
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "support/closed_loop.h"
+#include "trench_finder/core/behavior_stack.h"
+#include "trench_finder/core/unmapped_region.h"
+
+namespace {
+
+using trench_finder::core::Box2;
+using trench_finder::core::Point2;
+using trench_finder::core::Pose2;
+using trench_finder::core::RankedCandidate;
+using trench_finder::core::TrenchFinderConfig;
+using trench_finder::test::ClosedLoop;
+using trench_finder::test::StraightTrench;
+
+TrenchFinderConfig paperConfig() {
+  TrenchFinderConfig c;  // Table I: zone [200 200; 2000 1600], 10 m cells -> 180 x 140
+  c.mission.vehicle_depth_m = 1.0;
+  c.safety.mission_time_limit_s = 1e9;
+  return c;
+}
+
+StraightTrench paperTrench() {
+  StraightTrench t;
+  t.axis_x_m = 800.0;  // contour lines near x = 729 m and 871 m, 80 m East of the origin
+  return t;
+}
+
+// Warm up for one simulated hour, so that the maps and candidate list are
+// populated, then time each further control cycle (the plant step is
+// included; BM_PlantOnly gives its share).
+void BM_StackTickMidMission(benchmark::State& state) {
+  const TrenchFinderConfig cfg = paperConfig();
+  const StraightTrench trench = paperTrench();
+  ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{cfg.mission.search_origin_m, 0.0}, 1);
+  for (int i = 0; i < 36000; ++i) (void)loop.step();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(loop.step());
+  }
+  const auto& st = loop.stack.trenchFinder().status();
+  state.counters["feature_cells"] = st.feature_cells;
+  state.counters["candidates"] = st.candidate_count;
+  state.counters["map_cells"] = loop.stack.trenchFinder().geometry().cellCount();
+}
+BENCHMARK(BM_StackTickMidMission)->Unit(benchmark::kMicrosecond);
+
+void BM_PlantOnly(benchmark::State& state) {
+  trench_finder::test::KinematicVehicle v;
+  v.pose.position_m = Point2(700.0, 800.0);
+  const StraightTrench trench = paperTrench();
+  double sum = 0.0;
+  for (auto _ : state) {
+    v.step(trench_finder::core::Command{0.3, 1.0, 1.0}, 0.1);
+    sum += trench.depth(v.pose.position_m);
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_PlantOnly)->Unit(benchmark::kMicrosecond);
+
+// Full re-rank of the candidate list (what a display asks for), mid-mission.
+void BM_RankAllCandidates(benchmark::State& state) {
+  const TrenchFinderConfig cfg = paperConfig();
+  const StraightTrench trench = paperTrench();
+  ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{cfg.mission.search_origin_m, 0.0}, 1);
+  for (int i = 0; i < 36000; ++i) (void)loop.step();
+  static RankedCandidate out[4096];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(loop.stack.trenchFinder().rank(loop.vehicle.pose, out, 4096));
+  }
+  state.counters["candidates"] = loop.stack.trenchFinder().candidates().size();
+}
+BENCHMARK(BM_RankAllCandidates)->Unit(benchmark::kMicrosecond);
+
+// The seek-new-features distance transform over the whole 180 x 140 map.
+void BM_LargestUnmappedRegion(benchmark::State& state) {
+  const TrenchFinderConfig cfg = paperConfig();
+  const StraightTrench trench = paperTrench();
+  ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{cfg.mission.search_origin_m, 0.0}, 1);
+  for (int i = 0; i < 36000; ++i) (void)loop.step();
+  trench_finder::core::UnmappedRegionFinder finder;
+  finder.init(loop.stack.trenchFinder().geometry());
+  trench_finder::core::UnmappedRegion region;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(finder.find(loop.stack.trenchFinder().maps(), 10.0, &region));
+  }
+}
+BENCHMARK(BM_LargestUnmappedRegion)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,28 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Loading a TrenchFinderConfig from an already-parsed YAML node, so that a
+// larger file (e.g. a mission file) can embed a `trench_finder:` section:
+//
+//   YAML::Node mission = YAML::LoadFile(path);
+//   LoadResult r = loadConfigNode(mission["trench_finder"], path);
+//
+// Same rules and messages as config_loader.h. Marks (line:column) come from
+// the node, so messages point into the embedding file. Keys are reported
+// relative to the node ("detection.threshold", not
+// "trench_finder.detection.threshold"). A null node (an empty section) gives
+// the defaults; an undefined node (the section is absent) is an error.
+// Setup only; never throws.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "trench_finder/config/config_loader.h"
+
+namespace trench_finder::config {
+
+/// Reads the config from `node`; `source_name` stands for the file name in messages.
+[[nodiscard]] LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name);
+
+}  // namespace trench_finder::config

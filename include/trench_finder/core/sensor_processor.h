@@ -1,0 +1,109 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Sensor processing outside the behaviors (paper Sec. III-B): validates raw
+// altimeter and navigation samples, filters the altitude with a moving
+// window, forms the measured bottom depth (filtered altitude + latest
+// vehicle depth), the detector signal (that depth, or its slope along the
+// path over gradient_baseline_m), runs the FeatureDetector, and publishes the
+// result to the blackboard once per tick.
+//
+// Rejection (counted in RejectCounters, the add function returns false; a
+// rejected sample never reaches the filter, the gradient history or the maps):
+//  - navigation: non-finite x, y, heading, depth or speed -> not_finite;
+//    stamp older than the last accepted navigation stamp -> time_backwards
+//    (an equal stamp is accepted).
+//  - altimeter, checked in this order: valid == false -> dropout; non-finite
+//    altitude -> not_finite; altitude outside [min_valid_altitude_m,
+//    max_valid_altitude_m] -> out_of_range; stamp older than the last
+//    accepted altimeter stamp -> time_backwards (equal accepted); no
+//    navigation estimate yet -> no_navigation.
+//
+// Restart: when the time between two accepted altimeter samples exceeds
+// max_sample_gap_s, the filter, the gradient history and the detector are
+// reset before the new sample is used. After a (re)start, samples are
+// filtered but produce no SensedPoint and no detection until the window is
+// full (filter_ready), so an unsettled filter never reaches the maps.
+//
+// Signals:
+//  - kScalar: signal = bottom depth [m, positive down].
+//  - kGradient: signal = (depth_now - depth_then) / (s_now - s_then) [m/m],
+//    where s is the along-path distance accumulated from successive accepted
+//    navigation positions and "then" is the newest stored sample at least
+//    gradient_baseline_m behind. POSITIVE = GETTING DEEPER along the path;
+//    the slope is signed, so a CONTOUR/REGION threshold of +0.05 sees only
+//    descending slopes (use a negative threshold, REGION kBelow, or a RANGE
+//    for ascending ones). Until the path since the (re)start covers the
+//    baseline there is no signal and no SensedPoint. The history is
+//    decimated to one entry per baseline / (kGradientHistory / 2) of path,
+//    so it spans the baseline at any speed, including a stationary vehicle.
+//
+// Every SensedPoint is placed at the latest navigation position, appended to
+// the per-tick list and fed to the detector; detections are appended to
+// theirs. A full list drops the event and counts rejected.overflow (the
+// detector still sees every point).
+//
+// publish(now, out) copies the accumulated board with `now`, in_feature /
+// side of the detector, and altitude_valid = an accepted altimeter sample
+// within max_sample_gap_s of `now` (either direction); then it clears the
+// per-tick lists. RejectCounters and accepted_samples (accepted altimeter
+// samples) are cumulative since construction or reset().
+//
+// The constructor takes the config (setup); every other member is real-time safe.
+#pragma once
+
+#include <array>
+
+#include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/config.h"
+#include "trench_finder/core/feature_detector.h"
+#include "trench_finder/core/moving_average.h"
+#include "trench_finder/core/samples.h"
+
+namespace trench_finder::core {
+
+class SensorProcessor {
+ public:
+  SensorProcessor(const SensorConfig& sensor, const DetectionConfig& detection) noexcept;
+  /// Back to the just-constructed state (counters included).
+  void reset() noexcept;
+
+  /// Returns false when the sample was rejected (and counted).
+  bool addNavigation(const NavigationSample& sample) noexcept;
+  /// Returns false when the sample was rejected (and counted). The sample is
+  /// placed at the latest navigation estimate.
+  bool addAltimeter(const AltimeterSample& sample) noexcept;
+
+  /// Writes the snapshot for the tick at `now` and clears the per-tick event
+  /// lists for the next tick. With a null `out` nothing happens.
+  void publish(Time now, Blackboard* out) noexcept;
+
+  [[nodiscard]] const RejectCounters& rejected() const noexcept { return board_.rejected; }
+
+ private:
+  void restart() noexcept;  // filter, detector and gradient history
+  /// Updates the gradient history; true and `*signal` set when a slope exists.
+  bool gradientSignal(double bottom_depth_m, double* signal) noexcept;
+
+  SensorConfig sensor_;
+  DetectionConfig detection_;
+  MovingAverage filter_;
+  FeatureDetector detector_;
+  Duration max_gap_;
+  double hist_spacing_m_ = 0.0;  // [m] minimum path between stored gradient samples
+  Blackboard board_;             // accumulates events between publish() calls
+  bool has_navigation_ = false;
+  bool has_altimeter_ = false;
+  Time last_nav_stamp_;
+  Time last_alt_stamp_;
+  // Along-path history for the gradient signal: (path distance, depth).
+  static constexpr int kGradientHistory = 256;
+  std::array<double, kGradientHistory> hist_s_{};
+  std::array<double, kGradientHistory> hist_depth_{};
+  int hist_count_ = 0;
+  int hist_head_ = 0;
+  double path_m_ = 0.0;
+  Point2 last_path_point_{0.0, 0.0};
+  bool has_path_point_ = false;
+};
+
+}  // namespace trench_finder::core

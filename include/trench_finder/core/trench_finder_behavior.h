@@ -1,0 +1,182 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// The trench_finder adaptive behavior (Bennett & Leonard 2000, Sec. V): a
+// layered-control behavior with memory (visitation and feature maps), a
+// planner (waypoint candidates ranked by LOOKUP or COST) and eight internal
+// states under a supervisory planner.
+//
+// Each tick:
+//  1. Maps: every valid sensed point of the blackboard marks its cell
+//     visited; every detection marks its cell as a feature. A feature cell
+//     that was not one before is a "previously unmapped feature element".
+//     Only cells inside the search zone are mapped.
+//  2. Supervisor: at most ONE state transition, by the first rule below that
+//     applies (this is the precedence, tested edge by edge):
+//
+//   #  from                               condition                      to
+//   1  initialize                         always                         delay
+//   2  delay                              delay_s elapsed, nav valid     transit
+//   3  survey|search|follow|waypoint      vehicle outside the zone       boundary
+//   4  boundary                           vehicle back inside the zone   waypoint if C != {},
+//                                                                        else survey if one was
+//                                                                        under way, else search
+//   5  transit(inside zone)|search|       new feature element            follow
+//      waypoint|follow
+//   6  follow                             moved follow_pass_distance_m   waypoint if C != {},
+//                                         past the latest detection      else search
+//   7  transit                            arrived at the search origin   survey if configured,
+//                                         (or the zone centre)           else search
+//   8  survey                             pattern complete               waypoint if C != {},
+//                                                                        else search
+//   9  search                             C != {}                        waypoint (defensive:
+//                                                                        candidates only appear
+//                                                                        with a new feature
+//                                                                        element, and rule 5
+//                                                                        takes that first)
+//  10  waypoint                           C == {}                        search (seek new features)
+//
+//     The paper lists the state priorities as "boundary, waypoint, search,
+//     follow" and also says that a detection switches waypoint (and search)
+//     to follow. We read the list as the order of the standing conditions
+//     (rules 3, 4, 9, 10) and the detection as an event that interrupts
+//     waypoint and search but never boundary (rule 5 after rule 3). The
+//     coarse survey is not interrupted by detections: its purpose is to
+//     seed the candidate list (paper: "seed the waypoint state").
+//  3. Output of the (new) state: initialize/delay: none (inactive); transit:
+//     waypoint to the search origin; survey/search: the pattern's goal;
+//     follow: hold the heading of the moment of detection; waypoint: steer to
+//     the best-ranked candidate cell (re-ranked whenever the maps change or
+//     the target is reached; a target not reached within waypoint_timeout_s
+//     is abandoned); boundary: steer to the zone centre.
+//
+// Seek new features (paper Sec. V): when C empties, the search state goes to
+// the centre of the largest unmapped region (unmapped_region.h), runs the
+// search pattern there out to the region's radius, marks that disc covered
+// and moves to the next largest region. A region narrower than half the
+// pattern's lap spacing (pi * interval_m for the spiral, interval_m/2 for
+// the others) counts as searched: the tracks around it passed within half
+// a lap. When no region is left the zone is exhausted and the vehicle
+// returns to the zone centre.
+//
+// The constructor is setup (allocates the maps, given a config that passed
+// validate()). tick() and every accessor are real-time safe; the ranked
+// candidate list for displays is rank(), also allocation-free.
+#pragma once
+
+#include <cstdint>
+
+#include "trench_finder/core/behavior.h"
+#include "trench_finder/core/candidate_set.h"
+#include "trench_finder/core/config.h"
+#include "trench_finder/core/grid_map.h"
+#include "trench_finder/core/pattern_set.h"
+#include "trench_finder/core/trench_finder_state.h"
+#include "trench_finder/core/unmapped_region.h"
+#include "trench_finder/core/waypoint_follower.h"
+#include "trench_finder/core/waypoint_ranker.h"
+
+namespace trench_finder::core {
+
+/// A state change, for event logs. `reason` is a static string.
+struct StateTransition {
+  Time time;
+  TrenchFinderState from = TrenchFinderState::kInitialize;
+  TrenchFinderState to = TrenchFinderState::kInitialize;
+  const char* reason = "";
+};
+
+struct TrenchFinderStatus {
+  TrenchFinderState state = TrenchFinderState::kInitialize;
+  SearchPhase search_phase = SearchPhase::kNone;
+  bool has_target = false;
+  Point2 target_m{0.0, 0.0};  ///< where the behavior is steering (waypoint, carrot, centre)
+  bool has_target_cell = false;
+  Cell target_cell{};          ///< waypoint state: the candidate being visited
+  int candidate_count = 0;
+  int feature_cells = 0;
+  int visited_cells = 0;
+  std::uint64_t transitions = 0;
+  std::uint64_t new_feature_elements = 0;
+  std::uint64_t abandoned_candidates = 0;
+  std::uint64_t regions_searched = 0;
+  bool zone_exhausted = false;
+};
+
+class TrenchFinderBehavior final : public Behavior {
+ public:
+  /// Setup: `config` must have passed validate().
+  explicit TrenchFinderBehavior(const TrenchFinderConfig& config);
+
+  [[nodiscard]] const char* name() const noexcept override { return "trench_finder"; }
+  std::optional<Command> tick(const Blackboard& board) noexcept override;
+
+  [[nodiscard]] TrenchFinderState state() const noexcept { return status_.state; }
+  [[nodiscard]] const TrenchFinderStatus& status() const noexcept { return status_; }
+  [[nodiscard]] const FeatureMaps& maps() const noexcept { return maps_; }
+  [[nodiscard]] const CandidateSet& candidates() const noexcept { return candidates_; }
+  [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
+  [[nodiscard]] const TrenchFinderConfig& config() const noexcept { return config_; }
+  /// True when the last tick changed state; then lastTransition() describes it.
+  [[nodiscard]] bool transitioned() const noexcept { return transitioned_; }
+  [[nodiscard]] const StateTransition& lastTransition() const noexcept { return last_transition_; }
+  /// Ranks the candidates from `pose` into `out` (best first); returns the count.
+  int rank(const Pose2& pose, RankedCandidate* out, int capacity) noexcept {
+    return ranker_.rank(candidates_, pose, out, capacity);
+  }
+
+ private:
+  void updateMaps(const Blackboard& board) noexcept;
+  void decide(const Blackboard& board) noexcept;
+  void enter(TrenchFinderState to, const Blackboard& board, const char* reason) noexcept;
+  std::optional<Command> act(const Blackboard& board) noexcept;
+  std::optional<Command> actSearch(const Blackboard& board) noexcept;
+  std::optional<Command> actWaypoint(const Blackboard& board) noexcept;
+  void startSearch(const Blackboard& board, TrenchFinderState from) noexcept;
+  void seekNextRegion(const Blackboard& board) noexcept;
+  [[nodiscard]] PatternParams patternParams(const Point2& centre, double radius_m) const noexcept;
+  [[nodiscard]] double minRegionRadius() const noexcept;
+  [[nodiscard]] Point2 searchOrigin() const noexcept;
+  std::optional<Command> fromGoal(const PatternGoal& goal, const Pose2& pose) noexcept;
+
+  TrenchFinderConfig config_;
+  GridGeometry geometry_;
+  FeatureMaps maps_;
+  CandidateSet candidates_;
+  WaypointRanker ranker_;
+  UnmappedRegionFinder regions_;
+  PatternSet patterns_;
+  WaypointFollower follower_;
+
+  TrenchFinderStatus status_;
+  StateTransition last_transition_;
+  bool transitioned_ = false;
+  Time state_entered_;
+  bool started_ = false;
+
+  // Events of this tick.
+  bool new_feature_ = false;
+  Point2 new_feature_point_m_{0.0, 0.0};
+
+  // Follow.
+  double follow_heading_rad_ = 0.0;
+  Point2 follow_from_m_{0.0, 0.0};
+
+  // Waypoint.
+  std::uint64_t ranked_map_version_ = 0;
+  std::uint64_t ranked_candidate_version_ = 0;
+  bool has_ranked_ = false;
+  Time target_since_;
+
+  // Search and survey.
+  SearchPattern* pattern_ = nullptr;
+  Point2 pattern_centre_m_{0.0, 0.0};
+  double pattern_radius_m_ = 0.0;
+  bool initial_search_started_ = false;
+  Time transit_deadline_;
+  Time region_deadline_;
+  bool survey_under_way_ = false;
+  bool survey_done_ = false;
+  UnmappedRegion region_{};
+};
+
+}  // namespace trench_finder::core

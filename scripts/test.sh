@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Runs every test of trench_finder from a fresh clone on Debian 12:
+#  1. installs the packages it needs (scripts/install_deps.sh),
+#  2. the default build (core + YAML config loader + tests + benchmarks),
+#  3. the firmware build: the core alone with -fno-exceptions -fno-rtti, and its tests,
+#  4. an AddressSanitizer + UndefinedBehaviorSanitizer build of the default set.
+# Build folders: build/default, build/firmware, build/asan. Exit code non-zero on any failure.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+"$root/scripts/install_deps.sh"
+
+total_pass=0
+total_fail=0
+run_suite() {  # name, build dir, cmake args...
+  local name=$1 dir=$2
+  shift 2
+  echo "=== $name: configure ==="
+  cmake -S "$root" -B "$dir" -DTRENCH_FINDER_BUILD_ROS=OFF "$@" >"$dir.configure.log" 2>&1 ||
+    { cat "$dir.configure.log"; return 1; }
+  echo "=== $name: build ==="
+  cmake --build "$dir" -j "$jobs" >"$dir.build.log" 2>&1 || { tail -n 150 "$dir.build.log"; return 1; }
+  grep -E 'warning:' "$dir.build.log" | head -n 40 || true
+  echo "=== $name: test ==="
+  local log="$dir.ctest.log" rc=0
+  (cd "$dir" && ctest --output-on-failure -j "$jobs") >"$log" 2>&1 || rc=$?
+  cat "$log"
+  local line pass fail
+  line=$(grep -E '[0-9]+% tests passed, [0-9]+ tests failed out of [0-9]+' "$log" | tail -n 1)
+  fail=$(echo "$line" | sed -E 's/.* ([0-9]+) tests failed out of ([0-9]+).*/\1/')
+  pass=$(( $(echo "$line" | sed -E 's/.*out of ([0-9]+).*/\1/') - fail ))
+  total_pass=$((total_pass + pass))
+  total_fail=$((total_fail + fail))
+  return $rc
+}
+
+mkdir -p "$root/build"
+status=0
+run_suite "default" "$root/build/default" -DCMAKE_BUILD_TYPE=RelWithDebInfo || status=1
+run_suite "firmware (-fno-exceptions -fno-rtti)" "$root/build/firmware" \
+  -DCMAKE_BUILD_TYPE=Release -DTRENCH_FINDER_NO_EXCEPTIONS=ON -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF || status=1
+run_suite "asan+ubsan" "$root/build/asan" -DCMAKE_BUILD_TYPE=Debug \
+  "-DTRENCH_FINDER_SANITIZE=address;undefined" -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF || status=1
+
+echo "test.sh: $total_pass passed, $total_fail failed"
+exit $status

@@ -1,0 +1,34 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/core/behavior_stack.h"
+
+namespace trench_finder::core {
+
+BehaviorStack::BehaviorStack(const TrenchFinderConfig& config)
+    : sensors_(config.sensor, config.detection),
+      trench_finder_(config),
+      min_altitude_(config.safety, config.mission),
+      region_(config.safety, config.mission),
+      timer_(config.safety),
+      arbiter_(config.arbiter) {
+  // Four distinct priorities into an empty arbiter: cannot fail.
+  (void)arbiter_.add(trench_finder_, kPriorityTrenchFinder);
+  (void)arbiter_.add(region_, kPriorityOperatingRegion);
+  (void)arbiter_.add(min_altitude_, kPriorityMinAltitude);
+  (void)arbiter_.add(timer_, kPriorityMissionTimer);
+}
+
+ArbiterResult BehaviorStack::tick(Time now) noexcept {
+  if (ticked_ && now <= last_tick_) {
+    // Time did not advance: let the arbiter reject and count the tick, but
+    // keep the samples queued in the sensor processor for the next good tick.
+    Blackboard stale = board_;
+    stale.now = now;
+    return arbiter_.tick(stale);
+  }
+  ticked_ = true;
+  last_tick_ = now;
+  sensors_.publish(now, &board_);
+  return arbiter_.tick(board_);
+}
+
+}  // namespace trench_finder::core

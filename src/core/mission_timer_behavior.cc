@@ -1,0 +1,17 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/core/mission_timer_behavior.h"
+
+namespace trench_finder::core {
+
+std::optional<Command> MissionTimerBehavior::tick(const Blackboard& board) noexcept {
+  if (!started_) {
+    started_ = true;
+    start_ = board.now;
+  }
+  elapsed_ = board.now - start_;
+  if (!expired_ && elapsed_ >= limit_) expired_ = true;
+  if (!expired_) return std::nullopt;
+  return Command{board.pose.heading_rad, 0.0, 0.0};
+}
+
+}  // namespace trench_finder::core

@@ -1,0 +1,168 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/core/sensor_processor.h"
+
+#include <cmath>
+
+namespace trench_finder::core {
+
+SensorProcessor::SensorProcessor(const SensorConfig& sensor,
+                                 const DetectionConfig& detection) noexcept
+    : sensor_(sensor),
+      detection_(detection),
+      filter_(sensor.filter_window_samples),
+      detector_(detection),
+      max_gap_(Duration::fromSeconds(sensor.max_sample_gap_s)),
+      hist_spacing_m_(detection.gradient_baseline_m / static_cast<double>(kGradientHistory / 2)) {}
+
+void SensorProcessor::reset() noexcept {
+  board_ = Blackboard{};
+  has_navigation_ = false;
+  has_altimeter_ = false;
+  last_nav_stamp_ = Time{};
+  last_alt_stamp_ = Time{};
+  path_m_ = 0.0;
+  last_path_point_ = Point2(0.0, 0.0);
+  has_path_point_ = false;
+  restart();
+}
+
+void SensorProcessor::restart() noexcept {
+  filter_.reset();
+  detector_.reset();
+  hist_count_ = 0;
+  hist_head_ = 0;
+  board_.filter_ready = false;
+  board_.in_feature = false;
+  board_.side = 0;
+}
+
+bool SensorProcessor::addNavigation(const NavigationSample& sample) noexcept {
+  const Point2& p = sample.pose.position_m;
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(sample.pose.heading_rad) ||
+      !std::isfinite(sample.vehicle_depth_m) || !std::isfinite(sample.speed_mps)) {
+    ++board_.rejected.not_finite;
+    return false;
+  }
+  if (has_navigation_ && sample.stamp < last_nav_stamp_) {
+    ++board_.rejected.time_backwards;
+    return false;
+  }
+  has_navigation_ = true;
+  last_nav_stamp_ = sample.stamp;
+  if (has_path_point_) path_m_ += (p - last_path_point_).norm();
+  last_path_point_ = p;
+  has_path_point_ = true;
+
+  board_.navigation_valid = true;
+  board_.pose = sample.pose;
+  board_.vehicle_depth_m = sample.vehicle_depth_m;
+  board_.speed_mps = sample.speed_mps;
+  return true;
+}
+
+bool SensorProcessor::gradientSignal(double bottom_depth_m, double* signal) noexcept {
+  const double baseline = detection_.gradient_baseline_m;
+  auto at = [this](int age_index) {  // 0 = oldest
+    return static_cast<std::size_t>((hist_head_ - hist_count_ + age_index + 2 * kGradientHistory) %
+                                    kGradientHistory);
+  };
+  // Drop the oldest entries while the next one is still a full baseline behind,
+  // so that the oldest entry is the newest one at least `baseline` behind.
+  while (hist_count_ >= 2 && path_m_ - hist_s_[at(1)] >= baseline) --hist_count_;
+
+  bool have = false;
+  if (hist_count_ > 0) {
+    const double ds = path_m_ - hist_s_[at(0)];
+    if (ds >= baseline && ds > 0.0) {
+      *signal = (bottom_depth_m - hist_depth_[at(0)]) / ds;
+      have = true;
+    }
+  }
+
+  // Store this sample, decimated in path distance so that the history always
+  // spans the baseline (even when the vehicle is slow or stationary).
+  if (hist_count_ == 0 || path_m_ - hist_s_[at(hist_count_ - 1)] >= hist_spacing_m_) {
+    const auto slot = static_cast<std::size_t>(hist_head_);
+    hist_s_[slot] = path_m_;
+    hist_depth_[slot] = bottom_depth_m;
+    hist_head_ = (hist_head_ + 1) % kGradientHistory;
+    if (hist_count_ < kGradientHistory) ++hist_count_;  // else the oldest was overwritten
+  }
+  return have;
+}
+
+bool SensorProcessor::addAltimeter(const AltimeterSample& sample) noexcept {
+  RejectCounters& rej = board_.rejected;
+  if (!sample.valid) {
+    ++rej.dropout;
+    return false;
+  }
+  if (!std::isfinite(sample.altitude_m)) {
+    ++rej.not_finite;
+    return false;
+  }
+  if (sample.altitude_m < sensor_.min_valid_altitude_m ||
+      sample.altitude_m > sensor_.max_valid_altitude_m) {
+    ++rej.out_of_range;
+    return false;
+  }
+  if (has_altimeter_ && sample.stamp < last_alt_stamp_) {
+    ++rej.time_backwards;
+    return false;
+  }
+  if (!has_navigation_) {
+    ++rej.no_navigation;
+    return false;
+  }
+
+  if (has_altimeter_ && sample.stamp - last_alt_stamp_ > max_gap_) restart();
+  has_altimeter_ = true;
+  last_alt_stamp_ = sample.stamp;
+  ++board_.accepted_samples;
+
+  const double filtered = filter_.add(sample.altitude_m);
+  const double bottom = filtered + board_.vehicle_depth_m;
+  board_.filtered_altitude_m = filtered;
+  board_.bottom_depth_m = bottom;
+  board_.filter_ready = filter_.full();
+  if (!board_.filter_ready) return true;  // not settled: no sensed point, no detection
+
+  double signal = bottom;
+  if (detection_.type == DetectionType::kGradient && !gradientSignal(bottom, &signal)) return true;
+
+  SensedPoint point;
+  point.stamp = sample.stamp;
+  point.position_m = board_.pose.position_m;
+  point.bottom_depth_m = bottom;
+  point.signal = signal;
+  board_.signal = signal;
+  if (board_.sensed_count < kMaxSensedPerTick) {
+    board_.sensed[static_cast<std::size_t>(board_.sensed_count++)] = point;
+  } else {
+    ++rej.overflow;
+  }
+
+  Detection detection;
+  if (detector_.update(point, &detection)) {
+    if (board_.detection_count < kMaxDetectionsPerTick) {
+      board_.detections[static_cast<std::size_t>(board_.detection_count++)] = detection;
+    } else {
+      ++rej.overflow;
+    }
+  }
+  board_.in_feature = detector_.inFeature();
+  board_.side = detector_.side();
+  return true;
+}
+
+void SensorProcessor::publish(Time now, Blackboard* out) noexcept {
+  if (out == nullptr) return;  // nothing consumed: the events stay for the next call
+  *out = board_;
+  out->now = now;
+  const Duration age = now - last_alt_stamp_;
+  out->altitude_valid = has_altimeter_ && age <= max_gap_ && age >= Duration() - max_gap_;
+  board_.sensed_count = 0;
+  board_.detection_count = 0;
+}
+
+}  // namespace trench_finder::core

@@ -1,0 +1,379 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/core/trench_finder_behavior.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trench_finder::core {
+
+namespace {
+using S = TrenchFinderState;
+
+double zoneDiagonal(const Box2& z) noexcept { return std::hypot(z.width_m(), z.height_m()); }
+}  // namespace
+
+TrenchFinderBehavior::TrenchFinderBehavior(const TrenchFinderConfig& config)
+    : config_(config),
+      geometry_(config.mission.zone, config.mission.cell_size_m),
+      patterns_(config.search.random_seed) {
+  maps_.init(geometry_);
+  candidates_.init(geometry_, config_.planner.adjacency_radius_cells);
+  ranker_.init(config_.planner, geometry_);
+  regions_.init(geometry_);
+  follower_.speed_mps = config_.mission.cruise_speed_mps;
+  follower_.depth_m = config_.mission.vehicle_depth_m;
+  follower_.arrival_radius_m = config_.mission.arrival_radius_m;
+}
+
+std::optional<Command> TrenchFinderBehavior::tick(const Blackboard& board) noexcept {
+  transitioned_ = false;
+  if (!started_) {
+    started_ = true;
+    state_entered_ = board.now;
+  }
+  updateMaps(board);
+  decide(board);
+  std::optional<Command> command = act(board);
+  status_.candidate_count = candidates_.size();
+  status_.feature_cells = maps_.featureCount();
+  status_.visited_cells = maps_.visitedCount();
+  return command;
+}
+
+void TrenchFinderBehavior::updateMaps(const Blackboard& board) noexcept {
+  new_feature_ = false;
+  const int sensed = std::min(board.sensed_count, kMaxSensedPerTick);
+  for (int i = 0; i < sensed; ++i) {
+    Cell c;
+    if (geometry_.cellAt(board.sensed[static_cast<std::size_t>(i)].position_m, &c) &&
+        maps_.markVisited(c)) {
+      candidates_.onVisited(c);
+    }
+  }
+  const int detections = std::min(board.detection_count, kMaxDetectionsPerTick);
+  for (int i = 0; i < detections; ++i) {
+    const Detection& d = board.detections[static_cast<std::size_t>(i)];
+    Cell c;
+    if (!geometry_.cellAt(d.position_m, &c)) continue;
+    if (maps_.markVisited(c)) candidates_.onVisited(c);
+    if (maps_.markFeature(c)) {
+      candidates_.onFeature(maps_, c);
+      new_feature_ = true;
+      new_feature_point_m_ = d.position_m;
+      ++status_.new_feature_elements;
+    }
+  }
+}
+
+Point2 TrenchFinderBehavior::searchOrigin() const noexcept {
+  return config_.mission.has_search_origin ? config_.mission.search_origin_m
+                                           : config_.mission.zone.centre();
+}
+
+double TrenchFinderBehavior::minRegionRadius() const noexcept {
+  const double half_lap = config_.search.mode == SearchMode::kSpiral
+                              ? kPi * config_.search.interval_m
+                              : 0.5 * config_.search.interval_m;
+  return std::max(half_lap, config_.mission.cell_size_m);
+}
+
+PatternParams TrenchFinderBehavior::patternParams(const Point2& centre,
+                                                  double radius_m) const noexcept {
+  PatternParams p;
+  p.centre_m = centre;
+  p.interval_m = config_.search.interval_m;
+  p.max_radius_m = radius_m;
+  p.bounds = config_.mission.zone;
+  p.lookahead_m = config_.search.lookahead_m;
+  p.spokes = config_.search.wagon_wheel_spokes;
+  return p;
+}
+
+void TrenchFinderBehavior::decide(const Blackboard& board) noexcept {
+  const S state = status_.state;
+  const Pose2& pose = board.pose;
+  const bool inside = config_.mission.zone.contains(pose.position_m);
+  const bool have_candidates = !candidates_.empty();
+  const double in_state_s = (board.now - state_entered_).seconds();
+
+  // Rules 1 and 2.
+  if (state == S::kInitialize) {
+    enter(S::kDelay, board, "initialized");
+    return;
+  }
+  if (state == S::kDelay) {
+    if (in_state_s >= config_.mission.delay_s && board.navigation_valid) {
+      enter(S::kTransit, board, "delay elapsed");
+    }
+    return;
+  }
+  // Rule 3: the zone edge outranks everything but transit (which brings the
+  // vehicle into the zone from its launch point).
+  if (!inside && (state == S::kSurvey || state == S::kSearch || state == S::kFollow ||
+                  state == S::kWaypoint)) {
+    enter(S::kBoundary, board, "left the search zone");
+    return;
+  }
+  // Rule 4.
+  if (state == S::kBoundary) {
+    if (inside) {
+      if (have_candidates) {
+        enter(S::kWaypoint, board, "back inside the zone, candidates available");
+      } else if (survey_under_way_) {
+        enter(S::kSurvey, board, "back inside the zone, survey resumes");
+      } else {
+        enter(S::kSearch, board, "back inside the zone, no candidates");
+      }
+    }
+    return;
+  }
+  // Rule 5: a previously unmapped feature element interrupts transit (inside
+  // the zone), search and waypoint, and restarts follow.
+  if (new_feature_ && (state == S::kSearch || state == S::kWaypoint || state == S::kFollow ||
+                       (state == S::kTransit && inside))) {
+    enter(S::kFollow, board, "new feature element detected");
+    return;
+  }
+  switch (state) {
+    case S::kFollow:  // Rule 6.
+      if ((pose.position_m - follow_from_m_).norm() >= config_.mission.follow_pass_distance_m) {
+        enter(have_candidates ? S::kWaypoint : S::kSearch, board,
+              have_candidates ? "feature passed" : "feature passed, no candidates");
+      }
+      break;
+    case S::kTransit: {  // Rule 7.
+      const bool arrived = follower_.arrived(pose, searchOrigin());
+      const bool timed_out = board.now > transit_deadline_;
+      if (arrived || timed_out) {
+        const bool survey = config_.survey.pattern != SurveyPattern::kNone && !survey_done_;
+        enter(survey ? S::kSurvey : S::kSearch, board,
+              arrived ? "arrived at the search origin" : "transit timed out");
+      }
+      break;
+    }
+    case S::kSurvey:  // Rule 8.
+      if (survey_done_) {
+        enter(have_candidates ? S::kWaypoint : S::kSearch, board, "survey complete");
+      }
+      break;
+    case S::kSearch:  // Rule 9.
+      if (have_candidates) enter(S::kWaypoint, board, "candidates available");
+      break;
+    case S::kWaypoint:  // Rule 10.
+      if (!have_candidates) enter(S::kSearch, board, "no candidates: seek new features");
+      break;
+    default:
+      break;
+  }
+}
+
+void TrenchFinderBehavior::enter(TrenchFinderState to, const Blackboard& board,
+                                 const char* reason) noexcept {
+  const S from = status_.state;
+  last_transition_ = StateTransition{board.now, from, to, reason};
+  transitioned_ = true;
+  ++status_.transitions;
+  status_.state = to;
+  state_entered_ = board.now;
+  const Pose2& pose = board.pose;
+
+  switch (to) {
+    case S::kTransit: {
+      const double d = (searchOrigin() - pose.position_m).norm();
+      transit_deadline_ =
+          board.now + Duration::fromSeconds(2.0 * d / config_.mission.cruise_speed_mps +
+                                            config_.planner.waypoint_timeout_s);
+      break;
+    }
+    case S::kFollow:
+      follow_heading_rad_ = pose.heading_rad;
+      follow_from_m_ = new_feature_point_m_;
+      break;
+    case S::kWaypoint:
+      has_ranked_ = false;
+      status_.has_target_cell = false;
+      break;
+    case S::kSurvey:
+      if (!survey_under_way_) {
+        survey_under_way_ = true;
+        pattern_ = &patterns_.survey(config_.survey.pattern);
+        PatternParams p = patternParams(pose.position_m, 0.0);
+        p.interval_m = config_.search.interval_m * config_.survey.interval_factor;
+        pattern_->start(p, pose);
+      }
+      break;
+    case S::kSearch:
+      startSearch(board, from);
+      break;
+    default:
+      break;
+  }
+  if (to != S::kWaypoint) status_.has_target_cell = false;
+}
+
+void TrenchFinderBehavior::startSearch(const Blackboard& board, TrenchFinderState from) noexcept {
+  const SearchPhase phase = status_.search_phase;
+  const bool in_progress = phase == SearchPhase::kInitialPattern ||
+                           phase == SearchPhase::kToRegion || phase == SearchPhase::kRegionPattern;
+  if (from == S::kBoundary && in_progress) return;  // resume where the zone edge interrupted
+  if (!initial_search_started_) {
+    initial_search_started_ = true;
+    pattern_ = &patterns_.get(config_.search.mode);
+    pattern_centre_m_ = board.pose.position_m;
+    pattern_radius_m_ = config_.search.max_radius_m > 0.0 ? config_.search.max_radius_m
+                                                          : zoneDiagonal(config_.mission.zone);
+    pattern_->start(patternParams(pattern_centre_m_, config_.search.max_radius_m), board.pose);
+    status_.search_phase = SearchPhase::kInitialPattern;
+    return;
+  }
+  seekNextRegion(board);
+}
+
+void TrenchFinderBehavior::seekNextRegion(const Blackboard& board) noexcept {
+  if (regions_.find(maps_, minRegionRadius(), &region_)) {
+    status_.search_phase = SearchPhase::kToRegion;
+    const double d = (region_.centre_m - board.pose.position_m).norm();
+    region_deadline_ =
+        board.now + Duration::fromSeconds(2.0 * d / config_.mission.cruise_speed_mps +
+                                          config_.planner.waypoint_timeout_s);
+  } else {
+    status_.search_phase = SearchPhase::kExhausted;
+    status_.zone_exhausted = true;
+  }
+}
+
+std::optional<Command> TrenchFinderBehavior::fromGoal(const PatternGoal& goal,
+                                                      const Pose2& pose) noexcept {
+  switch (goal.kind) {
+    case PatternGoal::Kind::kPoint:
+      status_.has_target = true;
+      status_.target_m = goal.point_m;
+      return follower_.steer(pose, goal.point_m);
+    case PatternGoal::Kind::kHeading:
+      status_.has_target = false;
+      return follower_.hold(goal.heading_rad);
+    case PatternGoal::Kind::kDone:
+      break;
+  }
+  status_.has_target = false;
+  return follower_.hold(pose.heading_rad);
+}
+
+std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexcept {
+  const Pose2& pose = board.pose;
+  switch (status_.state) {
+    case S::kInitialize:
+    case S::kDelay:
+      status_.has_target = false;
+      return std::nullopt;
+    case S::kTransit:
+      status_.has_target = true;
+      status_.target_m = searchOrigin();
+      return follower_.steer(pose, status_.target_m);
+    case S::kSurvey: {
+      const PatternGoal goal = pattern_->update(pose);
+      if (goal.kind == PatternGoal::Kind::kDone) {
+        survey_under_way_ = false;
+        survey_done_ = true;  // rule 8 fires on the next tick
+      }
+      return fromGoal(goal, pose);
+    }
+    case S::kSearch:
+      return actSearch(board);
+    case S::kFollow:
+      status_.has_target = false;
+      return follower_.hold(follow_heading_rad_);
+    case S::kWaypoint:
+      return actWaypoint(board);
+    case S::kBoundary:
+      status_.has_target = true;
+      status_.target_m = config_.mission.zone.centre();
+      return follower_.steer(pose, status_.target_m);
+  }
+  return std::nullopt;
+}
+
+std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) noexcept {
+  const Pose2& pose = board.pose;
+  // At most two phase steps per tick (a finished pattern hands over to the
+  // next region), so the loop is bounded.
+  for (int step = 0; step < 3; ++step) {
+    switch (status_.search_phase) {
+      case SearchPhase::kNone:
+        startSearch(board, status_.state);
+        continue;
+      case SearchPhase::kInitialPattern:
+      case SearchPhase::kRegionPattern: {
+        const PatternGoal goal = pattern_->update(pose);
+        if (goal.kind != PatternGoal::Kind::kDone) return fromGoal(goal, pose);
+        regions_.markCovered(pattern_centre_m_, pattern_radius_m_);
+        ++status_.regions_searched;
+        seekNextRegion(board);
+        continue;
+      }
+      case SearchPhase::kToRegion:
+        if (board.now > region_deadline_) {
+          // Unreachable (e.g. the safety behaviors keep turning the vehicle away).
+          regions_.markCovered(region_.centre_m, region_.radius_m);
+          seekNextRegion(board);
+          continue;
+        }
+        if (follower_.arrived(pose, region_.centre_m)) {
+          pattern_ = &patterns_.get(config_.search.mode);
+          pattern_centre_m_ = region_.centre_m;
+          pattern_radius_m_ = region_.radius_m;
+          pattern_->start(patternParams(region_.centre_m, region_.radius_m), pose);
+          status_.search_phase = SearchPhase::kRegionPattern;
+          continue;
+        }
+        status_.has_target = true;
+        status_.target_m = region_.centre_m;
+        return follower_.steer(pose, region_.centre_m);
+      case SearchPhase::kExhausted:
+        break;
+    }
+    break;
+  }
+  // Zone exhausted (or no progress possible this tick): return to the zone centre.
+  status_.has_target = true;
+  status_.target_m = config_.mission.zone.centre();
+  return follower_.steer(pose, status_.target_m);
+}
+
+std::optional<Command> TrenchFinderBehavior::actWaypoint(const Blackboard& board) noexcept {
+  const Pose2& pose = board.pose;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    // Re-rank whenever the candidate list changed (paper: "each time the
+    // adjacency map is updated ... reranked"), including when the target
+    // cell was reached (visited cells leave the list).
+    if (!has_ranked_ || candidates_.version() != ranked_candidate_version_) {
+      RankedCandidate best;
+      if (ranker_.best(candidates_, pose, &best)) {
+        if (!status_.has_target_cell || best.cell != status_.target_cell) {
+          target_since_ = board.now;
+        }
+        status_.has_target_cell = true;
+        status_.target_cell = best.cell;
+        status_.target_m = best.centre_m;
+      } else {
+        status_.has_target_cell = false;
+      }
+      ranked_candidate_version_ = candidates_.version();
+      has_ranked_ = true;
+    }
+    if (!status_.has_target_cell) break;
+    if ((board.now - target_since_).seconds() <= config_.planner.waypoint_timeout_s) break;
+    candidates_.remove(status_.target_cell);  // abandoned: not reached in time
+    ++status_.abandoned_candidates;
+    status_.has_target_cell = false;
+  }
+  if (!status_.has_target_cell) {
+    // No candidate left: rule 10 moves to search on the next tick.
+    status_.has_target = false;
+    return follower_.hold(pose.heading_rad);
+  }
+  status_.has_target = true;
+  return follower_.steer(pose, status_.target_m);
+}
+
+}  // namespace trench_finder::core

@@ -1,0 +1,130 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// The whole stack, closed loop against a small kinematic vehicle over an
+// analytic trench (test/support): the behavior must find the 7 m contour by
+// searching, then map it, with few false feature cells, inside the zone.
+#include "trench_finder/core/behavior_stack.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "support/closed_loop.h"
+
+namespace trench_finder::core {
+namespace {
+
+using test::ClosedLoop;
+using test::StraightTrench;
+
+TrenchFinderConfig trenchConfig() {
+  TrenchFinderConfig c;
+  c.mission.zone = Box2{0.0, 0.0, 600.0, 1000.0};
+  c.mission.search_origin_m = Point2(150.0, 500.0);
+  c.mission.vehicle_depth_m = 1.0;
+  c.safety.mission_time_limit_s = 4.0 * 3600.0;
+  return c;
+}
+
+struct Score {
+  int contour_cells = 0;   // cells the true contour passes through
+  int contour_mapped = 0;  // of those, feature cells (or with a feature cell next to them)
+  int feature_cells = 0;
+  int feature_near = 0;  // feature cells within one cell of a true contour cell
+};
+
+// Contour cells: the columns containing x = axis +/- offset, every row.
+Score score(const TrenchFinderBehavior& tf, const StraightTrench& trench) {
+  const GridGeometry& g = tf.geometry();
+  const FeatureMaps& m = tf.maps();
+  const double off = trench.contourOffset();
+  const int cols[2] = {static_cast<int>((trench.axis_x_m - off) / g.cellSize_m()),
+                       static_cast<int>((trench.axis_x_m + off) / g.cellSize_m())};
+  Score s;
+  for (int row = 0; row < g.rows(); ++row) {
+    for (int col : cols) {
+      ++s.contour_cells;
+      if (m.feature(Cell{col, row})) ++s.contour_mapped;
+    }
+  }
+  for (int row = 0; row < g.rows(); ++row) {
+    for (int col = 0; col < g.cols(); ++col) {
+      if (!m.feature(Cell{col, row})) continue;
+      ++s.feature_cells;
+      if (std::abs(col - cols[0]) <= 1 || std::abs(col - cols[1]) <= 1) ++s.feature_near;
+    }
+  }
+  return s;
+}
+
+TEST(BehaviorStack, GivenPrioritiesThenSafetyOutranksTheAdaptiveBehavior) {
+  BehaviorStack stack(trenchConfig());
+  const Arbiter& a = stack.arbiter();
+  ASSERT_EQ(a.size(), 4);
+  EXPECT_STREQ(a.behavior(0).name(), "trench_finder");
+  EXPECT_EQ(a.priority(0), kPriorityTrenchFinder);
+  EXPECT_LT(kPriorityTrenchFinder, kPriorityOperatingRegion);
+  EXPECT_LT(kPriorityOperatingRegion, kPriorityMinAltitude);
+  EXPECT_LT(kPriorityMinAltitude, kPriorityMissionTimer);
+}
+
+TEST(BehaviorStack, GivenTimeGoingBackwardsThenTickRejectedAndSamplesKept) {
+  BehaviorStack stack(trenchConfig());
+  (void)stack.tick(Time::fromSeconds(1.0));
+  const ArbiterResult r = stack.tick(Time::fromSeconds(0.5));
+  EXPECT_TRUE(r.rejected);
+  EXPECT_EQ(stack.arbiter().rejectedTicks(), 1u);
+}
+
+TEST(BehaviorStack, GivenStraightTrenchWhenClosedLoopTwoHoursThenContourFoundAndTracked) {
+  const TrenchFinderConfig cfg = trenchConfig();
+  const StraightTrench trench;  // contour lines at x = 229.4 m and 370.6 m
+  ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{Point2(150.0, 500.0), 0.0}, /*seed=*/7);
+  const int ticks = static_cast<int>(2.0 * 3600.0 * cfg.arbiter.tick_rate_hz);
+  double first_detection_s = -1.0;
+  int outside_box_ticks = 0;
+  const Box2 hard_box = cfg.mission.zone.inflated(cfg.safety.region_margin_m);
+  for (int i = 0; i < ticks; ++i) {
+    const ArbiterResult r = loop.step();
+    if (first_detection_s < 0.0 && loop.stack.trenchFinder().maps().featureCount() > 0) {
+      first_detection_s = r.time.seconds();
+    }
+    if (!hard_box.contains(loop.vehicle.pose.position_m)) ++outside_box_ticks;
+  }
+  const Score s = score(loop.stack.trenchFinder(), trench);
+  const double coverage = static_cast<double>(s.contour_mapped) / s.contour_cells;
+  const double precision = static_cast<double>(s.feature_near) / s.feature_cells;
+  RecordProperty("coverage", std::to_string(coverage));
+  RecordProperty("precision", std::to_string(precision));
+  std::printf(
+      "closed loop 2 h: first detection %.0f s, contour cells %d, mapped %d (%.2f), "
+      "feature cells %d, precision %.3f, transitions %llu\n",
+      first_detection_s, s.contour_cells, s.contour_mapped, coverage, s.feature_cells, precision,
+      static_cast<unsigned long long>(loop.stack.trenchFinder().status().transitions));
+  ASSERT_GT(first_detection_s, 0.0) << "the search never found the contour";
+  EXPECT_LT(first_detection_s, 900.0) << "the contour is 80 m from the start";
+  EXPECT_GE(precision, 0.95);
+  EXPECT_GE(coverage, 0.30);
+  EXPECT_EQ(outside_box_ticks, 0);
+}
+
+TEST(BehaviorStack, GivenSameSeedThenIdenticalRunAndDifferentSeedDiffers) {
+  const TrenchFinderConfig cfg = trenchConfig();
+  const StraightTrench trench;
+  auto run = [&](std::uint64_t seed) {
+    ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{Point2(150.0, 500.0), 0.0}, seed);
+    for (int i = 0; i < 6000; ++i) (void)loop.step();
+    return loop.vehicle.pose.position_m;
+  };
+  const Point2 a = run(3);
+  const Point2 b = run(3);
+  EXPECT_EQ(a.x(), b.x());
+  EXPECT_EQ(a.y(), b.y());
+  const Point2 c = run(4);
+  EXPECT_FALSE(a.x() == c.x() && a.y() == c.y()) << "the noise seed has no effect";
+}
+
+}  // namespace
+}  // namespace trench_finder::core

@@ -1,0 +1,119 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Real-time discipline: after setup, a tick of the whole stack allocates
+// nothing. This binary replaces the global operator new/delete with counting
+// versions and runs long closed-loop missions through every state under
+// several configurations.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+
+#include "support/closed_loop.h"
+#include "trench_finder/core/behavior_stack.h"
+
+namespace {
+bool g_counting = false;
+long g_allocations = 0;
+
+void* countedAlloc(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  void* p = std::malloc(n == 0 ? 1 : n);
+  if (p == nullptr) std::abort();
+  return p;
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return countedAlloc(n); }
+void* operator new[](std::size_t n) { return countedAlloc(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return countedAlloc(n); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return countedAlloc(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace trench_finder::core {
+namespace {
+
+using test::ClosedLoop;
+using test::StraightTrench;
+
+TrenchFinderConfig baseConfig() {
+  TrenchFinderConfig c;
+  c.mission.zone = Box2{0.0, 0.0, 600.0, 1000.0};
+  c.mission.search_origin_m = Point2(150.0, 500.0);
+  c.mission.vehicle_depth_m = 1.0;
+  c.safety.mission_time_limit_s = 3000.0;  // the timer fires inside the run
+  c.planner.waypoint_timeout_s = 120.0;    // abandonment happens too
+  return c;
+}
+
+struct RunStats {
+  long allocations = 0;
+  int states_seen = 0;
+};
+
+RunStats runCounted(const TrenchFinderConfig& cfg, int ticks) {
+  const StraightTrench trench;
+  ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{Point2(150.0, 500.0), 0.0}, 11);
+  RankedCandidate ranked[16];
+  bool seen[kTrenchFinderStateCount] = {};
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < ticks; ++i) {
+    (void)loop.step();
+    TrenchFinderBehavior& tf = loop.stack.trenchFinder();
+    seen[static_cast<int>(tf.state())] = true;
+    if (i % 50 == 0) (void)tf.rank(loop.vehicle.pose, ranked, 16);
+  }
+  g_counting = false;
+  RunStats r;
+  r.allocations = g_allocations;
+  for (bool s : seen) r.states_seen += s ? 1 : 0;
+  return r;
+}
+
+TEST(Realtime, GivenSetupDoneWhenTickingThroughStatesWithLookupThenNoAllocation) {
+  const RunStats r = runCounted(baseConfig(), 36000);
+  EXPECT_EQ(r.allocations, 0);
+  // delay, transit, search, follow, waypoint (initialize lasts no full tick).
+  EXPECT_GE(r.states_seen, 5);
+}
+
+TEST(Realtime, GivenCostRankingAndVehicleTableAndGradientThenNoAllocation) {
+  TrenchFinderConfig c = baseConfig();
+  c.planner.method = RankingMethod::kCost;
+  EXPECT_EQ(runCounted(c, 20000).allocations, 0);
+  c.planner.method = RankingMethod::kLookup;
+  c.planner.lookup.frame = LookupFrame::kVehicle;
+  EXPECT_EQ(runCounted(c, 20000).allocations, 0);
+  c.detection.type = DetectionType::kGradient;
+  c.detection.mode = FeatureMode::kRange;
+  c.detection.range_min = 0.02;
+  c.detection.range_max = 0.2;
+  EXPECT_EQ(runCounted(c, 20000).allocations, 0);
+}
+
+TEST(Realtime, GivenEverySearchModeAndSurveyThenNoAllocation) {
+  for (SearchMode m : {SearchMode::kSpiral, SearchMode::kLawnmower, SearchMode::kBox,
+                       SearchMode::kWagonWheel, SearchMode::kReactive}) {
+    TrenchFinderConfig c = baseConfig();
+    c.search.mode = m;
+    c.survey.pattern = SurveyPattern::kLawnmower;
+    c.survey.interval_factor = 10.0;
+    EXPECT_EQ(runCounted(c, 15000).allocations, 0) << static_cast<int>(m);
+  }
+}
+
+TEST(Realtime, CounterWorks) {
+  g_allocations = 0;
+  g_counting = true;
+  int* p = new int(3);
+  g_counting = false;
+  delete p;
+  EXPECT_EQ(g_allocations, 1) << "the counting operator new is not in use";
+}
+
+}  // namespace
+}  // namespace trench_finder::core
