@@ -95,6 +95,7 @@ endif()
 # ---------------------------------------------------------------------------
 if(TRENCH_FINDER_BUILD_TESTS)
   find_package(GTest REQUIRED)
+  include(GoogleTest)
   enable_testing()
   function(tf_add_gtest name source)
     add_executable(${name} ${source})
@@ -103,7 +104,8 @@ if(TRENCH_FINDER_BUILD_TESTS)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test)
     target_compile_definitions(${name} PRIVATE
       TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_test(NAME ${name} COMMAND ${name})
+    # One ctest entry per gtest case, so counts and failures are per case.
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
   endfunction()
 
   file(GLOB TF_CORE_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/core/*_test.cc)

@@ -31,10 +31,14 @@ void legDirection(int k, double& dx, double& dy) noexcept {
 
 }  // namespace
 
-double BoxPath::legLength(int k) const noexcept { return interval_m * (k / 2 + 1); }
+double BoxPath::legLength(int k) const noexcept {
+  const int pair = k / 2;  // legs 2m and 2m+1 have length (m+1) interval
+  return interval_m * (pair + 1.0);
+}
 
 double BoxPath::segmentStart(int k) const noexcept {
-  const double m = k / 2;
+  const int pair = k / 2;
+  const double m = pair;
   return k % 2 == 0 ? interval_m * m * (m + 1.0) : interval_m * (m + 1.0) * (m + 1.0);
 }
 
@@ -50,7 +54,8 @@ Point2 BoxPath::toWorld(double x_local, double y_local) const noexcept {
 Point2 BoxPath::vertex(int k) const noexcept {
   // In units of the interval: P(4q) = (-q, -q), P(4q+1) = (q+1, -q),
   // P(4q+2) = (q+1, q+1), P(4q+3) = (-(q+1), q+1).
-  const double q = k / 4;
+  const int square = k / 4;  // the square the vertex belongs to
+  const double q = square;
   switch (k % 4) {
     case 0:
       return toWorld(-q, -q);
@@ -105,10 +110,10 @@ void BoxPattern::start(const PatternParams& params, const Pose2& pose) noexcept 
   }
   squares = std::clamp(squares, 1.0, 1e6);
   const double heading = std::isfinite(pose.heading_rad) ? pose.heading_rad : 0.0;
-  const long quarter = std::lround(heading / (0.5 * kPi));
+  const int quarter = static_cast<int>(std::lround(wrapAngle(heading) / (0.5 * kPi)));  // -2..2
   path_.centre_m = params.centre_m;
   path_.interval_m = i;
-  path_.first_axis = static_cast<int>(((quarter % 4) + 4) % 4);
+  path_.first_axis = ((quarter % 4) + 4) % 4;
   path_.legs = 4 * static_cast<int>(squares);
   resetCarrot(carrot_, 0.0, 0, params.bounds, pose.position_m);
 }

@@ -149,7 +149,9 @@ TEST(FixedRateTimer, GivenIrregularClockThenTicksAreEvenlySpacedAndNoneIsLost) {
   for (int i = 0; i <= 100; ++i) {
     const Time now = Time::fromSeconds(0.37 * i);
     while (timer.poll(now, &t)) {
-      if (ticks > 0) EXPECT_EQ((t - last).nanoseconds(), 100000000);
+      if (ticks > 0) {
+        EXPECT_EQ((t - last).nanoseconds(), 100000000);
+      }
       last = t;
       ++ticks;
     }

@@ -44,7 +44,8 @@ TEST(BoxPattern, GivenPathWhenLegsMeasuredThenLengthsGrowByIntervalEveryTwoLegs)
   EXPECT_NEAR(path.vertex(0).norm(), 0.0, 1e-9);
   for (int k = 0; k < path.legs; ++k) {
     const Point2 d = path.vertex(k + 1) - path.vertex(k);
-    EXPECT_NEAR(d.norm(), kInterval * (k / 2 + 1), 1e-9) << k;
+    const int pair = k / 2;
+    EXPECT_NEAR(d.norm(), kInterval * (pair + 1), 1e-9) << k;
     EXPECT_NEAR(std::min(std::fabs(d.x()), std::fabs(d.y())), 0.0, 1e-9) << k;  // along an axis
     EXPECT_NEAR(path.segmentStart(k + 1) - path.segmentStart(k), d.norm(), 1e-9) << k;
     // Counter-clockwise: each leg turns 90 deg left of the one before.

@@ -59,7 +59,8 @@ TEST(SpiralPattern, GivenPathWhenOneLapApartThenRadiiDifferByTwoPiA) {
   SpiralPattern s;
   s.start(openWater(500.0), pose(0, 0, 0.3));
   const SpiralPath& path = s.path();
-  for (double theta = 1.0; theta < 25.0; theta += 1.7) {
+  for (int i = 0; i < 15; ++i) {
+    const double theta = 1.0 + 1.7 * i;
     const double r0 = path.point(theta).norm();
     const double r1 = path.point(theta + kTwoPi).norm();
     EXPECT_NEAR(r1 - r0, kTwoPi * kA, 1e-9);

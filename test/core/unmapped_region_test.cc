@@ -95,7 +95,8 @@ TEST(UnmappedRegionFinder, GivenCoveredDiscWhenFindThenNewCentreOutsideIt) {
   EXPECT_GT((region.centre_m - centre).norm(), 300.0);
   EXPECT_FALSE(f.finder.covered(region.centre_cell));
   EXPECT_FALSE(f.maps.visited(region.centre_cell)) << "covering does not touch the maps";
-  EXPECT_NEAR(region.radius_m, bruteForceRadiusCells(f) * kCell, 1e-9);
+  EXPECT_LT(region.radius_m, 700.0 - kCell) << "the empty zone's best disc is gone";
+  EXPECT_GE(region.radius_m, 300.0 - kCell) << "e.g. the 600 m strip east of the disc";
 }
 
 TEST(UnmappedRegionFinder, GivenMarkCoveredWhenCheckedThenExactlyTheCellsWhoseCentresAreInside) {

@@ -18,7 +18,10 @@ class ClosedLoop {
  public:
   ClosedLoop(const core::TrenchFinderConfig& config, const Bathymetry& bottom,
              const core::Pose2& start, std::uint64_t seed, double noise_m = 0.03)
-      : stack(config), bottom_(bottom), rng_(seed), noise_(0.0, noise_m),
+      : stack(config),
+        bottom_(bottom),
+        rng_(seed),
+        noise_(0.0, noise_m),
         depth_m_(config.mission.vehicle_depth_m) {
     vehicle.pose = start;
     dt_s_ = stack.period().seconds();

@@ -29,8 +29,8 @@ constexpr int kMaxBehaviors = 16;
 struct ArbiterResult {
   bool has_command = false;  ///< false: no behavior was active
   Command command{};
-  int winner = -1;                ///< index in registration order, -1 if none
-  const char* winner_name = "";   ///< static string of the winner, "" if none
+  int winner = -1;               ///< index in registration order, -1 if none
+  const char* winner_name = "";  ///< static string of the winner, "" if none
   int winner_priority = 0;
   std::uint32_t active_mask = 0;  ///< bit i set: behavior i (registration order) was active
   std::uint64_t tick = 0;         ///< accepted ticks so far, this one included
@@ -50,7 +50,9 @@ class Arbiter {
   /// The fixed tick period, 1 / tick_rate_hz.
   [[nodiscard]] Duration period() const noexcept { return period_; }
   [[nodiscard]] int size() const noexcept { return count_; }
-  [[nodiscard]] const Behavior& behavior(int index) const noexcept { return *entries_[index].behavior; }
+  [[nodiscard]] const Behavior& behavior(int index) const noexcept {
+    return *entries_[index].behavior;
+  }
   [[nodiscard]] int priority(int index) const noexcept { return entries_[index].priority; }
 
   /// One control cycle: ticks every behavior, highest priority first, and

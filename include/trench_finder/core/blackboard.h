@@ -13,7 +13,7 @@
 
 namespace trench_finder::core {
 
-constexpr int kMaxSensedPerTick = 32;     ///< valid samples carried per tick (more: counted, dropped)
+constexpr int kMaxSensedPerTick = 32;  ///< valid samples carried per tick (more: counted, dropped)
 constexpr int kMaxDetectionsPerTick = 8;  ///< detections carried per tick
 
 /// A valid, filtered sample: where it was taken (estimated) and what it read.
@@ -33,27 +33,27 @@ struct Detection {
 
 /// Why samples were rejected (cumulative since start).
 struct RejectCounters {
-  std::uint64_t not_finite = 0;     ///< NaN or infinite altitude / navigation
-  std::uint64_t out_of_range = 0;   ///< altitude outside [min_valid, max_valid]
-  std::uint64_t dropout = 0;        ///< sensor flagged no return
-  std::uint64_t time_backwards = 0; ///< stamp older than the previous sample of that stream
-  std::uint64_t no_navigation = 0;  ///< altimeter sample before any navigation estimate
-  std::uint64_t overflow = 0;       ///< more samples in one tick than the blackboard carries
+  std::uint64_t not_finite = 0;      ///< NaN or infinite altitude / navigation
+  std::uint64_t out_of_range = 0;    ///< altitude outside [min_valid, max_valid]
+  std::uint64_t dropout = 0;         ///< sensor flagged no return
+  std::uint64_t time_backwards = 0;  ///< stamp older than the previous sample of that stream
+  std::uint64_t no_navigation = 0;   ///< altimeter sample before any navigation estimate
+  std::uint64_t overflow = 0;        ///< more samples in one tick than the blackboard carries
 };
 
 struct Blackboard {
   Time now;
   // Navigation (latest estimate).
   bool navigation_valid = false;
-  Pose2 pose;                       ///< estimated pose
-  double vehicle_depth_m = 0.0;     ///< [m]
-  double speed_mps = 0.0;           ///< [m/s]
+  Pose2 pose;                    ///< estimated pose
+  double vehicle_depth_m = 0.0;  ///< [m]
+  double speed_mps = 0.0;        ///< [m/s]
   // Altimeter (latest filtered values).
-  bool filter_ready = false;        ///< the moving window is full since the last restart
-  bool altitude_valid = false;      ///< a valid sample arrived within max_sample_gap_s
-  double filtered_altitude_m = 0.0; ///< [m]
-  double bottom_depth_m = 0.0;      ///< [m] filtered altitude + vehicle depth
-  double signal = 0.0;              ///< latest detector input
+  bool filter_ready = false;         ///< the moving window is full since the last restart
+  bool altitude_valid = false;       ///< a valid sample arrived within max_sample_gap_s
+  double filtered_altitude_m = 0.0;  ///< [m]
+  double bottom_depth_m = 0.0;       ///< [m] filtered altitude + vehicle depth
+  double signal = 0.0;               ///< latest detector input
   /// The detector's standing state: inside the feature (RANGE/REGION), or
   /// for CONTOUR which side of the threshold (+1 above, -1 below, 0 unknown).
   bool in_feature = false;

@@ -64,9 +64,9 @@ struct PlannerConfig {
   int adjacency_radius_cells = 2;  ///< Table I; Chebyshev radius around each feature cell
   RankingMethod method = RankingMethod::kLookup;
   LookupTableConfig lookup;
-  double cost_alpha_per_m = 1.0;     ///< eq. (1) alpha [1/m]
-  double cost_beta_per_rad = 10.0;   ///< eq. (1) beta [1/rad]
-  double waypoint_timeout_s = 600.0; ///< [s] a candidate not reached by then is abandoned
+  double cost_alpha_per_m = 1.0;      ///< eq. (1) alpha [1/m]
+  double cost_beta_per_rad = 10.0;    ///< eq. (1) beta [1/rad]
+  double waypoint_timeout_s = 600.0;  ///< [s] a candidate not reached by then is abandoned
 };
 
 struct SearchConfig {
@@ -74,10 +74,10 @@ struct SearchConfig {
   /// [m] Lawnmower: lap spacing. Spiral: 1/(2 pi) of the lap spacing, i.e.
   /// the `a` of r = a * theta (Table I: 15.75 m, laps ~99 m apart).
   double interval_m = 15.75;
-  double max_radius_m = 0.0;        ///< [m] spiral/box/wheel extent; 0 = until the zone is covered
-  int wagon_wheel_spokes = 8;       ///< legs radiating from the centre
-  double lookahead_m = 15.0;        ///< [m] carrot distance along a pattern's path
-  std::uint64_t random_seed = 1;    ///< reactive search headings
+  double max_radius_m = 0.0;      ///< [m] spiral/box/wheel extent; 0 = until the zone is covered
+  int wagon_wheel_spokes = 8;     ///< legs radiating from the centre
+  double lookahead_m = 15.0;      ///< [m] carrot distance along a pattern's path
+  std::uint64_t random_seed = 1;  ///< reactive search headings
 };
 
 struct SurveyConfig {
@@ -99,10 +99,10 @@ struct MissionConfig {
 };
 
 struct SafetyConfig {
-  double min_altitude_m = 1.0;          ///< [m] below: turn away (shallow water, banks)
-  double min_altitude_release_m = 1.5;  ///< [m] hysteresis: released above this ...
-  double turn_away_hold_s = 30.0;       ///< [s] ... and after holding the new heading this long
-  double region_margin_m = 200.0;       ///< [m] operating box = zone inflated by this
+  double min_altitude_m = 1.0;            ///< [m] below: turn away (shallow water, banks)
+  double min_altitude_release_m = 1.5;    ///< [m] hysteresis: released above this ...
+  double turn_away_hold_s = 30.0;         ///< [s] ... and after holding the new heading this long
+  double region_margin_m = 200.0;         ///< [m] operating box = zone inflated by this
   double mission_time_limit_s = 18000.0;  ///< [s] mission timer (5 h battery, paper Sec. VI)
 };
 

@@ -15,7 +15,9 @@ inline Point2 fromNorthEast(double north_m, double east_m) noexcept { return {ea
 inline Eigen::Vector2d toNorthEast(const Point2& p) noexcept { return {p.y(), p.x()}; }
 
 /// Compass heading [rad, clockwise from North] to ENU yaw [rad, CCW from East].
-inline double yawFromCompass(double compass_rad) noexcept { return wrapAngle(kPi / 2.0 - compass_rad); }
+inline double yawFromCompass(double compass_rad) noexcept {
+  return wrapAngle(kPi / 2.0 - compass_rad);
+}
 
 /// ENU yaw [rad] to compass heading [rad, clockwise from North, in [0, 2 pi)].
 inline double compassFromYaw(double yaw_rad) noexcept {

@@ -91,7 +91,7 @@ struct TrenchFinderStatus {
   bool has_target = false;
   Point2 target_m{0.0, 0.0};  ///< where the behavior is steering (waypoint, carrot, centre)
   bool has_target_cell = false;
-  Cell target_cell{};          ///< waypoint state: the candidate being visited
+  Cell target_cell{};  ///< waypoint state: the candidate being visited
   int candidate_count = 0;
   int feature_cells = 0;
   int visited_cells = 0;

@@ -26,25 +26,38 @@ enum class SearchPhase { kNone, kInitialPattern, kToRegion, kRegionPattern, kExh
 
 constexpr const char* toString(TrenchFinderState s) noexcept {
   switch (s) {
-    case TrenchFinderState::kInitialize: return "initialize";
-    case TrenchFinderState::kDelay: return "delay";
-    case TrenchFinderState::kTransit: return "transit";
-    case TrenchFinderState::kSurvey: return "survey";
-    case TrenchFinderState::kSearch: return "search";
-    case TrenchFinderState::kFollow: return "follow";
-    case TrenchFinderState::kWaypoint: return "waypoint";
-    case TrenchFinderState::kBoundary: return "boundary";
+    case TrenchFinderState::kInitialize:
+      return "initialize";
+    case TrenchFinderState::kDelay:
+      return "delay";
+    case TrenchFinderState::kTransit:
+      return "transit";
+    case TrenchFinderState::kSurvey:
+      return "survey";
+    case TrenchFinderState::kSearch:
+      return "search";
+    case TrenchFinderState::kFollow:
+      return "follow";
+    case TrenchFinderState::kWaypoint:
+      return "waypoint";
+    case TrenchFinderState::kBoundary:
+      return "boundary";
   }
   return "unknown";
 }
 
 constexpr const char* toString(SearchPhase p) noexcept {
   switch (p) {
-    case SearchPhase::kNone: return "none";
-    case SearchPhase::kInitialPattern: return "initial_pattern";
-    case SearchPhase::kToRegion: return "to_region";
-    case SearchPhase::kRegionPattern: return "region_pattern";
-    case SearchPhase::kExhausted: return "exhausted";
+    case SearchPhase::kNone:
+      return "none";
+    case SearchPhase::kInitialPattern:
+      return "initial_pattern";
+    case SearchPhase::kToRegion:
+      return "to_region";
+    case SearchPhase::kRegionPattern:
+      return "region_pattern";
+    case SearchPhase::kExhausted:
+      return "exhausted";
   }
   return "unknown";
 }
