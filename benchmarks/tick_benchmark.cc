@@ -43,15 +43,17 @@ void BM_StackTickMidMission(benchmark::State& state) {
   const StraightTrench trench = paperTrench();
   ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{cfg.mission.search_origin_m, 0.0}, 1);
   for (int i = 0; i < 36000; ++i) (void)loop.step();
+  const auto& st = loop.stack.trenchFinder().status();
+  state.counters["feature_cells_at_start"] = st.feature_cells;
+  state.counters["candidates_at_start"] = st.candidate_count;
   for (auto _ : state) {
     benchmark::DoNotOptimize(loop.step());
   }
-  const auto& st = loop.stack.trenchFinder().status();
-  state.counters["feature_cells"] = st.feature_cells;
-  state.counters["candidates"] = st.candidate_count;
+  state.counters["feature_cells_at_end"] = st.feature_cells;
   state.counters["map_cells"] = loop.stack.trenchFinder().geometry().cellCount();
 }
-BENCHMARK(BM_StackTickMidMission)->Unit(benchmark::kMicrosecond);
+// A fixed second hour of mission, so that the figure is mid-mission.
+BENCHMARK(BM_StackTickMidMission)->Unit(benchmark::kMicrosecond)->Iterations(36000)->Repetitions(5);
 
 void BM_PlantOnly(benchmark::State& state) {
   trench_finder::test::KinematicVehicle v;

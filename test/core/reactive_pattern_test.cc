@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "pattern_test_vehicle.h"
+#include "support/pattern_loop.h"
 
 namespace trench_finder::core {
 namespace {
