@@ -12,7 +12,8 @@ SensorProcessor::SensorProcessor(const SensorConfig& sensor,
       filter_(sensor.filter_window_samples),
       detector_(detection),
       max_gap_(Duration::fromSeconds(sensor.max_sample_gap_s)),
-      hist_spacing_m_(detection.gradient_baseline_m / static_cast<double>(kGradientHistory / 2)) {}
+      hist_spacing_m_(detection.gradient_baseline_m /
+                      (0.5 * static_cast<double>(kGradientHistory))) {}
 
 void SensorProcessor::reset() noexcept {
   board_ = Blackboard{};
