@@ -91,6 +91,53 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
 endif()
 
 # ---------------------------------------------------------------------------
+# Simulator (OpenCV for the image formats, yaml-cpp for sidecars) and the
+# headless mission runner: outside the core, no ROS.
+# ---------------------------------------------------------------------------
+if(NOT TRENCH_FINDER_CORE_ONLY)
+  find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+  if(OpenCV_FOUND)
+    set(TF_OPENCV_LIBS ${OpenCV_LIBS})
+    set(TF_OPENCV_INCLUDE ${OpenCV_INCLUDE_DIRS})
+  else()
+    # Debian's light OpenCV packages ship no OpenCVConfig.cmake: look the parts up by hand.
+    find_path(TF_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+    foreach(m core imgproc imgcodecs)
+      find_library(TF_OPENCV_${m} opencv_${m} REQUIRED)
+      list(APPEND TF_OPENCV_LIBS ${TF_OPENCV_${m}})
+    endforeach()
+  endif()
+
+  file(GLOB TF_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cc)
+  add_library(trench_finder_sim ${TF_SIM_SOURCES})
+  target_include_directories(trench_finder_sim PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_include_directories(trench_finder_sim SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
+  target_link_libraries(trench_finder_sim PUBLIC trench_finder_core PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+  target_compile_options(trench_finder_sim PRIVATE ${TF_WARNINGS})
+  set_target_properties(trench_finder_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+  file(GLOB TF_MISSION_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/mission/*.cc)
+  if(TF_MISSION_SOURCES)
+    add_library(trench_finder_mission ${TF_MISSION_SOURCES})
+    target_include_directories(trench_finder_mission PUBLIC
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+    target_include_directories(trench_finder_mission SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
+    target_link_libraries(trench_finder_mission PUBLIC trench_finder_sim trench_finder_config
+      PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+    target_compile_options(trench_finder_mission PRIVATE ${TF_WARNINGS})
+    target_compile_definitions(trench_finder_mission PRIVATE
+      TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    set_target_properties(trench_finder_mission PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/mission_runner_main.cc)
+      add_executable(trench_finder_mission_runner nodes/mission_runner_main.cc)
+      target_link_libraries(trench_finder_mission_runner PRIVATE trench_finder_mission)
+      target_compile_options(trench_finder_mission_runner PRIVATE ${TF_WARNINGS})
+    endif()
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------
 # Tests: one gtest executable per test file, test/ mirrors src/.
 # ---------------------------------------------------------------------------
 if(TRENCH_FINDER_BUILD_TESTS)
@@ -120,6 +167,22 @@ if(TRENCH_FINDER_BUILD_TESTS)
       get_filename_component(n ${src} NAME_WE)
       tf_add_gtest(config_${n} ${src} trench_finder_config)
     endforeach()
+    file(GLOB TF_SIM_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/sim/*_test.cc)
+    foreach(src ${TF_SIM_TESTS})
+      get_filename_component(n ${src} NAME_WE)
+      tf_add_gtest(sim_${n} ${src} trench_finder_sim)
+      target_include_directories(sim_${n} SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
+      target_link_libraries(sim_${n} PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+    endforeach()
+    if(TARGET trench_finder_mission)
+      file(GLOB TF_MISSION_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/mission/*_test.cc)
+      foreach(src ${TF_MISSION_TESTS})
+        get_filename_component(n ${src} NAME_WE)
+        tf_add_gtest(mission_${n} ${src} trench_finder_mission)
+        target_include_directories(mission_${n} SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
+        target_link_libraries(mission_${n} PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+      endforeach()
+    endif()
   endif()
 endif()
 

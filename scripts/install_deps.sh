@@ -6,7 +6,8 @@ set -euo pipefail
 set_name=${1:-all}
 pkgs=(build-essential cmake libeigen3-dev)
 if [ "$set_name" != core ]; then
-  pkgs+=(libyaml-cpp-dev libgtest-dev libbenchmark-dev)
+  pkgs+=(libyaml-cpp-dev libgtest-dev libbenchmark-dev libopencv-core-dev libopencv-imgproc-dev
+    libopencv-imgcodecs-dev)
 fi
 
 missing=()

@@ -1,0 +1,28 @@
+# The real-data counterpart of the paper's mission: Merimbula Lake (NSW, Australia), from the
+# ANUGA package's mesh (data/bathymetry/README.md for provenance and licence), whose 7 m contour is
+# one closed ~3.5 km loop in a 2000 x 1600 m window. 10 h, starting ~400 m west of the loop.
+name: merimbula
+description: >-
+  Merimbula Lake, real grid (ANUGA, Apache-2.0), 7 m contour, perfect navigation, 10 h,
+  start ~400 m from the contour.
+world:
+  type: grid
+  path: data/bathymetry/merimbula_anuga_10m_crop2000x1600/merimbula_anuga_10m_crop2000x1600.yaml
+  origin: lower_left        # local metres: x = East - 756200, y = North - 5911800
+behavior:
+  config: config/trench_finder.yaml
+  overrides:
+    mission:
+      zone: {west_m: 0.0, south_m: 0.0, east_m: 2000.0, north_m: 1600.0}
+      search_origin: {north_m: 800, east_m: 650}
+      vehicle_depth_m: 1.0
+start: {north_m: 800, east_m: 650, compass_heading_deg: 90}
+duration_s: 36000          # 10 h
+seed: 1
+navigation: {}
+current: {north_mps: 0.0, east_mps: 0.0}
+altimeter:
+  sample_rate_hz: 5.0
+  noise_sigma_m: 0.03
+output:
+  coverage_times_h: [1, 2, 3, 5, 8, 10]

@@ -1,0 +1,87 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Mission metrics (the keys of metrics.json; definitions in docs/METRICS.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "trench_finder/mission/mission_record.h"
+
+namespace trench_finder::mission {
+
+struct Metrics {
+  double contour_coverage = 0.0;   ///< true contour cells in the zone held by the true-position feature map
+  double feature_precision = 0.0;  ///< behavior feature cells within one cell of a true contour cell
+  double time_on_target = 0.0;     ///< fraction of mission time truly within one cell of the contour
+  double path_length_m = 0.0;      ///< true path over ground
+  double revisit_ratio = 0.0;      ///< cell entries / distinct cells entered (1 = no revisits)
+  double time_to_first_detection_s = -1.0;  ///< -1: never
+  double nav_error_final_m = 0.0;
+  double nav_error_max_m = 0.0;
+  bool grounded = false;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  // Supporting figures.
+  int contour_cells = 0;           ///< true contour cells inside the zone
+  int contour_cells_mapped = 0;
+  int feature_cells = 0;
+  int visited_cells = 0;
+  double contour_length_m = 0.0;   ///< true target contour inside the zone
+  std::vector<CoverageAt> coverage_over_time;
+};
+
+}  // namespace trench_finder::mission
+
+#include <cstdint>
+
+#include "trench_finder/core/grid_geometry.h"
+
+namespace trench_finder::mission {
+
+/// Accumulates the metrics over a mission, tick by tick, against the true
+/// contour cells of the behavior's map grid. See docs/METRICS.md.
+class MetricsAccumulator {
+ public:
+  /// `contour_cells`: row-major over `geometry`, 1 = the true contour passes through the cell.
+  MetricsAccumulator(const core::GridGeometry& geometry, std::vector<std::uint8_t> contour_cells);
+
+  /// Once per tick, with the true and estimated positions and the tick length.
+  void onTick(double t_s, const core::Point2& truth_m, const core::Point2& estimate_m, double dt_s);
+  /// A detection, placed where the vehicle truly was.
+  void onDetection(double t_s, const core::Point2& true_point_m);
+  void onGrounded() { grounded_ = true; }
+
+  /// Fraction of true contour cells held by the true-position feature map so far.
+  [[nodiscard]] double coverage() const;
+  /// Fills every field but wall_time_s / real_time_factor. `behavior_feature_cells` and
+  /// `visited_cells` come from the behavior's own maps.
+  [[nodiscard]] Metrics finish(int behavior_feature_cells, int visited_cells) const;
+
+  [[nodiscard]] const std::vector<std::uint8_t>& trueFeatureCells() const { return features_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& contourCells() const { return contour_; }
+
+ private:
+  core::GridGeometry geometry_;
+  std::vector<std::uint8_t> contour_;
+  std::vector<std::uint8_t> near_contour_;  // contour dilated by one cell (Chebyshev)
+  std::vector<std::uint8_t> features_;      // true-position feature cells
+  std::vector<std::uint8_t> entered_;
+  int contour_count_ = 0;
+  int contour_mapped_ = 0;
+  double sim_time_s_ = 0.0;
+  double on_target_s_ = 0.0;
+  double path_m_ = 0.0;
+  bool has_last_ = false;
+  core::Point2 last_truth_{0.0, 0.0};
+  int last_cell_ = -1;
+  long entries_ = 0;
+  long distinct_ = 0;
+  double first_detection_s_ = -1.0;
+  double nav_error_final_m_ = 0.0;
+  double nav_error_max_m_ = 0.0;
+  bool grounded_ = false;
+};
+
+}  // namespace trench_finder::mission

@@ -1,0 +1,69 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// A mission file: the world, the behavior configuration (a trench_finder
+// YAML file plus overrides), the start pose, the duration, the vehicle,
+// navigation errors, currents, the altimeter and the outputs. Layout and
+// every key: docs/MISSIONS.md. Positions are written in the paper's
+// notation {north_m, east_m}; headings as compass degrees (clockwise from
+// North); both are converted to the core frame with core/frames.h.
+//
+// Unknown keys, wrong types and bad values are errors naming the file, the
+// line and the key. Single keys can be overridden from the command line
+// (`--set key.path=value`, the value parsed as YAML) before validation.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "trench_finder/core/config.h"
+#include "trench_finder/sim/altimeter_model.h"
+#include "trench_finder/sim/current_field.h"
+#include "trench_finder/sim/navigation_model.h"
+#include "trench_finder/sim/vehicle_model.h"
+
+namespace trench_finder::mission {
+
+struct WorldConfig {
+  enum class Type { kCharlesBasin, kGrid, kAsc };
+  Type type = Type::kCharlesBasin;
+  std::string path;           ///< kGrid: the sidecar .yaml; kAsc: the .asc file (resolved)
+  bool lower_left_origin = true;
+  bool asc_elevation = false;
+};
+
+struct OutputConfig {
+  double record_interval_s = 1.0;               ///< track.csv row spacing
+  std::vector<double> coverage_times_h{1.0, 2.0, 3.0, 5.0};
+  double target_level_m = 7.0;                  ///< the true contour the metrics judge against
+};
+
+struct MissionConfig {
+  std::string name;
+  std::string description;
+  std::string source_path;        ///< the mission file
+  WorldConfig world;
+  core::TrenchFinderConfig behavior;
+  std::string behavior_source;    ///< the behavior config file used
+  core::Pose2 start;              ///< core frame
+  double duration_s = 18000.0;
+  std::uint64_t seed = 1;
+  sim::VehicleParams vehicle;
+  sim::NavigationParams navigation;
+  sim::CurrentParams current;
+  sim::AltimeterParams altimeter;
+  OutputConfig output;
+};
+
+struct MissionLoadResult {
+  MissionConfig config;
+  std::vector<std::string> errors;  ///< "file:line:column: key: message"
+  [[nodiscard]] bool ok() const { return errors.empty(); }
+};
+
+/// `overrides`: ("duration_s", "3600"), ("behavior.overrides.search.mode", "lawnmower"), ...
+[[nodiscard]] MissionLoadResult loadMission(
+    const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides = {});
+
+}  // namespace trench_finder::mission

@@ -1,0 +1,167 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Text outputs of a headless mission: track.csv, events.csv, map CSVs,
+// GeoJSON contours and metrics.json, plus the contour estimated from the
+// mission's own depth data (the paper's Fig. 27).
+//
+// Frame: the core frame (x = East, y = North, metres; core/geometry.h).
+// Every writer builds its whole text in memory and writes it in one go; it
+// returns false, with `*error` (when not null) naming the path and the
+// problem, when the file cannot be written (e.g. a missing folder). No
+// writer throws. Formatting is deterministic (fixed printf formats, "C"
+// style decimal point, "-0" normalised to "0"), so two runs with the same
+// seed give byte-identical files (apart from wall-clock metrics).
+// Not real-time code: everything here allocates.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trench_finder/core/grid_geometry.h"
+#include "trench_finder/core/grid_map.h"
+#include "trench_finder/mission/metrics.h"
+#include "trench_finder/mission/mission_record.h"
+#include "trench_finder/sim/contour.h"
+
+namespace trench_finder::mission {
+
+// ---------------------------------------------------------------------------
+// Small formatting helpers (public so that the other writers and tests share them).
+// ---------------------------------------------------------------------------
+
+/// A key with a string, number, integer or boolean value, for JSON outputs.
+struct JsonField {
+  enum class Kind { kString, kNumber, kInteger, kBool };
+  std::string key;
+  Kind kind = Kind::kString;
+  std::string text;          ///< kString
+  double number = 0.0;       ///< kNumber (NaN / inf are written as null)
+  std::int64_t integer = 0;  ///< kInteger
+  bool boolean = false;      ///< kBool
+
+  [[nodiscard]] static JsonField ofString(std::string key, std::string value);
+  [[nodiscard]] static JsonField ofNumber(std::string key, double value);
+  [[nodiscard]] static JsonField ofInteger(std::string key, std::int64_t value);
+  [[nodiscard]] static JsonField ofBool(std::string key, bool value);
+};
+using JsonFields = std::vector<JsonField>;
+
+/// `s` as a JSON string literal, quotes included: escapes `"`, `\`, and control
+/// characters (\b \f \n \r \t, others as \u00XX); other bytes (UTF-8) pass through.
+[[nodiscard]] std::string jsonString(const std::string& s);
+/// A JSON number with printf "%.6g" (NaN / inf: `null`; -0: `0`).
+[[nodiscard]] std::string jsonNumber(double value);
+/// The value of `field` as JSON text (no key).
+[[nodiscard]] std::string jsonValue(const JsonField& field);
+
+/// One CSV field (RFC 4180): quoted, with inner quotes doubled, when it contains
+/// a comma, a quote, CR or LF, or starts/ends with a space; otherwise unchanged.
+[[nodiscard]] std::string csvField(const std::string& s);
+/// `value` with printf "%.*f" (`decimals` places); NaN / inf give "" (an empty
+/// CSV field); "-0.000" is written "0.000".
+[[nodiscard]] std::string fixedOrEmpty(double value, int decimals);
+
+/// Writes `content` to `path` (created or truncated). False with `*error` =
+/// "cannot write '<path>': <reason>" when the file cannot be opened or written.
+[[nodiscard]] bool writeTextFile(const std::string& path, const std::string& content,
+                                 std::string* error);
+
+// ---------------------------------------------------------------------------
+// Writers.
+// ---------------------------------------------------------------------------
+
+/// track.csv: one row per TrackSample, header
+///   t_s,true_x_m,true_y_m,true_heading_rad,est_x_m,est_y_m,est_heading_rad,speed_mps,
+///   true_altitude_m,measured_altitude_m,measured_depth_m,state,waypoint_x_m,waypoint_y_m,winner
+/// Metres, seconds and m/s with 3 decimals, radians with 5; NaN as an empty field;
+/// empty waypoint fields when `has_waypoint` is false; state / winner CSV-quoted if needed.
+[[nodiscard]] bool writeTrackCsv(const std::string& path, const MissionRecord& record,
+                                 std::string* error);
+
+/// events.csv: header `t_s,kind,detail,true_x_m,true_y_m,est_x_m,est_y_m`, one row per
+/// MissionEvent, kind and detail CSV-quoted (csvField) when needed, 3 decimals.
+[[nodiscard]] bool writeEventsCsv(const std::string& path, const MissionRecord& record,
+                                  std::string* error);
+
+enum class MapLayer {
+  kVisits,    ///< visit count per cell (0 = never sensed)
+  kFeatures,  ///< 1 = feature cell, 0 = not
+};
+
+/// A map layer as CSV. First line, a comment stating size, placement and orientation:
+///   # rows=R cols=C cell_size_m=S west_m=W south_m=S0 layer=visits|features
+///   order=north_row_first,west_col_first
+/// (one line), then R lines of C comma-separated integers: the FIRST data line is the
+/// NORTH-most map row (FeatureMaps row R-1), the first value of a line the west-most
+/// column. I.e. the file reads like a map, north up. An empty map (0 x 0) gives the
+/// comment line only.
+[[nodiscard]] bool writeMapCsv(const std::string& path, const core::FeatureMaps& maps,
+                               MapLayer layer, std::string* error);
+
+struct GeoJsonOptions {
+  /// Written into the feature's properties after the crs note (e.g. name, level_m, source).
+  JsonFields properties;
+  /// When set: the metres to ADD to a written [x, y] to get the world's native
+  /// coordinates (e.g. UTM), i.e. -sim::Bathymetry::nativeOffset_m(). Written as the
+  /// properties native_offset_x_m / native_offset_y_m and mentioned in crs_note.
+  std::optional<core::Point2> native_offset_m;
+};
+
+/// A GeoJSON FeatureCollection with ONE MultiLineString feature holding `lines`
+/// (coordinates [x, y] in the mission's local metres, 3 decimals; polylines with fewer
+/// than two points are skipped). Properties: "crs_note" (local metres, x = East,
+/// y = North, and how to get native coordinates), then the native offset if given,
+/// then `options.properties`. Note: RFC 7946 expects WGS84 longitude/latitude; these
+/// files are for plotting in local metres (QGIS: load without a CRS or with a local
+/// engineering CRS) and say so in crs_note.
+[[nodiscard]] bool writeGeoJson(const std::string& path, const std::vector<sim::Polyline>& lines,
+                                const GeoJsonOptions& options, std::string* error);
+
+/// One metric: its JSON key/value and, for reports, its meaning and unit.
+struct MetricEntry {
+  JsonField field;
+  std::string meaning;
+  std::string unit;  ///< "" for ratios and counts
+};
+/// Every Metrics field (not coverage_over_time) in the fixed order of metrics.json:
+/// contour_coverage, feature_precision, time_on_target, path_length_m, revisit_ratio,
+/// time_to_first_detection_s, nav_error_final_m, nav_error_max_m, grounded, sim_time_s,
+/// wall_time_s, real_time_factor, contour_cells, contour_cells_mapped, feature_cells,
+/// visited_cells, contour_length_m.
+[[nodiscard]] std::vector<MetricEntry> metricEntries(const Metrics& metrics);
+
+/// metrics.json: one JSON object with metricEntries() in order, then
+/// "coverage_over_time": [{"t_h": .., "contour_coverage": ..}, ...], then `extra`
+/// (e.g. mission name, seed, world). Numbers "%.6g", NaN as null, booleans
+/// true/false; two-space indentation, one key per line, trailing newline.
+/// An `extra` key equal to a metric key is an error (nothing is written).
+[[nodiscard]] bool writeMetricsJson(const std::string& path, const Metrics& metrics,
+                                    const JsonFields& extra, std::string* error);
+
+// ---------------------------------------------------------------------------
+// The contour estimated from the mission's data (paper Fig. 27).
+// ---------------------------------------------------------------------------
+
+/// Grids `samples` into the cells of `geometry` by their ESTIMATED position: the mean
+/// depth of the samples in each cell, NaN where a cell has none. Samples off the grid
+/// or with a non-finite position or depth are ignored. Row-major in GridGeometry::index
+/// order (row 0 = SOUTH, as FeatureMaps).
+[[nodiscard]] std::vector<float> gridDepthSamples(const std::vector<DepthSample>& samples,
+                                                  const core::GridGeometry& geometry);
+
+/// The `level_m` depth contour estimated from the mission data: gridDepthSamples() on
+/// `geometry` (usually the behavior's map grid), then sim::contourLines() on that grid
+/// (flipped to its north-first layout, cell centres = GridGeometry::cellCentre).
+/// Positions are where the vehicle BELIEVED it was, so with navigation drift the
+/// estimated contour is drawn in the vehicle's drifting frame (Figs. 26-27).
+/// The contour only exists where the vehicle sampled on both sides of the level in
+/// neighbouring cells: marching squares needs valid values at the four cell centres of a
+/// square, so unsampled cells (NaN) leave gaps, and a contour the vehicle followed along
+/// one side only does not appear. Empty when there are no samples or the grid is empty.
+[[nodiscard]] std::vector<sim::Polyline> estimatedContour(const MissionRecord& record,
+                                                          const core::GridGeometry& geometry,
+                                                          double level_m);
+
+}  // namespace trench_finder::mission

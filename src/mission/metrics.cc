@@ -1,0 +1,96 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/metrics.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace trench_finder::mission {
+
+MetricsAccumulator::MetricsAccumulator(const core::GridGeometry& geometry,
+                                       std::vector<std::uint8_t> contour_cells)
+    : geometry_(geometry), contour_(std::move(contour_cells)) {
+  const int n = geometry_.cellCount();
+  contour_.resize(static_cast<std::size_t>(n), 0);
+  near_contour_.assign(static_cast<std::size_t>(n), 0);
+  features_.assign(static_cast<std::size_t>(n), 0);
+  entered_.assign(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    if (contour_[static_cast<std::size_t>(i)] == 0) continue;
+    ++contour_count_;
+    const core::Cell c = geometry_.cellOf(i);
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const core::Cell d{c.col + dc, c.row + dr};
+        if (geometry_.contains(d)) near_contour_[static_cast<std::size_t>(geometry_.index(d))] = 1;
+      }
+    }
+  }
+}
+
+void MetricsAccumulator::onTick(double t_s, const core::Point2& truth_m,
+                                const core::Point2& estimate_m, double dt_s) {
+  sim_time_s_ = t_s;
+  if (has_last_) path_m_ += (truth_m - last_truth_).norm();
+  has_last_ = true;
+  last_truth_ = truth_m;
+  const double err = (truth_m - estimate_m).norm();
+  nav_error_final_m_ = err;
+  nav_error_max_m_ = std::max(nav_error_max_m_, err);
+  core::Cell c;
+  if (geometry_.cellAt(truth_m, &c) && geometry_.zone().contains(truth_m)) {
+    const int i = geometry_.index(c);
+    if (near_contour_[static_cast<std::size_t>(i)] != 0) on_target_s_ += dt_s;
+    if (i != last_cell_) {
+      ++entries_;
+      if (entered_[static_cast<std::size_t>(i)] == 0) {
+        entered_[static_cast<std::size_t>(i)] = 1;
+        ++distinct_;
+      }
+      last_cell_ = i;
+    }
+  } else {
+    last_cell_ = -1;
+  }
+}
+
+void MetricsAccumulator::onDetection(double t_s, const core::Point2& true_point_m) {
+  if (first_detection_s_ < 0.0) first_detection_s_ = t_s;
+  core::Cell c;
+  if (!geometry_.cellAt(true_point_m, &c) || !geometry_.zone().contains(true_point_m)) return;
+  const auto i = static_cast<std::size_t>(geometry_.index(c));
+  if (features_[i] != 0) return;
+  features_[i] = 1;
+  if (contour_[i] != 0) ++contour_mapped_;
+}
+
+double MetricsAccumulator::coverage() const {
+  return contour_count_ > 0 ? static_cast<double>(contour_mapped_) / contour_count_ : 0.0;
+}
+
+Metrics MetricsAccumulator::finish(int behavior_feature_cells, int visited_cells) const {
+  Metrics m;
+  m.contour_coverage = coverage();
+  int features = 0;
+  int near = 0;
+  for (std::size_t i = 0; i < features_.size(); ++i) {
+    if (features_[i] == 0) continue;
+    ++features;
+    if (near_contour_[i] != 0) ++near;
+  }
+  m.feature_precision = features > 0 ? static_cast<double>(near) / features : 0.0;
+  m.time_on_target = sim_time_s_ > 0.0 ? on_target_s_ / sim_time_s_ : 0.0;
+  m.path_length_m = path_m_;
+  m.revisit_ratio = distinct_ > 0 ? static_cast<double>(entries_) / static_cast<double>(distinct_) : 0.0;
+  m.time_to_first_detection_s = first_detection_s_;
+  m.nav_error_final_m = nav_error_final_m_;
+  m.nav_error_max_m = nav_error_max_m_;
+  m.grounded = grounded_;
+  m.sim_time_s = sim_time_s_;
+  m.contour_cells = contour_count_;
+  m.contour_cells_mapped = contour_mapped_;
+  m.feature_cells = behavior_feature_cells;
+  m.visited_cells = visited_cells;
+  return m;
+}
+
+}  // namespace trench_finder::mission

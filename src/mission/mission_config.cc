@@ -1,0 +1,433 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/mission_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "trench_finder/config/config_yaml.h"
+#include "trench_finder/core/frames.h"
+
+namespace trench_finder::mission {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kDegToRad = core::kPi / 180.0;
+
+// Reads one YAML map with strict key checking; every problem lands in `errors`.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string path, std::string file,
+          std::vector<std::string>* errors)
+      : node_(node), path_(std::move(path)), file_(std::move(file)), errors_(errors) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) {
+      error(node_, "", "must be a map");
+      valid_ = false;
+    }
+  }
+
+  [[nodiscard]] bool present() const { return valid_ && node_ && !node_.IsNull(); }
+
+  /// Call after reading every allowed key: reports the others.
+  void checkUnknown(const std::set<std::string>& allowed) {
+    if (!present()) return;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>("");
+      if (allowed.count(key) == 0) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        error(kv.first, key, "unknown key (allowed: " + list + ")");
+      }
+    }
+  }
+
+  void number(const std::string& key, double* out, double min, double max) {
+    if (!present() || !node_[key]) return;
+    const YAML::Node v = node_[key];
+    double value = 0.0;
+    if (!v.IsScalar() || !YAML::convert<double>::decode(v, value) || v.Tag() == "!") {
+      error(v, key, "must be a number");
+      return;
+    }
+    if (!std::isfinite(value) || value < min || value > max) {
+      std::ostringstream m;
+      m << "value " << v.Scalar() << " is outside [" << min << ", " << max << "]";
+      error(v, key, m.str());
+      return;
+    }
+    *out = value;
+  }
+
+  void integer(const std::string& key, std::uint64_t* out) {
+    if (!present() || !node_[key]) return;
+    const YAML::Node v = node_[key];
+    std::uint64_t value = 0;
+    if (!v.IsScalar() || !YAML::convert<std::uint64_t>::decode(v, value)) {
+      error(v, key, "must be a non-negative integer");
+      return;
+    }
+    *out = value;
+  }
+
+  void boolean(const std::string& key, bool* out) {
+    if (!present() || !node_[key]) return;
+    const YAML::Node v = node_[key];
+    bool value = false;
+    if (!v.IsScalar() || !YAML::convert<bool>::decode(v, value)) {
+      error(v, key, "must be true or false");
+      return;
+    }
+    *out = value;
+  }
+
+  void string(const std::string& key, std::string* out) {
+    if (!present() || !node_[key]) return;
+    const YAML::Node v = node_[key];
+    if (!v.IsScalar()) {
+      error(v, key, "must be a string");
+      return;
+    }
+    *out = v.Scalar();
+  }
+
+  [[nodiscard]] Section child(const std::string& key) const {
+    return Section(present() ? node_[key] : YAML::Node(), dotted(key), file_, errors_);
+  }
+  [[nodiscard]] YAML::Node node(const std::string& key) const {
+    return present() ? node_[key] : YAML::Node();
+  }
+  [[nodiscard]] const YAML::Node& self() const { return node_; }
+
+  void error(const YAML::Node& at, const std::string& key, const std::string& message) const {
+    std::ostringstream m;
+    m << file_;
+    if (at && !at.Mark().is_null()) m << ":" << at.Mark().line + 1 << ":" << at.Mark().column + 1;
+    m << ": " << dotted(key) << ": " << message;
+    errors_->push_back(m.str());
+  }
+  [[nodiscard]] std::string dotted(const std::string& key) const {
+    if (key.empty()) return path_.empty() ? "(root)" : path_;
+    return path_.empty() ? key : path_ + "." + key;
+  }
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  std::string file_;
+  std::vector<std::string>* errors_;
+  bool valid_ = true;
+};
+
+// Resolves a path written in a mission file: absolute; else relative to the
+// mission file's folder if it exists there; else relative to the source tree.
+std::string resolvePath(const std::string& written, const std::string& mission_path) {
+  const fs::path p(written);
+  if (p.is_absolute()) return p.string();
+  const fs::path beside = fs::path(mission_path).parent_path() / p;
+  if (fs::exists(beside)) return beside.lexically_normal().string();
+  const fs::path in_tree = fs::path(TRENCH_FINDER_SOURCE_DIR) / p;
+  if (fs::exists(in_tree)) return in_tree.lexically_normal().string();
+  const fs::path cwd = fs::current_path() / p;
+  if (fs::exists(cwd)) return cwd.lexically_normal().string();
+  return beside.lexically_normal().string();  // the error will name it
+}
+
+// Deep-merges `over` into `base` (maps merge key by key, anything else replaces).
+void merge(YAML::Node base, const YAML::Node& over) {
+  if (!over.IsMap() || !base.IsMap()) return;
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>("");
+    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
+      merge(base[key], kv.second);
+    } else {
+      base[key] = kv.second;
+    }
+  }
+}
+
+// Applies a --set override: key.path=value.
+bool applyOverride(YAML::Node root, const std::string& dotted, const std::string& value,
+                   std::string* error) {
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    *error = "--set " + dotted + "=" + value + ": value is not valid YAML: " + e.what();
+    return false;
+  }
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(dotted);
+  while (std::getline(in, part, '.')) {
+    if (part.empty()) {
+      *error = "--set " + dotted + ": empty key segment";
+      return false;
+    }
+    parts.push_back(part);
+  }
+  if (parts.empty()) {
+    *error = "--set needs key=value";
+    return false;
+  }
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
+      *error = "--set " + dotted + ": '" + parts[i] + "' is not a map";
+      return false;
+    }
+    if (!next.IsDefined() || next.IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    chain.push_back(chain.back()[parts[i]]);
+  }
+  chain.back()[parts.back()] = parsed;
+  return true;
+}
+
+void readPoseNE(Section s, core::Pose2* pose) {
+  if (!s.present()) return;
+  double north = pose->position_m.y();
+  double east = pose->position_m.x();
+  double compass_deg = core::compassFromYaw(pose->heading_rad) / kDegToRad;
+  if (!s.node("north_m") || !s.node("east_m")) {
+    s.error(s.self(), "", "needs both north_m and east_m");
+  }
+  s.number("north_m", &north, -1e7, 1e7);
+  s.number("east_m", &east, -1e7, 1e7);
+  s.number("compass_heading_deg", &compass_deg, -360.0, 360.0);
+  s.checkUnknown({"north_m", "east_m", "compass_heading_deg"});
+  pose->position_m = core::fromNorthEast(north, east);
+  pose->heading_rad = core::yawFromCompass(compass_deg * kDegToRad);
+}
+
+}  // namespace
+
+MissionLoadResult loadMission(const std::string& path,
+                              const std::vector<std::pair<std::string, std::string>>& overrides) {
+  MissionLoadResult result;
+  MissionConfig& m = result.config;
+  std::vector<std::string>& errors = result.errors;
+  m.source_path = path;
+
+  YAML::Node root;
+  {
+    std::ifstream in(path);
+    if (!in) {
+      errors.push_back(path + ": cannot open file");
+      return result;
+    }
+    try {
+      root = YAML::Load(in);
+    } catch (const YAML::Exception& e) {
+      errors.push_back(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+      return result;
+    }
+  }
+  if (!root.IsMap()) {
+    errors.push_back(path + ": a mission file must be a YAML map");
+    return result;
+  }
+  for (const auto& [key, value] : overrides) {
+    std::string error;
+    if (!applyOverride(root, key, value, &error)) errors.push_back(error);
+  }
+  if (!errors.empty()) return result;
+
+  Section top(root, "", path, &errors);
+  top.string("name", &m.name);
+  if (m.name.empty()) m.name = fs::path(path).stem().string();
+  top.string("description", &m.description);
+  top.number("duration_s", &m.duration_s, 1.0, 30.0 * 86400.0);
+  top.integer("seed", &m.seed);
+
+  // World.
+  {
+    Section w = top.child("world");
+    std::string type = "charles_basin";
+    std::string file;
+    std::string origin = "lower_left";
+    w.string("type", &type);
+    w.string("path", &file);
+    w.string("origin", &origin);
+    w.boolean("elevation", &m.world.asc_elevation);
+    w.checkUnknown({"type", "path", "origin", "elevation"});
+    if (type == "charles_basin") {
+      m.world.type = WorldConfig::Type::kCharlesBasin;
+    } else if (type == "grid" || type == "asc") {
+      m.world.type = type == "grid" ? WorldConfig::Type::kGrid : WorldConfig::Type::kAsc;
+      if (file.empty()) {
+        w.error(w.self(), "path", "a " + type + " world needs a path");
+      } else {
+        m.world.path = resolvePath(file, path);
+        if (!fs::exists(m.world.path)) w.error(w.node("path"), "path", "no such file: " + file);
+      }
+    } else {
+      w.error(w.node("type"), "type", "'" + type + "' is not one of charles_basin, grid, asc");
+    }
+    if (origin == "lower_left" || origin == "native") {
+      m.world.lower_left_origin = origin == "lower_left";
+    } else {
+      w.error(w.node("origin"), "origin", "'" + origin + "' is not one of lower_left, native");
+    }
+  }
+
+  // Behavior: a trench_finder config file plus overrides.
+  {
+    Section b = top.child("behavior");
+    std::string config_file = "config/trench_finder.yaml";
+    b.string("config", &config_file);
+    b.checkUnknown({"config", "overrides"});
+    m.behavior_source = resolvePath(config_file, path);
+    YAML::Node behavior_root;
+    try {
+      behavior_root = YAML::LoadFile(m.behavior_source);
+    } catch (const YAML::Exception& e) {
+      errors.push_back(m.behavior_source + ": cannot read behavior config: " + e.msg);
+    }
+    if (behavior_root.IsDefined()) {
+      if (behavior_root.IsNull()) behavior_root = YAML::Node(YAML::NodeType::Map);
+      const YAML::Node over = b.node("overrides");
+      if (over && !over.IsNull()) {
+        if (!over.IsMap()) {
+          b.error(over, "overrides", "must be a map");
+        } else {
+          merge(behavior_root, over);
+        }
+      }
+      const config::LoadResult loaded = config::loadConfigNode(
+          behavior_root, m.behavior_source + " (with overrides from " + path + ")");
+      for (const auto& e : loaded.errors) errors.push_back(e);
+      m.behavior = loaded.config;
+    }
+  }
+
+  // Start pose.
+  m.start.position_m = m.behavior.mission.search_origin_m;
+  readPoseNE(top.child("start"), &m.start);
+
+  // Vehicle.
+  {
+    Section v = top.child("vehicle");
+    v.number("min_speed_mps", &m.vehicle.min_speed_mps, 0.0, 10.0);
+    v.number("max_speed_mps", &m.vehicle.max_speed_mps, 0.01, 10.0);
+    v.number("turning_radius_m", &m.vehicle.turning_radius_m, 0.1, 1000.0);
+    v.number("speed_time_constant_s", &m.vehicle.speed_time_constant_s, 0.01, 600.0);
+    v.number("yaw_time_constant_s", &m.vehicle.yaw_time_constant_s, 0.01, 600.0);
+    v.number("heading_gain_per_s", &m.vehicle.heading_gain_per_s, 0.01, 100.0);
+    v.number("depth_rate_mps", &m.vehicle.depth_rate_mps, 0.0, 10.0);
+    v.checkUnknown({"min_speed_mps", "max_speed_mps", "turning_radius_m", "speed_time_constant_s",
+                    "yaw_time_constant_s", "heading_gain_per_s", "depth_rate_mps"});
+    if (m.vehicle.min_speed_mps > m.vehicle.max_speed_mps) {
+      v.error(v.node("min_speed_mps"), "min_speed_mps", "is above max_speed_mps");
+    }
+    m.vehicle.cruise_speed_mps = m.behavior.mission.cruise_speed_mps;
+  }
+
+  // Navigation.
+  {
+    Section n = top.child("navigation");
+    double heading_bias_deg = 0.0;
+    double heading_noise_deg = 0.0;
+    n.number("heading_bias_deg", &heading_bias_deg, -180.0, 180.0);
+    n.number("heading_noise_deg", &heading_noise_deg, 0.0, 90.0);
+    n.number("speed_bias_mps", &m.navigation.speed_bias_mps, -5.0, 5.0);
+    n.number("speed_noise_mps", &m.navigation.speed_noise_mps, 0.0, 5.0);
+    n.number("depth_noise_m", &m.navigation.depth_noise_m, 0.0, 10.0);
+    m.navigation.heading_bias_rad = heading_bias_deg * kDegToRad;
+    m.navigation.heading_noise_rad = heading_noise_deg * kDegToRad;
+    Section f = n.child("fixes");
+    if (f.present()) m.navigation.fixes_enabled = true;
+    f.boolean("enabled", &m.navigation.fixes_enabled);
+    f.number("interval_s", &m.navigation.fix_interval_s, 0.1, 86400.0);
+    f.number("noise_m", &m.navigation.fix_noise_m, 0.0, 1000.0);
+    f.number("miss_probability", &m.navigation.fix_miss_probability, 0.0, 1.0);
+    f.number("outlier_probability", &m.navigation.fix_outlier_probability, 0.0, 1.0);
+    f.number("outlier_scale_m", &m.navigation.fix_outlier_scale_m, 0.0, 1e5);
+    f.number("gate_m", &m.navigation.fix_gate_m, 0.0, 1e5);
+    f.checkUnknown({"enabled", "interval_s", "noise_m", "miss_probability", "outlier_probability",
+                    "outlier_scale_m", "gate_m"});
+    n.checkUnknown({"heading_bias_deg", "heading_noise_deg", "speed_bias_mps", "speed_noise_mps",
+                    "depth_noise_m", "fixes"});
+  }
+
+  // Currents (unsensed).
+  {
+    Section c = top.child("current");
+    double north = 0.0;
+    double east = 0.0;
+    c.number("north_mps", &north, -10.0, 10.0);
+    c.number("east_mps", &east, -10.0, 10.0);
+    m.current.constant_mps = core::fromNorthEast(north, east);
+    c.number("shear_east_per_north_per_s", &m.current.shear_east_per_north_per_s, -1.0, 1.0);
+    c.number("shear_reference_north_m", &m.current.shear_reference_north_m, -1e7, 1e7);
+    Section g = c.child("gyre");
+    double gn = 0.0;
+    double ge = 0.0;
+    g.number("centre_north_m", &gn, -1e7, 1e7);
+    g.number("centre_east_m", &ge, -1e7, 1e7);
+    m.current.gyre_centre_m = core::fromNorthEast(gn, ge);
+    g.number("radius_m", &m.current.gyre_radius_m, 0.0, 1e6);
+    g.number("peak_speed_mps", &m.current.gyre_peak_speed_mps, -10.0, 10.0);
+    g.checkUnknown({"centre_north_m", "centre_east_m", "radius_m", "peak_speed_mps"});
+    c.checkUnknown({"north_mps", "east_mps", "shear_east_per_north_per_s",
+                    "shear_reference_north_m", "gyre"});
+  }
+
+  // Altimeter.
+  {
+    Section a = top.child("altimeter");
+    double half_angle_deg = m.altimeter.beam_half_angle_rad / kDegToRad;
+    a.number("sample_rate_hz", &m.altimeter.sample_rate_hz, 0.01, 100.0);
+    a.number("beam_half_angle_deg", &half_angle_deg, 0.0, 45.0);
+    a.number("noise_sigma_m", &m.altimeter.noise_sigma_m, 0.0, 10.0);
+    a.number("dropout_probability", &m.altimeter.dropout_probability, 0.0, 1.0);
+    a.number("outlier_probability", &m.altimeter.outlier_probability, 0.0, 1.0);
+    a.number("max_range_m", &m.altimeter.max_range_m, 0.1, 1000.0);
+    double rings = m.altimeter.footprint_rings;
+    a.number("footprint_rings", &rings, 0.0, 8.0);
+    m.altimeter.footprint_rings = static_cast<int>(rings);
+    m.altimeter.beam_half_angle_rad = half_angle_deg * kDegToRad;
+    a.checkUnknown({"sample_rate_hz", "beam_half_angle_deg", "noise_sigma_m",
+                    "dropout_probability", "outlier_probability", "max_range_m",
+                    "footprint_rings"});
+  }
+
+  // Outputs.
+  {
+    Section o = top.child("output");
+    o.number("record_interval_s", &m.output.record_interval_s, 0.01, 3600.0);
+    o.number("target_level_m", &m.output.target_level_m, -1e4, 1e4);
+    const YAML::Node times = o.node("coverage_times_h");
+    if (times) {
+      if (!times.IsSequence()) {
+        o.error(times, "coverage_times_h", "must be a list of hours");
+      } else {
+        m.output.coverage_times_h.clear();
+        for (const auto& t : times) {
+          double h = 0.0;
+          if (!t.IsScalar() || !YAML::convert<double>::decode(t, h) || !(h > 0.0)) {
+            o.error(t, "coverage_times_h", "entries must be positive numbers of hours");
+          } else {
+            m.output.coverage_times_h.push_back(h);
+          }
+        }
+      }
+    }
+    o.checkUnknown({"record_interval_s", "coverage_times_h", "target_level_m"});
+  }
+  // The behavior's detection threshold is the target by default.
+  if (!top.node("output") || !top.child("output").node("target_level_m")) {
+    m.output.target_level_m = m.behavior.detection.threshold;
+  }
+
+  top.checkUnknown({"name", "description", "duration_s", "seed", "world", "behavior", "start",
+                    "vehicle", "navigation", "current", "altimeter", "output"});
+  return result;
+}
+
+}  // namespace trench_finder::mission

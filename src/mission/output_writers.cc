@@ -1,0 +1,506 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/output_writers.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <utility>
+
+namespace trench_finder::mission {
+namespace {
+
+// Decimal places of the CSV / GeoJSON outputs.
+constexpr int kMetreDecimals = 3;   // [m], [s], [m/s]: millimetre / millisecond resolution
+constexpr int kRadianDecimals = 5;  // [rad]: 1e-5 rad = 0.0006 deg
+
+void setError(std::string* error, std::string message) {
+  if (error != nullptr) *error = std::move(message);
+}
+
+// printf into a std::string.
+__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
+  char buf[64];
+  std::va_list args;
+  va_start(args, fmt);
+  std::va_list copy;
+  va_copy(copy, args);
+  const int n = std::vsnprintf(buf, sizeof(buf), fmt, args);
+  va_end(args);
+  std::string out;
+  if (n >= 0 && static_cast<std::size_t>(n) < sizeof(buf)) {
+    out.assign(buf, static_cast<std::size_t>(n));
+  } else if (n >= 0) {
+    out.assign(static_cast<std::size_t>(n) + 1, '\0');
+    std::vsnprintf(out.data(), out.size(), fmt, copy);
+    out.resize(static_cast<std::size_t>(n));
+  }
+  va_end(copy);
+  return out;
+}
+
+// "-0", "-0.000", "-0e+00": a negative zero after rounding, written without the sign.
+std::string dropNegativeZero(std::string s) {
+  if (s.size() < 2 || s[0] != '-') return s;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == 'e' || c == 'E') break;
+    if (c != '0' && c != '.') return s;
+  }
+  return s.substr(1);
+}
+
+// A number for header / comment text: up to 10 significant digits (UTM metres survive).
+std::string compactNumber(double value) {
+  if (!std::isfinite(value)) return "nan";
+  return dropNegativeZero(format("%.10g", value));
+}
+
+std::string metres(double v) { return fixedOrEmpty(v, kMetreDecimals); }
+std::string radians(double v) { return fixedOrEmpty(v, kRadianDecimals); }
+// A JSON number with fixed decimals (for coordinates and offsets, where %.6g would lose metres).
+std::string jsonNumberFixed(double v) { return std::isfinite(v) ? metres(v) : "null"; }
+
+// Minimal JSON text building: the writers lay out objects themselves, these keep the
+// quoting and number rules in one place.
+std::string jsonKeyValue(const std::string& key, const std::string& json_value) {
+  return jsonString(key) + ": " + json_value;
+}
+
+void appendPoint(const core::Point2& p, std::string* out) {
+  *out += '[';
+  *out += metres(p.x());
+  *out += ", ";
+  *out += metres(p.y());
+  *out += ']';
+}
+
+bool finitePoint(const core::Point2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+// Splits `line` at non-finite points; keeps pieces of two or more points.
+void appendFinitePieces(const sim::Polyline& line, std::vector<sim::Polyline>* out) {
+  sim::Polyline piece;
+  for (const core::Point2& p : line) {
+    if (finitePoint(p)) {
+      piece.push_back(p);
+      continue;
+    }
+    if (piece.size() >= 2) out->push_back(piece);
+    piece.clear();
+  }
+  if (piece.size() >= 2) out->push_back(std::move(piece));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Helpers.
+// ---------------------------------------------------------------------------
+
+JsonField JsonField::ofString(std::string key, std::string value) {
+  JsonField f;
+  f.key = std::move(key);
+  f.kind = Kind::kString;
+  f.text = std::move(value);
+  return f;
+}
+
+JsonField JsonField::ofNumber(std::string key, double value) {
+  JsonField f;
+  f.key = std::move(key);
+  f.kind = Kind::kNumber;
+  f.number = value;
+  return f;
+}
+
+JsonField JsonField::ofInteger(std::string key, std::int64_t value) {
+  JsonField f;
+  f.key = std::move(key);
+  f.kind = Kind::kInteger;
+  f.integer = value;
+  return f;
+}
+
+JsonField JsonField::ofBool(std::string key, bool value) {
+  JsonField f;
+  f.key = std::move(key);
+  f.kind = Kind::kBool;
+  f.boolean = value;
+  return f;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out;
+  out.reserve(s.size() + 2);
+  out += '"';
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (c < 0x20 || c == 0x7f) {
+          out += format("\\u%04x", static_cast<unsigned>(c));
+        } else {
+          out += ch;
+        }
+    }
+  }
+  out += '"';
+  return out;
+}
+
+std::string jsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
+  return dropNegativeZero(format("%.6g", value));
+}
+
+std::string jsonValue(const JsonField& field) {
+  switch (field.kind) {
+    case JsonField::Kind::kString:
+      return jsonString(field.text);
+    case JsonField::Kind::kNumber:
+      return jsonNumber(field.number);
+    case JsonField::Kind::kInteger:
+      return format("%lld", static_cast<long long>(field.integer));
+    case JsonField::Kind::kBool:
+      return field.boolean ? "true" : "false";
+  }
+  return "null";
+}
+
+std::string csvField(const std::string& s) {
+  const bool needs_quotes = s.find_first_of(",\"\r\n") != std::string::npos ||
+                            (!s.empty() && (s.front() == ' ' || s.back() == ' '));
+  if (!needs_quotes) return s;
+  std::string out;
+  out.reserve(s.size() + 4);
+  out += '"';
+  for (const char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+  return out;
+}
+
+std::string fixedOrEmpty(double value, int decimals) {
+  if (!std::isfinite(value)) return {};
+  if (decimals < 0) decimals = 0;
+  if (decimals > 17) decimals = 17;
+  return dropNegativeZero(format("%.*f", decimals, value));
+}
+
+bool writeTextFile(const std::string& path, const std::string& content, std::string* error) {
+  if (path.empty()) {
+    setError(error, "cannot write '': empty output path");
+    return false;
+  }
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) {
+    const int e = errno;
+    setError(error, "cannot write '" + path + "': " +
+                        (e != 0 ? std::string(std::strerror(e)) : std::string("cannot open")));
+    return false;
+  }
+  const std::size_t written = std::fwrite(content.data(), 1, content.size(), f);
+  const int write_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (written != content.size() || !closed) {
+    const int e = write_errno != 0 ? write_errno : errno;
+    setError(error, "cannot write '" + path + "': " +
+                        (e != 0 ? std::string(std::strerror(e)) : std::string("write failed")));
+    return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// CSV writers.
+// ---------------------------------------------------------------------------
+
+bool writeTrackCsv(const std::string& path, const MissionRecord& record, std::string* error) {
+  std::string out =
+      "t_s,true_x_m,true_y_m,true_heading_rad,est_x_m,est_y_m,est_heading_rad,speed_mps,"
+      "true_altitude_m,measured_altitude_m,measured_depth_m,state,waypoint_x_m,waypoint_y_m,"
+      "winner\n";
+  out.reserve(out.size() + record.track.size() * 120);
+  for (const TrackSample& s : record.track) {
+    out += metres(s.t_s);
+    out += ',';
+    out += metres(s.truth.position_m.x());
+    out += ',';
+    out += metres(s.truth.position_m.y());
+    out += ',';
+    out += radians(s.truth.heading_rad);
+    out += ',';
+    out += metres(s.estimate.position_m.x());
+    out += ',';
+    out += metres(s.estimate.position_m.y());
+    out += ',';
+    out += radians(s.estimate.heading_rad);
+    out += ',';
+    out += metres(s.speed_mps);
+    out += ',';
+    out += metres(s.true_altitude_m);
+    out += ',';
+    out += metres(s.measured_altitude_m);
+    out += ',';
+    out += metres(s.measured_depth_m);
+    out += ',';
+    out += csvField(s.state);
+    out += ',';
+    if (s.has_waypoint) {
+      out += metres(s.waypoint_m.x());
+      out += ',';
+      out += metres(s.waypoint_m.y());
+    } else {
+      out += ',';
+    }
+    out += ',';
+    out += csvField(s.winner);
+    out += '\n';
+  }
+  return writeTextFile(path, out, error);
+}
+
+bool writeEventsCsv(const std::string& path, const MissionRecord& record, std::string* error) {
+  std::string out = "t_s,kind,detail,true_x_m,true_y_m,est_x_m,est_y_m\n";
+  for (const MissionEvent& e : record.events) {
+    out += metres(e.t_s);
+    out += ',';
+    out += csvField(e.kind);
+    out += ',';
+    out += csvField(e.detail);
+    out += ',';
+    out += metres(e.true_position_m.x());
+    out += ',';
+    out += metres(e.true_position_m.y());
+    out += ',';
+    out += metres(e.estimated_position_m.x());
+    out += ',';
+    out += metres(e.estimated_position_m.y());
+    out += '\n';
+  }
+  return writeTextFile(path, out, error);
+}
+
+bool writeMapCsv(const std::string& path, const core::FeatureMaps& maps, MapLayer layer,
+                 std::string* error) {
+  const core::GridGeometry& g = maps.geometry();
+  const int rows = g.rows();
+  const int cols = g.cols();
+  const std::size_t cells = static_cast<std::size_t>(g.cellCount());
+  const bool visits = layer == MapLayer::kVisits;
+  if ((visits ? maps.visitLayer().size() : maps.featureLayer().size()) < cells) {
+    setError(error, "cannot write '" + path + "': map layer smaller than its geometry (init()?)");
+    return false;
+  }
+  std::string out =
+      "# rows=" + std::to_string(rows) + " cols=" + std::to_string(cols) +
+      " cell_size_m=" + compactNumber(g.cellSize_m()) +
+      " west_m=" + compactNumber(g.zone().west_m) + " south_m=" + compactNumber(g.zone().south_m) +
+      " layer=" + (visits ? "visits" : "features") + " order=north_row_first,west_col_first\n";
+  out.reserve(out.size() + cells * (visits ? 3 : 2));
+  for (int row = rows - 1; row >= 0; --row) {
+    for (int col = 0; col < cols; ++col) {
+      if (col > 0) out += ',';
+      const auto i = static_cast<std::size_t>(g.index(core::Cell{col, row}));
+      const unsigned v = visits ? static_cast<unsigned>(maps.visitLayer()[i])
+                                : (maps.featureLayer()[i] != 0 ? 1u : 0u);
+      out += std::to_string(v);
+    }
+    out += '\n';
+  }
+  return writeTextFile(path, out, error);
+}
+
+// ---------------------------------------------------------------------------
+// JSON writers.
+// ---------------------------------------------------------------------------
+
+bool writeGeoJson(const std::string& path, const std::vector<sim::Polyline>& lines,
+                  const GeoJsonOptions& options, std::string* error) {
+  std::vector<sim::Polyline> pieces;
+  for (const sim::Polyline& line : lines) appendFinitePieces(line, &pieces);
+
+  std::string note =
+      "coordinates are local metres of the mission frame: x = East, y = North (not WGS84)";
+  if (options.native_offset_m.has_value()) {
+    note +=
+        "; add native_offset_x_m / native_offset_y_m to [x, y] for the world's native "
+        "coordinates";
+  }
+  std::string props = "        " + jsonKeyValue("crs_note", jsonString(note));
+  if (options.native_offset_m.has_value()) {
+    props += ",\n        " +
+             jsonKeyValue("native_offset_x_m", jsonNumberFixed(options.native_offset_m->x()));
+    props += ",\n        " +
+             jsonKeyValue("native_offset_y_m", jsonNumberFixed(options.native_offset_m->y()));
+  }
+  for (const JsonField& f : options.properties) {
+    props += ",\n        " + jsonKeyValue(f.key, jsonValue(f));
+  }
+
+  std::string out;
+  out += "{\n";
+  out += "  \"type\": \"FeatureCollection\",\n";
+  out += "  \"features\": [\n";
+  out += "    {\n";
+  out += "      \"type\": \"Feature\",\n";
+  out += "      \"properties\": {\n" + props + "\n      },\n";
+  out += "      \"geometry\": {\n";
+  out += "        \"type\": \"MultiLineString\",\n";
+  out += "        \"coordinates\": [";
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    out += i == 0 ? "\n          [" : ",\n          [";
+    for (std::size_t k = 0; k < pieces[i].size(); ++k) {
+      if (k > 0) out += ", ";
+      appendPoint(pieces[i][k], &out);
+    }
+    out += ']';
+  }
+  out += pieces.empty() ? "]\n" : "\n        ]\n";
+  out += "      }\n";
+  out += "    }\n";
+  out += "  ]\n";
+  out += "}\n";
+  return writeTextFile(path, out, error);
+}
+
+std::vector<MetricEntry> metricEntries(const Metrics& m) {
+  using F = JsonField;
+  return {
+      {F::ofNumber("contour_coverage", m.contour_coverage),
+       "fraction of the true contour cells in the zone held by the true-position feature map", ""},
+      {F::ofNumber("feature_precision", m.feature_precision),
+       "fraction of the true-position feature cells within one cell of a true contour cell", ""},
+      {F::ofNumber("time_on_target", m.time_on_target),
+       "fraction of mission time truly within one cell of the contour", ""},
+      {F::ofNumber("path_length_m", m.path_length_m), "true path length over ground", "m"},
+      {F::ofNumber("revisit_ratio", m.revisit_ratio),
+       "cell entries / distinct cells entered (1 = no revisits)", ""},
+      {F::ofNumber("time_to_first_detection_s", m.time_to_first_detection_s),
+       "sim time of the first detection of the target (-1 = never)", "s"},
+      {F::ofNumber("nav_error_final_m", m.nav_error_final_m),
+       "navigation error |estimate - truth| at the end", "m"},
+      {F::ofNumber("nav_error_max_m", m.nav_error_max_m),
+       "largest navigation error |estimate - truth|", "m"},
+      {F::ofBool("grounded", m.grounded),
+       "the vehicle reached land or the bottom came above it (the mission ended there)", ""},
+      {F::ofNumber("sim_time_s", m.sim_time_s), "simulated mission time", "s"},
+      {F::ofNumber("wall_time_s", m.wall_time_s),
+       "wall-clock time of the simulation loop (outputs excluded)", "s"},
+      {F::ofNumber("real_time_factor", m.real_time_factor), "sim time / wall time", ""},
+      {F::ofInteger("contour_cells", m.contour_cells),
+       "true contour cells inside the zone (denominator of contour_coverage)", ""},
+      {F::ofInteger("contour_cells_mapped", m.contour_cells_mapped),
+       "true contour cells held by the true-position feature map (numerator)", ""},
+      {F::ofInteger("feature_cells", m.feature_cells),
+       "cells in the behavior's own feature map (its frame)", ""},
+      {F::ofInteger("visited_cells", m.visited_cells),
+       "cells in the behavior's own visitation map (its frame)", ""},
+      {F::ofNumber("contour_length_m", m.contour_length_m),
+       "length of the true target contour inside the zone", "m"},
+  };
+}
+
+bool writeMetricsJson(const std::string& path, const Metrics& metrics, const JsonFields& extra,
+                      std::string* error) {
+  const std::vector<MetricEntry> entries = metricEntries(metrics);
+  std::vector<std::string> keys;
+  keys.reserve(entries.size() + 1 + extra.size());
+  for (const MetricEntry& e : entries) keys.push_back(e.field.key);
+  keys.emplace_back("coverage_over_time");
+  for (const JsonField& f : extra) {
+    for (const std::string& k : keys) {
+      if (k == f.key) {
+        setError(error, "cannot write '" + path + "': duplicate key '" + f.key + "'");
+        return false;
+      }
+    }
+    keys.push_back(f.key);
+  }
+
+  std::string out = "{\n";
+  for (const MetricEntry& e : entries) {
+    out += "  " + jsonKeyValue(e.field.key, jsonValue(e.field)) + ",\n";
+  }
+  out += "  \"coverage_over_time\": [";
+  const std::vector<CoverageAt>& cov = metrics.coverage_over_time;
+  for (std::size_t i = 0; i < cov.size(); ++i) {
+    out += i == 0 ? "\n" : ",\n";
+    out += "    {" + jsonKeyValue("t_h", jsonNumber(cov[i].t_h)) + ", " +
+           jsonKeyValue("contour_coverage", jsonNumber(cov[i].contour_coverage)) + "}";
+  }
+  out += cov.empty() ? "]" : "\n  ]";
+  for (const JsonField& f : extra) out += ",\n  " + jsonKeyValue(f.key, jsonValue(f));
+  out += "\n}\n";
+  return writeTextFile(path, out, error);
+}
+
+// ---------------------------------------------------------------------------
+// Estimated contour.
+// ---------------------------------------------------------------------------
+
+std::vector<float> gridDepthSamples(const std::vector<DepthSample>& samples,
+                                    const core::GridGeometry& geometry) {
+  const auto cells = static_cast<std::size_t>(geometry.cellCount());
+  std::vector<double> sum(cells, 0.0);
+  std::vector<int> count(cells, 0);
+  for (const DepthSample& s : samples) {
+    if (!std::isfinite(s.depth_m)) continue;
+    core::Cell c;
+    if (!geometry.cellAt(s.estimated_m, &c)) continue;
+    const auto i = static_cast<std::size_t>(geometry.index(c));
+    sum[i] += s.depth_m;
+    ++count[i];
+  }
+  std::vector<float> out(cells, std::numeric_limits<float>::quiet_NaN());
+  for (std::size_t i = 0; i < cells; ++i) {
+    if (count[i] > 0) out[i] = static_cast<float>(sum[i] / static_cast<double>(count[i]));
+  }
+  return out;
+}
+
+std::vector<sim::Polyline> estimatedContour(const MissionRecord& record,
+                                            const core::GridGeometry& geometry, double level_m) {
+  const int rows = geometry.rows();
+  const int cols = geometry.cols();
+  if (rows <= 0 || cols <= 0 || record.depth_samples.empty() || !std::isfinite(level_m)) return {};
+  const std::vector<float> south_first = gridDepthSamples(record.depth_samples, geometry);
+  // sim::contourLines takes the Bathymetry layout: row 0 = north.
+  std::vector<float> north_first(south_first.size());
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {
+      north_first[static_cast<std::size_t>((rows - 1 - row) * cols + col)] =
+          south_first[static_cast<std::size_t>(row * cols + col)];
+    }
+  }
+  return sim::contourLines(north_first, rows, cols, geometry.cellSize_m(), geometry.zone().west_m,
+                           geometry.zone().south_m, level_m);
+}
+
+}  // namespace trench_finder::mission

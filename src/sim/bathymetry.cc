@@ -1,0 +1,574 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/sim/bathymetry.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <utility>
+
+namespace trench_finder::sim {
+namespace {
+
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// [cells] Largest accepted grid side (keeps rows * cols well inside an int).
+constexpr std::int64_t kMaxCellsPerSide = 46340;
+// [m] Tolerance of the sidecar's upper-left vs lower-left origin consistency check.
+constexpr double kOriginTolerance_m = 1e-3;
+// Default 16-bit PNG no-data value (shared/data/bathymetry/README.md).
+constexpr int kPngNoData = 65535;
+
+void setError(std::string* error, std::string message) {
+  if (error != nullptr) *error = std::move(message);
+}
+
+bool fileExists(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return f.good();
+}
+
+std::string directoryOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return "";
+  return path.substr(0, slash + 1);
+}
+
+std::string stemOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto dot = base.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) base.resize(dot);
+  return base;
+}
+
+std::string lowerCase(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Parses a whole token as a double (no trailing characters).
+bool parseDouble(const std::string& token, double* out) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(token.c_str(), &end);
+  if (end == token.c_str() || *end != '\0') return false;
+  *out = v;
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// Sidecar (YAML) helpers: every failure names the sidecar and the key.
+// ---------------------------------------------------------------------------
+class SidecarReader {
+ public:
+  SidecarReader(const YAML::Node& root, std::string path) : root_(root), path_(std::move(path)) {}
+
+  [[nodiscard]] const std::string& message() const { return message_; }
+
+  // `dotted` is "a" or "a.b".
+  bool node(const std::string& dotted, YAML::Node* out) {
+    YAML::Node cur(root_);
+    std::string rest = dotted;
+    while (!rest.empty()) {
+      const auto dot = rest.find('.');
+      const std::string part = rest.substr(0, dot);
+      rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
+      const YAML::Node parent(cur);
+      if (!parent.IsMap() || !parent[part]) {
+        fail(dotted, "missing key");
+        return false;
+      }
+      cur.reset(parent[part]);
+    }
+    out->reset(cur);
+    return true;
+  }
+
+  bool number(const std::string& dotted, double* out) {
+    YAML::Node n;
+    if (!node(dotted, &n)) return false;
+    double v = 0.0;
+    if (!n.IsScalar() || !parseDouble(n.Scalar(), &v) || !std::isfinite(v)) {
+      fail(dotted, "expected a finite number");
+      return false;
+    }
+    *out = v;
+    return true;
+  }
+
+  bool integer(const std::string& dotted, std::int64_t min, std::int64_t max, int* out) {
+    double v = 0.0;
+    if (!number(dotted, &v)) return false;
+    if (v != std::floor(v) || v < static_cast<double>(min) || v > static_cast<double>(max)) {
+      fail(dotted, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+                       "], got " + formatNumber(v));
+      return false;
+    }
+    *out = static_cast<int>(v);
+    return true;
+  }
+
+  // Optional string: false only when present but not a scalar.
+  bool optionalString(const std::string& key, std::string* out) {
+    if (!root_.IsMap() || !root_[key]) return true;
+    const YAML::Node n = root_[key];
+    if (!n.IsScalar()) {
+      fail(key, "expected a string");
+      return false;
+    }
+    *out = n.Scalar();
+    return true;
+  }
+
+  void fail(const std::string& key, const std::string& what) {
+    message_ = path_ + ": key '" + key + "': " + what;
+  }
+
+ private:
+  YAML::Node root_;
+  std::string path_;
+  std::string message_;
+};
+
+// Reads the float32 TIFF: CV_32FC1 of rows x cols.
+bool readTiff(const std::string& path, int rows, int cols, std::vector<float>* out,
+              std::string* error) {
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const std::exception& e) {
+    setError(error, path + ": unreadable image (" + e.what() + ")");
+    return false;
+  }
+  if (image.empty()) {
+    setError(error, path + ": unreadable image (OpenCV could not decode it)");
+    return false;
+  }
+  if (image.type() != CV_32FC1) {
+    setError(error, path + ": expected a single-band float32 image (CV_32FC1), got OpenCV type " +
+                        std::to_string(image.type()) + " with " + std::to_string(image.channels()) +
+                        " channel(s)");
+    return false;
+  }
+  if (image.rows != rows || image.cols != cols) {
+    setError(error, path + ": wrong size " + std::to_string(image.rows) + " x " +
+                        std::to_string(image.cols) + " (rows x cols), the sidecar says " +
+                        std::to_string(rows) + " x " + std::to_string(cols));
+    return false;
+  }
+  out->assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), kNaNf);
+  for (int r = 0; r < rows; ++r) {
+    const float* row = image.ptr<float>(r);
+    for (int c = 0; c < cols; ++c) {
+      const float v = row[c];
+      (*out)[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+             static_cast<std::size_t>(c)] = std::isfinite(v) ? v : kNaNf;
+    }
+  }
+  return true;
+}
+
+// Reads the 16-bit PNG: CV_16UC1 of rows x cols, depth = value * scale + offset.
+bool readPng(const std::string& path, int rows, int cols, double scale, double offset, int nodata,
+             std::vector<float>* out, std::string* error) {
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const std::exception& e) {
+    setError(error, path + ": unreadable image (" + e.what() + ")");
+    return false;
+  }
+  if (image.empty()) {
+    setError(error, path + ": unreadable image (OpenCV could not decode it)");
+    return false;
+  }
+  if (image.type() != CV_16UC1) {
+    setError(error, path + ": expected a single-channel 16-bit image (CV_16UC1), got OpenCV type " +
+                        std::to_string(image.type()) + " with " + std::to_string(image.channels()) +
+                        " channel(s)");
+    return false;
+  }
+  if (image.rows != rows || image.cols != cols) {
+    setError(error, path + ": wrong size " + std::to_string(image.rows) + " x " +
+                        std::to_string(image.cols) + " (rows x cols), the sidecar says " +
+                        std::to_string(rows) + " x " + std::to_string(cols));
+    return false;
+  }
+  out->assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), kNaNf);
+  for (int r = 0; r < rows; ++r) {
+    const std::uint16_t* row = image.ptr<std::uint16_t>(r);
+    for (int c = 0; c < cols; ++c) {
+      const int v = row[c];
+      if (v == nodata) continue;
+      (*out)[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+             static_cast<std::size_t>(c)] =
+          static_cast<float>(static_cast<double>(v) * scale + offset);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Bathymetry::Bathymetry(int rows, int cols, double cell_size_m, double x0_m, double y0_m,
+                       std::vector<float> depth_m, std::string name)
+    : name_(std::move(name)) {
+  const bool ok = rows > 0 && cols > 0 && rows <= kMaxCellsPerSide && cols <= kMaxCellsPerSide &&
+                  std::isfinite(cell_size_m) && cell_size_m > 0.0 && std::isfinite(x0_m) &&
+                  std::isfinite(y0_m) &&
+                  depth_m.size() == static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  if (!ok) return;  // an empty grid: every query is off the grid
+  rows_ = rows;
+  cols_ = cols;
+  cell_size_m_ = cell_size_m;
+  x0_m_ = x0_m;
+  y0_m_ = y0_m;
+  depth_m_ = std::move(depth_m);
+  for (float& v : depth_m_) {
+    if (!std::isfinite(v)) {
+      v = kNaNf;  // +-inf are no data too
+      continue;
+    }
+    const double d = static_cast<double>(v);
+    if (std::isnan(min_depth_m_) || d < min_depth_m_) min_depth_m_ = d;
+    if (std::isnan(max_depth_m_) || d > max_depth_m_) max_depth_m_ = d;
+  }
+}
+
+void Bathymetry::assign(int rows, int cols, double cell_size_m, double x_ll_m, double y_ll_m,
+                        const BathymetryLoadOptions& options, std::vector<float> depth_m,
+                        std::string name) {
+  if (options.origin == BathymetryLoadOptions::Origin::kLowerLeft) {
+    *this = Bathymetry(rows, cols, cell_size_m, 0.0, 0.0, std::move(depth_m), std::move(name));
+    native_offset_m_ = core::Point2(-x_ll_m, -y_ll_m);
+  } else {
+    *this =
+        Bathymetry(rows, cols, cell_size_m, x_ll_m, y_ll_m, std::move(depth_m), std::move(name));
+  }
+}
+
+bool Bathymetry::loadSidecar(const std::string& yaml_path, const BathymetryLoadOptions& options,
+                             Bathymetry* out, std::string* error) {
+  if (out == nullptr) {
+    setError(error, yaml_path + ": no output grid given");
+    return false;
+  }
+  if (!fileExists(yaml_path)) {
+    setError(error, yaml_path + ": missing file (cannot open the sidecar)");
+    return false;
+  }
+  YAML::Node loaded;
+  try {
+    loaded = YAML::LoadFile(yaml_path);
+  } catch (const YAML::Exception& e) {
+    setError(error, yaml_path + ": invalid YAML: " + e.what());
+    return false;
+  }
+  const YAML::Node root(loaded);
+  if (!root.IsMap()) {
+    setError(error, yaml_path + ": invalid sidecar: the top level must be a map");
+    return false;
+  }
+  try {
+    SidecarReader reader(root, yaml_path);
+    int rows = 0;
+    int cols = 0;
+    double cell = 0.0;
+    double x_ll = 0.0;
+    double y_ll = 0.0;
+    std::string name = stemOf(yaml_path);
+    if (!reader.integer("rows", 1, kMaxCellsPerSide, &rows) ||
+        !reader.integer("cols", 1, kMaxCellsPerSide, &cols) ||
+        !reader.number("cell_size_m", &cell) || !reader.number("origin_lower_left.x", &x_ll) ||
+        !reader.number("origin_lower_left.y", &y_ll) || !reader.optionalString("name", &name)) {
+      setError(error, reader.message());
+      return false;
+    }
+    if (!(cell > 0.0)) {
+      reader.fail("cell_size_m", "must be > 0");
+      setError(error, reader.message());
+      return false;
+    }
+    // Optional consistency check: the upper-left origin, when given, must agree.
+    if (root["origin_upper_left"]) {
+      double x_ul = 0.0;
+      double y_ul = 0.0;
+      if (!reader.number("origin_upper_left.x", &x_ul) ||
+          !reader.number("origin_upper_left.y", &y_ul)) {
+        setError(error, reader.message());
+        return false;
+      }
+      const double height = static_cast<double>(rows) * cell;
+      if (std::fabs(x_ul - x_ll) > kOriginTolerance_m ||
+          std::fabs(y_ul - y_ll - height) > kOriginTolerance_m) {
+        reader.fail("origin_upper_left",
+                    "inconsistent with origin_lower_left + rows * cell_size_m");
+        setError(error, reader.message());
+        return false;
+      }
+    }
+    YAML::Node files;
+    if (!reader.node("files", &files) || !files.IsMap()) {
+      if (reader.message().empty()) reader.fail("files", "expected a map");
+      setError(error, reader.message());
+      return false;
+    }
+    const std::string dir = directoryOf(yaml_path);
+    std::string tiff_path;
+    std::string png_path;
+    if (files["float32_tiff"]) {
+      if (!files["float32_tiff"].IsScalar()) {
+        reader.fail("files.float32_tiff", "expected a file name");
+        setError(error, reader.message());
+        return false;
+      }
+      tiff_path = dir + files["float32_tiff"].Scalar();
+    }
+    if (files["uint16_png"]) {
+      if (!files["uint16_png"].IsScalar()) {
+        reader.fail("files.uint16_png", "expected a file name");
+        setError(error, reader.message());
+        return false;
+      }
+      png_path = dir + files["uint16_png"].Scalar();
+    }
+    if (tiff_path.empty() && png_path.empty()) {
+      reader.fail("files", "names neither float32_tiff nor uint16_png");
+      setError(error, reader.message());
+      return false;
+    }
+
+    std::vector<float> data;
+    if (!tiff_path.empty() && fileExists(tiff_path)) {
+      if (!readTiff(tiff_path, rows, cols, &data, error)) return false;
+    } else if (!png_path.empty() && fileExists(png_path)) {
+      double scale = 0.0;
+      double offset = 0.0;
+      if (!reader.number("png_encoding.scale", &scale) ||
+          !reader.number("png_encoding.offset", &offset)) {
+        setError(error, reader.message());
+        return false;
+      }
+      if (!(scale > 0.0)) {
+        reader.fail("png_encoding.scale", "must be > 0");
+        setError(error, reader.message());
+        return false;
+      }
+      int nodata = kPngNoData;
+      if (root["nodata"] && root["nodata"]["uint16_png"] &&
+          !reader.integer("nodata.uint16_png", 0, kPngNoData, &nodata)) {
+        setError(error, reader.message());
+        return false;
+      }
+      if (!readPng(png_path, rows, cols, scale, offset, nodata, &data, error)) return false;
+    } else {
+      std::string missing;
+      if (!tiff_path.empty()) missing = tiff_path;
+      if (!png_path.empty()) missing += (missing.empty() ? "" : " and ") + png_path;
+      setError(error, yaml_path + ": missing file: " + missing + " (named in 'files')");
+      return false;
+    }
+    out->assign(rows, cols, cell, x_ll, y_ll, options, std::move(data), std::move(name));
+    return true;
+  } catch (const std::exception& e) {
+    setError(error, yaml_path + ": invalid sidecar: " + e.what());
+    return false;
+  }
+}
+
+bool Bathymetry::loadAsc(const std::string& path, const BathymetryLoadOptions& options,
+                         bool elevation, Bathymetry* out, std::string* error) {
+  if (out == nullptr) {
+    setError(error, path + ": no output grid given");
+    return false;
+  }
+  std::ifstream in(path);
+  if (!in) {
+    setError(error, path + ": missing file (cannot open)");
+    return false;
+  }
+  try {
+    auto fail = [&](int line, const std::string& what) {
+      setError(error, path + ":" + std::to_string(line) + ": " + what);
+      return false;
+    };
+    double ncols = kNaN;
+    double nrows = kNaN;
+    double xll = kNaN;
+    double yll = kNaN;
+    bool x_centre = false;
+    bool y_centre = false;
+    double cell = kNaN;
+    double nodata = -9999.0;  // the ESRI default when the header omits it
+
+    std::string line;
+    int line_no = 0;
+    std::vector<float> data;
+    std::int64_t expected = -1;
+    int data_start_line = 0;
+    bool in_header = true;
+    while (std::getline(in, line)) {
+      ++line_no;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      std::istringstream tokens(line);
+      std::string first;
+      if (!(tokens >> first)) continue;  // blank line
+      double probe = 0.0;
+      if (in_header && !parseDouble(first, &probe)) {
+        const std::string key = lowerCase(first);
+        std::string value_token;
+        double value = 0.0;
+        if (!(tokens >> value_token) || !parseDouble(value_token, &value) ||
+            !std::isfinite(value)) {
+          return fail(line_no, "header key '" + first + "' needs a finite number");
+        }
+        std::string extra;
+        if (tokens >> extra)
+          return fail(line_no, "unexpected text after header key '" + first + "'");
+        if (key == "ncols") {
+          ncols = value;
+        } else if (key == "nrows") {
+          nrows = value;
+        } else if (key == "xllcorner" || key == "xllcenter") {
+          xll = value;
+          x_centre = key == "xllcenter";
+        } else if (key == "yllcorner" || key == "yllcenter") {
+          yll = value;
+          y_centre = key == "yllcenter";
+        } else if (key == "cellsize") {
+          cell = value;
+        } else if (key == "nodata_value") {
+          nodata = value;
+        } else if (key == "dx" || key == "dy") {
+          return fail(line_no, "'" + first + "': only square cells (cellsize) are supported");
+        } else {
+          return fail(line_no, "unknown header key '" + first + "'");
+        }
+        continue;
+      }
+      if (in_header) {
+        in_header = false;
+        data_start_line = line_no;
+        const auto need = [&](double v, const char* key) {
+          return std::isnan(v) ? fail(line_no, std::string("header lacks '") + key + "'") : true;
+        };
+        if (!need(ncols, "ncols") || !need(nrows, "nrows") || !need(xll, "xllcorner|xllcenter") ||
+            !need(yll, "yllcorner|yllcenter") || !need(cell, "cellsize")) {
+          return false;
+        }
+        if (ncols != std::floor(ncols) || nrows != std::floor(nrows) || ncols < 1 || nrows < 1 ||
+            ncols > static_cast<double>(kMaxCellsPerSide) ||
+            nrows > static_cast<double>(kMaxCellsPerSide)) {
+          return fail(line_no, "ncols and nrows must be integers in [1, " +
+                                   std::to_string(kMaxCellsPerSide) + "]");
+        }
+        if (!(cell > 0.0)) return fail(line_no, "cellsize must be > 0");
+        expected = static_cast<std::int64_t>(ncols) * static_cast<std::int64_t>(nrows);
+        data.reserve(static_cast<std::size_t>(expected));
+      }
+      // Data: re-read the whole line.
+      std::istringstream values(line);
+      std::string token;
+      while (values >> token) {
+        double v = 0.0;
+        if (!parseDouble(token, &v)) return fail(line_no, "not a number: '" + token + "'");
+        if (static_cast<std::int64_t>(data.size()) >= expected) {
+          return fail(line_no, "more values than nrows x ncols = " + std::to_string(expected));
+        }
+        const bool no_data = !std::isfinite(v) || v == nodata;
+        data.push_back(no_data ? kNaNf : static_cast<float>(elevation ? -v : v));
+      }
+    }
+    if (in_header) return fail(line_no, "no data values after the header");
+    if (static_cast<std::int64_t>(data.size()) != expected) {
+      return fail(line_no, "only " + std::to_string(data.size()) + " values (data from line " +
+                               std::to_string(data_start_line) +
+                               "), expected nrows x ncols = " + std::to_string(expected));
+    }
+    const double x_ll = x_centre ? xll - 0.5 * cell : xll;
+    const double y_ll = y_centre ? yll - 0.5 * cell : yll;
+    out->assign(static_cast<int>(nrows), static_cast<int>(ncols), cell, x_ll, y_ll, options,
+                std::move(data), stemOf(path));
+    return true;
+  } catch (const std::exception& e) {
+    setError(error, path + ": cannot read: " + e.what());
+    return false;
+  }
+}
+
+double Bathymetry::depth(const core::Point2& p) const noexcept {
+  if (rows_ <= 0) return kNaN;
+  // Continuous cell coordinates from the south-west corner [cells].
+  const double u = (p.x() - x0_m_) / cell_size_m_;
+  const double v = (p.y() - y0_m_) / cell_size_m_;
+  const double cols = static_cast<double>(cols_);
+  const double rows = static_cast<double>(rows_);
+  if (!(u >= 0.0 && u <= cols && v >= 0.0 && v <= rows)) return kNaN;  // also NaN input
+  // The containing cell (points on the east/north edge belong to the last cell).
+  const int cc = std::min(static_cast<int>(u), cols_ - 1);
+  const int cs = std::min(static_cast<int>(v), rows_ - 1);  // from the south
+  // Between cell centres; within half a cell of the outer edge the clamp holds the edge value.
+  const double fu = std::clamp(u - 0.5, 0.0, cols - 1.0);
+  const double fv = std::clamp(v - 0.5, 0.0, rows - 1.0);
+  const int c0 = std::min(static_cast<int>(fu), cols_ - 1);
+  const int s0 = std::min(static_cast<int>(fv), rows_ - 1);
+  const int c1 = std::min(c0 + 1, cols_ - 1);
+  const int s1 = std::min(s0 + 1, rows_ - 1);
+  const double tu = fu - static_cast<double>(c0);
+  const double tv = fv - static_cast<double>(s0);
+  const std::size_t stride = static_cast<std::size_t>(cols_);
+  const auto value = [&](int col, int south_row) {
+    return static_cast<double>(depth_m_[static_cast<std::size_t>(rows_ - 1 - south_row) * stride +
+                                        static_cast<std::size_t>(col)]);
+  };
+  const double z00 = value(c0, s0);
+  const double z10 = value(c1, s0);
+  const double z01 = value(c0, s1);
+  const double z11 = value(c1, s1);
+  if (std::isnan(z00) || std::isnan(z10) || std::isnan(z01) || std::isnan(z11)) {
+    return value(cc, cs);
+  }
+  const double south = z00 + (z10 - z00) * tu;
+  const double north = z01 + (z11 - z01) * tu;
+  return south + (north - south) * tv;
+}
+
+bool Bathymetry::isLand(const core::Point2& p) const noexcept { return std::isnan(depth(p)); }
+
+core::Box2 Bathymetry::extent() const noexcept {
+  return {x0_m_, y0_m_, x0_m_ + static_cast<double>(cols_) * cell_size_m_,
+          y0_m_ + static_cast<double>(rows_) * cell_size_m_};
+}
+
+float Bathymetry::at(int row, int col) const noexcept {
+  if (row < 0 || col < 0 || row >= rows_ || col >= cols_) return kNaNf;
+  return depth_m_[static_cast<std::size_t>(row) * static_cast<std::size_t>(cols_) +
+                  static_cast<std::size_t>(col)];
+}
+
+core::Point2 Bathymetry::cellCentre(int row, int col) const noexcept {
+  return {x0_m_ + (static_cast<double>(col) + 0.5) * cell_size_m_,
+          y0_m_ + (static_cast<double>(rows_ - row) - 0.5) * cell_size_m_};
+}
+
+double Bathymetry::minDepth_m() const noexcept { return min_depth_m_; }
+
+double Bathymetry::maxDepth_m() const noexcept { return max_depth_m_; }
+
+}  // namespace trench_finder::sim

@@ -1,0 +1,61 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace trench_finder::mission {
+namespace {
+
+// A 10 x 10 grid of 10 m cells; the "true contour" is column 5.
+struct Fixture {
+  core::GridGeometry geometry{core::Box2{0.0, 0.0, 100.0, 100.0}, 10.0};
+  std::vector<std::uint8_t> contour() const {
+    std::vector<std::uint8_t> c(static_cast<std::size_t>(geometry.cellCount()), 0);
+    for (int row = 0; row < 10; ++row) c[static_cast<std::size_t>(geometry.index({5, row}))] = 1;
+    return c;
+  }
+};
+
+TEST(Metrics, GivenDetectionsThenCoverageCountsDistinctTrueContourCells) {
+  Fixture f;
+  MetricsAccumulator m(f.geometry, f.contour());
+  m.onDetection(10.0, core::Point2(55.0, 5.0));
+  m.onDetection(11.0, core::Point2(56.0, 6.0));   // same cell again
+  m.onDetection(12.0, core::Point2(55.0, 15.0));  // row 1
+  m.onDetection(13.0, core::Point2(75.0, 15.0));  // two columns off: not near
+  const Metrics out = m.finish(3, 3);
+  EXPECT_DOUBLE_EQ(out.contour_coverage, 0.2);
+  EXPECT_EQ(out.contour_cells, 10);
+  EXPECT_EQ(out.contour_cells_mapped, 2);
+  EXPECT_NEAR(out.feature_precision, 2.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(out.time_to_first_detection_s, 10.0);
+}
+
+TEST(Metrics, GivenTrackThenPathTimeOnTargetRevisitsAndNavErrors) {
+  Fixture f;
+  MetricsAccumulator m(f.geometry, f.contour());
+  // 100 s going East along row 0 at 1 m/s: x = 0..100; cells 4, 5, 6 are within one cell (30 s).
+  for (int i = 0; i <= 100; ++i) {
+    const double x = std::min(99.9, static_cast<double>(i));
+    m.onTick(i, core::Point2(x, 5.0), core::Point2(x, 5.0 + 0.1 * i), 1.0);
+  }
+  Metrics out = m.finish(0, 10);
+  EXPECT_NEAR(out.path_length_m, 99.9, 1e-9);
+  EXPECT_NEAR(out.time_on_target, 30.0 / 100.0, 0.02);
+  EXPECT_DOUBLE_EQ(out.revisit_ratio, 1.0);
+  EXPECT_NEAR(out.nav_error_final_m, 10.0, 1e-9);
+  EXPECT_NEAR(out.nav_error_max_m, 10.0, 1e-9);
+  // Back West over the same cells: every entry is a revisit.
+  for (int i = 101; i <= 200; ++i) {
+    m.onTick(i, core::Point2(200.0 - i, 5.0), core::Point2(200.0 - i, 5.0), 1.0);
+  }
+  out = m.finish(0, 10);
+  EXPECT_NEAR(out.revisit_ratio, 2.0, 0.11);
+  EXPECT_DOUBLE_EQ(out.time_to_first_detection_s, -1.0);
+  EXPECT_FALSE(out.grounded);
+}
+
+}  // namespace
+}  // namespace trench_finder::mission

@@ -1,0 +1,123 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/mission_config.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace trench_finder::mission {
+namespace {
+
+const std::string kRoot = TRENCH_FINDER_SOURCE_DIR;
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+bool anyContains(const std::vector<std::string>& errors, const std::string& needle) {
+  for (const auto& e : errors) {
+    if (e.find(needle) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(MissionConfig, GivenMission1ThenPaperValuesInTheCoreFrame) {
+  const MissionLoadResult r = loadMission(kRoot + "/config/missions/mission1.yaml");
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  const MissionConfig& m = r.config;
+  EXPECT_EQ(m.name, "mission1");
+  EXPECT_EQ(m.world.type, WorldConfig::Type::kCharlesBasin);
+  EXPECT_DOUBLE_EQ(m.start.position_m.x(), 700.0);  // East
+  EXPECT_DOUBLE_EQ(m.start.position_m.y(), 800.0);  // North
+  EXPECT_NEAR(m.start.heading_rad, 0.0, 1e-12) << "compass 090 = East = ENU yaw 0";
+  EXPECT_DOUBLE_EQ(m.duration_s, 18000.0);
+  EXPECT_DOUBLE_EQ(m.behavior.search.interval_m, 15.75);
+  EXPECT_DOUBLE_EQ(m.behavior.mission.search_origin_m.x(), 700.0);
+  EXPECT_DOUBLE_EQ(m.output.target_level_m, 7.0);
+}
+
+TEST(MissionConfig, GivenMission3ThenBiasesAndCurrentConverted) {
+  const MissionLoadResult r = loadMission(kRoot + "/config/missions/mission3.yaml");
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_NEAR(r.config.navigation.heading_bias_rad, -1.1 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.config.navigation.speed_bias_mps, -0.05);
+  EXPECT_DOUBLE_EQ(r.config.current.constant_mps.x(), 0.11);   // East
+  EXPECT_DOUBLE_EQ(r.config.current.constant_mps.y(), 0.004);  // North
+  EXPECT_DOUBLE_EQ(r.config.duration_s, 30000.0);
+}
+
+TEST(MissionConfig, GivenEveryShippedMissionThenItLoads) {
+  for (const char* name :
+       {"mission1", "mission2", "mission3", "mission3_weak_current", "merimbula"}) {
+    const MissionLoadResult r = loadMission(kRoot + "/config/missions/" + name + ".yaml");
+    EXPECT_TRUE(r.ok()) << name << ": " << (r.errors.empty() ? "" : r.errors.front());
+  }
+}
+
+TEST(MissionConfig, GivenCommandLineOverridesThenTheyWinBeforeValidation) {
+  const MissionLoadResult r = loadMission(
+      kRoot + "/config/missions/mission1.yaml",
+      {{"duration_s", "3600"}, {"behavior.overrides.search.mode", "lawnmower"}, {"seed", "42"}});
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_DOUBLE_EQ(r.config.duration_s, 3600.0);
+  EXPECT_EQ(r.config.behavior.search.mode, core::SearchMode::kLawnmower);
+  EXPECT_EQ(r.config.seed, 42u);
+}
+
+TEST(MissionConfig, GivenBadOverrideValueThenErrorNamesTheKey) {
+  const MissionLoadResult r = loadMission(kRoot + "/config/missions/mission1.yaml",
+                                          {{"behavior.overrides.detection.dead_band", "-1"}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(anyContains(r.errors, "detection.dead_band")) << r.errors.front();
+}
+
+TEST(MissionConfig, GivenUnknownKeyThenErrorWithFileLineAndKey) {
+  const std::string path = writeTemp("unknown.yaml",
+                                     "name: x\n"
+                                     "duration_s: 10\n"
+                                     "navigation:\n"
+                                     "  heading_bais_deg: 1.0\n");
+  const MissionLoadResult r = loadMission(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(anyContains(r.errors, path + ":4:3: navigation.heading_bais_deg: unknown key"))
+      << r.errors.front();
+}
+
+TEST(MissionConfig, GivenWrongTypeOrRangeThenErrorNamesTheKey) {
+  const std::string path = writeTemp("types.yaml",
+                                     "duration_s: ten\n"
+                                     "altimeter: {dropout_probability: 1.5}\n"
+                                     "start: {north_m: 1}\n");
+  const MissionLoadResult r = loadMission(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(anyContains(r.errors, "duration_s: must be a number"));
+  EXPECT_TRUE(anyContains(r.errors, "altimeter.dropout_probability: value 1.5 is outside"));
+  EXPECT_TRUE(anyContains(r.errors, "start: needs both north_m and east_m"));
+}
+
+TEST(MissionConfig, GivenMissingWorldFileOrMissingMissionThenClearErrors) {
+  const std::string path =
+      writeTemp("world.yaml", "world: {type: grid, path: no/such/file.yaml}\n");
+  const MissionLoadResult r = loadMission(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(anyContains(r.errors, "world.path: no such file: no/such/file.yaml"));
+  const MissionLoadResult m = loadMission("/nonexistent/mission.yaml");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.errors.front(), "/nonexistent/mission.yaml: cannot open file");
+}
+
+TEST(MissionConfig, GivenSyntaxErrorThenLineIsReported) {
+  const std::string path = writeTemp("syntax.yaml", "name: [unclosed\n");
+  const MissionLoadResult r = loadMission(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.errors.front().find("YAML syntax error"), std::string::npos);
+  EXPECT_EQ(r.errors.front().rfind(path + ":", 0), 0u);
+}
+
+}  // namespace
+}  // namespace trench_finder::mission
