@@ -184,6 +184,12 @@ int main(int argc, char** argv) {
   extra.push_back(mission::JsonField::ofString("world", world.name()));
   extra.push_back(mission::JsonField::ofInteger("seed", static_cast<std::int64_t>(cfg.seed)));
   extra.push_back(mission::JsonField::ofString("final_state", core::toString(tf.state())));
+  extra.push_back(mission::JsonField::ofNumber("contour_coverage_zone", result.zone_coverage));
+  extra.push_back(
+      mission::JsonField::ofNumber("contour_length_zone_m", result.zone_contour_length_m));
+  extra.push_back(mission::JsonField::ofString(
+      "target", cfg.output.target_near_m ? "the contour loop nearest output.target_near"
+                                         : "every contour in the zone"));
   extra.push_back(mission::JsonField::ofInteger(
       "candidates_left", static_cast<std::int64_t>(tf.candidates().size())));
   extra.push_back(mission::JsonField::ofInteger(
@@ -198,6 +204,14 @@ int main(int argc, char** argv) {
   report.seed = cfg.seed;
   report.duration_s = cfg.duration_s;
   report.metrics = m;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "Target: %s (%.0f m of contour inside the zone). Coverage of every %.1f m contour "
+                "in the zone: %.3f (%.0f m).",
+                cfg.output.target_near_m ? "the contour loop nearest output.target_near"
+                                         : "every contour in the zone",
+                m.contour_length_m, level, result.zone_coverage, result.zone_contour_length_m);
+  report.extra_lines.emplace_back(line);
   report.figures = {{"track.png", "True (solid) and estimated (dashed) path over the bathymetry, "
                                   "true target contour in red (cf. Figs. 14, 19, 25, 26)"},
                     {"feature_map.png", "Feature map (cf. Figs. 16, 21)"},

@@ -20,5 +20,6 @@ altimeter:
   sample_rate_hz: 5.0
   noise_sigma_m: 0.03
 output:
+  target_near: {north_m: 800, east_m: 700}   # judge the main trench (the paper: "maps the entire main trench")
   record_interval_s: 1.0
   coverage_times_h: [1, 2, 3, 5]

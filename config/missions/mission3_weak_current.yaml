@@ -23,4 +23,5 @@ altimeter:
   sample_rate_hz: 5.0
   noise_sigma_m: 0.03
 output:
+  target_near: {north_m: 800, east_m: 700}   # judge the main trench (the paper: "maps the entire main trench")
   coverage_times_h: [1, 2, 3, 5, 8]

@@ -60,6 +60,11 @@ void ReactivePattern::start(const PatternParams& params, const Pose2& /*pose*/) 
   heading_rad_ = wrapAngle(kTwoPi * nextUniform() - kPi);
 }
 
+void ReactivePattern::skipAhead(double /*distance_m*/) noexcept {
+  heading_rad_ = wrapAngle(kTwoPi * nextUniform() - kPi);
+  ++bounces_;
+}
+
 PatternGoal ReactivePattern::update(const Pose2& pose) noexcept {
   PatternGoal goal;
   goal.kind = PatternGoal::Kind::kHeading;

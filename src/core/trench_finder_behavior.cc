@@ -196,10 +196,9 @@ void TrenchFinderBehavior::enter(TrenchFinderState to, const Blackboard& board,
     case S::kSurvey:
       if (!survey_under_way_) {
         survey_under_way_ = true;
-        pattern_ = &patterns_.survey(config_.survey.pattern);
         PatternParams p = patternParams(pose.position_m, 0.0);
         p.interval_m = config_.search.interval_m * config_.survey.interval_factor;
-        pattern_->start(p, pose);
+        startPattern(patterns_.survey(config_.survey.pattern), p, board);
       }
       break;
     case S::kSearch:
@@ -218,11 +217,11 @@ void TrenchFinderBehavior::startSearch(const Blackboard& board, TrenchFinderStat
   if (from == S::kBoundary && in_progress) return;  // resume where the zone edge interrupted
   if (!initial_search_started_) {
     initial_search_started_ = true;
-    pattern_ = &patterns_.get(config_.search.mode);
     pattern_centre_m_ = board.pose.position_m;
     pattern_radius_m_ = config_.search.max_radius_m > 0.0 ? config_.search.max_radius_m
                                                           : zoneDiagonal(config_.mission.zone);
-    pattern_->start(patternParams(pattern_centre_m_, config_.search.max_radius_m), board.pose);
+    startPattern(patterns_.get(config_.search.mode),
+                 patternParams(pattern_centre_m_, config_.search.max_radius_m), board);
     status_.search_phase = SearchPhase::kInitialPattern;
     return;
   }
@@ -259,6 +258,32 @@ std::optional<Command> TrenchFinderBehavior::fromGoal(const PatternGoal& goal,
   return follower_.hold(pose.heading_rad);
 }
 
+void TrenchFinderBehavior::startPattern(SearchPattern& pattern, const PatternParams& params,
+                                        const Blackboard& board) noexcept {
+  pattern_ = &pattern;
+  pattern_->start(params, board.pose);
+  pattern_progress_ = pattern_->progress();
+  pattern_progress_time_ = board.now;
+}
+
+PatternGoal TrenchFinderBehavior::updatePattern(const Blackboard& board) noexcept {
+  PatternGoal goal = pattern_->update(board.pose);
+  const double progress = pattern_->progress();
+  const bool moving_target = goal.kind == PatternGoal::Kind::kHeading;  // reactive: no progress
+  if (progress > pattern_progress_ + 1e-12) {
+    pattern_progress_ = progress;
+    pattern_progress_time_ = board.now;
+  } else if (!moving_target && (board.now - pattern_progress_time_).seconds() > kPatternStallS) {
+    pattern_->skipAhead(
+        std::max(kPatternSkipLookaheads * config_.search.lookahead_m, kPatternSkipMinM));
+    ++status_.pattern_skips;
+    pattern_progress_ = pattern_->progress();
+    pattern_progress_time_ = board.now;
+    goal = pattern_->update(board.pose);
+  }
+  return goal;
+}
+
 std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexcept {
   const Pose2& pose = board.pose;
   switch (status_.state) {
@@ -271,7 +296,7 @@ std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexce
       status_.target_m = searchOrigin();
       return follower_.steer(pose, status_.target_m);
     case S::kSurvey: {
-      const PatternGoal goal = pattern_->update(pose);
+      const PatternGoal goal = updatePattern(board);
       if (goal.kind == PatternGoal::Kind::kDone) {
         survey_under_way_ = false;
         survey_done_ = true;  // rule 8 fires on the next tick
@@ -304,7 +329,7 @@ std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) 
         continue;
       case SearchPhase::kInitialPattern:
       case SearchPhase::kRegionPattern: {
-        const PatternGoal goal = pattern_->update(pose);
+        const PatternGoal goal = updatePattern(board);
         if (goal.kind != PatternGoal::Kind::kDone) return fromGoal(goal, pose);
         regions_.markCovered(pattern_centre_m_, pattern_radius_m_);
         ++status_.regions_searched;
@@ -319,10 +344,10 @@ std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) 
           continue;
         }
         if (follower_.arrived(pose, region_.centre_m)) {
-          pattern_ = &patterns_.get(config_.search.mode);
           pattern_centre_m_ = region_.centre_m;
           pattern_radius_m_ = region_.radius_m;
-          pattern_->start(patternParams(region_.centre_m, region_.radius_m), pose);
+          startPattern(patterns_.get(config_.search.mode),
+                       patternParams(region_.centre_m, region_.radius_m), board);
           status_.search_phase = SearchPhase::kRegionPattern;
           continue;
         }

@@ -418,7 +418,13 @@ MissionLoadResult loadMission(const std::string& path,
         }
       }
     }
-    o.checkUnknown({"record_interval_s", "coverage_times_h", "target_level_m"});
+    Section near = o.child("target_near");
+    if (near.present()) {
+      core::Pose2 p;
+      readPoseNE(near, &p);
+      m.output.target_near_m = p.position_m;
+    }
+    o.checkUnknown({"record_interval_s", "coverage_times_h", "target_level_m", "target_near"});
   }
   // The behavior's detection threshold is the target by default.
   if (!top.node("output") || !top.child("output").node("target_level_m")) {

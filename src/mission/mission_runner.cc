@@ -11,6 +11,7 @@
 #include "trench_finder/sim/current_field.h"
 #include "trench_finder/sim/navigation_model.h"
 #include "trench_finder/sim/vehicle_model.h"
+#include "trench_finder/mission/target_contour.h"
 
 namespace trench_finder::mission {
 namespace {
@@ -58,7 +59,10 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
   const core::GridGeometry& geometry = tf.geometry();
   const double level = config_.output.target_level_m;
 
-  MetricsAccumulator metrics(geometry, sim::contourCells(world_, geometry, level));
+  const std::vector<sim::Polyline> all_lines = sim::contourLines(world_, level);
+  result.target_contour = selectTarget(all_lines, config_.output.target_near_m);
+  MetricsAccumulator metrics(geometry, targetCells(result.target_contour, geometry));
+  MetricsAccumulator zone_metrics(geometry, targetCells(all_lines, geometry));
   result.true_contour_cells = metrics.contourCells();
 
   sim::VehicleState truth;
@@ -107,6 +111,7 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
       const core::Point2 true_point = d.position_m + nav_offset;
       rec.detections.push_back({t_s, d.position_m, true_point, d.signal});
       metrics.onDetection(t_s, true_point);
+      zone_metrics.onDetection(t_s, true_point);
     }
     for (int i = 0; i < board.sensed_count; ++i) {
       const core::SensedPoint& s = board.sensed[static_cast<std::size_t>(i)];
@@ -159,6 +164,8 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
            t_s + 1e-9 >= config_.output.coverage_times_h[next_coverage] * 3600.0) {
       rec.coverage_over_time.push_back(
           {config_.output.coverage_times_h[next_coverage], metrics.coverage()});
+      result.zone_coverage_over_time.push_back(
+          {config_.output.coverage_times_h[next_coverage], zone_metrics.coverage()});
       ++next_coverage;
     }
     if (grounded) {
@@ -182,15 +189,9 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
   if (progress) progress(1.0);
 
   result.metrics = metrics.finish(tf.maps().featureCount(), tf.maps().visitedCount());
-  result.metrics.contour_length_m = 0.0;
-  for (const sim::Polyline& line : sim::contourLines(world_, level)) {
-    for (std::size_t i = 1; i < line.size(); ++i) {
-      const core::Point2 mid = 0.5 * (line[i - 1] + line[i]);
-      if (config_.behavior.mission.zone.contains(mid)) {
-        result.metrics.contour_length_m += (line[i] - line[i - 1]).norm();
-      }
-    }
-  }
+  result.metrics.contour_length_m = lengthInside(result.target_contour, config_.behavior.mission.zone);
+  result.zone_coverage = zone_metrics.coverage();
+  result.zone_contour_length_m = lengthInside(all_lines, config_.behavior.mission.zone);
   result.metrics.coverage_over_time = rec.coverage_over_time;
   result.true_feature_cells = metrics.trueFeatureCells();
   const double wall_s =

@@ -49,6 +49,7 @@ class BoxPattern final : public SearchPattern {
   void start(const PatternParams& params, const Pose2& pose) noexcept override;
   PatternGoal update(const Pose2& pose) noexcept override;
   [[nodiscard]] double progress() const noexcept override;
+  void skipAhead(double distance_m) noexcept override { skipCarrot(path_, distance_m, carrot_); }
   [[nodiscard]] const BoxPath& path() const noexcept { return path_; }
 
  private:

@@ -54,6 +54,7 @@ class LawnmowerPattern final : public SearchPattern {
   void start(const PatternParams& params, const Pose2& pose) noexcept override;
   PatternGoal update(const Pose2& pose) noexcept override;
   [[nodiscard]] double progress() const noexcept override;
+  void skipAhead(double distance_m) noexcept override { skipCarrot(path_, distance_m, carrot_); }
   [[nodiscard]] const LawnmowerPath& path() const noexcept { return path_; }
   /// The rectangle swept (bounds clipped to the max_radius_m square).
   [[nodiscard]] const Box2& area() const noexcept { return area_; }

@@ -103,6 +103,17 @@ inline void resetCarrot(CarrotState& state, double u0, int segment0, const Box2&
 
 /// One carrot update (see the file comment). A non-finite pose changes
 /// nothing and returns the previous goal.
+/// Moves the carrot `distance_m` along the path, past any gate or hold
+/// (SearchPattern::skipAhead). Real-time safe.
+template <class Path>
+void skipCarrot(const Path& path, double distance_m, CarrotState& state) noexcept {
+  if (state.done) return;
+  state.u = std::min(path.advance(state.u, distance_m), path.end());
+  state.hold = false;
+  state.gate_segment = path.segment(state.u);
+  if (state.u >= path.end()) state.done = true;
+}
+
 template <class Path>
 PatternGoal followCarrot(const Path& path, const Box2& bounds, double lookahead_m,
                          const Pose2& pose, CarrotState& state) noexcept {

@@ -42,6 +42,8 @@ class ReactivePattern final : public SearchPattern {
   void start(const PatternParams& params, const Pose2& pose) noexcept override;
   PatternGoal update(const Pose2& pose) noexcept override;
   [[nodiscard]] double progress() const noexcept override { return 0.0; }
+  /// Draws a new random heading.
+  void skipAhead(double /*distance_m*/) noexcept override;
   /// Number of bounces (new headings drawn at an edge) since start().
   [[nodiscard]] int bounces() const noexcept { return bounces_; }
 

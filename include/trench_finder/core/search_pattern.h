@@ -54,6 +54,11 @@ class SearchPattern {
   virtual PatternGoal update(const Pose2& pose) noexcept = 0;
   /// Fraction of the pattern's path completed, 0..1 (1 once done).
   [[nodiscard]] virtual double progress() const noexcept = 0;
+  /// Gives up on the current stretch of path: moves the carrot `distance_m`
+  /// further along it (path patterns) or draws a new heading (reactive).
+  /// Used when the vehicle makes no progress, e.g. because a safety behavior
+  /// keeps turning it away from shallow water where the path runs.
+  virtual void skipAhead(double distance_m) noexcept = 0;
 };
 
 }  // namespace trench_finder::core

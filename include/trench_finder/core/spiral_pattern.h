@@ -46,6 +46,7 @@ class SpiralPattern final : public SearchPattern {
   PatternGoal update(const Pose2& pose) noexcept override;
   /// Fraction of the arc length done.
   [[nodiscard]] double progress() const noexcept override;
+  void skipAhead(double distance_m) noexcept override { skipCarrot(path_, distance_m, carrot_); }
   [[nodiscard]] const SpiralPath& path() const noexcept { return path_; }
 
  private:

@@ -58,6 +58,11 @@
 // a lap. When no region is left the zone is exhausted and the vehicle
 // returns to the zone centre.
 //
+// Stalls: when a search or survey pattern makes no progress for
+// kPatternStallS (typically a safety behavior keeps turning the vehicle away
+// from shallow water the path runs over), the pattern skips
+// kPatternSkipLookaheads lookahead distances (at least kPatternSkipMinM) ahead.
+//
 // The constructor is setup (allocates the maps, given a config that passed
 // validate()). tick() and every accessor are real-time safe; the ranked
 // candidate list for displays is rank(), also allocation-free.
@@ -99,8 +104,13 @@ struct TrenchFinderStatus {
   std::uint64_t new_feature_elements = 0;
   std::uint64_t abandoned_candidates = 0;
   std::uint64_t regions_searched = 0;
+  std::uint64_t pattern_skips = 0;  ///< stalled pattern stretches skipped
   bool zone_exhausted = false;
 };
+
+constexpr double kPatternStallS = 90.0;         ///< [s] no pattern progress for this long: skip
+constexpr double kPatternSkipLookaheads = 4.0;  ///< skip length in lookahead distances
+constexpr double kPatternSkipMinM = 50.0;       ///< [m] shortest skip
 
 class TrenchFinderBehavior final : public Behavior {
  public:
@@ -137,6 +147,9 @@ class TrenchFinderBehavior final : public Behavior {
   [[nodiscard]] double minRegionRadius() const noexcept;
   [[nodiscard]] Point2 searchOrigin() const noexcept;
   std::optional<Command> fromGoal(const PatternGoal& goal, const Pose2& pose) noexcept;
+  void startPattern(SearchPattern& pattern, const PatternParams& params,
+                    const Blackboard& board) noexcept;
+  PatternGoal updatePattern(const Blackboard& board) noexcept;
 
   TrenchFinderConfig config_;
   GridGeometry geometry_;
@@ -177,6 +190,8 @@ class TrenchFinderBehavior final : public Behavior {
   bool survey_under_way_ = false;
   bool survey_done_ = false;
   UnmappedRegion region_{};
+  double pattern_progress_ = 0.0;
+  Time pattern_progress_time_;
 };
 
 }  // namespace trench_finder::core

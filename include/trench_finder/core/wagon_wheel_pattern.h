@@ -41,6 +41,7 @@ class WagonWheelPattern final : public SearchPattern {
   void start(const PatternParams& params, const Pose2& pose) noexcept override;
   PatternGoal update(const Pose2& pose) noexcept override;
   [[nodiscard]] double progress() const noexcept override;
+  void skipAhead(double distance_m) noexcept override { skipCarrot(path_, distance_m, carrot_); }
   [[nodiscard]] const WagonWheelPath& path() const noexcept { return path_; }
 
  private:

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,9 @@ struct OutputConfig {
   double record_interval_s = 1.0;               ///< track.csv row spacing
   std::vector<double> coverage_times_h{1.0, 2.0, 3.0, 5.0};
   double target_level_m = 7.0;                  ///< the true contour the metrics judge against
+  /// When set, only the contour loop passing nearest this point is the target (a mission
+  /// about one feature); otherwise every contour in the zone.
+  std::optional<core::Point2> target_near_m;
 };
 
 struct MissionConfig {

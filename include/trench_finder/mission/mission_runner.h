@@ -25,6 +25,7 @@
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_record.h"
 #include "trench_finder/sim/bathymetry.h"
+#include "trench_finder/sim/contour.h"
 
 namespace trench_finder::mission {
 
@@ -36,6 +37,10 @@ struct MissionResult {
   Metrics metrics;
   std::vector<std::uint8_t> true_contour_cells;  ///< over the behavior's map grid
   std::vector<std::uint8_t> true_feature_cells;  ///< detections placed at the true positions
+  std::vector<sim::Polyline> target_contour;     ///< the true contour judged (output.target_near)
+  double zone_coverage = 0.0;                    ///< coverage of every contour in the zone
+  double zone_contour_length_m = 0.0;
+  std::vector<CoverageAt> zone_coverage_over_time;
   bool ok = false;
   std::string error;
 };
