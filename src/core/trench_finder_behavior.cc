@@ -42,6 +42,16 @@ std::optional<Command> TrenchFinderBehavior::tick(const Blackboard& board) noexc
 
 void TrenchFinderBehavior::updateMaps(const Blackboard& board) noexcept {
   new_feature_ = false;
+  // Shallow water (where the minimum-altitude reflex acts): remember it as
+  // ground that cannot be searched, so that seeking new features does not
+  // keep sending the vehicle against a bank.
+  const bool shallow =
+      board.altitude_valid && board.filtered_altitude_m < config_.safety.min_altitude_m;
+  shallow_onset_ = shallow && !shallow_;
+  shallow_ = shallow;
+  if (shallow)
+    regions_.markCovered(board.pose.position_m,
+                         kShallowCoverRadiusCells * config_.mission.cell_size_m);
   const int sensed = std::min(board.sensed_count, kMaxSensedPerTick);
   for (int i = 0; i < sensed; ++i) {
     Cell c;
@@ -267,6 +277,13 @@ void TrenchFinderBehavior::startPattern(SearchPattern& pattern, const PatternPar
 }
 
 PatternGoal TrenchFinderBehavior::updatePattern(const Blackboard& board) noexcept {
+  if (shallow_onset_) {
+    // The pattern's path runs over shallow water here: move on along it.
+    pattern_->skipAhead(
+        std::max(kPatternSkipLookaheads * config_.search.lookahead_m, kPatternSkipMinM));
+    ++status_.pattern_skips;
+    shallow_onset_ = false;
+  }
   PatternGoal goal = pattern_->update(board.pose);
   const double progress = pattern_->progress();
   const bool moving_target = goal.kind == PatternGoal::Kind::kHeading;  // reactive: no progress
@@ -337,7 +354,16 @@ std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) 
         continue;
       }
       case SearchPhase::kToRegion:
+        if (shallow_onset_) {
+          // The way to this region runs into shallow water: give the region up.
+          regions_.markCovered(region_.centre_m, region_.radius_m);
+          ++status_.regions_abandoned;
+          seekNextRegion(board);
+          shallow_onset_ = false;
+          continue;
+        }
         if (board.now > region_deadline_) {
+          ++status_.regions_abandoned;
           // Unreachable (e.g. the safety behaviors keep turning the vehicle away).
           regions_.markCovered(region_.centre_m, region_.radius_m);
           seekNextRegion(board);

@@ -33,7 +33,7 @@ struct Pit {
   double amplitude_m;
   double width_m;
 };
-constexpr std::array<Pit, 2> kPits = {{{1380.0, 1380.0, 4.0, 109.0}, {1600.0, 1280.0, 4.0, 109.0}}};
+constexpr std::array<Pit, 2> kPits = {{{1380.0, 1380.0, 5.0, 100.0}, {1570.0, 1295.0, 5.0, 100.0}}};
 
 // Floor texture: a few fixed sines, +-0.15 m at most, faded out near the trenches.
 struct Wave {

@@ -20,7 +20,7 @@ constexpr core::Box2 kZone{200.0, 200.0, 2000.0, 1600.0};
 core::Point2 mission1Start() { return {700.0, 800.0}; }   // the paper's [800N, 700E]
 core::Point2 mission2Start() { return {900.0, 1650.0}; }  // the paper's [1650N, 900E]
 core::Point2 pit1() { return {1380.0, 1380.0}; }
-core::Point2 pit2() { return {1600.0, 1280.0}; }
+core::Point2 pit2() { return {1570.0, 1295.0}; }
 
 double distanceToLine(const Polyline& line, const core::Point2& p) {
   double best = std::numeric_limits<double>::infinity();
@@ -100,13 +100,13 @@ TEST_F(CharlesBasin, GivenTwoBuildsThenIdenticalBitForBit) {
       0);
 }
 
-TEST_F(CharlesBasin, GivenSevenMetreContourThenExactlyThreeClosedLoops) {
-  ASSERT_EQ(lines_.size(), 3u);
+TEST_F(CharlesBasin, GivenSevenMetreContourThenExactlyTwoClosedLoops) {
+  ASSERT_EQ(lines_.size(), 2u);
   for (const Polyline& l : lines_) EXPECT_EQ(l.front(), l.back());
   ASSERT_NE(loops_.main, nullptr);
   ASSERT_NE(loops_.pit1, nullptr);
   ASSERT_NE(loops_.pit2, nullptr);
-  EXPECT_NE(loops_.pit1, loops_.pit2);  // separate loops: the saddle is shallower than 7 m
+  EXPECT_EQ(loops_.pit1, loops_.pit2);  // one loop round both pits: the saddle is deeper than 7 m
   EXPECT_NE(loops_.main, loops_.pit1);
   EXPECT_NE(loops_.main, loops_.pit2);
 }
@@ -132,18 +132,17 @@ TEST_F(CharlesBasin, GivenMainTrenchThenLoopOf2To2Point5KmPassingTheMission1Star
   for (const core::Point2& p : *loops_.main) EXPECT_TRUE(kZone.contains(p));
 }
 
-TEST_F(CharlesBasin, GivenNorthEastTrenchThenTwoSeparateLoopsInTheZoneAwayFromTheMainTrench) {
+TEST_F(CharlesBasin, GivenNorthEastTrenchThenOneWaistedLoopInTheZoneAwayFromTheMainTrench) {
   ASSERT_NE(loops_.main, nullptr);
   ASSERT_NE(loops_.pit1, nullptr);
   ASSERT_NE(loops_.pit2, nullptr);
   for (const Polyline* loop : {loops_.pit1, loops_.pit2}) {
     const double length = totalLength_m({*loop});
-    EXPECT_GT(length, 200.0);
-    EXPECT_LT(length, 800.0);
+    EXPECT_GT(length, 500.0);
+    EXPECT_LT(length, 1200.0);
     for (const core::Point2& p : *loop) EXPECT_TRUE(kZone.contains(p));
     EXPECT_GE(distanceBetween(*loop, *loops_.main), 250.0);
   }
-  EXPECT_GT(distanceBetween(*loops_.pit1, *loops_.pit2), 20.0);
   // Reachable by a spiral search from the mission 2 start (and the point just inside the zone).
   for (const core::Point2& start : {mission2Start(), core::Point2(900.0, 1550.0)}) {
     const double nearer =
@@ -196,10 +195,13 @@ double saddleDepth(const Bathymetry& b, const core::Point2& a, const core::Point
   return lo;
 }
 
-TEST_F(CharlesBasin, GivenTwoPitsThenSaddleBetweenThemIsSixToSixPointSevenMetres) {
+TEST_F(CharlesBasin, GivenTwoPitsThenSaddleBetweenThemIsSevenPointTwoToSevenPointNineMetres) {
   const double saddle = saddleDepth(basin_, pit1(), pit2());
-  EXPECT_GE(saddle, 6.0);
-  EXPECT_LE(saddle, 6.7);
+  EXPECT_GE(saddle, 7.2);
+  EXPECT_LE(saddle, 7.9);
+  // The waist is shallower than both pits by more than a metre: two pits, not one bowl.
+  EXPECT_GT(basin_.depth(pit1()) - saddle, 1.0);
+  EXPECT_GT(basin_.depth(pit2()) - saddle, 1.0);
   // Each pit is well below the contour, so the vehicle can migrate from one to the other.
   EXPECT_GT(basin_.depth(pit1()), kLevel_m + 1.0);
   EXPECT_GT(basin_.depth(pit2()), kLevel_m + 1.0);

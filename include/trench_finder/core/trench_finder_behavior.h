@@ -104,13 +104,19 @@ struct TrenchFinderStatus {
   std::uint64_t new_feature_elements = 0;
   std::uint64_t abandoned_candidates = 0;
   std::uint64_t regions_searched = 0;
-  std::uint64_t pattern_skips = 0;  ///< stalled pattern stretches skipped
+  std::uint64_t pattern_skips = 0;      ///< stalled or shallow pattern stretches skipped
+  std::uint64_t regions_abandoned = 0;  ///< regions given up (shallow water on the way, timeout)
   bool zone_exhausted = false;
 };
 
 constexpr double kPatternStallS = 90.0;         ///< [s] no pattern progress for this long: skip
 constexpr double kPatternSkipLookaheads = 4.0;  ///< skip length in lookahead distances
 constexpr double kPatternSkipMinM = 50.0;       ///< [m] shortest skip
+/// Shallow water (filtered altitude below safety.min_altitude_m) marks a disc
+/// of this many cells around the vehicle as covered for the seek-new-features
+/// rule; meeting it on the way to a region gives that region up, and meeting
+/// it on a pattern's path skips that stretch.
+constexpr double kShallowCoverRadiusCells = 3.0;
 
 class TrenchFinderBehavior final : public Behavior {
  public:
@@ -191,6 +197,8 @@ class TrenchFinderBehavior final : public Behavior {
   bool survey_done_ = false;
   UnmappedRegion region_{};
   double pattern_progress_ = 0.0;
+  bool shallow_ = false;
+  bool shallow_onset_ = false;
   Time pattern_progress_time_;
 };
 

@@ -9,8 +9,9 @@
 //  - The main trench: an elongated, gently curved trench whose 7 m contour
 //    is one closed loop of 2.0 to 2.5 km passing within ~50 m of
 //    [800N, 700E] (core point (700, 800)).
-//  - The north-east trench: two pits whose 7 m contours are separate loops
-//    with a saddle between them shallower than 7 m, in the north-east of the
+//  - The north-east trench: two pits joined by a saddle a little deeper than
+//    7 m, so that one 7 m loop with a waist goes round both (the paper's
+//    vehicle "migrated from the first trench to the second"), in the north-east of the
 //    zone, reachable from [1650N, 900E] by a spiral search.
 // The same parameters always give the same grid, bit for bit.
 //
@@ -23,10 +24,9 @@
 //    axis polyline (520, 690) (800, 735) (1100, 855) (1380, 925); its 7 m
 //    line lies ~75 m from the axis: one loop of ~2.26 km that passes ~5 m
 //    from (700, 800), where the depth is ~6.7 m (just outside the edge);
-//  - north-east trench: two Gaussian bowls, 4 m amplitude, 109 m width, at
-//    (1380, 1380) and (1600, 1280): two 7 m loops of ~0.38 km each, saddle
-//    ~6.34 m, ~285 m from the main loop, ~450 m from (900, 1550) and
-//    ~490 m from (900, 1650);
+//  - north-east trench: two Gaussian bowls, 5 m amplitude, 100 m width, at
+//    (1380, 1380) and (1570, 1295): one 7 m loop round both with a waist,
+//    saddle ~7.5 m (measured by test/sim/charles_basin_test.cc);
 //  - texture: three fixed sines (<= +-0.15 m in sum) on the floor, faded
 //    out where the trenches deepen it, so the 7 m lines are unaffected.
 // With the default parameters the zone is >= 3.85 m deep everywhere.
