@@ -190,8 +190,8 @@ int main(int argc, char** argv) {
   extra.push_back(mission::JsonField::ofString(
       "target", cfg.output.target_near_m ? "the contour loop nearest output.target_near"
                                          : "every contour in the zone"));
-  extra.push_back(mission::JsonField::ofInteger(
-      "candidates_left", static_cast<std::int64_t>(tf.candidates().size())));
+  extra.push_back(mission::JsonField::ofInteger("candidates_left",
+                                                static_cast<std::int64_t>(tf.candidates().size())));
   extra.push_back(mission::JsonField::ofInteger(
       "abandoned_candidates", static_cast<std::int64_t>(tf.status().abandoned_candidates)));
   check(mission::writeMetricsJson(dir + "metrics.json", m, extra, &error));
@@ -212,21 +212,25 @@ int main(int argc, char** argv) {
                                          : "every contour in the zone",
                 m.contour_length_m, level, result.zone_coverage, result.zone_contour_length_m);
   report.extra_lines.emplace_back(line);
-  report.figures = {{"track.png", "True (solid) and estimated (dashed) path over the bathymetry, "
-                                  "true target contour in red (cf. Figs. 14, 19, 25, 26)"},
+  report.figures = {{"track.png",
+                     "True (solid) and estimated (dashed) path over the bathymetry, "
+                     "true target contour in red (cf. Figs. 14, 19, 25, 26)"},
                     {"feature_map.png", "Feature map (cf. Figs. 16, 21)"},
                     {"visitation_map.png", "Visitation map (cf. Figs. 17, 22)"},
-                    {"overlay_map.png", "Feature map over the visitation map, with the candidate "
-                                        "cells left (cf. Figs. 18, 23)"},
-                    {"estimated_contour.png", "Contour estimated from the mission data against "
-                                              "the true contour (cf. Fig. 27)"}};
+                    {"overlay_map.png",
+                     "Feature map over the visitation map, with the candidate "
+                     "cells left (cf. Figs. 18, 23)"},
+                    {"estimated_contour.png",
+                     "Contour estimated from the mission data against "
+                     "the true contour (cf. Fig. 27)"}};
   check(mission::writeReport(dir + "report.md", report, &error));
 
-  std::printf("%s: coverage %.3f (%d/%d cells), precision %.3f, first detection %.0f s, "
-              "path %.1f km, nav error %.0f m, %s, %.1f h sim in %.2f s (x%.0f)%s\n",
-              cfg.name.c_str(), m.contour_coverage, m.contour_cells_mapped, m.contour_cells,
-              m.feature_precision, m.time_to_first_detection_s, m.path_length_m / 1000.0,
-              m.nav_error_final_m, m.grounded ? "GROUNDED" : "not grounded", m.sim_time_s / 3600.0,
-              m.wall_time_s, m.real_time_factor, failures > 0 ? " (some outputs failed)" : "");
+  std::printf(
+      "%s: coverage %.3f (%d/%d cells), precision %.3f, first detection %.0f s, "
+      "path %.1f km, nav error %.0f m, %s, %.1f h sim in %.2f s (x%.0f)%s\n",
+      cfg.name.c_str(), m.contour_coverage, m.contour_cells_mapped, m.contour_cells,
+      m.feature_precision, m.time_to_first_detection_s, m.path_length_m / 1000.0,
+      m.nav_error_final_m, m.grounded ? "GROUNDED" : "not grounded", m.sim_time_s / 3600.0,
+      m.wall_time_s, m.real_time_factor, failures > 0 ? " (some outputs failed)" : "");
   return failures > 0 ? 2 : (m.grounded ? 3 : 0);
 }

@@ -80,7 +80,8 @@ Metrics MetricsAccumulator::finish(int behavior_feature_cells, int visited_cells
   m.feature_precision = features > 0 ? static_cast<double>(near) / features : 0.0;
   m.time_on_target = sim_time_s_ > 0.0 ? on_target_s_ / sim_time_s_ : 0.0;
   m.path_length_m = path_m_;
-  m.revisit_ratio = distinct_ > 0 ? static_cast<double>(entries_) / static_cast<double>(distinct_) : 0.0;
+  m.revisit_ratio =
+      distinct_ > 0 ? static_cast<double>(entries_) / static_cast<double>(distinct_) : 0.0;
   m.time_to_first_detection_s = first_detection_s_;
   m.nav_error_final_m = nav_error_final_m_;
   m.nav_error_max_m = nav_error_max_m_;

@@ -181,7 +181,8 @@ bool applyOverride(YAML::Node root, const std::string& dotted, const std::string
       *error = "--set " + dotted + ": '" + parts[i] + "' is not a map";
       return false;
     }
-    if (!next.IsDefined() || next.IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    if (!next.IsDefined() || next.IsNull())
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
     chain.push_back(chain.back()[parts[i]]);
   }
   chain.back()[parts.back()] = parsed;
@@ -374,8 +375,8 @@ MissionLoadResult loadMission(const std::string& path,
     g.number("radius_m", &m.current.gyre_radius_m, 0.0, 1e6);
     g.number("peak_speed_mps", &m.current.gyre_peak_speed_mps, -10.0, 10.0);
     g.checkUnknown({"centre_north_m", "centre_east_m", "radius_m", "peak_speed_mps"});
-    c.checkUnknown({"north_mps", "east_mps", "shear_east_per_north_per_s",
-                    "shear_reference_north_m", "gyre"});
+    c.checkUnknown(
+        {"north_mps", "east_mps", "shear_east_per_north_per_s", "shear_reference_north_m", "gyre"});
   }
 
   // Altimeter.
@@ -392,9 +393,8 @@ MissionLoadResult loadMission(const std::string& path,
     a.number("footprint_rings", &rings, 0.0, 8.0);
     m.altimeter.footprint_rings = static_cast<int>(rings);
     m.altimeter.beam_half_angle_rad = half_angle_deg * kDegToRad;
-    a.checkUnknown({"sample_rate_hz", "beam_half_angle_deg", "noise_sigma_m",
-                    "dropout_probability", "outlier_probability", "max_range_m",
-                    "footprint_rings"});
+    a.checkUnknown({"sample_rate_hz", "beam_half_angle_deg", "noise_sigma_m", "dropout_probability",
+                    "outlier_probability", "max_range_m", "footprint_rings"});
   }
 
   // Outputs.

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "trench_finder/mission/target_contour.h"
 #include "trench_finder/sim/altimeter_model.h"
 #include "trench_finder/sim/charles_basin.h"
 #include "trench_finder/sim/contour.h"
 #include "trench_finder/sim/current_field.h"
 #include "trench_finder/sim/navigation_model.h"
 #include "trench_finder/sim/vehicle_model.h"
-#include "trench_finder/mission/target_contour.h"
 
 namespace trench_finder::mission {
 namespace {
@@ -90,8 +90,8 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
     const core::Time now = core::Time::fromNanoseconds(period.nanoseconds() * k);
     const double t_s = now.seconds();
 
-    truth = sim::propagate(truth, command, current.velocity(truth.pose.position_m),
-                           config_.vehicle, dt_s);
+    truth = sim::propagate(truth, command, current.velocity(truth.pose.position_m), config_.vehicle,
+                           dt_s);
     const core::NavigationSample nav_sample = nav.update(truth, now, dt_s);
     (void)stack_->addNavigation(nav_sample);
     if (altimeter.due(now)) {
@@ -122,10 +122,10 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
     // Events.
     if (tf.transitioned()) {
       const core::StateTransition& tr = tf.lastTransition();
-      rec.events.push_back({t_s, "state",
-                            std::string(core::toString(tr.from)) + " -> " +
-                                core::toString(tr.to) + ": " + tr.reason,
-                            truth.pose.position_m, nav_sample.pose.position_m});
+      rec.events.push_back(
+          {t_s, "state",
+           std::string(core::toString(tr.from)) + " -> " + core::toString(tr.to) + ": " + tr.reason,
+           truth.pose.position_m, nav_sample.pose.position_m});
     }
     const std::string winner = r.winner_name;
     if (winner != last_winner) {
@@ -177,8 +177,8 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
       break;
     }
     if (stack_->missionTimer().expired()) {
-      rec.events.push_back({t_s, "end", "mission timer expired", truth.pose.position_m,
-                            nav_sample.pose.position_m});
+      rec.events.push_back(
+          {t_s, "end", "mission timer expired", truth.pose.position_m, nav_sample.pose.position_m});
       break;
     }
     if (progress && k >= next_progress) {
@@ -189,7 +189,8 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
   if (progress) progress(1.0);
 
   result.metrics = metrics.finish(tf.maps().featureCount(), tf.maps().visitedCount());
-  result.metrics.contour_length_m = lengthInside(result.target_contour, config_.behavior.mission.zone);
+  result.metrics.contour_length_m =
+      lengthInside(result.target_contour, config_.behavior.mission.zone);
   result.zone_coverage = zone_metrics.coverage();
   result.zone_contour_length_m = lengthInside(all_lines, config_.behavior.mission.zone);
   result.metrics.coverage_over_time = rec.coverage_over_time;

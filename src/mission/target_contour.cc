@@ -25,8 +25,8 @@ std::vector<sim::Polyline> selectTarget(const std::vector<sim::Polyline>& lines,
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const sim::Polyline& l = lines[i];
     for (std::size_t k = 0; k < l.size(); ++k) {
-      const double d = k + 1 < l.size() ? segmentDistance(*near_m, l[k], l[k + 1])
-                                        : (*near_m - l[k]).norm();
+      const double d =
+          k + 1 < l.size() ? segmentDistance(*near_m, l[k], l[k + 1]) : (*near_m - l[k]).norm();
       if (d < best_d) {
         best_d = d;
         best = i;
@@ -46,10 +46,14 @@ std::vector<std::uint8_t> targetCells(const std::vector<sim::Polyline>& lines,
     for (std::size_t k = 0; k + 1 < l.size(); ++k) {
       const core::Point2& a = l[k];
       const core::Point2& b = l[k + 1];
-      const int c0 = static_cast<int>(std::floor((std::min(a.x(), b.x()) - half - zone.west_m) / c));
-      const int c1 = static_cast<int>(std::floor((std::max(a.x(), b.x()) + half - zone.west_m) / c));
-      const int r0 = static_cast<int>(std::floor((std::min(a.y(), b.y()) - half - zone.south_m) / c));
-      const int r1 = static_cast<int>(std::floor((std::max(a.y(), b.y()) + half - zone.south_m) / c));
+      const int c0 =
+          static_cast<int>(std::floor((std::min(a.x(), b.x()) - half - zone.west_m) / c));
+      const int c1 =
+          static_cast<int>(std::floor((std::max(a.x(), b.x()) + half - zone.west_m) / c));
+      const int r0 =
+          static_cast<int>(std::floor((std::min(a.y(), b.y()) - half - zone.south_m) / c));
+      const int r1 =
+          static_cast<int>(std::floor((std::max(a.y(), b.y()) + half - zone.south_m) / c));
       for (int row = std::max(r0, 0); row <= std::min(r1, geometry.rows() - 1); ++row) {
         for (int col = std::max(c0, 0); col <= std::min(c1, geometry.cols() - 1); ++col) {
           const core::Cell cell{col, row};

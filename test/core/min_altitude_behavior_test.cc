@@ -57,6 +57,25 @@ TEST(MinAltitudeBehavior, GivenRecoveredAltitudeThenReleasedOnlyAfterHoldTime) {
   EXPECT_FALSE(b.engaged());
 }
 
+TEST(MinAltitudeBehavior, GivenBottomStillShoalingAfterTheTurnThenHeadingTurnsAQuarterMore) {
+  MinAltitudeBehavior b(safety(), MissionConfig{});
+  ASSERT_TRUE(b.tick(board(0.0, 0.8, 0.0)).has_value());  // latched: pi at 0.8 m
+  EXPECT_NEAR(b.tick(board(10.0, 0.6, kPi))->heading_rad, kPi, 1e-12) << "turn not settled";
+  EXPECT_NEAR(b.tick(board(20.0, 0.6, kPi))->heading_rad, wrapAngle(1.5 * kPi), 1e-12);
+  EXPECT_EQ(b.escalationCount(), 1u);
+  // Deeper along the new heading: kept.
+  EXPECT_NEAR(b.tick(board(45.0, 0.9, kPi))->heading_rad, wrapAngle(1.5 * kPi), 1e-12);
+  EXPECT_EQ(b.escalationCount(), 1u);
+}
+
+TEST(MinAltitudeBehavior, GivenNoValidReturnWhileEngagedThenHeadingTurnsAQuarterMore) {
+  MinAltitudeBehavior b(safety(), MissionConfig{});
+  ASSERT_TRUE(b.tick(board(0.0, 0.8, 0.0)).has_value());
+  const auto cmd = b.tick(board(21.0, 0.0, kPi, /*valid=*/false));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_NEAR(cmd->heading_rad, wrapAngle(1.5 * kPi), 1e-12);
+}
+
 TEST(MinAltitudeBehavior, GivenInvalidAltitudeThenNeverTriggers) {
   MinAltitudeBehavior b(safety(), MissionConfig{});
   EXPECT_FALSE(b.tick(board(0.0, 0.2, 0.0, /*valid=*/false)).has_value());

@@ -5,13 +5,21 @@
 // it latches the reciprocal of the heading at the moment of triggering
 // (the vehicle came from deeper water) and holds it until the altitude is
 // back above min_altitude_release_m AND the heading has been held for
-// turn_away_hold_s. Inactive otherwise. Real-time safe.
+// turn_away_hold_s. The latched heading must lead to deeper water: if,
+// kTurnSettleS after latching, the bottom is shallower than at the latch by
+// kShallowerMarginM, or there is no valid return (too shallow to measure),
+// the heading turns a further 90 degrees and is latched again (in a narrow
+// bay the reciprocal can lead into shallower water). Inactive otherwise.
+// Real-time safe.
 #pragma once
 
 #include "trench_finder/core/behavior.h"
 #include "trench_finder/core/config.h"
 
 namespace trench_finder::core {
+
+constexpr double kTurnSettleS = 20.0;      ///< [s] time for a turn before judging it
+constexpr double kShallowerMarginM = 0.1;  ///< [m] shallower than at the latch by this: wrong way
 
 class MinAltitudeBehavior final : public Behavior {
  public:
@@ -23,6 +31,8 @@ class MinAltitudeBehavior final : public Behavior {
 
   [[nodiscard]] bool engaged() const noexcept { return engaged_; }
   [[nodiscard]] std::uint64_t triggerCount() const noexcept { return triggers_; }
+  /// Latched headings given up because the bottom kept getting shallower.
+  [[nodiscard]] std::uint64_t escalationCount() const noexcept { return escalations_; }
 
  private:
   SafetyConfig safety_;
@@ -32,6 +42,9 @@ class MinAltitudeBehavior final : public Behavior {
   double heading_rad_ = 0.0;
   Time engaged_at_;
   std::uint64_t triggers_ = 0;
+  std::uint64_t escalations_ = 0;
+  Time latched_at_;
+  double altitude_at_latch_m_ = 0.0;
 };
 
 }  // namespace trench_finder::core

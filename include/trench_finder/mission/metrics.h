@@ -11,11 +11,13 @@
 namespace trench_finder::mission {
 
 struct Metrics {
-  double contour_coverage = 0.0;   ///< true contour cells in the zone held by the true-position feature map
-  double feature_precision = 0.0;  ///< behavior feature cells within one cell of a true contour cell
-  double time_on_target = 0.0;     ///< fraction of mission time truly within one cell of the contour
-  double path_length_m = 0.0;      ///< true path over ground
-  double revisit_ratio = 0.0;      ///< cell entries / distinct cells entered (1 = no revisits)
+  double contour_coverage =
+      0.0;  ///< true contour cells in the zone held by the true-position feature map
+  double feature_precision =
+      0.0;                      ///< behavior feature cells within one cell of a true contour cell
+  double time_on_target = 0.0;  ///< fraction of mission time truly within one cell of the contour
+  double path_length_m = 0.0;   ///< true path over ground
+  double revisit_ratio = 0.0;   ///< cell entries / distinct cells entered (1 = no revisits)
   double time_to_first_detection_s = -1.0;  ///< -1: never
   double nav_error_final_m = 0.0;
   double nav_error_max_m = 0.0;
@@ -24,11 +26,11 @@ struct Metrics {
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
   // Supporting figures.
-  int contour_cells = 0;           ///< true contour cells inside the zone
+  int contour_cells = 0;  ///< true contour cells inside the zone
   int contour_cells_mapped = 0;
   int feature_cells = 0;
   int visited_cells = 0;
-  double contour_length_m = 0.0;   ///< true target contour inside the zone
+  double contour_length_m = 0.0;  ///< true target contour inside the zone
   std::vector<CoverageAt> coverage_over_time;
 };
 

@@ -29,15 +29,15 @@ namespace trench_finder::mission {
 struct WorldConfig {
   enum class Type { kCharlesBasin, kGrid, kAsc };
   Type type = Type::kCharlesBasin;
-  std::string path;           ///< kGrid: the sidecar .yaml; kAsc: the .asc file (resolved)
+  std::string path;  ///< kGrid: the sidecar .yaml; kAsc: the .asc file (resolved)
   bool lower_left_origin = true;
   bool asc_elevation = false;
 };
 
 struct OutputConfig {
-  double record_interval_s = 1.0;               ///< track.csv row spacing
+  double record_interval_s = 1.0;  ///< track.csv row spacing
   std::vector<double> coverage_times_h{1.0, 2.0, 3.0, 5.0};
-  double target_level_m = 7.0;                  ///< the true contour the metrics judge against
+  double target_level_m = 7.0;  ///< the true contour the metrics judge against
   /// When set, only the contour loop passing nearest this point is the target (a mission
   /// about one feature); otherwise every contour in the zone.
   std::optional<core::Point2> target_near_m;
@@ -46,11 +46,11 @@ struct OutputConfig {
 struct MissionConfig {
   std::string name;
   std::string description;
-  std::string source_path;        ///< the mission file
+  std::string source_path;  ///< the mission file
   WorldConfig world;
   core::TrenchFinderConfig behavior;
-  std::string behavior_source;    ///< the behavior config file used
-  core::Pose2 start;              ///< core frame
+  std::string behavior_source;  ///< the behavior config file used
+  core::Pose2 start;            ///< core frame
   double duration_s = 18000.0;
   std::uint64_t seed = 1;
   sim::VehicleParams vehicle;
@@ -68,6 +68,7 @@ struct MissionLoadResult {
 
 /// `overrides`: ("duration_s", "3600"), ("behavior.overrides.search.mode", "lawnmower"), ...
 [[nodiscard]] MissionLoadResult loadMission(
-    const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides = {});
+    const std::string& path,
+    const std::vector<std::pair<std::string, std::string>>& overrides = {});
 
 }  // namespace trench_finder::mission

@@ -15,16 +15,16 @@ namespace trench_finder::mission {
 /// One row of track.csv, recorded every `record_interval_s` of sim time.
 struct TrackSample {
   double t_s = 0.0;
-  core::Pose2 truth;              ///< true pose (ground truth)
-  core::Pose2 estimate;           ///< navigation estimate (what the behavior saw)
-  double speed_mps = 0.0;         ///< true speed through the water
-  double true_altitude_m = 0.0;   ///< true bottom depth - vehicle depth (NaN over land)
+  core::Pose2 truth;                 ///< true pose (ground truth)
+  core::Pose2 estimate;              ///< navigation estimate (what the behavior saw)
+  double speed_mps = 0.0;            ///< true speed through the water
+  double true_altitude_m = 0.0;      ///< true bottom depth - vehicle depth (NaN over land)
   double measured_altitude_m = 0.0;  ///< last altimeter reading (NaN: none / dropout)
-  double measured_depth_m = 0.0;  ///< filtered bottom depth on the blackboard (NaN: not ready)
-  std::string state;              ///< trench_finder state name
+  double measured_depth_m = 0.0;     ///< filtered bottom depth on the blackboard (NaN: not ready)
+  std::string state;                 ///< trench_finder state name
   bool has_waypoint = false;
   core::Point2 waypoint_m{0.0, 0.0};
-  std::string winner;             ///< winning behavior ("" if none)
+  std::string winner;  ///< winning behavior ("" if none)
 };
 
 /// One row of events.csv.

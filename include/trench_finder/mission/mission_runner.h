@@ -17,8 +17,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "trench_finder/core/behavior_stack.h"
 #include "trench_finder/mission/metrics.h"

@@ -24,7 +24,7 @@ namespace trench_finder::mission {
 
 /// Row-major over `geometry`: 1 = target contour cell.
 [[nodiscard]] std::vector<std::uint8_t> targetCells(const std::vector<sim::Polyline>& lines,
-                                                     const core::GridGeometry& geometry);
+                                                    const core::GridGeometry& geometry);
 
 /// Length [m] of the parts of `lines` inside `zone`.
 [[nodiscard]] double lengthInside(const std::vector<sim::Polyline>& lines, const core::Box2& zone);

@@ -1,0 +1,128 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Closed-loop missions through the whole stack (simulator + core), with the
+// floors of the paper's missions. Each 5 h mission takes ~0.2 s here.
+#include "trench_finder/mission/mission_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace trench_finder::mission {
+namespace {
+
+const std::string kMissions = std::string(TRENCH_FINDER_SOURCE_DIR) + "/config/missions/";
+
+MissionResult runMission(const std::string& name,
+                         const std::vector<std::pair<std::string, std::string>>& overrides = {}) {
+  const MissionLoadResult loaded = loadMission(kMissions + name + ".yaml", overrides);
+  EXPECT_TRUE(loaded.ok()) << (loaded.errors.empty() ? "" : loaded.errors.front());
+  sim::Bathymetry world;
+  std::string error;
+  EXPECT_TRUE(loadWorld(loaded.config.world, &world, &error)) << error;
+  MissionRunner runner(loaded.config, world);
+  return runner.run();
+}
+
+// True-position feature cells within `radius_m` of `centre`.
+int featureCellsNear(const MissionResult& r, const core::GridGeometry& g,
+                     const core::Point2& centre, double radius_m) {
+  int n = 0;
+  for (int i = 0; i < g.cellCount(); ++i) {
+    if (r.true_feature_cells[static_cast<std::size_t>(i)] == 0) continue;
+    if ((g.cellCentre(g.cellOf(i)) - centre).norm() <= radius_m) ++n;
+  }
+  return n;
+}
+
+TEST(MissionRunner, GivenMission1ThenMainTrenchMappedInFiveHours) {
+  const MissionResult r = runMission("mission1");
+  ASSERT_TRUE(r.ok);
+  const Metrics& m = r.metrics;
+  EXPECT_GE(m.contour_coverage, 0.80);
+  EXPECT_GE(m.feature_precision, 0.95);
+  EXPECT_FALSE(m.grounded);
+  EXPECT_GT(m.time_to_first_detection_s, 0.0);
+  EXPECT_LT(m.time_to_first_detection_s, 600.0) << "the start is ~5 m from the contour";
+  EXPECT_GE(m.contour_length_m, 2000.0);
+  EXPECT_LE(m.contour_length_m, 2500.0);
+  EXPECT_NEAR(m.sim_time_s, 18000.0, 0.2);
+  ASSERT_EQ(m.coverage_over_time.size(), 4u);
+  for (std::size_t i = 1; i < m.coverage_over_time.size(); ++i) {
+    EXPECT_GE(m.coverage_over_time[i].contour_coverage,
+              m.coverage_over_time[i - 1].contour_coverage);
+  }
+}
+
+TEST(MissionRunner, GivenSameSeedThenIdenticalRecordAndDifferentSeedDiffers) {
+  const auto a = runMission("mission1", {{"duration_s", "1800"}});
+  const auto b = runMission("mission1", {{"duration_s", "1800"}});
+  const auto c = runMission("mission1", {{"duration_s", "1800"}, {"seed", "2"}});
+  ASSERT_EQ(a.record.track.size(), b.record.track.size());
+  for (std::size_t i = 0; i < a.record.track.size(); ++i) {
+    ASSERT_EQ(a.record.track[i].truth.position_m, b.record.track[i].truth.position_m) << i;
+  }
+  EXPECT_EQ(a.metrics.contour_cells_mapped, b.metrics.contour_cells_mapped);
+  EXPECT_EQ(a.record.detections.size(), b.record.detections.size());
+  EXPECT_NE(a.record.track.back().truth.position_m, c.record.track.back().truth.position_m);
+}
+
+TEST(MissionRunner, GivenMission2ThenSpiralFindsTheNorthEastTrenchAndBothPitsAreMapped) {
+  const MissionResult r = runMission("mission2");
+  ASSERT_TRUE(r.ok);
+  ASSERT_FALSE(r.record.detections.empty());
+  const core::Point2 first = r.record.detections.front().true_m;
+  const core::Point2 pit1(1380.0, 1380.0);
+  const core::Point2 pit2(1570.0, 1295.0);
+  EXPECT_LT(std::min((first - pit1).norm(), (first - pit2).norm()), 200.0)
+      << "the first detection is on the north-east trench";
+  const core::GridGeometry g(core::Box2{200.0, 200.0, 2000.0, 1600.0}, 10.0);
+  EXPECT_GE(featureCellsNear(r, g, pit1, 130.0), 10);
+  EXPECT_GE(featureCellsNear(r, g, pit2, 130.0), 10);
+  EXPECT_FALSE(r.metrics.grounded);
+  EXPECT_GE(r.metrics.feature_precision, 0.95);
+}
+
+TEST(MissionRunner, GivenMission3WithATenthOfTheCurrentThenPaperSizedDriftAndFeatureKept) {
+  const MissionResult r = runMission("mission3_weak_current");
+  ASSERT_TRUE(r.ok);
+  EXPECT_GE(r.metrics.nav_error_final_m, 250.0);
+  EXPECT_LE(r.metrics.nav_error_final_m, 550.0) << "the paper reports ~350 m";
+  EXPECT_GE(r.metrics.contour_coverage, 0.5) << "true-frame coverage";
+  EXPECT_FALSE(r.metrics.grounded);
+}
+
+TEST(MissionRunner, GivenMission3AsPrintedThenDriftIsKilometres) {
+  const MissionResult r = runMission("mission3");
+  ASSERT_TRUE(r.ok);
+  // 0.11 m/s of unsensed current: the estimate is off by about 0.11 m/s * t.
+  const double t = r.metrics.sim_time_s;
+  EXPECT_GT(r.metrics.nav_error_max_m, 0.7 * 0.11 * t);
+}
+
+TEST(MissionRunner, GivenMerimbulaThenRealContourIsFoundAndTrackedWithoutGrounding) {
+  const MissionResult r = runMission("merimbula");
+  ASSERT_TRUE(r.ok);
+  const Metrics& m = r.metrics;
+  EXPECT_FALSE(m.grounded);
+  EXPECT_GE(m.feature_precision, 0.9);
+  EXPECT_NEAR(m.contour_length_m, 3524.0, 50.0);
+  ASSERT_FALSE(m.coverage_over_time.empty());
+  EXPECT_GE(m.coverage_over_time.back().contour_coverage, 0.55);  // measured 0.61 at 10 h
+}
+
+TEST(MissionRunner, GivenMissingGridThenLoadWorldFailsWithThePath) {
+  WorldConfig w;
+  w.type = WorldConfig::Type::kGrid;
+  w.path = "/nonexistent/grid.yaml";
+  sim::Bathymetry b;
+  std::string error;
+  EXPECT_FALSE(loadWorld(w, &b, &error));
+  EXPECT_NE(error.find("/nonexistent/grid.yaml"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace trench_finder::mission
