@@ -146,30 +146,40 @@ class SidecarReader {
   std::string message_;
 };
 
-// Reads the float32 TIFF: CV_32FC1 of rows x cols.
-bool readTiff(const std::string& path, int rows, int cols, std::vector<float>* out,
-              std::string* error) {
-  cv::Mat image;
+// Reads a single-channel image of `type` and rows x cols (the sidecar's size).
+bool readImage(const std::string& path, int rows, int cols, int type, const char* what,
+               cv::Mat* image, std::string* error) {
   try {
-    image = cv::imread(path, cv::IMREAD_UNCHANGED);
+    *image = cv::imread(path, cv::IMREAD_UNCHANGED);
   } catch (const std::exception& e) {
     setError(error, path + ": unreadable image (" + e.what() + ")");
     return false;
   }
-  if (image.empty()) {
+  if (image->empty()) {
     setError(error, path + ": unreadable image (OpenCV could not decode it)");
     return false;
   }
-  if (image.type() != CV_32FC1) {
-    setError(error, path + ": expected a single-band float32 image (CV_32FC1), got OpenCV type " +
-                        std::to_string(image.type()) + " with " + std::to_string(image.channels()) +
-                        " channel(s)");
+  if (image->type() != type) {
+    setError(error, path + ": expected " + what + ", got OpenCV type " +
+                        std::to_string(image->type()) + " with " +
+                        std::to_string(image->channels()) + " channel(s)");
     return false;
   }
-  if (image.rows != rows || image.cols != cols) {
-    setError(error, path + ": wrong size " + std::to_string(image.rows) + " x " +
-                        std::to_string(image.cols) + " (rows x cols), the sidecar says " +
+  if (image->rows != rows || image->cols != cols) {
+    setError(error, path + ": wrong size " + std::to_string(image->rows) + " x " +
+                        std::to_string(image->cols) + " (rows x cols), the sidecar says " +
                         std::to_string(rows) + " x " + std::to_string(cols));
+    return false;
+  }
+  return true;
+}
+
+// Reads the float32 TIFF: CV_32FC1 of rows x cols.
+bool readTiff(const std::string& path, int rows, int cols, std::vector<float>* out,
+              std::string* error) {
+  cv::Mat image;
+  if (!readImage(path, rows, cols, CV_32FC1, "a single-band float32 image (CV_32FC1)", &image,
+                 error)) {
     return false;
   }
   out->assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), kNaNf);
@@ -188,26 +198,8 @@ bool readTiff(const std::string& path, int rows, int cols, std::vector<float>* o
 bool readPng(const std::string& path, int rows, int cols, double scale, double offset, int nodata,
              std::vector<float>* out, std::string* error) {
   cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const std::exception& e) {
-    setError(error, path + ": unreadable image (" + e.what() + ")");
-    return false;
-  }
-  if (image.empty()) {
-    setError(error, path + ": unreadable image (OpenCV could not decode it)");
-    return false;
-  }
-  if (image.type() != CV_16UC1) {
-    setError(error, path + ": expected a single-channel 16-bit image (CV_16UC1), got OpenCV type " +
-                        std::to_string(image.type()) + " with " + std::to_string(image.channels()) +
-                        " channel(s)");
-    return false;
-  }
-  if (image.rows != rows || image.cols != cols) {
-    setError(error, path + ": wrong size " + std::to_string(image.rows) + " x " +
-                        std::to_string(image.cols) + " (rows x cols), the sidecar says " +
-                        std::to_string(rows) + " x " + std::to_string(cols));
+  if (!readImage(path, rows, cols, CV_16UC1, "a single-channel 16-bit image (CV_16UC1)", &image,
+                 error)) {
     return false;
   }
   out->assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), kNaNf);

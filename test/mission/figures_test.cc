@@ -12,33 +12,17 @@
 #include <string>
 #include <vector>
 
+#include "support/scratch_dir.h"
+
 namespace trench_finder::mission {
 namespace {
 
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
-// Scratch folders live under one folder per test process, removed at the end when every
-// test passed (kept for inspection otherwise).
-std::string scratchRoot() { return ::testing::TempDir() + "tf_fig_" + std::to_string(::getpid()); }
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    if (!::testing::UnitTest::GetInstance()->Passed()) return;
-    const std::string cmd = "rm -rf '" + scratchRoot() + "'";
-    EXPECT_EQ(std::system(cmd.c_str()), 0);
-  }
-};
+const std::string kScratchRoot = test::scratchRoot("tf_fig_");
 [[maybe_unused]] ::testing::Environment* const kScratchCleanup =
-    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-std::string scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = scratchRoot() + "/" + info->test_suite_name() + "_" + info->name();
-  const std::string cmd = "mkdir -p '" + dir + "'";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  return dir;
-}
+    ::testing::AddGlobalTestEnvironment(new test::ScratchCleanup(kScratchRoot));
+std::string scratchDir() { return test::scratchDirIn(kScratchRoot); }
 
 // The pixel of image `img` containing world point `w`.
 cv::Vec3b pixelAt(const cv::Mat& img, const FigureLayout& l, const core::Point2& w) {

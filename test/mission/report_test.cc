@@ -12,42 +12,18 @@
 #include <utility>
 #include <vector>
 
+#include "support/scratch_dir.h"
 #include "trench_finder/mission/output_writers.h"
 
 namespace trench_finder::mission {
 namespace {
 
-// Scratch folders live under one folder per test process, removed at the end when every
-// test passed (kept for inspection otherwise).
-std::string scratchRoot() {
-  return ::testing::TempDir() + "tf_report_" + std::to_string(::getpid());
-}
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    if (!::testing::UnitTest::GetInstance()->Passed()) return;
-    const std::string cmd = "rm -rf '" + scratchRoot() + "'";
-    EXPECT_EQ(std::system(cmd.c_str()), 0);
-  }
-};
+const std::string kScratchRoot = test::scratchRoot("tf_report_");
 [[maybe_unused]] ::testing::Environment* const kScratchCleanup =
-    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+    ::testing::AddGlobalTestEnvironment(new test::ScratchCleanup(kScratchRoot));
+std::string scratchDir() { return test::scratchDirIn(kScratchRoot); }
 
-std::string scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = scratchRoot() + "/" + info->test_suite_name() + "_" + info->name();
-  const std::string cmd = "mkdir -p '" + dir + "'";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  return dir;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using test::readFile;
 
 bool has(const std::string& text, const std::string& needle) {
   return text.find(needle) != std::string::npos;
