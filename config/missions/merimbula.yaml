@@ -16,6 +16,11 @@ behavior:
       zone: {west_m: 0.0, south_m: 0.0, east_m: 2000.0, north_m: 1600.0}
       search_origin: {north_m: 800, east_m: 650}
       vehicle_depth_m: 1.0
+    # The paper's cost function, eq. (1) (alpha 1/m, beta 10/rad), instead of Table I's LOOKUP:
+    # on this basin LOOKUP strands candidates and sends the vehicle into the shallow entrance
+    # channel (5 seeds: 0.34 at 5 h, 0.64 at 10 h, 1 grounding); COST gives 0.41 / 0.80, none.
+    planner:
+      method: cost
 start: {north_m: 800, east_m: 650, compass_heading_deg: 90}
 duration_s: 36000          # 10 h
 seed: 1

@@ -110,8 +110,9 @@ TEST(MissionRunner, GivenMerimbulaThenRealContourIsFoundAndTrackedWithoutGroundi
   EXPECT_FALSE(m.grounded);
   EXPECT_GE(m.feature_precision, 0.9);
   EXPECT_NEAR(m.contour_length_m, 3524.0, 50.0);
-  ASSERT_FALSE(m.coverage_over_time.empty());
-  EXPECT_GE(m.coverage_over_time.back().contour_coverage, 0.55);  // measured 0.61 at 10 h
+  ASSERT_EQ(m.coverage_over_time.size(), 6u);  // 1, 2, 3, 5, 8, 10 h
+  EXPECT_GE(m.coverage_over_time[3].contour_coverage, 0.35) << "at 5 h (measured 0.40)";
+  EXPECT_GE(m.coverage_over_time.back().contour_coverage, 0.72) << "at 10 h (measured 0.80)";
 }
 
 TEST(MissionRunner, GivenMissingGridThenLoadWorldFailsWithThePath) {
