@@ -33,20 +33,22 @@ class Section {
 
   [[nodiscard]] bool present() const { return valid_ && node_ && !node_.IsNull(); }
 
-  /// Call after reading every allowed key: reports the others.
-  void checkUnknown(const std::set<std::string>& allowed) {
+  /// Call after reading the section: every key that no reader asked for is
+  /// reported as unknown (the readers below record the keys they accept).
+  void checkUnknown() const {
     if (!present()) return;
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>("");
-      if (allowed.count(key) == 0) {
+      if (known_.count(key) == 0) {
         std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        for (const auto& a : known_) list += (list.empty() ? "" : ", ") + a;
         error(kv.first, key, "unknown key (allowed: " + list + ")");
       }
     }
   }
 
   void number(const std::string& key, double* out, double min, double max) {
+    known_.insert(key);
     if (!present() || !node_[key]) return;
     const YAML::Node v = node_[key];
     double value = 0.0;
@@ -64,6 +66,7 @@ class Section {
   }
 
   void integer(const std::string& key, std::uint64_t* out) {
+    known_.insert(key);
     if (!present() || !node_[key]) return;
     const YAML::Node v = node_[key];
     std::uint64_t value = 0;
@@ -75,6 +78,7 @@ class Section {
   }
 
   void boolean(const std::string& key, bool* out) {
+    known_.insert(key);
     if (!present() || !node_[key]) return;
     const YAML::Node v = node_[key];
     bool value = false;
@@ -86,6 +90,7 @@ class Section {
   }
 
   void string(const std::string& key, std::string* out) {
+    known_.insert(key);
     if (!present() || !node_[key]) return;
     const YAML::Node v = node_[key];
     if (!v.IsScalar()) {
@@ -96,9 +101,11 @@ class Section {
   }
 
   [[nodiscard]] Section child(const std::string& key) const {
+    known_.insert(key);
     return Section(present() ? node_[key] : YAML::Node(), dotted(key), file_, errors_);
   }
   [[nodiscard]] YAML::Node node(const std::string& key) const {
+    known_.insert(key);
     return present() ? node_[key] : YAML::Node();
   }
   [[nodiscard]] const YAML::Node& self() const { return node_; }
@@ -121,6 +128,7 @@ class Section {
   std::string file_;
   std::vector<std::string>* errors_;
   bool valid_ = true;
+  mutable std::set<std::string> known_;  // keys some reader accepted
 };
 
 // Resolves a path written in a mission file: absolute; else relative to the
@@ -200,7 +208,7 @@ void readPoseNE(Section s, core::Pose2* pose) {
   s.number("north_m", &north, -1e7, 1e7);
   s.number("east_m", &east, -1e7, 1e7);
   s.number("compass_heading_deg", &compass_deg, -360.0, 360.0);
-  s.checkUnknown({"north_m", "east_m", "compass_heading_deg"});
+  s.checkUnknown();
   pose->position_m = core::fromNorthEast(north, east);
   pose->heading_rad = core::yawFromCompass(compass_deg * kDegToRad);
 }
@@ -256,7 +264,7 @@ MissionLoadResult loadMission(const std::string& path,
     w.string("path", &file);
     w.string("origin", &origin);
     w.boolean("elevation", &m.world.asc_elevation);
-    w.checkUnknown({"type", "path", "origin", "elevation"});
+    w.checkUnknown();
     if (type == "charles_basin") {
       m.world.type = WorldConfig::Type::kCharlesBasin;
     } else if (type == "grid" || type == "asc") {
@@ -282,7 +290,8 @@ MissionLoadResult loadMission(const std::string& path,
     Section b = top.child("behavior");
     std::string config_file = "config/trench_finder.yaml";
     b.string("config", &config_file);
-    b.checkUnknown({"config", "overrides"});
+    const YAML::Node over = b.node("overrides");
+    b.checkUnknown();
     m.behavior_source = resolvePath(config_file, path);
     YAML::Node behavior_root;
     try {
@@ -292,7 +301,6 @@ MissionLoadResult loadMission(const std::string& path,
     }
     if (behavior_root.IsDefined()) {
       if (behavior_root.IsNull()) behavior_root = YAML::Node(YAML::NodeType::Map);
-      const YAML::Node over = b.node("overrides");
       if (over && !over.IsNull()) {
         if (!over.IsMap()) {
           b.error(over, "overrides", "must be a map");
@@ -321,8 +329,7 @@ MissionLoadResult loadMission(const std::string& path,
     v.number("yaw_time_constant_s", &m.vehicle.yaw_time_constant_s, 0.01, 600.0);
     v.number("heading_gain_per_s", &m.vehicle.heading_gain_per_s, 0.01, 100.0);
     v.number("depth_rate_mps", &m.vehicle.depth_rate_mps, 0.0, 10.0);
-    v.checkUnknown({"min_speed_mps", "max_speed_mps", "turning_radius_m", "speed_time_constant_s",
-                    "yaw_time_constant_s", "heading_gain_per_s", "depth_rate_mps"});
+    v.checkUnknown();
     if (m.vehicle.min_speed_mps > m.vehicle.max_speed_mps) {
       v.error(v.node("min_speed_mps"), "min_speed_mps", "is above max_speed_mps");
     }
@@ -350,10 +357,8 @@ MissionLoadResult loadMission(const std::string& path,
     f.number("outlier_probability", &m.navigation.fix_outlier_probability, 0.0, 1.0);
     f.number("outlier_scale_m", &m.navigation.fix_outlier_scale_m, 0.0, 1e5);
     f.number("gate_m", &m.navigation.fix_gate_m, 0.0, 1e5);
-    f.checkUnknown({"enabled", "interval_s", "noise_m", "miss_probability", "outlier_probability",
-                    "outlier_scale_m", "gate_m"});
-    n.checkUnknown({"heading_bias_deg", "heading_noise_deg", "speed_bias_mps", "speed_noise_mps",
-                    "depth_noise_m", "fixes"});
+    f.checkUnknown();
+    n.checkUnknown();
   }
 
   // Currents (unsensed).
@@ -374,9 +379,8 @@ MissionLoadResult loadMission(const std::string& path,
     m.current.gyre_centre_m = core::fromNorthEast(gn, ge);
     g.number("radius_m", &m.current.gyre_radius_m, 0.0, 1e6);
     g.number("peak_speed_mps", &m.current.gyre_peak_speed_mps, -10.0, 10.0);
-    g.checkUnknown({"centre_north_m", "centre_east_m", "radius_m", "peak_speed_mps"});
-    c.checkUnknown(
-        {"north_mps", "east_mps", "shear_east_per_north_per_s", "shear_reference_north_m", "gyre"});
+    g.checkUnknown();
+    c.checkUnknown();
   }
 
   // Altimeter.
@@ -393,8 +397,7 @@ MissionLoadResult loadMission(const std::string& path,
     a.number("footprint_rings", &rings, 0.0, 8.0);
     m.altimeter.footprint_rings = static_cast<int>(rings);
     m.altimeter.beam_half_angle_rad = half_angle_deg * kDegToRad;
-    a.checkUnknown({"sample_rate_hz", "beam_half_angle_deg", "noise_sigma_m", "dropout_probability",
-                    "outlier_probability", "max_range_m", "footprint_rings"});
+    a.checkUnknown();
   }
 
   // Outputs.
@@ -424,15 +427,14 @@ MissionLoadResult loadMission(const std::string& path,
       readPoseNE(near, &p);
       m.output.target_near_m = p.position_m;
     }
-    o.checkUnknown({"record_interval_s", "coverage_times_h", "target_level_m", "target_near"});
+    o.checkUnknown();
   }
   // The behavior's detection threshold is the target by default.
   if (!top.node("output") || !top.child("output").node("target_level_m")) {
     m.output.target_level_m = m.behavior.detection.threshold;
   }
 
-  top.checkUnknown({"name", "description", "duration_s", "seed", "world", "behavior", "start",
-                    "vehicle", "navigation", "current", "altimeter", "output"});
+  top.checkUnknown();
   return result;
 }
 
