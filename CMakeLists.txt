@@ -47,19 +47,27 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # catkin is optional: without it (or with CORE_ONLY) this is a plain CMake project.
 set(TF_WITH_CATKIN OFF)
-if(TRENCH_FINDER_BUILD_ROS)
-  find_package(catkin QUIET)
-  if(catkin_FOUND)
-    set(TF_WITH_CATKIN ON)
-  else()
-    message(STATUS "trench_finder: catkin not found, building without the ROS layer")
-  endif()
+# The ROS layer builds inside a catkin workspace (scripts/build_ros.sh makes one under
+# build/ros_ws); a plain `cmake -S . -B build` is the ROS-free library, simulator and runner.
+if(TRENCH_FINDER_BUILD_ROS AND DEFINED CATKIN_DEVEL_PREFIX)
+  set(TF_WITH_CATKIN ON)
+elseif(TRENCH_FINDER_BUILD_ROS)
+  message(STATUS "trench_finder: not in a catkin workspace, building without the ROS layer")
 endif()
 
+set(TF_ROS_COMPONENTS roscpp rospy std_msgs geometry_msgs sensor_msgs nav_msgs
+    visualization_msgs rosgraph_msgs tf2_ros)
 if(TF_WITH_CATKIN)
+  find_package(catkin REQUIRED COMPONENTS ${TF_ROS_COMPONENTS} message_generation)
+  # msg/ holds the service too (the package layout has no srv/ folder).
+  add_message_files(DIRECTORY msg FILES
+    BehaviorCommand.msg BehaviorState.msg FeatureDetection.msg SensedDepth.msg SimStatus.msg)
+  add_service_files(DIRECTORY msg FILES GetBehaviorMaps.srv)
+  generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
   catkin_package(
     INCLUDE_DIRS include
     LIBRARIES trench_finder_core trench_finder_config
+    CATKIN_DEPENDS message_runtime ${TF_ROS_COMPONENTS}
     DEPENDS EIGEN3)
 endif()
 
@@ -140,7 +148,11 @@ endif()
 # ---------------------------------------------------------------------------
 # Tests: one gtest executable per test file, test/ mirrors src/.
 # ---------------------------------------------------------------------------
-if(TRENCH_FINDER_BUILD_TESTS)
+set(TF_ROS_TESTING OFF)
+if(TF_WITH_CATKIN AND CATKIN_ENABLE_TESTING)
+  set(TF_ROS_TESTING ON)
+endif()
+if(TRENCH_FINDER_BUILD_TESTS OR TF_ROS_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   enable_testing()
@@ -158,8 +170,12 @@ if(TRENCH_FINDER_BUILD_TESTS)
   # Every test/<dir>/*_test.cc becomes <dir>_<name>, linked with the given libraries.
   # OPENCV: the tests also use OpenCV and yaml-cpp directly.
   function(tf_add_gtest_dir dir)
-    cmake_parse_arguments(ARG "OPENCV" "" "LIBS" ${ARGN})
-    file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${dir}/*_test.cc)
+    cmake_parse_arguments(ARG "OPENCV" "" "LIBS;FILES" ${ARGN})
+    if(ARG_FILES)
+      list(TRANSFORM ARG_FILES PREPEND ${PROJECT_SOURCE_DIR}/test/${dir}/ OUTPUT_VARIABLE sources)
+    else()
+      file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${dir}/*_test.cc)
+    endif()
     foreach(src ${sources})
       get_filename_component(n ${src} NAME_WE)
       tf_add_gtest(${dir}_${n} ${src} ${ARG_LIBS})
@@ -170,6 +186,8 @@ if(TRENCH_FINDER_BUILD_TESTS)
     endforeach()
   endfunction()
 
+endif()
+if(TRENCH_FINDER_BUILD_TESTS)
   tf_add_gtest_dir(core LIBS trench_finder_core)
   if(NOT TRENCH_FINDER_CORE_ONLY)
     tf_add_gtest_dir(config LIBS trench_finder_config)
@@ -177,6 +195,54 @@ if(TRENCH_FINDER_BUILD_TESTS)
     if(TARGET trench_finder_mission)
       tf_add_gtest_dir(mission OPENCV LIBS trench_finder_mission)
     endif()
+    # The ROS edge's ROS-free parts (the node's input gate).
+    tf_add_gtest_dir(ros LIBS trench_finder_core FILES input_gate_test.cc)
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------
+# ROS 1 layer (catkin workspace only): the behavior node and the simulator node.
+# ---------------------------------------------------------------------------
+if(TF_WITH_CATKIN AND TARGET trench_finder_mission)
+  file(GLOB TF_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cc)
+  add_library(trench_finder_ros ${TF_ROS_SOURCES})
+  target_include_directories(trench_finder_ros PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> ${catkin_INCLUDE_DIRS})
+  target_include_directories(trench_finder_ros SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
+  target_link_libraries(trench_finder_ros PUBLIC trench_finder_mission ${catkin_LIBRARIES} yaml-cpp)
+  target_compile_options(trench_finder_ros PRIVATE ${TF_WARNINGS})
+  add_dependencies(trench_finder_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+  # Executables trench_finder_behavior and trench_finder_sim (the targets carry a _node
+  # suffix: the simulator library is already the target trench_finder_sim).
+  foreach(node behavior sim)
+    add_executable(trench_finder_${node}_node nodes/${node}_node_main.cc)
+    set_target_properties(trench_finder_${node}_node PROPERTIES OUTPUT_NAME trench_finder_${node})
+    target_link_libraries(trench_finder_${node}_node PRIVATE trench_finder_ros)
+    target_compile_options(trench_finder_${node}_node PRIVATE ${TF_WARNINGS})
+  endforeach()
+  install(TARGETS trench_finder_ros trench_finder_behavior_node trench_finder_sim_node
+    trench_finder_mission_runner
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  file(GLOB TF_PY_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*.py)
+  if(TF_PY_SCRIPTS)
+    catkin_install_python(PROGRAMS ${TF_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  endif()
+  if(TF_ROS_TESTING)
+    file(GLOB TF_ROS_GTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*_test.cc)
+    foreach(src ${TF_ROS_GTESTS})
+      get_filename_component(n ${src} NAME_WE)
+      if(NOT n STREQUAL "input_gate_test")
+        tf_add_gtest(ros_${n} ${src} trench_finder_ros)
+      endif()
+    endforeach()
+    find_package(rostest REQUIRED)
+    file(GLOB TF_ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
+    foreach(t ${TF_ROSTESTS})
+      file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})
+      add_rostest(${rel})
+    endforeach()
   endif()
 endif()
 

@@ -11,12 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "trench_finder/mission/figures.h"
 #include "trench_finder/mission/mission_config.h"
+#include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_runner.h"
-#include "trench_finder/mission/output_writers.h"
-#include "trench_finder/mission/report.h"
-#include "trench_finder/sim/contour.h"
 
 namespace {
 
@@ -128,109 +125,13 @@ int main(int argc, char** argv) {
       bar ? runner.run(progress) : runner.run(std::function<void(double)>());
   if (!result.ok) return fail(result.error);
   const mission::Metrics& m = result.metrics;
-  const core::TrenchFinderBehavior& tf = runner.stack().trenchFinder();
-  const core::Box2& zone = cfg.behavior.mission.zone;
-  const double level = cfg.output.target_level_m;
-
-  // Outputs. Every writer reports its own error; one failure does not stop the others,
-  // so that as much mission data as possible is kept.
-  int failures = 0;
-  auto check = [&](bool ok) {
-    if (!ok) {
-      std::fprintf(stderr, "trench_finder_mission_runner: %s\n", error.c_str());
-      ++failures;
-    }
-  };
-  const std::string dir = out + "/";
-  check(mission::writeTrackCsv(dir + "track.csv", result.record, &error));
-  check(mission::writeEventsCsv(dir + "events.csv", result.record, &error));
-  check(mission::writeMapCsv(dir + "feature_map.csv", tf.maps(), mission::MapLayer::kFeatures,
-                             &error));
-  check(mission::writeMapCsv(dir + "visitation_map.csv", tf.maps(), mission::MapLayer::kVisits,
-                             &error));
-
-  const std::vector<sim::Polyline> true_contour = sim::contourLines(world, level);
-  const std::vector<sim::Polyline> estimated =
-      mission::estimatedContour(result.record, tf.geometry(), level);
-  mission::GeoJsonOptions geo;
-  geo.properties.push_back(mission::JsonField::ofString("name", cfg.name + " estimated contour"));
-  geo.properties.push_back(mission::JsonField::ofNumber("level_m", level));
-  geo.properties.push_back(mission::JsonField::ofString(
-      "source", "measured depths at the navigation estimate (the paper's Fig. 27)"));
-  if (world.nativeOffset_m().norm() > 0.0) geo.native_offset_m = -world.nativeOffset_m();
-  check(mission::writeGeoJson(dir + "estimated_contour.geojson", estimated, geo, &error));
-
-  std::vector<int> candidates;
-  for (int i = 0; i < tf.candidates().size(); ++i) candidates.push_back(tf.candidates().indexAt(i));
-
-  mission::TrackFigureOptions track_options;
-  track_options.title = cfg.name + ": vehicle path over the bathymetry";
-  track_options.target_level_m = level;
-  check(mission::drawTrackFigure(dir + "track.png", world, zone, true_contour, result.record,
-                                 track_options, &error));
-  check(mission::drawMapFigure(dir + "feature_map.png", tf.maps(), mission::MapFigureKind::kFeature,
-                               zone, cfg.name + ": feature map", candidates, &error));
-  check(mission::drawMapFigure(dir + "visitation_map.png", tf.maps(),
-                               mission::MapFigureKind::kVisitation, zone,
-                               cfg.name + ": visitation map", candidates, &error));
-  check(mission::drawMapFigure(dir + "overlay_map.png", tf.maps(), mission::MapFigureKind::kOverlay,
-                               zone, cfg.name + ": feature map over the visitation map", candidates,
-                               &error));
-  check(mission::drawContourFigure(dir + "estimated_contour.png", estimated, true_contour, zone,
-                                   cfg.name + ": contour estimated from the mission data", &error));
-
-  mission::JsonFields extra;
-  extra.push_back(mission::JsonField::ofString("mission", cfg.name));
-  extra.push_back(mission::JsonField::ofString("world", world.name()));
-  extra.push_back(mission::JsonField::ofInteger("seed", static_cast<std::int64_t>(cfg.seed)));
-  extra.push_back(mission::JsonField::ofString("final_state", core::toString(tf.state())));
-  extra.push_back(mission::JsonField::ofNumber("contour_coverage_zone", result.zone_coverage));
-  extra.push_back(
-      mission::JsonField::ofNumber("contour_length_zone_m", result.zone_contour_length_m));
-  extra.push_back(mission::JsonField::ofString(
-      "target", cfg.output.target_near_m ? "the contour loop nearest output.target_near"
-                                         : "every contour in the zone"));
-  extra.push_back(mission::JsonField::ofInteger("candidates_left",
-                                                static_cast<std::int64_t>(tf.candidates().size())));
-  extra.push_back(mission::JsonField::ofInteger(
-      "abandoned_candidates", static_cast<std::int64_t>(tf.status().abandoned_candidates)));
-  check(mission::writeMetricsJson(dir + "metrics.json", m, extra, &error));
-
-  mission::ReportInput report;
-  report.mission_name = cfg.name;
-  report.description = cfg.description;
-  report.mission_file = cfg.source_path;
-  report.world = world.name();
-  report.seed = cfg.seed;
-  report.duration_s = cfg.duration_s;
-  report.metrics = m;
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "Target: %s (%.0f m of contour inside the zone). Coverage of every %.1f m contour "
-                "in the zone: %.3f (%.0f m).",
-                cfg.output.target_near_m ? "the contour loop nearest output.target_near"
-                                         : "every contour in the zone",
-                m.contour_length_m, level, result.zone_coverage, result.zone_contour_length_m);
-  report.extra_lines.emplace_back(line);
-  report.figures = {{"track.png",
-                     "True (solid) and estimated (dashed) path over the bathymetry, "
-                     "true target contour in red (cf. Figs. 14, 19, 25, 26)"},
-                    {"feature_map.png", "Feature map (cf. Figs. 16, 21)"},
-                    {"visitation_map.png", "Visitation map (cf. Figs. 17, 22)"},
-                    {"overlay_map.png",
-                     "Feature map over the visitation map, with the candidate "
-                     "cells left (cf. Figs. 18, 23)"},
-                    {"estimated_contour.png",
-                     "Contour estimated from the mission data against "
-                     "the true contour (cf. Fig. 27)"}};
-  check(mission::writeReport(dir + "report.md", report, &error));
-
-  std::printf(
-      "%s: coverage %.3f (%d/%d cells), precision %.3f, first detection %.0f s, "
-      "path %.1f km, nav error %.0f m, %s, %.1f h sim in %.2f s (x%.0f)%s\n",
-      cfg.name.c_str(), m.contour_coverage, m.contour_cells_mapped, m.contour_cells,
-      m.feature_precision, m.time_to_first_detection_s, m.path_length_m / 1000.0,
-      m.nav_error_final_m, m.grounded ? "GROUNDED" : "not grounded", m.sim_time_s / 3600.0,
-      m.wall_time_s, m.real_time_factor, failures > 0 ? " (some outputs failed)" : "");
+  std::vector<std::string> errors;
+  const int failures =
+      mission::writeMissionOutputs(out, cfg, world, result, mission::productsOf(runner.stack()),
+                                   &errors);
+  for (const std::string& e : errors) {
+    std::fprintf(stderr, "trench_finder_mission_runner: %s\n", e.c_str());
+  }
+  std::printf("%s\n", mission::summaryLine(cfg, m, failures > 0).c_str());
   return failures > 0 ? 2 : (m.grounded ? 3 : 0);
 }

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages trench_finder needs, when they are missing.
-# Usage: scripts/install_deps.sh [core|all]   (default: all but ROS)
+# Usage: scripts/install_deps.sh [core|all|ros]
+#   core: compiler, CMake, Eigen (the firmware build of the core)
+#   all:  + yaml-cpp, GoogleTest, Google Benchmark, OpenCV (default; everything but ROS)
+#   ros:  + Debian's ROS 1 packages for the catkin workspace, the nodes and rostest
 set -euo pipefail
 
 set_name=${1:-all}
@@ -8,6 +11,14 @@ pkgs=(build-essential cmake libeigen3-dev)
 if [ "$set_name" != core ]; then
   pkgs+=(libyaml-cpp-dev libgtest-dev libbenchmark-dev libopencv-core-dev libopencv-imgproc-dev
     libopencv-imgcodecs-dev)
+fi
+if [ "$set_name" = ros ]; then
+  pkgs+=(catkin ros-message-generation ros-message-runtime libroscpp-dev python3-rospy
+    libstd-msgs-dev ros-std-msgs python3-std-msgs libgeometry-msgs-dev ros-geometry-msgs
+    python3-geometry-msgs libsensor-msgs-dev ros-sensor-msgs python3-sensor-msgs
+    libnav-msgs-dev ros-nav-msgs python3-nav-msgs libvisualization-msgs-dev ros-visualization-msgs
+    python3-visualization-msgs libros-rosgraph-msgs-dev libtf2-ros-dev python3-tf2-ros
+    librostest-dev python3-rostest rosbash python3-rostopic python3-rosnode python3-rospkg)
 fi
 
 missing=()

@@ -80,6 +80,10 @@ bool AltimeterModel::due(core::Time now) noexcept {
   return true;
 }
 
+double AltimeterModel::asReported(double range_m) noexcept {
+  return static_cast<double>(static_cast<float>(range_m));
+}
+
 core::AltimeterSample AltimeterModel::measure(const Bathymetry& bottom, const VehicleState& truth,
                                               core::Time now) noexcept {
   ++counters_.samples;
@@ -106,10 +110,10 @@ core::AltimeterSample AltimeterModel::measure(const Bathymetry& bottom, const Ve
   }
   if (rng_.bernoulli(p_.outlier_probability)) {
     ++counters_.outliers;
-    sample.altitude_m = rng_.uniform(0.0, p_.max_range_m);
+    sample.altitude_m = asReported(rng_.uniform(0.0, p_.max_range_m));
     return sample;
   }
-  sample.altitude_m = range + rng_.gaussian(p_.noise_sigma_m);
+  sample.altitude_m = asReported(range + rng_.gaussian(p_.noise_sigma_m));
   return sample;
 }
 

@@ -4,6 +4,8 @@
 // compass headings meet the core's ENU frame (see geometry.h).
 #pragma once
 
+#include <cmath>
+
 #include "trench_finder/core/geometry.h"
 
 namespace trench_finder::core {
@@ -23,6 +25,32 @@ inline double yawFromCompass(double compass_rad) noexcept {
 inline double compassFromYaw(double yaw_rad) noexcept {
   double c = wrapAngle(kPi / 2.0 - yaw_rad);
   return c < 0.0 ? c + kTwoPi : c;
+}
+
+/// A heading about the vertical axis as a unit quaternion (w, z); x = y = 0.
+/// The ROS edge writes orientations this way (geometry_msgs/Quaternion, REP 103).
+struct YawQuaternion {
+  double w = 1.0;
+  double z = 0.0;
+};
+
+/// ENU yaw [rad] as a quaternion about +z: (cos(yaw/2), sin(yaw/2)).
+inline YawQuaternion quaternionFromYaw(double yaw_rad) noexcept {
+  return {std::cos(0.5 * yaw_rad), std::sin(0.5 * yaw_rad)};
+}
+
+/// The ENU yaw [rad, (-pi, pi]] of a rotation given as a full quaternion (x, y, z, w): the
+/// heading of the body x axis projected on the horizontal plane (roll and pitch ignored).
+inline double yawFromQuaternion(double x, double y, double z, double w) noexcept {
+  return wrapAngle(std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)));
+}
+
+/// A yaw as the navigation system reports it, through its quaternion: what a behavior fed
+/// from nav_msgs/Odometry sees. The headless simulator applies it too, so that a ROS run and
+/// a headless run give the behavior bit-identical headings.
+inline double yawThroughQuaternion(double yaw_rad) noexcept {
+  const YawQuaternion q = quaternionFromYaw(yaw_rad);
+  return yawFromQuaternion(0.0, 0.0, q.z, q.w);
 }
 
 }  // namespace trench_finder::core

@@ -7,11 +7,13 @@
 // record, bit for bit (wall time aside).
 //
 // The loop, each period dt (the arbiter's, 0.1 s by default):
-//   truth <- propagate(truth, command, current(truth), dt)
-//   navigation sample (dead reckoning / fixes) -> stack
-//   altimeter sample when due -> stack
+//   step <- plant.step(command)            (mission_plant.h: truth, navigation, altimeter)
+//   stack.addNavigation(behaviorView(step.nav)); stack.addAltimeter(...) when due
 //   command <- stack.tick(t)
-//   record, check grounding, stop at the mission time or when the timer fires.
+//   recorder.record(step, what the stack reported)   (mission_recorder.h)
+//   stop at the mission time, when the timer fires, or when grounded.
+// The ROS simulator node runs the same plant and recorder, with the behavior
+// node in between, and gives the same result in lockstep mode.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +26,7 @@
 #include "trench_finder/mission/metrics.h"
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_record.h"
+#include "trench_finder/mission/mission_recorder.h"
 #include "trench_finder/sim/bathymetry.h"
 #include "trench_finder/sim/contour.h"
 
@@ -31,19 +34,6 @@ namespace trench_finder::mission {
 
 /// Loads the world a mission names. False with `*error` on failure.
 [[nodiscard]] bool loadWorld(const WorldConfig& world, sim::Bathymetry* out, std::string* error);
-
-struct MissionResult {
-  MissionRecord record;
-  Metrics metrics;
-  std::vector<std::uint8_t> true_contour_cells;  ///< over the behavior's map grid
-  std::vector<std::uint8_t> true_feature_cells;  ///< detections placed at the true positions
-  std::vector<sim::Polyline> target_contour;     ///< the true contour judged (output.target_near)
-  double zone_coverage = 0.0;                    ///< coverage of every contour in the zone
-  double zone_contour_length_m = 0.0;
-  std::vector<CoverageAt> zone_coverage_over_time;
-  bool ok = false;
-  std::string error;
-};
 
 class MissionRunner {
  public:

@@ -22,6 +22,9 @@
 //   Then: with dropout_probability     -> valid = false, counters.dropouts;
 //   else with outlier_probability      -> uniform(0, max_range_m), counters.outliers;
 //   else                               -> range + N(0, noise_sigma_m).
+//   A valid range is reported in single precision (asReported()), as altimeter
+//   telegrams and sensor_msgs/Range carry it, so that the ROS simulator node and
+//   the headless runner feed the behavior identical numbers.
 // counters.samples counts every measure() call; the three "no return"
 // counters are disjoint, so invalid samples = dropouts + out_of_range + no_bottom.
 // footprint_rings is clamped to [0, kMaxFootprintRings].
@@ -68,6 +71,8 @@ class AltimeterModel {
   /// drift; when a call is late the sample times it skipped are dropped, never
   /// bunched). A sample_rate_hz <= 1e-9 or non-finite is never due.
   [[nodiscard]] bool due(core::Time now) noexcept;
+  /// A range as the sensor reports it: rounded to the nearest float32.
+  [[nodiscard]] static double asReported(double range_m) noexcept;
   /// Measures from the TRUE state over the TRUE bottom.
   core::AltimeterSample measure(const Bathymetry& bottom, const VehicleState& truth,
                                 core::Time now) noexcept;

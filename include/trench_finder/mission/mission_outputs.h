@@ -1,0 +1,45 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Every output of a mission, written into one folder: track.csv, events.csv,
+// feature_map.csv, visitation_map.csv, estimated_contour.geojson, track.png,
+// feature_map.png, visitation_map.png, overlay_map.png,
+// estimated_contour.png, metrics.json and report.md. The headless runner and
+// the ROS simulator node both call writeMissionOutputs(), so a mission gives
+// the same files whichever way it ran.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "trench_finder/core/behavior_stack.h"
+#include "trench_finder/core/grid_map.h"
+#include "trench_finder/mission/mission_config.h"
+#include "trench_finder/mission/mission_recorder.h"
+#include "trench_finder/sim/bathymetry.h"
+
+namespace trench_finder::mission {
+
+/// What the behavior holds at the end of a mission.
+struct BehaviorProducts {
+  core::FeatureMaps maps;        ///< feature and visitation maps (with visit counts)
+  std::vector<int> candidates;   ///< candidate cells left (GridGeometry::index), in list order
+  std::string final_state;       ///< trench_finder state name
+  std::int64_t abandoned_candidates = 0;
+};
+
+/// The products of an in-process stack.
+[[nodiscard]] BehaviorProducts productsOf(const core::BehaviorStack& stack);
+
+/// Writes every output into `dir` (created if missing). Each writer reports its own
+/// error into `*errors` and one failure does not stop the others, so that as much
+/// mission data as possible is kept. Returns the number of failures.
+int writeMissionOutputs(const std::string& dir, const MissionConfig& config,
+                        const sim::Bathymetry& world, const MissionResult& result,
+                        const BehaviorProducts& behavior, std::vector<std::string>* errors);
+
+/// The one-line summary printed at the end of a mission.
+[[nodiscard]] std::string summaryLine(const MissionConfig& config, const Metrics& metrics,
+                                      bool some_outputs_failed);
+
+}  // namespace trench_finder::mission

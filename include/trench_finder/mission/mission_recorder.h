@@ -1,0 +1,102 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// Records a mission step by step, for the outputs and the metrics
+// (docs/METRICS.md): the track, the events, the detections placed where the
+// vehicle truly was, the depth samples, coverage over time. It needs the
+// plant's step (truth and what the behavior saw) and a BehaviorTick (what the
+// behavior reported for that step), so the same recorder serves the headless
+// runner (the stack in-process) and the ROS simulator node (the behavior's
+// messages).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "trench_finder/core/arbiter.h"
+#include "trench_finder/core/behavior_stack.h"
+#include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/grid_geometry.h"
+#include "trench_finder/mission/metrics.h"
+#include "trench_finder/mission/mission_config.h"
+#include "trench_finder/mission/mission_plant.h"
+#include "trench_finder/mission/mission_record.h"
+#include "trench_finder/sim/bathymetry.h"
+#include "trench_finder/sim/contour.h"
+
+namespace trench_finder::mission {
+
+/// What the behavior reported for one control step.
+struct BehaviorTick {
+  std::string state;  ///< trench_finder state name
+  bool has_waypoint = false;
+  core::Point2 waypoint_m{0.0, 0.0};
+  std::string winner;      ///< winning behavior ("" if none)
+  /// State changes since the previous record, each "from -> to: reason" (at most one per
+  /// control tick; several when a free-running ROS simulator records a slower step).
+  std::vector<std::string> transitions;
+  bool filter_ready = false;
+  double bottom_depth_m = 0.0;  ///< filtered bottom depth (valid when filter_ready)
+  bool mission_complete = false;  ///< the mission timer has expired
+  const core::Detection* detections = nullptr;  ///< new detections this step
+  int detection_count = 0;
+  const core::SensedPoint* sensed = nullptr;  ///< valid filtered samples this step
+  int sensed_count = 0;
+};
+
+/// `*out` from an in-process stack after tick() returned `result` (reuses out's strings).
+void fillBehaviorTick(const core::BehaviorStack& stack, const core::ArbiterResult& result,
+                      BehaviorTick* out);
+
+struct MissionResult {
+  MissionRecord record;
+  Metrics metrics;
+  std::vector<std::uint8_t> true_contour_cells;  ///< over the behavior's map grid
+  std::vector<std::uint8_t> true_feature_cells;  ///< detections placed at the true positions
+  std::vector<sim::Polyline> target_contour;     ///< the true contour judged (output.target_near)
+  double zone_coverage = 0.0;                    ///< coverage of every contour in the zone
+  double zone_contour_length_m = 0.0;
+  std::vector<CoverageAt> zone_coverage_over_time;
+  bool ok = false;
+  std::string error;
+};
+
+class MissionRecorder {
+ public:
+  /// `geometry`: the behavior's map grid (the metrics judge on it).
+  MissionRecorder(const MissionConfig& config, const sim::Bathymetry& world,
+                  const core::GridGeometry& geometry);
+
+  /// Records one step. Returns true when the mission ends with it: grounded, the
+  /// behavior's mission timer expired, or `last_step`.
+  bool record(const PlantStep& step, const BehaviorTick& tick, bool last_step);
+
+  /// Coverage of the target contour so far.
+  [[nodiscard]] double coverage() const { return metrics_.coverage(); }
+  [[nodiscard]] bool grounded() const { return grounded_; }
+  [[nodiscard]] double firstDetectionTime_s() const;
+
+  /// Ends the record: the metrics with the behavior's final map counts.
+  MissionResult finish(int feature_cells, int visited_cells, double wall_s);
+
+ private:
+  MissionConfig config_;
+  const sim::Bathymetry& world_;
+  MissionResult result_;
+  MetricsAccumulator metrics_;
+  MetricsAccumulator zone_metrics_;
+  std::vector<sim::Polyline> all_lines_;
+  double next_record_s_ = 0.0;
+  std::size_t next_coverage_ = 0;
+  std::string last_winner_;
+  double last_altitude_;
+  bool grounded_ = false;
+  double first_detection_s_ = -1.0;
+  /// Recent (stamp, truth - estimate) pairs: detections stamped at an earlier step
+  /// (free-running ROS) are placed with the navigation error of their own moment.
+  std::deque<std::pair<std::int64_t, core::Point2>> offsets_;
+};
+
+}  // namespace trench_finder::mission

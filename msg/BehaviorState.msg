@@ -1,0 +1,26 @@
+# The trench_finder behavior's state, once per control tick.
+Header header                # stamp: the control tick; frame_id: the map frame of the grids (odom)
+string state                 # initialize, transit, search, follow, waypoint, boundary, seek, done
+string search_mode           # the configured search pattern: spiral, lawnmower, box, wagon_wheel, reactive
+string search_phase          # the phase of the running search ("" when not searching)
+bool has_waypoint
+geometry_msgs/Point waypoint # [m] where the behavior is steering (odom), valid when has_waypoint
+uint32 candidate_count       # |C|, unvisited cells next to feature cells
+uint32 feature_cells         # |F|
+uint32 visited_cells         # |V|
+uint64 abandoned_candidates
+string winner                # the behavior that won this tick's arbitration ("" if none)
+int32 winner_priority
+string[] transitions         # state changes at this tick, "from -> to: reason"
+bool filter_ready            # the altimeter moving window is full
+float64 bottom_depth_m       # [m] filtered bottom depth (valid when filter_ready)
+bool mission_complete        # the mission timer has expired
+FeatureDetection[] detections  # new at this tick
+SensedDepth[] sensed           # valid filtered samples at this tick
+# Inputs rejected since start, by reason (never fed to the maps).
+uint64 rejected_stale        # older than max_sample_age_s at the tick
+uint64 rejected_out_of_order # older than the previous message of its topic
+uint64 rejected_not_finite   # NaN or infinite field
+uint64 rejected_wrong_frame  # frame_id is not the configured one
+uint64 rejected_by_core      # refused by sensor processing (out of range, dropout, ...)
+uint64 accepted_samples

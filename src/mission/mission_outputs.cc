@@ -1,0 +1,141 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/mission_outputs.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "trench_finder/core/trench_finder_state.h"
+#include "trench_finder/mission/figures.h"
+#include "trench_finder/mission/output_writers.h"
+#include "trench_finder/mission/report.h"
+#include "trench_finder/sim/contour.h"
+
+namespace trench_finder::mission {
+
+BehaviorProducts productsOf(const core::BehaviorStack& stack) {
+  const core::TrenchFinderBehavior& tf = stack.trenchFinder();
+  BehaviorProducts p;
+  p.maps = tf.maps();
+  p.candidates.reserve(static_cast<std::size_t>(tf.candidates().size()));
+  for (int i = 0; i < tf.candidates().size(); ++i) p.candidates.push_back(tf.candidates().indexAt(i));
+  p.final_state = core::toString(tf.state());
+  p.abandoned_candidates = static_cast<std::int64_t>(tf.status().abandoned_candidates);
+  return p;
+}
+
+int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
+                        const sim::Bathymetry& world, const MissionResult& result,
+                        const BehaviorProducts& behavior, std::vector<std::string>* errors) {
+  int failures = 0;
+  std::string error;
+  auto check = [&](bool ok) {
+    if (!ok) {
+      if (errors != nullptr) errors->push_back(error);
+      ++failures;
+    }
+  };
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    error = "cannot create output folder " + out + ": " + ec.message();
+    check(false);
+    return failures;
+  }
+  const Metrics& m = result.metrics;
+  const core::FeatureMaps& maps = behavior.maps;
+  const core::Box2& zone = cfg.behavior.mission.zone;
+  const double level = cfg.output.target_level_m;
+  const std::string dir = out + "/";
+
+  check(writeTrackCsv(dir + "track.csv", result.record, &error));
+  check(writeEventsCsv(dir + "events.csv", result.record, &error));
+  check(writeMapCsv(dir + "feature_map.csv", maps, MapLayer::kFeatures, &error));
+  check(writeMapCsv(dir + "visitation_map.csv", maps, MapLayer::kVisits, &error));
+
+  const std::vector<sim::Polyline> true_contour = sim::contourLines(world, level);
+  const std::vector<sim::Polyline> estimated =
+      estimatedContour(result.record, maps.geometry(), level);
+  GeoJsonOptions geo;
+  geo.properties.push_back(JsonField::ofString("name", cfg.name + " estimated contour"));
+  geo.properties.push_back(JsonField::ofNumber("level_m", level));
+  geo.properties.push_back(JsonField::ofString(
+      "source", "measured depths at the navigation estimate (the paper's Fig. 27)"));
+  if (world.nativeOffset_m().norm() > 0.0) geo.native_offset_m = -world.nativeOffset_m();
+  check(writeGeoJson(dir + "estimated_contour.geojson", estimated, geo, &error));
+
+  TrackFigureOptions track_options;
+  track_options.title = cfg.name + ": vehicle path over the bathymetry";
+  track_options.target_level_m = level;
+  check(drawTrackFigure(dir + "track.png", world, zone, true_contour, result.record, track_options,
+                        &error));
+  check(drawMapFigure(dir + "feature_map.png", maps, MapFigureKind::kFeature, zone,
+                      cfg.name + ": feature map", behavior.candidates, &error));
+  check(drawMapFigure(dir + "visitation_map.png", maps, MapFigureKind::kVisitation, zone,
+                      cfg.name + ": visitation map", behavior.candidates, &error));
+  check(drawMapFigure(dir + "overlay_map.png", maps, MapFigureKind::kOverlay, zone,
+                      cfg.name + ": feature map over the visitation map", behavior.candidates,
+                      &error));
+  check(drawContourFigure(dir + "estimated_contour.png", estimated, true_contour, zone,
+                          cfg.name + ": contour estimated from the mission data", &error));
+
+  JsonFields extra;
+  extra.push_back(JsonField::ofString("mission", cfg.name));
+  extra.push_back(JsonField::ofString("world", world.name()));
+  extra.push_back(JsonField::ofInteger("seed", static_cast<std::int64_t>(cfg.seed)));
+  extra.push_back(JsonField::ofString("final_state", behavior.final_state));
+  extra.push_back(JsonField::ofNumber("contour_coverage_zone", result.zone_coverage));
+  extra.push_back(JsonField::ofNumber("contour_length_zone_m", result.zone_contour_length_m));
+  extra.push_back(JsonField::ofString("target", cfg.output.target_near_m
+                                                    ? "the contour loop nearest output.target_near"
+                                                    : "every contour in the zone"));
+  extra.push_back(JsonField::ofInteger("candidates_left",
+                                       static_cast<std::int64_t>(behavior.candidates.size())));
+  extra.push_back(JsonField::ofInteger("abandoned_candidates", behavior.abandoned_candidates));
+  check(writeMetricsJson(dir + "metrics.json", m, extra, &error));
+
+  ReportInput report;
+  report.mission_name = cfg.name;
+  report.description = cfg.description;
+  report.mission_file = cfg.source_path;
+  report.world = world.name();
+  report.seed = cfg.seed;
+  report.duration_s = cfg.duration_s;
+  report.metrics = m;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "Target: %s (%.0f m of contour inside the zone). Coverage of every %.1f m contour "
+                "in the zone: %.3f (%.0f m).",
+                cfg.output.target_near_m ? "the contour loop nearest output.target_near"
+                                         : "every contour in the zone",
+                m.contour_length_m, level, result.zone_coverage, result.zone_contour_length_m);
+  report.extra_lines.emplace_back(line);
+  report.figures = {{"track.png",
+                     "True (solid) and estimated (dashed) path over the bathymetry, "
+                     "true target contour in red (cf. Figs. 14, 19, 25, 26)"},
+                    {"feature_map.png", "Feature map (cf. Figs. 16, 21)"},
+                    {"visitation_map.png", "Visitation map (cf. Figs. 17, 22)"},
+                    {"overlay_map.png",
+                     "Feature map over the visitation map, with the candidate "
+                     "cells left (cf. Figs. 18, 23)"},
+                    {"estimated_contour.png",
+                     "Contour estimated from the mission data against "
+                     "the true contour (cf. Fig. 27)"}};
+  check(writeReport(dir + "report.md", report, &error));
+  return failures;
+}
+
+std::string summaryLine(const MissionConfig& cfg, const Metrics& m, bool some_outputs_failed) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: coverage %.3f (%d/%d cells), precision %.3f, first detection %.0f s, "
+                "path %.1f km, nav error %.0f m, %s, %.1f h sim in %.2f s (x%.0f)%s",
+                cfg.name.c_str(), m.contour_coverage, m.contour_cells_mapped, m.contour_cells,
+                m.feature_precision, m.time_to_first_detection_s, m.path_length_m / 1000.0,
+                m.nav_error_final_m, m.grounded ? "GROUNDED" : "not grounded",
+                m.sim_time_s / 3600.0, m.wall_time_s, m.real_time_factor,
+                some_outputs_failed ? " (some outputs failed)" : "");
+  return line;
+}
+
+}  // namespace trench_finder::mission

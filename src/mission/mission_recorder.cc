@@ -1,0 +1,163 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/mission_recorder.h"
+
+#include <cmath>
+#include <limits>
+
+#include "trench_finder/core/trench_finder_state.h"
+#include "trench_finder/mission/target_contour.h"
+
+namespace trench_finder::mission {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kOffsetHistory = 4096;  ///< steps of navigation error kept
+
+}  // namespace
+
+void fillBehaviorTick(const core::BehaviorStack& stack, const core::ArbiterResult& result,
+                      BehaviorTick* out) {
+  const core::TrenchFinderBehavior& tf = stack.trenchFinder();
+  const core::Blackboard& board = stack.blackboard();
+  out->state = core::toString(tf.state());
+  out->has_waypoint = tf.status().has_target;
+  out->waypoint_m = tf.status().target_m;
+  out->winner = result.winner_name;
+  out->transitions.clear();
+  if (tf.transitioned()) {
+    const core::StateTransition& tr = tf.lastTransition();
+    out->transitions.push_back(std::string(core::toString(tr.from)) + " -> " +
+                               core::toString(tr.to) + ": " + tr.reason);
+  }
+  out->filter_ready = board.filter_ready;
+  out->bottom_depth_m = board.bottom_depth_m;
+  out->mission_complete = stack.missionTimer().expired();
+  out->detections = board.detections.data();
+  out->detection_count = board.detection_count;
+  out->sensed = board.sensed.data();
+  out->sensed_count = board.sensed_count;
+}
+
+MissionRecorder::MissionRecorder(const MissionConfig& config, const sim::Bathymetry& world,
+                                 const core::GridGeometry& geometry)
+    : config_(config),
+      world_(world),
+      metrics_(geometry, {}),
+      zone_metrics_(geometry, {}),
+      last_altitude_(kNaN) {
+  const double level = config_.output.target_level_m;
+  all_lines_ = sim::contourLines(world_, level);
+  result_.target_contour = selectTarget(all_lines_, config_.output.target_near_m);
+  metrics_ = MetricsAccumulator(geometry, targetCells(result_.target_contour, geometry));
+  zone_metrics_ = MetricsAccumulator(geometry, targetCells(all_lines_, geometry));
+  result_.true_contour_cells = metrics_.contourCells();
+}
+
+double MissionRecorder::firstDetectionTime_s() const { return first_detection_s_; }
+
+bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bool last_step) {
+  MissionRecord& rec = result_.record;
+  const double t_s = step.t_s;
+  const core::Point2& truth_xy = step.truth.pose.position_m;
+  const core::Point2& est_xy = step.nav.pose.position_m;
+
+  // Detections: the mapped point, and where the vehicle truly was (the
+  // estimated point moved by the navigation error of its moment).
+  const core::Point2 nav_offset = truth_xy - est_xy;
+  offsets_.emplace_back(step.now.nanoseconds(), nav_offset);
+  if (offsets_.size() > kOffsetHistory) offsets_.pop_front();
+  for (int i = 0; i < tick.detection_count; ++i) {
+    const core::Detection& d = tick.detections[i];
+    core::Point2 offset = nav_offset;
+    const std::int64_t stamp = d.stamp.nanoseconds();
+    for (auto it = offsets_.rbegin(); it != offsets_.rend(); ++it) {
+      if (it->first <= stamp) {
+        offset = it->second;
+        break;
+      }
+    }
+    const core::Point2 true_point = d.position_m + offset;
+    rec.detections.push_back({t_s, d.position_m, true_point, d.signal});
+    metrics_.onDetection(t_s, true_point);
+    zone_metrics_.onDetection(t_s, true_point);
+    if (first_detection_s_ < 0.0) first_detection_s_ = t_s;
+  }
+  for (int i = 0; i < tick.sensed_count; ++i) {
+    const core::SensedPoint& s = tick.sensed[i];
+    rec.depth_samples.push_back({s.position_m, s.bottom_depth_m});
+  }
+  if (step.has_altimeter) {
+    last_altitude_ = step.altimeter.valid ? step.altimeter.altitude_m : kNaN;
+  }
+  metrics_.onTick(t_s, truth_xy, est_xy, step.dt_s);
+
+  // Events.
+  for (const std::string& transition : tick.transitions) {
+    rec.events.push_back({t_s, "state", transition, truth_xy, est_xy});
+  }
+  if (tick.winner != last_winner_) {
+    if (tick.winner != "trench_finder" && !tick.winner.empty()) {
+      rec.events.push_back({t_s, "safety", tick.winner + " took control", truth_xy, est_xy});
+    } else if (!last_winner_.empty() && last_winner_ != "trench_finder") {
+      rec.events.push_back({t_s, "safety", last_winner_ + " released", truth_xy, est_xy});
+    }
+    last_winner_ = tick.winner;
+  }
+
+  const bool grounded = step.grounded;
+  if (t_s + 1e-9 >= next_record_s_ || grounded || last_step) {
+    TrackSample s;
+    s.t_s = t_s;
+    s.truth = step.truth.pose;
+    s.estimate = step.nav.pose;
+    s.speed_mps = step.truth.speed_mps;
+    s.true_altitude_m = step.true_altitude_m;
+    s.measured_altitude_m = last_altitude_;
+    s.measured_depth_m = tick.filter_ready ? tick.bottom_depth_m : kNaN;
+    s.state = tick.state;
+    s.has_waypoint = tick.has_waypoint;
+    s.waypoint_m = tick.waypoint_m;
+    s.winner = tick.winner;
+    rec.track.push_back(std::move(s));
+    next_record_s_ += config_.output.record_interval_s;
+  }
+  while (next_coverage_ < config_.output.coverage_times_h.size() &&
+         t_s + 1e-9 >= config_.output.coverage_times_h[next_coverage_] * 3600.0) {
+    rec.coverage_over_time.push_back(
+        {config_.output.coverage_times_h[next_coverage_], metrics_.coverage()});
+    result_.zone_coverage_over_time.push_back(
+        {config_.output.coverage_times_h[next_coverage_], zone_metrics_.coverage()});
+    ++next_coverage_;
+  }
+  if (grounded) {
+    grounded_ = true;
+    metrics_.onGrounded();
+    rec.events.push_back({t_s, "grounded",
+                          std::isfinite(step.bottom_depth_m) ? "the bottom is above the vehicle"
+                                                             : "the vehicle reached land (no data)",
+                          truth_xy, est_xy});
+    return true;
+  }
+  if (tick.mission_complete) {
+    rec.events.push_back({t_s, "end", "mission timer expired", truth_xy, est_xy});
+    return true;
+  }
+  return last_step;
+}
+
+MissionResult MissionRecorder::finish(int feature_cells, int visited_cells, double wall_s) {
+  MissionResult result = std::move(result_);
+  result.metrics = metrics_.finish(feature_cells, visited_cells);
+  result.metrics.contour_length_m =
+      lengthInside(result.target_contour, config_.behavior.mission.zone);
+  result.zone_coverage = zone_metrics_.coverage();
+  result.zone_contour_length_m = lengthInside(all_lines_, config_.behavior.mission.zone);
+  result.metrics.coverage_over_time = result.record.coverage_over_time;
+  result.true_feature_cells = metrics_.trueFeatureCells();
+  result.metrics.wall_time_s = wall_s;
+  result.metrics.real_time_factor = wall_s > 0.0 ? result.metrics.sim_time_s / wall_s : 0.0;
+  result.ok = true;
+  return result;
+}
+
+}  // namespace trench_finder::mission

@@ -1,0 +1,466 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/ros/behavior_node.h"
+
+#include <geometry_msgs/PointStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <visualization_msgs/MarkerArray.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <system_error>
+
+#include "trench_finder/BehaviorCommand.h"
+#include "trench_finder/config/config_yaml.h"
+#include "trench_finder/core/trench_finder_state.h"
+#include "trench_finder/mission/figures.h"
+#include "trench_finder/mission/mission_config.h"
+#include "trench_finder/mission/output_writers.h"
+#include "trench_finder/ros/conversions.h"
+#include "trench_finder/ros/param_yaml.h"
+
+namespace trench_finder::ros1 {
+namespace {
+
+const std::set<std::string> kNodeKeys = {
+    "config_file",          "mission_file",      "overrides",         "lockstep",
+    "odom_frame",           "altimeter_frame",   "max_sample_age_s",  "map_publish_period_s",
+    "track_publish_period_s", "track_spacing_s", "candidate_markers", "output_dir"};
+
+const char* searchModeName(core::SearchMode m) {
+  switch (m) {
+    case core::SearchMode::kSpiral: return "spiral";
+    case core::SearchMode::kLawnmower: return "lawnmower";
+    case core::SearchMode::kBox: return "box";
+    case core::SearchMode::kWagonWheel: return "wagon_wheel";
+    case core::SearchMode::kReactive: return "reactive";
+  }
+  return "?";
+}
+
+std::string defaultOutputDir() {
+  const char* home = std::getenv("ROS_HOME");
+  if (home != nullptr && *home != '\0') return std::string(home) + "/trench_finder";
+  const char* user = std::getenv("HOME");
+  return std::string(user != nullptr ? user : ".") + "/.ros/trench_finder";
+}
+
+// Reads one node parameter from the YAML form of the private namespace.
+template <typename T>
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, T* out,
+               std::vector<std::string>* errors) {
+  const YAML::Node v = params[key];
+  if (!v) return true;
+  try {
+    *out = v.as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    errors->push_back(ns + "/" + key + ": wrong type (value '" +
+                      (v.IsScalar() ? v.Scalar() : std::string("<not a scalar>")) + "')");
+    return false;
+  }
+}
+
+void checkPositive(double v, const std::string& name, std::vector<std::string>* errors) {
+  if (!(v > 0.0) || !std::isfinite(v)) {
+    errors->push_back(name + ": must be a finite number > 0 (got " + std::to_string(v) + ")");
+  }
+}
+
+}  // namespace
+
+bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
+                            std::vector<std::string>* errors) {
+  const std::string ns = pnh.getNamespace();
+  XmlRpc::XmlRpcValue all;
+  YAML::Node params(YAML::NodeType::Map);
+  if (ros::param::get(ns, all) && all.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
+    params = toYaml(all);
+  }
+  const std::size_t before = errors->size();
+  std::string config_file;
+  std::string mission_file;
+  std::vector<std::string> overrides;
+  readParam(params, ns, "config_file", &config_file, errors);
+  readParam(params, ns, "mission_file", &mission_file, errors);
+  if (params["overrides"]) {
+    std::string why;
+    if (!readOverrideList(params["overrides"], &overrides, &why)) {
+      errors->push_back(ns + "/overrides: " + why);
+    }
+  }
+  readParam(params, ns, "lockstep", &out->lockstep, errors);
+  readParam(params, ns, "odom_frame", &out->odom_frame, errors);
+  readParam(params, ns, "altimeter_frame", &out->altimeter_frame, errors);
+  readParam(params, ns, "max_sample_age_s", &out->max_sample_age_s, errors);
+  readParam(params, ns, "map_publish_period_s", &out->map_publish_period_s, errors);
+  readParam(params, ns, "track_publish_period_s", &out->track_publish_period_s, errors);
+  readParam(params, ns, "track_spacing_s", &out->track_spacing_s, errors);
+  readParam(params, ns, "candidate_markers", &out->candidate_markers, errors);
+  readParam(params, ns, "output_dir", &out->output_dir, errors);
+  if (out->output_dir.empty()) out->output_dir = defaultOutputDir();
+  if (!(out->max_sample_age_s >= 0.0) || !std::isfinite(out->max_sample_age_s)) {
+    errors->push_back(ns + "/max_sample_age_s: must be a finite number >= 0 (0: no check)");
+  }
+  checkPositive(out->map_publish_period_s, ns + "/map_publish_period_s", errors);
+  checkPositive(out->track_publish_period_s, ns + "/track_publish_period_s", errors);
+  checkPositive(out->track_spacing_s, ns + "/track_spacing_s", errors);
+  if (out->candidate_markers < 0 || out->candidate_markers > 100000) {
+    errors->push_back(ns + "/candidate_markers: must be in [0, 100000]");
+  }
+  if (out->odom_frame.empty()) errors->push_back(ns + "/odom_frame: must not be empty");
+  if (out->altimeter_frame.empty()) errors->push_back(ns + "/altimeter_frame: must not be empty");
+  if (!config_file.empty() && !mission_file.empty()) {
+    errors->push_back(ns + "/config_file and " + ns + "/mission_file: set one, not both");
+    return false;
+  }
+  if (!overrides.empty() && mission_file.empty()) {
+    errors->push_back(ns + "/overrides: only with ~mission_file (set configuration keys as "
+                           "private parameters instead)");
+  }
+  const YAML::Node config_keys = withoutKeys(params, kNodeKeys);
+
+  if (!mission_file.empty()) {
+    // The behavior section of a mission file, exactly as the headless runner reads it.
+    std::vector<std::pair<std::string, std::string>> ov;
+    for (const std::string& o : overrides) {
+      const auto eq = o.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        errors->push_back(ns + "/overrides: expected key.path=value, got '" + o + "'");
+        continue;
+      }
+      ov.emplace_back(o.substr(0, eq), o.substr(eq + 1));
+    }
+    for (auto& kv : flattenYaml(config_keys, "behavior.overrides")) ov.push_back(kv);
+    const mission::MissionLoadResult loaded = mission::loadMission(mission_file, ov);
+    for (const std::string& e : loaded.errors) errors->push_back(e);
+    if (loaded.ok()) {
+      out->config = loaded.config.behavior;
+      // As the headless runner: the mission duration is the battery budget.
+      out->config.safety.mission_time_limit_s = loaded.config.duration_s;
+      out->config_source = "mission file " + mission_file;
+    }
+    return errors->size() == before;
+  }
+
+  YAML::Node tree(YAML::NodeType::Map);
+  std::string source = "ROS parameters " + ns;
+  if (!config_file.empty()) {
+    try {
+      tree = YAML::LoadFile(config_file);
+      if (tree.IsNull()) tree = YAML::Node(YAML::NodeType::Map);
+    } catch (const YAML::Exception& e) {
+      errors->push_back(ns + "/config_file: cannot read '" + config_file + "': " + e.what());
+      return false;
+    }
+    source = config_file + " + ROS parameters " + ns;
+  }
+  mergeYaml(tree, config_keys);
+  const config::LoadResult r = config::loadConfigNode(tree, source);
+  for (const std::string& e : r.errors) errors->push_back(e);
+  if (r.ok()) {
+    out->config = r.config;
+    out->config_source = source;
+  }
+  return errors->size() == before;
+}
+
+BehaviorNode::BehaviorNode(ros::NodeHandle nh, ros::NodeHandle pnh,
+                           const BehaviorNodeParams& params)
+    : nh_(nh),
+      pnh_(pnh),
+      params_(params),
+      stack_(std::make_unique<core::BehaviorStack>(params.config)),
+      odom_gate_(params.odom_frame, core::Duration::fromSeconds(params.max_sample_age_s)),
+      range_gate_(params.altimeter_frame, core::Duration::fromSeconds(params.max_sample_age_s)) {
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  odom_sub_ = nh_.subscribe("odom", 100, &BehaviorNode::onOdometry, this, hints);
+  range_sub_ = nh_.subscribe("altimeter", 100, &BehaviorNode::onRange, this, hints);
+  command_pub_ = nh_.advertise<trench_finder::BehaviorCommand>("command", 100);
+  state_pub_ = nh_.advertise<trench_finder::BehaviorState>("behavior_state", 100);
+  waypoint_pub_ = nh_.advertise<geometry_msgs::PointStamped>("waypoint", 10);
+  feature_map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("feature_map", 1, true);
+  visited_map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("visited_map", 1, true);
+  candidates_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("candidates", 1, true);
+  track_pub_ = nh_.advertise<nav_msgs::Path>("track", 1, true);
+  maps_srv_ = nh_.advertiseService("get_behavior_maps", &BehaviorNode::onGetMaps, this);
+  if (params_.lockstep) {
+    status_sub_ = nh_.subscribe("sim_status", 100, &BehaviorNode::onSimStatus, this, hints);
+  } else {
+    timer_ = nh_.createTimer(ros::Duration(stack_->period().seconds()), &BehaviorNode::onTimer,
+                             this);
+  }
+  ranked_.resize(static_cast<std::size_t>(params_.candidate_markers));
+  track_.header.frame_id = params_.odom_frame;
+  state_msg_.search_mode = searchModeName(params_.config.search.mode);
+  ROS_INFO("trench_finder_behavior: %s mode, %.1f Hz, config from %s, maps to %s",
+           params_.lockstep ? "lockstep" : "free-running", 1.0 / stack_->period().seconds(),
+           params_.config_source.c_str(), params_.output_dir.c_str());
+}
+
+InputCounters BehaviorNode::counters() const {
+  InputCounters c = odom_gate_.counters();
+  c += range_gate_.counters();
+  return c;
+}
+
+void BehaviorNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  core::NavigationSample nav;
+  const bool finite = navigationFromOdometry(*msg, &nav);
+  const core::Time stamp = toCoreTime(msg->header.stamp);
+  const InputVerdict v =
+      odom_gate_.check(msg->header.frame_id, stamp, toCoreTime(ros::Time::now()), finite);
+  if (v != InputVerdict::kAccept) {
+    ROS_WARN_THROTTLE(10.0, "trench_finder_behavior: odometry rejected (%s; frame '%s', expected "
+                            "'%s')", toString(v), msg->header.frame_id.c_str(),
+                      odom_gate_.expectedFrame().c_str());
+  }
+  if (params_.lockstep) {
+    if (v == InputVerdict::kAccept) pending_nav_.push_back(nav);
+    if (!has_nav_arrival_ || stamp > nav_arrival_) {
+      has_nav_arrival_ = true;
+      nav_arrival_ = stamp;
+    }
+    tryLockstepTick();
+  } else if (v == InputVerdict::kAccept) {
+    if (!stack_->addNavigation(nav)) ++rejected_by_core_;
+  }
+}
+
+void BehaviorNode::onRange(const sensor_msgs::Range::ConstPtr& msg) {
+  core::AltimeterSample a;
+  const bool finite = altimeterFromRange(*msg, &a);
+  const core::Time stamp = toCoreTime(msg->header.stamp);
+  const InputVerdict v =
+      range_gate_.check(msg->header.frame_id, stamp, toCoreTime(ros::Time::now()), finite);
+  if (v != InputVerdict::kAccept) {
+    ROS_WARN_THROTTLE(10.0, "trench_finder_behavior: altimeter rejected (%s; frame '%s', "
+                            "expected '%s')", toString(v), msg->header.frame_id.c_str(),
+                      range_gate_.expectedFrame().c_str());
+  }
+  if (params_.lockstep) {
+    if (v == InputVerdict::kAccept) pending_alt_.push_back(a);
+    if (!has_alt_arrival_ || stamp > alt_arrival_) {
+      has_alt_arrival_ = true;
+      alt_arrival_ = stamp;
+    }
+    tryLockstepTick();
+  } else if (v == InputVerdict::kAccept) {
+    if (!stack_->addAltimeter(a)) ++rejected_by_core_;
+  }
+}
+
+void BehaviorNode::onSimStatus(const trench_finder::SimStatus::ConstPtr& msg) {
+  if (msg->finished) {
+    publishMaps(msg->header.stamp);
+    publishTrack(msg->header.stamp);
+    return;
+  }
+  has_step_ = true;
+  step_time_ = toCoreTime(msg->header.stamp);
+  step_expects_altimeter_ = msg->altimeter_published;
+  tryLockstepTick();
+}
+
+void BehaviorNode::tryLockstepTick() {
+  if (!has_step_) return;
+  if (!has_nav_arrival_ || nav_arrival_ < step_time_) return;
+  if (step_expects_altimeter_ && (!has_alt_arrival_ || alt_arrival_ < step_time_)) return;
+  // Feed everything up to the step in stamp order, navigation first on equal stamps (as
+  // the headless runner does within a step).
+  while (true) {
+    const bool nav_ready = !pending_nav_.empty() && pending_nav_.front().stamp <= step_time_;
+    const bool alt_ready = !pending_alt_.empty() && pending_alt_.front().stamp <= step_time_;
+    if (!nav_ready && !alt_ready) break;
+    if (nav_ready && (!alt_ready || pending_nav_.front().stamp <= pending_alt_.front().stamp)) {
+      if (!stack_->addNavigation(pending_nav_.front())) ++rejected_by_core_;
+      pending_nav_.pop_front();
+    } else {
+      if (!stack_->addAltimeter(pending_alt_.front())) ++rejected_by_core_;
+      pending_alt_.pop_front();
+    }
+  }
+  has_step_ = false;
+  tick(step_time_);
+}
+
+void BehaviorNode::onTimer(const ros::TimerEvent& /*event*/) {
+  tick(toCoreTime(ros::Time::now()));
+}
+
+void BehaviorNode::tick(core::Time now) {
+  const core::ArbiterResult r = stack_->tick(now);
+  if (r.rejected) {
+    ROS_WARN_THROTTLE(10.0, "trench_finder_behavior: tick at %.3f s rejected (time did not "
+                            "advance)", now.seconds());
+    return;
+  }
+  const ros::Time stamp = toRosTime(now);
+  publishTick(r, stamp);
+  if (!published_maps_ || (now - last_map_publish_).seconds() >= params_.map_publish_period_s) {
+    publishMaps(stamp);
+    publishCandidates(stamp);
+  }
+  const core::Blackboard& board = stack_->blackboard();
+  if (board.navigation_valid &&
+      (!has_track_pose_ || (now - last_track_pose_).seconds() >= params_.track_spacing_s)) {
+    geometry_msgs::PoseStamped p;
+    p.header.stamp = stamp;
+    p.header.frame_id = params_.odom_frame;
+    p.pose.position.x = board.pose.position_m.x();
+    p.pose.position.y = board.pose.position_m.y();
+    p.pose.position.z = -board.vehicle_depth_m;
+    const core::YawQuaternion q = core::quaternionFromYaw(board.pose.heading_rad);
+    p.pose.orientation.w = q.w;
+    p.pose.orientation.z = q.z;
+    track_.poses.push_back(p);
+    has_track_pose_ = true;
+    last_track_pose_ = now;
+  }
+  if ((now - last_track_publish_).seconds() >= params_.track_publish_period_s) {
+    publishTrack(stamp);
+    last_track_publish_ = now;
+  }
+}
+
+void BehaviorNode::publishTick(const core::ArbiterResult& r, ros::Time stamp) {
+  if (r.has_command) last_command_ = r.command;
+  trench_finder::BehaviorCommand cmd;
+  cmd.header.stamp = stamp;
+  cmd.header.frame_id = params_.odom_frame;
+  cmd.heading_rad = last_command_.heading_rad;
+  cmd.speed_mps = last_command_.speed_mps;
+  cmd.depth_m = last_command_.depth_m;
+  cmd.behavior = r.has_command ? r.winner_name : "";
+  cmd.priority = r.has_command ? r.winner_priority : 0;
+  command_pub_.publish(cmd);
+
+  const core::TrenchFinderBehavior& tf = stack_->trenchFinder();
+  const core::TrenchFinderStatus& st = tf.status();
+  const core::Blackboard& board = stack_->blackboard();
+  trench_finder::BehaviorState& s = state_msg_;
+  s.header.stamp = stamp;
+  s.header.frame_id = params_.odom_frame;
+  s.state = core::toString(st.state);
+  s.search_phase = st.state == core::TrenchFinderState::kSearch ? core::toString(st.search_phase)
+                                                                 : "";
+  s.has_waypoint = st.has_target;
+  s.waypoint.x = st.target_m.x();
+  s.waypoint.y = st.target_m.y();
+  s.waypoint.z = 0.0;
+  s.candidate_count = static_cast<std::uint32_t>(st.candidate_count);
+  s.feature_cells = static_cast<std::uint32_t>(tf.maps().featureCount());
+  s.visited_cells = static_cast<std::uint32_t>(tf.maps().visitedCount());
+  s.abandoned_candidates = st.abandoned_candidates;
+  s.winner = r.winner_name;
+  s.winner_priority = r.winner_priority;
+  s.transitions.clear();
+  if (tf.transitioned()) {
+    const core::StateTransition& tr = tf.lastTransition();
+    s.transitions.push_back(std::string(core::toString(tr.from)) + " -> " + core::toString(tr.to) +
+                            ": " + tr.reason);
+  }
+  s.filter_ready = board.filter_ready;
+  s.bottom_depth_m = board.bottom_depth_m;
+  s.mission_complete = stack_->missionTimer().expired();
+  s.detections.resize(static_cast<std::size_t>(board.detection_count));
+  for (int i = 0; i < board.detection_count; ++i) {
+    const core::Detection& d = board.detections[static_cast<std::size_t>(i)];
+    auto& m = s.detections[static_cast<std::size_t>(i)];
+    m.stamp = toRosTime(d.stamp);
+    m.position.x = d.position_m.x();
+    m.position.y = d.position_m.y();
+    m.position.z = 0.0;
+    m.signal = d.signal;
+  }
+  s.sensed.resize(static_cast<std::size_t>(board.sensed_count));
+  for (int i = 0; i < board.sensed_count; ++i) {
+    const core::SensedPoint& p = board.sensed[static_cast<std::size_t>(i)];
+    auto& m = s.sensed[static_cast<std::size_t>(i)];
+    m.stamp = toRosTime(p.stamp);
+    m.position.x = p.position_m.x();
+    m.position.y = p.position_m.y();
+    m.position.z = 0.0;
+    m.bottom_depth_m = p.bottom_depth_m;
+  }
+  const InputCounters c = counters();
+  s.rejected_stale = c.stale;
+  s.rejected_out_of_order = c.out_of_order;
+  s.rejected_not_finite = c.not_finite;
+  s.rejected_wrong_frame = c.wrong_frame;
+  s.rejected_by_core = rejected_by_core_;
+  s.accepted_samples = c.accepted;
+  state_pub_.publish(s);
+
+  if (st.has_target && waypoint_pub_.getNumSubscribers() > 0) {
+    geometry_msgs::PointStamped w;
+    w.header = s.header;
+    w.point = s.waypoint;
+    waypoint_pub_.publish(w);
+  }
+}
+
+void BehaviorNode::publishMaps(ros::Time stamp) {
+  const core::FeatureMaps& maps = stack_->trenchFinder().maps();
+  feature_map_pub_.publish(featureGrid(maps, params_.odom_frame, stamp));
+  visited_map_pub_.publish(visitedGrid(maps, params_.odom_frame, stamp));
+  published_maps_ = true;
+  last_map_publish_ = toCoreTime(stamp);
+}
+
+void BehaviorNode::publishTrack(ros::Time stamp) {
+  if (track_pub_.getNumSubscribers() == 0 && !track_.poses.empty()) return;
+  track_.header.stamp = stamp;
+  track_pub_.publish(track_);
+}
+
+void BehaviorNode::publishCandidates(ros::Time stamp) {
+  if (candidates_pub_.getNumSubscribers() == 0 || ranked_.empty()) return;
+  const core::Blackboard& board = stack_->blackboard();
+  const int n = stack_->trenchFinder().rank(board.pose, ranked_.data(),
+                                            static_cast<int>(ranked_.size()));
+  candidates_pub_.publish(candidateMarkers(ranked_.data(), n, params_.config.mission.cell_size_m,
+                                           params_.odom_frame, stamp));
+}
+
+bool BehaviorNode::onGetMaps(trench_finder::GetBehaviorMaps::Request& /*req*/,
+                             trench_finder::GetBehaviorMaps::Response& res) {
+  const core::TrenchFinderBehavior& tf = stack_->trenchFinder();
+  res.feature_map = featureGrid(tf.maps(), params_.odom_frame, toRosTime(stack_->blackboard().now));
+  res.visit_counts = visitCounts(tf.maps());
+  res.candidates.clear();
+  for (int i = 0; i < tf.candidates().size(); ++i) res.candidates.push_back(tf.candidates().indexAt(i));
+  res.state = core::toString(tf.state());
+  res.abandoned_candidates = tf.status().abandoned_candidates;
+  return true;
+}
+
+bool BehaviorNode::writeMaps(std::string* error) const {
+  std::error_code ec;
+  std::filesystem::create_directories(params_.output_dir, ec);
+  if (ec) {
+    *error = "cannot create " + params_.output_dir + ": " + ec.message();
+    return false;
+  }
+  const core::TrenchFinderBehavior& tf = stack_->trenchFinder();
+  const std::string dir = params_.output_dir + "/";
+  std::vector<int> candidates;
+  for (int i = 0; i < tf.candidates().size(); ++i) candidates.push_back(tf.candidates().indexAt(i));
+  const core::Box2& zone = params_.config.mission.zone;
+  bool ok = mission::writeMapCsv(dir + "feature_map.csv", tf.maps(), mission::MapLayer::kFeatures,
+                                 error);
+  ok = mission::writeMapCsv(dir + "visitation_map.csv", tf.maps(), mission::MapLayer::kVisits,
+                            error) && ok;
+  ok = mission::drawMapFigure(dir + "feature_map.png", tf.maps(), mission::MapFigureKind::kFeature,
+                              zone, "trench_finder_behavior: feature map", candidates, error) &&
+       ok;
+  ok = mission::drawMapFigure(dir + "visitation_map.png", tf.maps(),
+                              mission::MapFigureKind::kVisitation, zone,
+                              "trench_finder_behavior: visitation map", candidates, error) &&
+       ok;
+  return ok;
+}
+
+}  // namespace trench_finder::ros1
