@@ -88,3 +88,12 @@ safety:
   turn_away_hold_s: 30.0         # [s] ... and after holding the new heading this long, >= 0
   region_margin_m: 200.0         # [m] operating box = zone inflated by this, >= 0
   mission_time_limit_s: 18000.0  # [s] mission timer (5 h battery, paper Sec. VI), > 0
+
+adaptive:                        # the behavior in the adaptive slot (priority 100) of the stack
+  kind: trench_finder            # trench_finder (the paper's, Sec. V) | reactive (Fig. 5 baseline)
+                                 # | sclc (Fig. 8 baseline) | lawnmower (full survey, no adaptation)
+  reactive:                      # simple reactive system: follow + alternating turn
+    lost_distance_m: 50.0        # [m] path after a turn with no detection: feature lost, > 0
+    turn_timeout_s: 120.0        # [s] a turn not done by then is given up (also SCLC), > 0
+  sclc:                          # state-configured layered control
+    lost_timeout_s: 60.0         # [s] no detection this long while following: spiral again, > 0

@@ -467,6 +467,7 @@ Handler lookupRanks(std::vector<int>* out) {
 
 /// The one list of accepted keys, bound to the fields of `c`.
 Schema makeSchema(core::TrenchFinderConfig* c) {
+  using core::BehaviorKind;
   using core::DetectionType;
   using core::FeatureMode;
   using core::LookupFrame;
@@ -555,6 +556,18 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
                      {"region_margin_m", number(&c->safety.region_margin_m)},
                      {"mission_time_limit_s", number(&c->safety.mission_time_limit_s)},
                  })},
+      {"adaptive",
+       section({
+           {"kind", enumeration(&c->adaptive.kind, {{"trench_finder", BehaviorKind::kTrenchFinder},
+                                                    {"reactive", BehaviorKind::kReactive},
+                                                    {"sclc", BehaviorKind::kSclc},
+                                                    {"lawnmower", BehaviorKind::kLawnmower}})},
+           {"reactive", section({
+                            {"lost_distance_m", number(&c->adaptive.reactive.lost_distance_m)},
+                            {"turn_timeout_s", number(&c->adaptive.reactive.turn_timeout_s)},
+                        })},
+           {"sclc", section({{"lost_timeout_s", number(&c->adaptive.sclc.lost_timeout_s)}})},
+       })},
   };
 }
 

@@ -5,13 +5,32 @@ namespace trench_finder::core {
 
 BehaviorStack::BehaviorStack(const TrenchFinderConfig& config)
     : sensors_(config.sensor, config.detection),
+      kind_(config.adaptive.kind),
       trench_finder_(config),
+      trench_finder_adapter_(trench_finder_),
       min_altitude_(config.safety, config.mission),
       region_(config.safety, config.mission),
       timer_(config.safety),
       arbiter_(config.arbiter) {
+  switch (kind_) {
+    case BehaviorKind::kReactive:
+      adaptive_ = &reactive_.emplace(config);
+      break;
+    case BehaviorKind::kSclc:
+      adaptive_ = &sclc_.emplace(config);
+      break;
+    case BehaviorKind::kLawnmower:
+      adaptive_ = &lawnmower_.emplace(config);
+      break;
+    case BehaviorKind::kTrenchFinder:
+      break;
+  }
+  if (adaptive_ == nullptr) {  // kTrenchFinder, or a value validate() would reject
+    kind_ = BehaviorKind::kTrenchFinder;
+    adaptive_ = &trench_finder_adapter_;
+  }
   // Four distinct priorities into an empty arbiter: cannot fail.
-  (void)arbiter_.add(trench_finder_, kPriorityTrenchFinder);
+  (void)arbiter_.add(*adaptive_, kPriorityTrenchFinder);
   (void)arbiter_.add(region_, kPriorityOperatingRegion);
   (void)arbiter_.add(min_altitude_, kPriorityMinAltitude);
   (void)arbiter_.add(timer_, kPriorityMissionTimer);

@@ -273,6 +273,15 @@ void checkSafety(const SafetyConfig& c, Checker* k) {
   k->positive("safety.mission_time_limit_s", "mission time limit", "s", c.mission_time_limit_s);
 }
 
+void checkAdaptive(const AdaptiveConfig& c, Checker* k) {
+  k->enumerator("adaptive.kind", "adaptive behavior kind", c.kind, BehaviorKind::kLawnmower);
+  k->positive("adaptive.reactive.lost_distance_m", "reactive lost distance", "m",
+              c.reactive.lost_distance_m);
+  k->positive("adaptive.reactive.turn_timeout_s", "reactive turn timeout", "s",
+              c.reactive.turn_timeout_s);
+  k->positive("adaptive.sclc.lost_timeout_s", "SCLC lost timeout", "s", c.sclc.lost_timeout_s);
+}
+
 /// Rules that tie sections together. Only run on values that are finite.
 void checkCrossSection(const TrenchFinderConfig& c, Checker* k) {
   const SensorConfig& s = c.sensor;
@@ -339,6 +348,7 @@ std::vector<ConfigError> validate(const TrenchFinderConfig& config) {
   checkSurvey(config.survey, &k);
   checkMission(config.mission, &k);
   checkSafety(config.safety, &k);
+  checkAdaptive(config.adaptive, &k);
   checkCrossSection(config, &k);
   return errors;
 }

@@ -166,6 +166,10 @@ TEST(ConfigLoader, GivenShippedConfigWhenLoadedThenEveryValueEqualsTheStructDefa
   EXPECT_EQ(c.safety.turn_away_hold_s, d.safety.turn_away_hold_s);
   EXPECT_EQ(c.safety.region_margin_m, d.safety.region_margin_m);
   EXPECT_EQ(c.safety.mission_time_limit_s, d.safety.mission_time_limit_s);
+  EXPECT_EQ(c.adaptive.kind, d.adaptive.kind);
+  EXPECT_EQ(c.adaptive.reactive.lost_distance_m, d.adaptive.reactive.lost_distance_m);
+  EXPECT_EQ(c.adaptive.reactive.turn_timeout_s, d.adaptive.reactive.turn_timeout_s);
+  EXPECT_EQ(c.adaptive.sclc.lost_timeout_s, d.adaptive.sclc.lost_timeout_s);
 }
 
 TEST(ConfigLoader, GivenShippedConfigWhenLoadedThenLookupTableIsTheNineByNineRingTable) {
@@ -252,6 +256,10 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "safety.turn_away_hold_s",
       "safety.region_margin_m",
       "safety.mission_time_limit_s",
+      "adaptive.kind",
+      "adaptive.reactive.lost_distance_m",
+      "adaptive.reactive.turn_timeout_s",
+      "adaptive.sclc.lost_timeout_s",
   };
   EXPECT_EQ(keys, expected);
 }
@@ -259,6 +267,44 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
 // ---------------------------------------------------------------------------
 // Values and conversions
 // ---------------------------------------------------------------------------
+
+TEST(ConfigLoader, GivenEachBehaviorKindWhenLoadedThenSelected) {
+  const std::vector<std::pair<std::string, core::BehaviorKind>> kinds = {
+      {"trench_finder", core::BehaviorKind::kTrenchFinder},
+      {"reactive", core::BehaviorKind::kReactive},
+      {"sclc", core::BehaviorKind::kSclc},
+      {"lawnmower", core::BehaviorKind::kLawnmower},
+  };
+  for (const auto& [name, kind] : kinds) {
+    const LoadResult r = loadConfigString("adaptive:\n  kind: " + name + "\n", "k.yaml");
+    ASSERT_TRUE(r.ok()) << name << "\n" << dump(r);
+    EXPECT_EQ(r.config.adaptive.kind, kind) << name;
+  }
+}
+
+TEST(ConfigLoader, GivenMisspelledBehaviorKindWhenLoadedThenErrorSuggestsTheRightOne) {
+  const LoadResult r = loadConfigString("adaptive:\n  kind: reactiv\n", "k.yaml");
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(hasError(r, {"k.yaml:2:3", "adaptive.kind", "'reactiv'", "did you mean 'reactive'"}))
+      << dump(r);
+}
+
+TEST(ConfigLoader, GivenUnknownBehaviorKindWhenLoadedThenErrorListsTheKinds) {
+  const LoadResult r = loadConfigString("adaptive:\n  kind: planner9000\n", "k.yaml");
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(hasError(r, {"adaptive.kind", "trench_finder, reactive, sclc, lawnmower"}))
+      << dump(r);
+}
+
+TEST(ConfigLoader, GivenNonPositiveBaselineParametersWhenLoadedThenErrorsAtTheirLines) {
+  const LoadResult r = loadConfigString(
+      "adaptive:\n  reactive:\n    lost_distance_m: 0\n  sclc:\n    lost_timeout_s: -1\n",
+      "k.yaml");
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(hasError(r, {"k.yaml:3:", "adaptive.reactive.lost_distance_m", "must be > 0"}))
+      << dump(r);
+  EXPECT_TRUE(hasError(r, {"k.yaml:5:", "adaptive.sclc.lost_timeout_s", "must be > 0"})) << dump(r);
+}
 
 TEST(ConfigLoader, GivenEmptyDocumentWhenLoadedThenDefaultsAndNoErrors) {
   const LoadResult r = loadConfigString("", "empty.yaml");

@@ -70,6 +70,102 @@ TEST(BehaviorStack, GivenPrioritiesThenSafetyOutranksTheAdaptiveBehavior) {
   EXPECT_LT(kPriorityMinAltitude, kPriorityMissionTimer);
 }
 
+TEST(BehaviorStack, GivenEachBehaviorKindThenItAloneHoldsTheAdaptiveSlot) {
+  struct Case {
+    BehaviorKind kind;
+    const char* name;
+  };
+  for (const Case& c : {Case{BehaviorKind::kTrenchFinder, "trench_finder"},
+                        Case{BehaviorKind::kReactive, "reactive_baseline"},
+                        Case{BehaviorKind::kSclc, "sclc_baseline"},
+                        Case{BehaviorKind::kLawnmower, "lawnmower_survey"}}) {
+    TrenchFinderConfig cfg = trenchConfig();
+    cfg.adaptive.kind = c.kind;
+    BehaviorStack stack(cfg);
+    EXPECT_EQ(stack.kind(), c.kind);
+    ASSERT_EQ(stack.arbiter().size(), 4);
+    EXPECT_STREQ(stack.arbiter().behavior(0).name(), c.name);
+    EXPECT_EQ(stack.arbiter().priority(0), kPriorityTrenchFinder);
+    EXPECT_STREQ(stack.adaptive().name(), c.name);
+    EXPECT_EQ(stack.reactive() != nullptr, c.kind == BehaviorKind::kReactive);
+    EXPECT_EQ(stack.sclc() != nullptr, c.kind == BehaviorKind::kSclc);
+    EXPECT_EQ(stack.lawnmower() != nullptr, c.kind == BehaviorKind::kLawnmower);
+  }
+}
+
+TEST(BehaviorStack, GivenTrenchFinderKindThenAdaptiveViewMirrorsTheBehavior) {
+  const TrenchFinderConfig cfg = trenchConfig();
+  const StraightTrench trench;
+  ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{Point2(150.0, 500.0), 0.0}, 7);
+  bool saw_transition = false;
+  for (int i = 0; i < 3000; ++i) {
+    (void)loop.step();
+    const TrenchFinderBehavior& tf = loop.stack.trenchFinder();
+    const AdaptiveBehavior& a = loop.stack.adaptive();
+    ASSERT_STREQ(a.adaptiveStatus().state, toString(tf.state()));
+    ASSERT_EQ(&a.adaptiveMaps(), &tf.maps());
+    ASSERT_EQ(a.adaptiveTransitioned(), tf.transitioned());
+    if (tf.transitioned()) {
+      saw_transition = true;
+      EXPECT_STREQ(a.adaptiveTransition().to, toString(tf.lastTransition().to));
+      EXPECT_STREQ(a.adaptiveTransition().reason, tf.lastTransition().reason);
+    }
+  }
+  EXPECT_TRUE(saw_transition);
+}
+
+TEST(BehaviorStack, GivenBaselineKindThenTrenchFinderIsNeverTicked) {
+  TrenchFinderConfig cfg = trenchConfig();
+  cfg.adaptive.kind = BehaviorKind::kSclc;
+  const StraightTrench trench;
+  ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{Point2(150.0, 500.0), 0.0}, 7);
+  for (int i = 0; i < 600; ++i) (void)loop.step();
+  EXPECT_EQ(loop.stack.trenchFinder().state(), TrenchFinderState::kInitialize);
+  EXPECT_EQ(loop.stack.trenchFinder().maps().visitedCount(), 0);
+  EXPECT_GT(loop.stack.adaptive().adaptiveMaps().visitedCount(), 0);
+}
+
+// Each baseline, closed loop over the analytic trench for 2 h: it finds the
+// 7 m contour and its feature cells lie on it.
+TEST(BehaviorStack, GivenEachBaselineWhenClosedLoopTwoHoursThenContourDetectedPrecisely) {
+  for (BehaviorKind kind :
+       {BehaviorKind::kReactive, BehaviorKind::kSclc, BehaviorKind::kLawnmower}) {
+    TrenchFinderConfig cfg = trenchConfig();
+    cfg.adaptive.kind = kind;
+    const StraightTrench trench;
+    ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{Point2(150.0, 500.0), 0.0}, 7);
+    const int ticks = static_cast<int>(2.0 * 3600.0 * cfg.arbiter.tick_rate_hz);
+    const Box2 hard_box = cfg.mission.zone.inflated(cfg.safety.region_margin_m);
+    int outside_box_ticks = 0;
+    for (int i = 0; i < ticks; ++i) {
+      (void)loop.step();
+      if (!hard_box.contains(loop.vehicle.pose.position_m)) ++outside_box_ticks;
+    }
+    const FeatureMaps& m = loop.stack.adaptive().adaptiveMaps();
+    const GridGeometry& g = m.geometry();
+    const double off = trench.contourOffset();
+    const int cols[2] = {static_cast<int>((trench.axis_x_m - off) / g.cellSize_m()),
+                         static_cast<int>((trench.axis_x_m + off) / g.cellSize_m())};
+    int features = 0;
+    int near = 0;
+    for (int row = 0; row < g.rows(); ++row) {
+      for (int col = 0; col < g.cols(); ++col) {
+        if (!m.feature(Cell{col, row})) continue;
+        ++features;
+        if (std::abs(col - cols[0]) <= 1 || std::abs(col - cols[1]) <= 1) ++near;
+      }
+    }
+    const char* name = loop.stack.adaptive().name();
+    std::printf(
+        "%s closed loop 2 h: feature cells %d, near the contour %d, lost %llu\n", name, features,
+        near,
+        static_cast<unsigned long long>(loop.stack.adaptive().adaptiveStatus().features_lost));
+    EXPECT_GE(features, 10) << name;
+    EXPECT_GE(static_cast<double>(near) / std::max(features, 1), 0.95) << name;
+    EXPECT_LT(outside_box_ticks, ticks / 20) << name;
+  }
+}
+
 TEST(BehaviorStack, GivenTimeGoingBackwardsThenTickRejectedAndSamplesKept) {
   BehaviorStack stack(trenchConfig());
   (void)stack.tick(Time::fromSeconds(1.0));

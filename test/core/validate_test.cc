@@ -183,6 +183,37 @@ INSTANTIATE_TEST_SUITE_P(EveryRule, ValidateRule, ::testing::ValuesIn(kRules),
 // Rules that apply only in one mode, and the accepted extremes
 // ---------------------------------------------------------------------------
 
+TEST(Validate, GivenBehaviorKindOutOfRangeWhenValidatedThenError) {
+  TrenchFinderConfig c;
+  c.adaptive.kind = static_cast<BehaviorKind>(7);
+  const std::vector<ConfigError> e = validate(c);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].key, "adaptive.kind");
+  EXPECT_NE(e[0].message.find("unknown adaptive behavior kind 7"), std::string::npos)
+      << e[0].message;
+}
+
+TEST(Validate, GivenNonFiniteOrNonPositiveBaselineParametersWhenValidatedThenOneErrorEach) {
+  TrenchFinderConfig c;
+  c.adaptive.reactive.lost_distance_m = 0.0;
+  c.adaptive.reactive.turn_timeout_s = std::numeric_limits<double>::quiet_NaN();
+  c.adaptive.sclc.lost_timeout_s = -5.0;
+  const std::vector<ConfigError> e = validate(c);
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[0].key, "adaptive.reactive.lost_distance_m");
+  EXPECT_EQ(e[1].key, "adaptive.reactive.turn_timeout_s");
+  EXPECT_EQ(e[2].key, "adaptive.sclc.lost_timeout_s");
+}
+
+TEST(Validate, GivenEveryBehaviorKindWhenValidatedThenNoErrors) {
+  for (BehaviorKind k : {BehaviorKind::kTrenchFinder, BehaviorKind::kReactive, BehaviorKind::kSclc,
+                         BehaviorKind::kLawnmower}) {
+    TrenchFinderConfig c;
+    c.adaptive.kind = k;
+    EXPECT_TRUE(validate(c).empty()) << static_cast<int>(k);
+  }
+}
+
 TEST(Validate, GivenInvertedRangeWhenModeIsContourThenAccepted) {
   const auto errors = validateWith([](TrenchFinderConfig& c) {
     c.detection.range_min = 7.5;

@@ -8,22 +8,38 @@
 //          mission_timer    400  (end of mission: surface)
 //          min_altitude     300  (shallow water, banks: turn away)
 //          operating_region 200  (hard box around the zone)
-//          trench_finder    100  (the adaptive behavior)
+//          adaptive         100  (trench_finder, or a baseline: adaptive.kind)
 //     -> Arbiter -> Command (heading, speed, depth)
 //
 // The minimum-altitude reflex outranks the operating region because the
 // bottom is the nearer danger; the timer outranks both because a vehicle
 // whose battery is spent must surface wherever it is.
 //
+// The adaptive slot holds the behavior chosen by config.adaptive.kind: the
+// paper's trench_finder (default) or one of the baselines it is compared
+// with (reactive_baseline_behavior.h, sclc_baseline_behavior.h,
+// lawnmower_survey_behavior.h). adaptive() gives what every one of them has
+// (maps, state name, target, transitions). The trench_finder object always
+// exists, so trenchFinder() is always valid; with another kind it is never
+// ticked (it stays in its initialize state with empty maps). The baselines
+// are held in fixed storage (std::optional), only the chosen one built.
+//
 // Setup: the constructor (allocates the maps; the config must have passed
 // validate()). Real-time: addNavigation(), addAltimeter(), tick().
 #pragma once
 
+#include <optional>
+
+#include "trench_finder/core/adaptive_behavior.h"
 #include "trench_finder/core/arbiter.h"
+#include "trench_finder/core/lawnmower_survey_behavior.h"
 #include "trench_finder/core/min_altitude_behavior.h"
 #include "trench_finder/core/mission_timer_behavior.h"
 #include "trench_finder/core/operating_region_behavior.h"
+#include "trench_finder/core/reactive_baseline_behavior.h"
+#include "trench_finder/core/sclc_baseline_behavior.h"
 #include "trench_finder/core/sensor_processor.h"
+#include "trench_finder/core/trench_finder_adapter.h"
 #include "trench_finder/core/trench_finder_behavior.h"
 
 namespace trench_finder::core {
@@ -31,7 +47,7 @@ namespace trench_finder::core {
 constexpr int kPriorityMissionTimer = 400;
 constexpr int kPriorityMinAltitude = 300;
 constexpr int kPriorityOperatingRegion = 200;
-constexpr int kPriorityTrenchFinder = 100;
+constexpr int kPriorityTrenchFinder = 100;  ///< the adaptive slot, whichever behavior holds it
 
 class BehaviorStack {
  public:
@@ -48,8 +64,22 @@ class BehaviorStack {
 
   [[nodiscard]] Duration period() const noexcept { return arbiter_.period(); }
   [[nodiscard]] const Blackboard& blackboard() const noexcept { return board_; }
+  /// The behavior in the adaptive slot (priority kPriorityTrenchFinder).
+  [[nodiscard]] BehaviorKind kind() const noexcept { return kind_; }
+  [[nodiscard]] const AdaptiveBehavior& adaptive() const noexcept { return *adaptive_; }
+  /// trench_finder itself; only ticked when kind() is kTrenchFinder.
   [[nodiscard]] const TrenchFinderBehavior& trenchFinder() const noexcept { return trench_finder_; }
   [[nodiscard]] TrenchFinderBehavior& trenchFinder() noexcept { return trench_finder_; }
+  /// The baseline of that kind, or nullptr when another kind was chosen.
+  [[nodiscard]] const ReactiveBaselineBehavior* reactive() const noexcept {
+    return reactive_ ? &*reactive_ : nullptr;
+  }
+  [[nodiscard]] const SclcBaselineBehavior* sclc() const noexcept {
+    return sclc_ ? &*sclc_ : nullptr;
+  }
+  [[nodiscard]] const LawnmowerSurveyBehavior* lawnmower() const noexcept {
+    return lawnmower_ ? &*lawnmower_ : nullptr;
+  }
   [[nodiscard]] const MissionTimerBehavior& missionTimer() const noexcept { return timer_; }
   [[nodiscard]] const MinAltitudeBehavior& minAltitude() const noexcept { return min_altitude_; }
   [[nodiscard]] const OperatingRegionBehavior& operatingRegion() const noexcept { return region_; }
@@ -58,7 +88,13 @@ class BehaviorStack {
 
  private:
   SensorProcessor sensors_;
+  BehaviorKind kind_;
   TrenchFinderBehavior trench_finder_;
+  TrenchFinderAdapter trench_finder_adapter_;
+  std::optional<ReactiveBaselineBehavior> reactive_;
+  std::optional<SclcBaselineBehavior> sclc_;
+  std::optional<LawnmowerSurveyBehavior> lawnmower_;
+  AdaptiveBehavior* adaptive_ = nullptr;
   MinAltitudeBehavior min_altitude_;
   OperatingRegionBehavior region_;
   MissionTimerBehavior timer_;

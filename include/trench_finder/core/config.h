@@ -28,6 +28,11 @@ enum class RankingMethod { kLookup, kCost };
 /// kVehicle: rows run ahead..astern, columns left..right (heading-dependent).
 enum class LookupFrame { kWorld, kVehicle };
 enum class SurveyPattern { kNone, kSpiral, kLawnmower };
+/// Which behavior holds the adaptive slot (priority 100) of the stack: the
+/// paper's trench_finder, or one of the baselines it was compared against
+/// (Sec. V: the simple reactive system of Fig. 5, state-configured layered
+/// control of Fig. 8) or an operator's plain lawnmower survey of the zone.
+enum class BehaviorKind { kTrenchFinder, kReactive, kSclc, kLawnmower };
 
 /// Sensor processing (filtering and validity of altimeter samples).
 struct SensorConfig {
@@ -110,6 +115,31 @@ struct ArbiterConfig {
   double tick_rate_hz = 10.0;  ///< fixed control rate [Hz]
 };
 
+/// The simple reactive baseline (reactive_baseline_behavior.h).
+struct ReactiveBaselineConfig {
+  /// [m] After a turn, this much path without a detection counts as losing
+  /// the feature (the vehicle then wanders at random until it finds one).
+  double lost_distance_m = 50.0;
+  /// [s] A turn not completed in this long (a safety behavior holds the
+  /// helm) is given up: the vehicle holds the heading it has.
+  double turn_timeout_s = 120.0;
+};
+
+/// The state-configured layered control baseline (sclc_baseline_behavior.h).
+struct SclcBaselineConfig {
+  /// [s] Follow (and turn) with no detection for this long: the feature is
+  /// lost and the spiral search phase starts again where the vehicle is.
+  double lost_timeout_s = 60.0;
+};
+
+/// The behavior in the adaptive slot and the baselines' own parameters
+/// (they share detection, search, mission and safety with trench_finder).
+struct AdaptiveConfig {
+  BehaviorKind kind = BehaviorKind::kTrenchFinder;
+  ReactiveBaselineConfig reactive;
+  SclcBaselineConfig sclc;
+};
+
 /// Everything the trench_finder stack needs.
 struct TrenchFinderConfig {
   ArbiterConfig arbiter;
@@ -120,6 +150,7 @@ struct TrenchFinderConfig {
   SurveyConfig survey;
   MissionConfig mission;
   SafetyConfig safety;
+  AdaptiveConfig adaptive;
 };
 
 }  // namespace trench_finder::core

@@ -1,0 +1,62 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/core/map_recorder.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace trench_finder::core {
+namespace {
+
+Blackboard boardWith(std::initializer_list<Point2> sensed, std::initializer_list<Point2> det) {
+  Blackboard b;
+  for (const Point2& p : sensed)
+    b.sensed[static_cast<std::size_t>(b.sensed_count++)].position_m = p;
+  for (const Point2& p : det)
+    b.detections[static_cast<std::size_t>(b.detection_count++)].position_m = p;
+  return b;
+}
+
+TEST(MapRecorder, GivenSensedPointsThenCellsVisitedAndCountedPerSample) {
+  MapRecorder r;
+  r.init(Box2{0.0, 0.0, 100.0, 50.0}, 10.0);
+  const MapUpdate u = r.update(boardWith({{5.0, 5.0}, {6.0, 6.0}, {55.0, 25.0}}, {}));
+  EXPECT_EQ(u.detections, 0);
+  EXPECT_EQ(r.maps().visitedCount(), 2);
+  EXPECT_EQ(r.maps().visitCount(Cell{0, 0}), 2);
+  EXPECT_EQ(r.maps().featureCount(), 0);
+}
+
+TEST(MapRecorder, GivenDetectionsThenFeatureCellsOnlyNewOnesCountedAndFWithinV) {
+  MapRecorder r;
+  r.init(Box2{0.0, 0.0, 100.0, 50.0}, 10.0);
+  MapUpdate u = r.update(boardWith({}, {{15.0, 15.0}, {16.0, 14.0}}));
+  EXPECT_EQ(u.detections, 2);
+  EXPECT_EQ(u.new_features, 1);
+  EXPECT_TRUE(u.last_detection_in_zone);
+  EXPECT_EQ(u.last_detection_m, Point2(16.0, 14.0));
+  EXPECT_TRUE(r.maps().feature(Cell{1, 1}));
+  EXPECT_TRUE(r.maps().visited(Cell{1, 1}));
+  u = r.update(boardWith({}, {{15.0, 15.0}}));
+  EXPECT_EQ(u.new_features, 0) << "a known feature cell is not new";
+}
+
+TEST(MapRecorder, GivenOffGridOrNonFiniteOrOverfullBoardThenIgnoredSafely) {
+  MapRecorder r;
+  r.init(Box2{0.0, 0.0, 100.0, 50.0}, 10.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  MapUpdate u = r.update(boardWith({{-5.0, 5.0}, {nan, 1.0}}, {{500.0, 5.0}}));
+  EXPECT_EQ(u.detections, 1);
+  EXPECT_EQ(u.new_features, 0);
+  EXPECT_FALSE(u.last_detection_in_zone);
+  EXPECT_EQ(r.maps().visitedCount(), 0);
+  Blackboard b;
+  b.sensed_count = kMaxSensedPerTick + 100;  // corrupt counts: clamped
+  b.detection_count = -3;
+  u = r.update(b);
+  EXPECT_EQ(u.detections, 0);
+  EXPECT_EQ(r.maps().visitedCount(), 1);  // the default (0, 0) points, one cell
+}
+
+}  // namespace
+}  // namespace trench_finder::core
