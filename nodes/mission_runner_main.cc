@@ -128,7 +128,13 @@ int main(int argc, char** argv) {
       bar ? runner.run(progress) : runner.run(std::function<void(double)>());
   if (!result.ok) return fail(result.error);
   const mission::Metrics& m = result.metrics;
-  const core::TrenchFinderBehavior& tf = runner.stack().trenchFinder();
+  // Maps and state of whichever behavior held the adaptive slot; the
+  // candidate list exists only for trench_finder.
+  const core::BehaviorStack& stack = runner.stack();
+  const bool is_trench_finder = stack.kind() == core::BehaviorKind::kTrenchFinder;
+  const core::TrenchFinderBehavior& tf = stack.trenchFinder();
+  const core::FeatureMaps& maps = stack.adaptive().adaptiveMaps();
+  const core::AdaptiveStatus adaptive_status = stack.adaptive().adaptiveStatus();
   const core::Box2& zone = cfg.behavior.mission.zone;
   const double level = cfg.output.target_level_m;
 
@@ -144,14 +150,12 @@ int main(int argc, char** argv) {
   const std::string dir = out + "/";
   check(mission::writeTrackCsv(dir + "track.csv", result.record, &error));
   check(mission::writeEventsCsv(dir + "events.csv", result.record, &error));
-  check(mission::writeMapCsv(dir + "feature_map.csv", tf.maps(), mission::MapLayer::kFeatures,
-                             &error));
-  check(mission::writeMapCsv(dir + "visitation_map.csv", tf.maps(), mission::MapLayer::kVisits,
-                             &error));
+  check(mission::writeMapCsv(dir + "feature_map.csv", maps, mission::MapLayer::kFeatures, &error));
+  check(mission::writeMapCsv(dir + "visitation_map.csv", maps, mission::MapLayer::kVisits, &error));
 
   const std::vector<sim::Polyline> true_contour = sim::contourLines(world, level);
   const std::vector<sim::Polyline> estimated =
-      mission::estimatedContour(result.record, tf.geometry(), level);
+      mission::estimatedContour(result.record, maps.geometry(), level);
   mission::GeoJsonOptions geo;
   geo.properties.push_back(mission::JsonField::ofString("name", cfg.name + " estimated contour"));
   geo.properties.push_back(mission::JsonField::ofNumber("level_m", level));
@@ -161,19 +165,23 @@ int main(int argc, char** argv) {
   check(mission::writeGeoJson(dir + "estimated_contour.geojson", estimated, geo, &error));
 
   std::vector<int> candidates;
-  for (int i = 0; i < tf.candidates().size(); ++i) candidates.push_back(tf.candidates().indexAt(i));
+  if (is_trench_finder) {
+    for (int i = 0; i < tf.candidates().size(); ++i) {
+      candidates.push_back(tf.candidates().indexAt(i));
+    }
+  }
 
   mission::TrackFigureOptions track_options;
   track_options.title = cfg.name + ": vehicle path over the bathymetry";
   track_options.target_level_m = level;
   check(mission::drawTrackFigure(dir + "track.png", world, zone, true_contour, result.record,
                                  track_options, &error));
-  check(mission::drawMapFigure(dir + "feature_map.png", tf.maps(), mission::MapFigureKind::kFeature,
+  check(mission::drawMapFigure(dir + "feature_map.png", maps, mission::MapFigureKind::kFeature,
                                zone, cfg.name + ": feature map", candidates, &error));
-  check(mission::drawMapFigure(dir + "visitation_map.png", tf.maps(),
+  check(mission::drawMapFigure(dir + "visitation_map.png", maps,
                                mission::MapFigureKind::kVisitation, zone,
                                cfg.name + ": visitation map", candidates, &error));
-  check(mission::drawMapFigure(dir + "overlay_map.png", tf.maps(), mission::MapFigureKind::kOverlay,
+  check(mission::drawMapFigure(dir + "overlay_map.png", maps, mission::MapFigureKind::kOverlay,
                                zone, cfg.name + ": feature map over the visitation map", candidates,
                                &error));
   check(mission::drawContourFigure(dir + "estimated_contour.png", estimated, true_contour, zone,
@@ -183,7 +191,14 @@ int main(int argc, char** argv) {
   extra.push_back(mission::JsonField::ofString("mission", cfg.name));
   extra.push_back(mission::JsonField::ofString("world", world.name()));
   extra.push_back(mission::JsonField::ofInteger("seed", static_cast<std::int64_t>(cfg.seed)));
-  extra.push_back(mission::JsonField::ofString("final_state", core::toString(tf.state())));
+  extra.push_back(mission::JsonField::ofString("adaptive_behavior", stack.adaptive().name()));
+  extra.push_back(mission::JsonField::ofString("final_state", adaptive_status.state));
+  extra.push_back(mission::JsonField::ofInteger(
+      "features_lost", static_cast<std::int64_t>(adaptive_status.features_lost)));
+  extra.push_back(
+      mission::JsonField::ofInteger("turns", static_cast<std::int64_t>(adaptive_status.turns)));
+  extra.push_back(mission::JsonField::ofInteger(
+      "state_transitions", static_cast<std::int64_t>(adaptive_status.transitions)));
   extra.push_back(mission::JsonField::ofNumber("contour_coverage_zone", result.zone_coverage));
   extra.push_back(
       mission::JsonField::ofNumber("contour_length_zone_m", result.zone_contour_length_m));
@@ -191,9 +206,10 @@ int main(int argc, char** argv) {
       "target", cfg.output.target_near_m ? "the contour loop nearest output.target_near"
                                          : "every contour in the zone"));
   extra.push_back(mission::JsonField::ofInteger("candidates_left",
-                                                static_cast<std::int64_t>(tf.candidates().size())));
+                                                static_cast<std::int64_t>(candidates.size())));
   extra.push_back(mission::JsonField::ofInteger(
-      "abandoned_candidates", static_cast<std::int64_t>(tf.status().abandoned_candidates)));
+      "abandoned_candidates",
+      is_trench_finder ? static_cast<std::int64_t>(tf.status().abandoned_candidates) : 0));
   check(mission::writeMetricsJson(dir + "metrics.json", m, extra, &error));
 
   mission::ReportInput report;

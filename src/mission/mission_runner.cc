@@ -55,8 +55,10 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   MissionResult result;
   MissionRecord& rec = result.record;
-  const core::TrenchFinderBehavior& tf = stack_->trenchFinder();
-  const core::GridGeometry& geometry = tf.geometry();
+  // Whichever behavior holds the adaptive slot (trench_finder or a baseline).
+  const core::AdaptiveBehavior& adaptive = stack_->adaptive();
+  const std::string adaptive_name = adaptive.name();
+  const core::GridGeometry& geometry = adaptive.adaptiveMaps().geometry();
   const double level = config_.output.target_level_m;
 
   const std::vector<sim::Polyline> all_lines = sim::contourLines(world_, level);
@@ -120,19 +122,17 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
     metrics.onTick(t_s, truth.pose.position_m, nav_sample.pose.position_m, dt_s);
 
     // Events.
-    if (tf.transitioned()) {
-      const core::StateTransition& tr = tf.lastTransition();
-      rec.events.push_back(
-          {t_s, "state",
-           std::string(core::toString(tr.from)) + " -> " + core::toString(tr.to) + ": " + tr.reason,
-           truth.pose.position_m, nav_sample.pose.position_m});
+    if (adaptive.adaptiveTransitioned()) {
+      const core::AdaptiveTransition tr = adaptive.adaptiveTransition();
+      rec.events.push_back({t_s, "state", std::string(tr.from) + " -> " + tr.to + ": " + tr.reason,
+                            truth.pose.position_m, nav_sample.pose.position_m});
     }
     const std::string winner = r.winner_name;
     if (winner != last_winner) {
-      if (winner != "trench_finder" && !winner.empty()) {
+      if (winner != adaptive_name && !winner.empty()) {
         rec.events.push_back({t_s, "safety", winner + " took control", truth.pose.position_m,
                               nav_sample.pose.position_m});
-      } else if (!last_winner.empty() && last_winner != "trench_finder") {
+      } else if (!last_winner.empty() && last_winner != adaptive_name) {
         rec.events.push_back({t_s, "safety", last_winner + " released", truth.pose.position_m,
                               nav_sample.pose.position_m});
       }
@@ -153,9 +153,10 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
       s.true_altitude_m = std::isfinite(bottom) ? true_altitude : kNaN;
       s.measured_altitude_m = last_altitude;
       s.measured_depth_m = board.filter_ready ? board.bottom_depth_m : kNaN;
-      s.state = core::toString(tf.state());
-      s.has_waypoint = tf.status().has_target;
-      s.waypoint_m = tf.status().target_m;
+      const core::AdaptiveStatus status = adaptive.adaptiveStatus();
+      s.state = status.state;
+      s.has_waypoint = status.has_target;
+      s.waypoint_m = status.target_m;
       s.winner = winner;
       rec.track.push_back(std::move(s));
       next_record_s += config_.output.record_interval_s;
@@ -188,7 +189,8 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
   }
   if (progress) progress(1.0);
 
-  result.metrics = metrics.finish(tf.maps().featureCount(), tf.maps().visitedCount());
+  result.metrics = metrics.finish(adaptive.adaptiveMaps().featureCount(),
+                                  adaptive.adaptiveMaps().visitedCount());
   result.metrics.contour_length_m =
       lengthInside(result.target_contour, config_.behavior.mission.zone);
   result.zone_coverage = zone_metrics.coverage();
