@@ -1,6 +1,7 @@
 # The trench_finder behavior's state, once per control tick.
 Header header                # stamp: the control tick; frame_id: the map frame of the grids (odom)
-string state                 # initialize, transit, search, follow, waypoint, boundary, seek, done
+string state                 # state of the adaptive behavior (trench_finder: initialize, transit, search,
+                             # follow, waypoint, boundary, seek, done; baselines: their own)
 string search_mode           # the configured search pattern: spiral, lawnmower, box, wagon_wheel, reactive
 string search_phase          # the phase of the running search ("" when not searching)
 bool has_waypoint
@@ -9,6 +10,7 @@ uint32 candidate_count       # |C|, unvisited cells next to feature cells
 uint32 feature_cells         # |F|
 uint32 visited_cells         # |V|
 uint64 abandoned_candidates
+string adaptive_behavior     # the behavior in the adaptive slot: trench_finder, reactive, sclc, lawnmower
 string winner                # the behavior that won this tick's arbitration ("" if none)
 int32 winner_priority
 string[] transitions         # state changes at this tick, "from -> to: reason"

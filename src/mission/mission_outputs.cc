@@ -14,13 +14,24 @@
 namespace trench_finder::mission {
 
 BehaviorProducts productsOf(const core::BehaviorStack& stack) {
-  const core::TrenchFinderBehavior& tf = stack.trenchFinder();
+  const core::AdaptiveBehavior& adaptive = stack.adaptive();
+  const core::AdaptiveStatus status = adaptive.adaptiveStatus();
   BehaviorProducts p;
-  p.maps = tf.maps();
-  p.candidates.reserve(static_cast<std::size_t>(tf.candidates().size()));
-  for (int i = 0; i < tf.candidates().size(); ++i) p.candidates.push_back(tf.candidates().indexAt(i));
-  p.final_state = core::toString(tf.state());
-  p.abandoned_candidates = static_cast<std::int64_t>(tf.status().abandoned_candidates);
+  p.maps = adaptive.adaptiveMaps();
+  p.final_state = status.state;
+  p.adaptive_behavior = adaptive.name();
+  p.features_lost = static_cast<std::int64_t>(status.features_lost);
+  p.turns = static_cast<std::int64_t>(status.turns);
+  p.state_transitions = static_cast<std::int64_t>(status.transitions);
+  if (stack.kind() == core::BehaviorKind::kTrenchFinder) {
+    // The candidate list exists only for trench_finder.
+    const core::TrenchFinderBehavior& tf = stack.trenchFinder();
+    p.candidates.reserve(static_cast<std::size_t>(tf.candidates().size()));
+    for (int i = 0; i < tf.candidates().size(); ++i) {
+      p.candidates.push_back(tf.candidates().indexAt(i));
+    }
+    p.abandoned_candidates = static_cast<std::int64_t>(tf.status().abandoned_candidates);
+  }
   return p;
 }
 
@@ -83,7 +94,11 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
   extra.push_back(JsonField::ofString("mission", cfg.name));
   extra.push_back(JsonField::ofString("world", world.name()));
   extra.push_back(JsonField::ofInteger("seed", static_cast<std::int64_t>(cfg.seed)));
+  extra.push_back(JsonField::ofString("adaptive_behavior", behavior.adaptive_behavior));
   extra.push_back(JsonField::ofString("final_state", behavior.final_state));
+  extra.push_back(JsonField::ofInteger("features_lost", behavior.features_lost));
+  extra.push_back(JsonField::ofInteger("turns", behavior.turns));
+  extra.push_back(JsonField::ofInteger("state_transitions", behavior.state_transitions));
   extra.push_back(JsonField::ofNumber("contour_coverage_zone", result.zone_coverage));
   extra.push_back(JsonField::ofNumber("contour_length_zone_m", result.zone_contour_length_m));
   extra.push_back(JsonField::ofString("target", cfg.output.target_near_m

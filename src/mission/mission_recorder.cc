@@ -17,17 +17,18 @@ constexpr std::size_t kOffsetHistory = 4096;  ///< steps of navigation error kep
 
 void fillBehaviorTick(const core::BehaviorStack& stack, const core::ArbiterResult& result,
                       BehaviorTick* out) {
-  const core::TrenchFinderBehavior& tf = stack.trenchFinder();
+  const core::AdaptiveBehavior& adaptive = stack.adaptive();
   const core::Blackboard& board = stack.blackboard();
-  out->state = core::toString(tf.state());
-  out->has_waypoint = tf.status().has_target;
-  out->waypoint_m = tf.status().target_m;
+  const core::AdaptiveStatus status = adaptive.adaptiveStatus();
+  out->state = status.state;
+  out->has_waypoint = status.has_target;
+  out->waypoint_m = status.target_m;
   out->winner = result.winner_name;
+  out->adaptive = adaptive.name();
   out->transitions.clear();
-  if (tf.transitioned()) {
-    const core::StateTransition& tr = tf.lastTransition();
-    out->transitions.push_back(std::string(core::toString(tr.from)) + " -> " +
-                               core::toString(tr.to) + ": " + tr.reason);
+  if (adaptive.adaptiveTransitioned()) {
+    const core::AdaptiveTransition tr = adaptive.adaptiveTransition();
+    out->transitions.push_back(std::string(tr.from) + " -> " + tr.to + ": " + tr.reason);
   }
   out->filter_ready = board.filter_ready;
   out->bottom_depth_m = board.bottom_depth_m;
@@ -96,9 +97,9 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
     rec.events.push_back({t_s, "state", transition, truth_xy, est_xy});
   }
   if (tick.winner != last_winner_) {
-    if (tick.winner != "trench_finder" && !tick.winner.empty()) {
+    if (tick.winner != tick.adaptive && !tick.winner.empty()) {
       rec.events.push_back({t_s, "safety", tick.winner + " took control", truth_xy, est_xy});
-    } else if (!last_winner_.empty() && last_winner_ != "trench_finder") {
+    } else if (!last_winner_.empty() && last_winner_ != tick.adaptive) {
       rec.events.push_back({t_s, "safety", last_winner_ + " released", truth_xy, est_xy});
     }
     last_winner_ = tick.winner;

@@ -36,7 +36,7 @@ MissionRunner::MissionRunner(const MissionConfig& config, const sim::Bathymetry&
 MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   MissionPlant plant(config_, world_);
-  MissionRecorder recorder(config_, world_, stack_->trenchFinder().geometry());
+  MissionRecorder recorder(config_, world_, stack_->adaptive().adaptiveMaps().geometry());
   const std::int64_t ticks = plant.tickCount();
   const std::int64_t progress_step = std::max<std::int64_t>(1, ticks / 100);
   std::int64_t next_progress = 0;
@@ -58,7 +58,7 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
   }
   if (progress) progress(1.0);
 
-  const core::FeatureMaps& maps = stack_->trenchFinder().maps();
+  const core::FeatureMaps& maps = stack_->adaptive().adaptiveMaps();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return recorder.finish(maps.featureCount(), maps.visitedCount(), wall_s);

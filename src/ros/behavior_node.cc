@@ -17,6 +17,7 @@
 #include "trench_finder/core/trench_finder_state.h"
 #include "trench_finder/mission/figures.h"
 #include "trench_finder/mission/mission_config.h"
+#include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/output_writers.h"
 #include "trench_finder/ros/conversions.h"
 #include "trench_finder/ros/param_yaml.h"
@@ -337,30 +338,33 @@ void BehaviorNode::publishTick(const core::ArbiterResult& r, ros::Time stamp) {
   cmd.priority = r.has_command ? r.winner_priority : 0;
   command_pub_.publish(cmd);
 
-  const core::TrenchFinderBehavior& tf = stack_->trenchFinder();
-  const core::TrenchFinderStatus& st = tf.status();
+  const core::AdaptiveBehavior& adaptive = stack_->adaptive();
+  const core::AdaptiveStatus as = adaptive.adaptiveStatus();
+  const bool is_tf = stack_->kind() == core::BehaviorKind::kTrenchFinder;
+  const core::TrenchFinderStatus& st = stack_->trenchFinder().status();
   const core::Blackboard& board = stack_->blackboard();
   trench_finder::BehaviorState& s = state_msg_;
   s.header.stamp = stamp;
   s.header.frame_id = params_.odom_frame;
-  s.state = core::toString(st.state);
-  s.search_phase = st.state == core::TrenchFinderState::kSearch ? core::toString(st.search_phase)
-                                                                 : "";
-  s.has_waypoint = st.has_target;
-  s.waypoint.x = st.target_m.x();
-  s.waypoint.y = st.target_m.y();
+  s.state = as.state;
+  s.search_phase = is_tf && st.state == core::TrenchFinderState::kSearch
+                       ? core::toString(st.search_phase)
+                       : "";
+  s.has_waypoint = as.has_target;
+  s.waypoint.x = as.target_m.x();
+  s.waypoint.y = as.target_m.y();
   s.waypoint.z = 0.0;
-  s.candidate_count = static_cast<std::uint32_t>(st.candidate_count);
-  s.feature_cells = static_cast<std::uint32_t>(tf.maps().featureCount());
-  s.visited_cells = static_cast<std::uint32_t>(tf.maps().visitedCount());
-  s.abandoned_candidates = st.abandoned_candidates;
+  s.candidate_count = is_tf ? static_cast<std::uint32_t>(st.candidate_count) : 0U;
+  s.feature_cells = static_cast<std::uint32_t>(adaptive.adaptiveMaps().featureCount());
+  s.visited_cells = static_cast<std::uint32_t>(adaptive.adaptiveMaps().visitedCount());
+  s.abandoned_candidates = is_tf ? st.abandoned_candidates : 0U;
+  s.adaptive_behavior = adaptive.name();
   s.winner = r.winner_name;
   s.winner_priority = r.winner_priority;
   s.transitions.clear();
-  if (tf.transitioned()) {
-    const core::StateTransition& tr = tf.lastTransition();
-    s.transitions.push_back(std::string(core::toString(tr.from)) + " -> " + core::toString(tr.to) +
-                            ": " + tr.reason);
+  if (adaptive.adaptiveTransitioned()) {
+    const core::AdaptiveTransition tr = adaptive.adaptiveTransition();
+    s.transitions.push_back(std::string(tr.from) + " -> " + tr.to + ": " + tr.reason);
   }
   s.filter_ready = board.filter_ready;
   s.bottom_depth_m = board.bottom_depth_m;
@@ -394,7 +398,7 @@ void BehaviorNode::publishTick(const core::ArbiterResult& r, ros::Time stamp) {
   s.accepted_samples = c.accepted;
   state_pub_.publish(s);
 
-  if (st.has_target && waypoint_pub_.getNumSubscribers() > 0) {
+  if (as.has_target && waypoint_pub_.getNumSubscribers() > 0) {
     geometry_msgs::PointStamped w;
     w.header = s.header;
     w.point = s.waypoint;
@@ -403,7 +407,7 @@ void BehaviorNode::publishTick(const core::ArbiterResult& r, ros::Time stamp) {
 }
 
 void BehaviorNode::publishMaps(ros::Time stamp) {
-  const core::FeatureMaps& maps = stack_->trenchFinder().maps();
+  const core::FeatureMaps& maps = stack_->adaptive().adaptiveMaps();
   feature_map_pub_.publish(featureGrid(maps, params_.odom_frame, stamp));
   visited_map_pub_.publish(visitedGrid(maps, params_.odom_frame, stamp));
   published_maps_ = true;
@@ -417,7 +421,10 @@ void BehaviorNode::publishTrack(ros::Time stamp) {
 }
 
 void BehaviorNode::publishCandidates(ros::Time stamp) {
-  if (candidates_pub_.getNumSubscribers() == 0 || ranked_.empty()) return;
+  if (candidates_pub_.getNumSubscribers() == 0 || ranked_.empty() ||
+      stack_->kind() != core::BehaviorKind::kTrenchFinder) {
+    return;
+  }
   const core::Blackboard& board = stack_->blackboard();
   const int n = stack_->trenchFinder().rank(board.pose, ranked_.data(),
                                             static_cast<int>(ranked_.size()));
@@ -427,13 +434,17 @@ void BehaviorNode::publishCandidates(ros::Time stamp) {
 
 bool BehaviorNode::onGetMaps(trench_finder::GetBehaviorMaps::Request& /*req*/,
                              trench_finder::GetBehaviorMaps::Response& res) {
-  const core::TrenchFinderBehavior& tf = stack_->trenchFinder();
-  res.feature_map = featureGrid(tf.maps(), params_.odom_frame, toRosTime(stack_->blackboard().now));
-  res.visit_counts = visitCounts(tf.maps());
-  res.candidates.clear();
-  for (int i = 0; i < tf.candidates().size(); ++i) res.candidates.push_back(tf.candidates().indexAt(i));
-  res.state = core::toString(tf.state());
-  res.abandoned_candidates = tf.status().abandoned_candidates;
+  // The same products as the headless runner's (mission::productsOf).
+  const mission::BehaviorProducts p = mission::productsOf(*stack_);
+  res.feature_map = featureGrid(p.maps, params_.odom_frame, toRosTime(stack_->blackboard().now));
+  res.visit_counts = visitCounts(p.maps);
+  res.candidates.assign(p.candidates.begin(), p.candidates.end());
+  res.state = p.final_state;
+  res.adaptive_behavior = p.adaptive_behavior;
+  res.abandoned_candidates = static_cast<std::uint64_t>(p.abandoned_candidates);
+  res.features_lost = static_cast<std::uint64_t>(p.features_lost);
+  res.turns = static_cast<std::uint64_t>(p.turns);
+  res.state_transitions = static_cast<std::uint64_t>(p.state_transitions);
   return true;
 }
 
@@ -444,19 +455,19 @@ bool BehaviorNode::writeMaps(std::string* error) const {
     *error = "cannot create " + params_.output_dir + ": " + ec.message();
     return false;
   }
-  const core::TrenchFinderBehavior& tf = stack_->trenchFinder();
+  const mission::BehaviorProducts p = mission::productsOf(*stack_);
+  const core::FeatureMaps& maps = p.maps;
+  const std::vector<int>& candidates = p.candidates;
   const std::string dir = params_.output_dir + "/";
-  std::vector<int> candidates;
-  for (int i = 0; i < tf.candidates().size(); ++i) candidates.push_back(tf.candidates().indexAt(i));
   const core::Box2& zone = params_.config.mission.zone;
-  bool ok = mission::writeMapCsv(dir + "feature_map.csv", tf.maps(), mission::MapLayer::kFeatures,
+  bool ok = mission::writeMapCsv(dir + "feature_map.csv", maps, mission::MapLayer::kFeatures,
                                  error);
-  ok = mission::writeMapCsv(dir + "visitation_map.csv", tf.maps(), mission::MapLayer::kVisits,
+  ok = mission::writeMapCsv(dir + "visitation_map.csv", maps, mission::MapLayer::kVisits,
                             error) && ok;
-  ok = mission::drawMapFigure(dir + "feature_map.png", tf.maps(), mission::MapFigureKind::kFeature,
+  ok = mission::drawMapFigure(dir + "feature_map.png", maps, mission::MapFigureKind::kFeature,
                               zone, "trench_finder_behavior: feature map", candidates, error) &&
        ok;
-  ok = mission::drawMapFigure(dir + "visitation_map.png", tf.maps(),
+  ok = mission::drawMapFigure(dir + "visitation_map.png", maps,
                               mission::MapFigureKind::kVisitation, zone,
                               "trench_finder_behavior: visitation map", candidates, error) &&
        ok;

@@ -276,6 +276,7 @@ void SimNode::takeTick(mission::BehaviorTick* tick) {
   tick->has_waypoint = s.has_waypoint;
   tick->waypoint_m = core::Point2(s.waypoint.x, s.waypoint.y);
   tick->winner = s.winner;
+  tick->adaptive = s.adaptive_behavior;
   tick->transitions.swap(transitions_);
   transitions_.clear();
   tick->filter_ready = s.filter_ready;
@@ -357,8 +358,12 @@ int SimNode::finish(const std::string& run_error) {
                          &products.maps, &maps_error)) {
       products.candidates.assign(srv.response.candidates.begin(), srv.response.candidates.end());
       products.final_state = srv.response.state;
+      products.adaptive_behavior = srv.response.adaptive_behavior;
       products.abandoned_candidates =
           static_cast<std::int64_t>(srv.response.abandoned_candidates);
+      products.features_lost = static_cast<std::int64_t>(srv.response.features_lost);
+      products.turns = static_cast<std::int64_t>(srv.response.turns);
+      products.state_transitions = static_cast<std::int64_t>(srv.response.state_transitions);
     } else {
       products.maps.init(geometry);
     }

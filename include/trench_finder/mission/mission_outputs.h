@@ -24,8 +24,12 @@ namespace trench_finder::mission {
 struct BehaviorProducts {
   core::FeatureMaps maps;        ///< feature and visitation maps (with visit counts)
   std::vector<int> candidates;   ///< candidate cells left (GridGeometry::index), in list order
-  std::string final_state;       ///< trench_finder state name
+  std::string final_state;       ///< state name of the adaptive behavior
   std::int64_t abandoned_candidates = 0;
+  std::string adaptive_behavior = "trench_finder";  ///< adaptive.kind's behavior name
+  std::int64_t features_lost = 0;                   ///< baselines: follows that lost the feature
+  std::int64_t turns = 0;                           ///< baselines: course reversals
+  std::int64_t state_transitions = 0;
 };
 
 /// The products of an in-process stack.

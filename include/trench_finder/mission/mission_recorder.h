@@ -34,6 +34,7 @@ struct BehaviorTick {
   bool has_waypoint = false;
   core::Point2 waypoint_m{0.0, 0.0};
   std::string winner;      ///< winning behavior ("" if none)
+  std::string adaptive;    ///< the behavior in the adaptive slot (a safety event is any other)
   /// State changes since the previous record, each "from -> to: reason" (at most one per
   /// control tick; several when a free-running ROS simulator records a slower step).
   std::vector<std::string> transitions;
