@@ -22,6 +22,7 @@ void FeatureDetector::reset() noexcept {
   side_ = 0;
   has_previous_ = false;
   previous_ = SensedPoint{};
+  crossed_[0] = crossed_[1] = false;
 }
 
 bool FeatureDetector::update(const SensedPoint& sample, Detection* out) noexcept {
@@ -48,17 +49,35 @@ bool FeatureDetector::update(const SensedPoint& sample, Detection* out) noexcept
   switch (config_.mode) {
     case FeatureMode::kContour: {
       in_feature_ = std::fabs(s - thr) <= band;
+      // Where the signal passed the threshold itself on this segment
+      // (samples at or above the threshold count as above).
+      if (has_previous_ && (previous_.signal >= thr) != (s >= thr)) {
+        const double ds = s - previous_.signal;
+        const double t = std::clamp((thr - previous_.signal) / ds, 0.0, 1.0);
+        const Point2 p = previous_.position_m + t * (sample.position_m - previous_.position_m);
+        const double dt_ns = static_cast<double>((sample.stamp - previous_.stamp).nanoseconds());
+        const Time stamp =
+            previous_.stamp +
+            Duration::fromNanoseconds(static_cast<std::int64_t>(std::llround(t * dt_ns)));
+        const std::size_t k = ds > 0.0 ? 1 : 0;  // rising | falling
+        if (!crossed_[k]) {
+          crossed_[k] = true;
+          first_cross_[k] = SensedPoint{stamp, p, thr, thr};
+        }
+        last_cross_[k] = SensedPoint{stamp, p, thr, thr};
+      }
       if (old_side != 0 && side_ != old_side && has_previous_) {
         detected = true;
-        const double ds = s - previous_.signal;
-        if (ds != 0.0) {
-          const double t = std::clamp((thr - previous_.signal) / ds, 0.0, 1.0);
-          d.position_m = previous_.position_m + t * (sample.position_m - previous_.position_m);
-          const double dt_ns = static_cast<double>((sample.stamp - previous_.stamp).nanoseconds());
-          d.stamp = previous_.stamp +
-                    Duration::fromNanoseconds(static_cast<std::int64_t>(std::llround(t * dt_ns)));
+        const std::size_t k = side_ > 0 ? 1 : 0;
+        if (crossed_[k]) {
+          const SensedPoint& f = first_cross_[k];
+          d.position_m = 0.5 * (f.position_m + last_cross_[k].position_m);
+          d.stamp = f.stamp +
+                    Duration::fromNanoseconds((last_cross_[k].stamp - f.stamp).nanoseconds() / 2);
         }
       }
+      // Outside the band the side is confirmed: earlier crossings are settled.
+      if (std::fabs(s - thr) > band) crossed_[0] = crossed_[1] = false;
       break;
     }
     case FeatureMode::kRange: {

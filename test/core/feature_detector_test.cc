@@ -70,15 +70,67 @@ TEST(FeatureDetectorContour, GivenCrossingUpwardWhenUpdatedThenInterpolatedAtThr
   EXPECT_NEAR(out.position_m.x(), 4.0 + 1.0 / 1.1, 1e-12);
 }
 
-TEST(FeatureDetectorContour, GivenPreviousSampleAlreadyPastThresholdWhenFlipThenClampedToSegment) {
+TEST(FeatureDetectorContour, GivenThresholdPassedInsideBandWhenFlipThenReportedWhereItWasPassed) {
+  FeatureDetector d(contour());
+  Detection out;
+  d.update(at(0.0, 7.5, 0.0), &out);
+  EXPECT_FALSE(d.update(at(1.0, 6.99, 1.0), &out));  // below 7 but inside the band: side stays +1
+  EXPECT_EQ(d.side(), 1);
+  ASSERT_TRUE(d.update(at(2.0, 6.97, 2.0), &out));  // leaves the band here, passed 7 before
+  const double x = 0.5 / 0.51;                      // where 7.5 -> 6.99 passes 7.0
+  EXPECT_NEAR(out.position_m.x(), x, 1e-12);
+  EXPECT_NEAR(out.position_m.y(), 2.0 * x, 1e-12);
+  EXPECT_NEAR((out.stamp - Time()).seconds(), x, 1e-9);
+  EXPECT_DOUBLE_EQ(out.signal, 6.97);
+}
+
+TEST(FeatureDetectorContour, GivenGentleSlopeWhenCrossedThenNoDeadBandBias) {
+  // 0.01 m/m, samples 0.2 m apart: the signal leaves the +-0.02 band 2 m past
+  // the 7 m point; the detection is at the 7 m point, both ways.
+  FeatureDetector d(contour());
+  Detection out;
+  int detections = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const double x = 0.2 * i;  // 0 .. 40 m, 7 m at x = 20
+    if (d.update(at(x, 6.8 + 0.01 * x), &out)) {
+      ++detections;
+      EXPECT_NEAR(out.position_m.x(), 20.0, 1e-9);
+    }
+  }
+  for (int i = 200; i >= 0; --i) {
+    const double x = 0.2 * i;
+    if (d.update(at(x, 6.8 + 0.01 * x), &out)) {
+      ++detections;
+      EXPECT_NEAR(out.position_m.x(), 20.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(detections, 2);
+}
+
+TEST(FeatureDetectorContour, GivenNoisePassingThresholdSeveralTimesWhenFlipThenMidpointOfPasses) {
   FeatureDetector d(contour());
   Detection out;
   d.update(at(0.0, 7.5), &out);
-  EXPECT_FALSE(d.update(at(1.0, 6.99), &out));  // below 7 but inside the band: side stays +1
-  EXPECT_EQ(d.side(), 1);
-  ASSERT_TRUE(d.update(at(2.0, 6.97), &out));  // unclamped t would be -0.5
-  EXPECT_NEAR(out.position_m.x(), 1.0, 1e-12);
-  EXPECT_NEAR(out.position_m.y(), 2.0, 1e-12);
+  EXPECT_FALSE(d.update(at(1.0, 6.99), &out));  // falling pass at x = 0.5 / 0.51
+  EXPECT_FALSE(d.update(at(2.0, 7.01), &out));  // rising pass at 1.5: the other direction
+  EXPECT_FALSE(d.update(at(3.0, 6.99), &out));  // falling pass at 2.5
+  ASSERT_TRUE(d.update(at(4.0, 6.5), &out));
+  EXPECT_NEAR(out.position_m.x(), 0.5 * (0.5 / 0.51 + 2.5), 1e-9);
+  // After leaving the band the passes are settled: the next crossing stands alone.
+  ASSERT_TRUE(d.update(at(5.0, 7.5), &out));
+  EXPECT_NEAR(out.position_m.x(), 4.5, 1e-12);
+}
+
+TEST(FeatureDetectorContour, GivenResetWhenInsideBandThenEarlierPassesForgotten) {
+  FeatureDetector d(contour());
+  Detection out;
+  d.update(at(0.0, 7.5), &out);
+  d.update(at(1.0, 6.99), &out);  // a falling pass at ~0.98
+  d.reset();
+  EXPECT_FALSE(d.update(at(10.0, 7.5), &out));
+  EXPECT_FALSE(d.update(at(11.0, 7.01), &out));
+  ASSERT_TRUE(d.update(at(12.0, 6.5), &out));
+  EXPECT_NEAR(out.position_m.x(), 11.0 + 0.01 / 0.51, 1e-12);
 }
 
 TEST(FeatureDetectorContour, GivenNoiseInsideDeadBandWhenUpdatedThenNoChatterAndInFeature) {

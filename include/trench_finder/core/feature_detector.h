@@ -13,9 +13,18 @@
 //  - CONTOUR: a detection each time the side flips +1 -> -1 or -1 -> +1
 //    (the first assignment from 0 is not a crossing). The dead band is
 //    hysteresis, so noise inside the band causes no chatter. The reported
-//    position (and stamp) is interpolated linearly between the previous
-//    sample and this one to where the signal equals the threshold, clamped
-//    to that segment (this sample's position if both signals are equal).
+//    position (and stamp) is where the signal passed the THRESHOLD itself,
+//    not where it left the band: each segment between two samples on which
+//    the signal passes the threshold (samples >= threshold count as above)
+//    gives a point interpolated linearly to where the signal equals the
+//    threshold. A detection reports the midpoint (and mid stamp) of the
+//    first and the last such point in the flip's direction since the signal
+//    was last outside the band (noise inside the band can pass the
+//    threshold several times). Reporting where the signal leaves the band instead would bias
+//    every detection by dead_band / slope along the path (metres on a
+//    gentle slope: at 0.01 m/m a +-0.02 m band moves it 2 m, enough to put
+//    it in the next map cell). If no such point exists the detection is at
+//    this sample's position.
 //    inFeature() is true while |signal - threshold| <= dead_band.
 //  - RANGE: inFeature() turns on when range_min <= signal <= range_max and
 //    off only when signal < range_min - dead_band or > range_max +
@@ -30,6 +39,8 @@
 // returns false and the state (including the previous sample) is unchanged.
 // Real-time safe.
 #pragma once
+
+#include <array>
 
 #include "trench_finder/core/blackboard.h"
 #include "trench_finder/core/config.h"
@@ -52,6 +63,11 @@ class FeatureDetector {
   int side_ = 0;
   bool has_previous_ = false;
   SensedPoint previous_{};
+  // CONTOUR: the first and last threshold passes, [0] falling and [1]
+  // rising, since the signal was last outside the band.
+  std::array<bool, 2> crossed_{{false, false}};
+  std::array<SensedPoint, 2> first_cross_{};
+  std::array<SensedPoint, 2> last_cross_{};
 };
 
 }  // namespace trench_finder::core
