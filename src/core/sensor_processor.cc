@@ -10,6 +10,8 @@ SensorProcessor::SensorProcessor(const SensorConfig& sensor,
     : sensor_(sensor),
       detection_(detection),
       filter_(sensor.filter_window_samples),
+      filter_x_(sensor.filter_window_samples),
+      filter_y_(sensor.filter_window_samples),
       detector_(detection),
       max_gap_(Duration::fromSeconds(sensor.max_sample_gap_s)),
       hist_spacing_m_(detection.gradient_baseline_m /
@@ -29,6 +31,8 @@ void SensorProcessor::reset() noexcept {
 
 void SensorProcessor::restart() noexcept {
   filter_.reset();
+  filter_x_.reset();
+  filter_y_.reset();
   detector_.reset();
   hist_count_ = 0;
   hist_head_ = 0;
@@ -122,6 +126,9 @@ bool SensorProcessor::addAltimeter(const AltimeterSample& sample) noexcept {
   ++board_.accepted_samples;
 
   const double filtered = filter_.add(sample.altitude_m);
+  // The window's mean position: where the mean altitude belongs.
+  const Point2 window_centre(filter_x_.add(board_.pose.position_m.x()),
+                             filter_y_.add(board_.pose.position_m.y()));
   const double bottom = filtered + board_.vehicle_depth_m;
   board_.filtered_altitude_m = filtered;
   board_.bottom_depth_m = bottom;
@@ -133,7 +140,7 @@ bool SensorProcessor::addAltimeter(const AltimeterSample& sample) noexcept {
 
   SensedPoint point;
   point.stamp = sample.stamp;
-  point.position_m = board_.pose.position_m;
+  point.position_m = window_centre;
   point.bottom_depth_m = bottom;
   point.signal = signal;
   board_.signal = signal;

@@ -457,6 +457,21 @@ TEST(SensorProcessor, GivenFlatBottomExactlyAtThresholdWhenNoisyThenBoundedChatt
   EXPECT_EQ(count(0.05, 0.11), 0U);
 }
 
+TEST(SensorProcessor, GivenMovingVehicleWhenFilteredThenPointAtTheWindowMeanPosition) {
+  // 0.1 m per sample, 5-sample window: the filtered depth is the depth at the
+  // window's mean position, 0.2 m behind the newest sample; placing it at the
+  // newest would put every detection 0.2 m (half the window's path) late.
+  SensorProcessor sp(sensorConfig(5), contourConfig());
+  const RunResult r = runLine(
+      &sp, [](double x) { return 6.0 + 0.1 * x; }, 0.0, 1U, 200);  // 7 m at x = 10
+  ASSERT_FALSE(r.sensed.empty());
+  for (const SensedPoint& p : r.sensed) {
+    EXPECT_NEAR(p.bottom_depth_m, 6.0 + 0.1 * p.position_m.x(), 1e-9) << "x " << p.position_m.x();
+  }
+  ASSERT_EQ(r.detections.size(), 1U);
+  EXPECT_NEAR(r.detections[0].position_m.x(), 10.0, 1e-9);
+}
+
 // --------------------------------------------------------------- gradient
 
 DetectionConfig gradientConfig(FeatureMode mode, double threshold) {
@@ -480,9 +495,10 @@ TEST(SensorProcessor, GivenRampWhenGradientSignalThenSlopeAlongPathPositiveWhenD
   SensorProcessor sp(sensorConfig(5), gradientConfig(FeatureMode::kContour, 0.05));
   const RunResult r = runLine(&sp, ramp, 0.0, 1U, 2500);  // x = 0 .. 250 m
   ASSERT_FALSE(r.sensed.empty());
-  // No signal until 10 m of path lie behind the first settled sample (x = 0.4).
-  EXPECT_GE(r.sensed.front().position_m.x(), 10.4 - 1e-9);
-  EXPECT_LE(r.sensed.front().position_m.x(), 10.6);
+  // No signal until 10 m of path lie behind the first settled sample (x = 0.4);
+  // the point is placed at its window's mean position, 0.2 m behind the newest.
+  EXPECT_GE(r.sensed.front().position_m.x(), 10.2 - 1e-9);
+  EXPECT_LE(r.sensed.front().position_m.x(), 10.4);
   for (const SensedPoint& p : r.sensed) {
     const double x = p.position_m.x();
     if (x < 99.0 || (x > 161.0)) {

@@ -37,10 +37,15 @@
 //    decimated to one entry per baseline / (kGradientHistory / 2) of path,
 //    so it spans the baseline at any speed, including a stationary vehicle.
 //
-// Every SensedPoint is placed at the latest navigation position, appended to
-// the per-tick list and fed to the detector; detections are appended to
-// theirs. A full list drops the event and counts rejected.overflow (the
-// detector still sees every point).
+// Every SensedPoint is placed at the mean of the navigation positions at
+// which the samples in the filter window were accepted (the latest position
+// at each sample): a moving average of depths taken along the path is the
+// depth at the window's mean position, so placing it at the newest position
+// would put every point, and every detection, half the window's path late
+// (0.4 m at 5 samples, 5 Hz and 1 m/s; enough to move a contour crossing near
+// a cell edge into the next map cell). The point is appended to the per-tick
+// list and fed to the detector; detections are appended to theirs. A full list drops the event and
+// counts rejected.overflow (the detector still sees every point).
 //
 // publish(now, out) copies the accumulated board with `now`, in_feature /
 // side of the detector, and altitude_valid = an accepted altimeter sample
@@ -70,7 +75,8 @@ class SensorProcessor {
   /// Returns false when the sample was rejected (and counted).
   bool addNavigation(const NavigationSample& sample) noexcept;
   /// Returns false when the sample was rejected (and counted). The sample is
-  /// placed at the latest navigation estimate.
+  /// taken at the latest navigation estimate (the SensedPoint is placed at the
+  /// filter window's mean of those positions).
   bool addAltimeter(const AltimeterSample& sample) noexcept;
 
   /// Writes the snapshot for the tick at `now` and clears the per-tick event
@@ -87,6 +93,8 @@ class SensorProcessor {
   SensorConfig sensor_;
   DetectionConfig detection_;
   MovingAverage filter_;
+  MovingAverage filter_x_;  // positions of the samples in the altitude window
+  MovingAverage filter_y_;
   FeatureDetector detector_;
   Duration max_gap_;
   double hist_spacing_m_ = 0.0;  // [m] minimum path between stored gradient samples
