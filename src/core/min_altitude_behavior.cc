@@ -1,7 +1,18 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/core/min_altitude_behavior.h"
 
+#include <algorithm>
+
 namespace trench_finder::core {
+
+void MinAltitudeBehavior::latch(const Blackboard& board) noexcept {
+  latched_at_ = board.now;
+  has_peak_ = false;
+  if (board.altitude_valid) {
+    altitude_at_latch_m_ = board.filtered_altitude_m;
+    min_since_latch_m_ = board.filtered_altitude_m;
+  }
+}
 
 std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexcept {
   const bool low = board.altitude_valid && board.filtered_altitude_m < safety_.min_altitude_m;
@@ -11,8 +22,7 @@ std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexce
     ++triggers_;
     engaged_at_ = board.now;
     heading_rad_ = wrapAngle(board.pose.heading_rad + kPi);
-    latched_at_ = board.now;
-    altitude_at_latch_m_ = board.filtered_altitude_m;
+    latch(board);
   } else {
     const bool recovered =
         board.altitude_valid && board.filtered_altitude_m >= safety_.min_altitude_release_m;
@@ -22,16 +32,33 @@ std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexce
       return std::nullopt;
     }
     // The latched heading must lead to deeper water. Once the turn has had
-    // time to complete, a bottom still getting shallower (or no valid return
-    // at all: too shallow to measure) means it does not: try the next quarter.
+    // time to complete, it does not if the bottom is (a) still at its
+    // shallowest since the latch and shallower than at the latch, or (b)
+    // shallower than the deepest reading since the turn settled, or (c) there
+    // is no valid return at all (too shallow to measure): try the next
+    // quarter. A bottom that shoaled during the turn but is getting deeper
+    // again is (a) not: the turn only carried the vehicle a little further in.
     const double since_latch_s = (board.now - latched_at_).seconds();
-    const bool shallower = board.altitude_valid &&
-                           board.filtered_altitude_m < altitude_at_latch_m_ - kShallowerMarginM;
-    if (since_latch_s >= kTurnSettleS && (shallower || !board.altitude_valid)) {
-      heading_rad_ = wrapAngle(heading_rad_ + 0.5 * kPi);
-      latched_at_ = board.now;
-      if (board.altitude_valid) altitude_at_latch_m_ = board.filtered_altitude_m;
-      ++escalations_;
+    if (board.altitude_valid) {
+      min_since_latch_m_ = std::min(min_since_latch_m_, board.filtered_altitude_m);
+      if (since_latch_s >= kTurnSettleS) {
+        peak_since_settle_m_ = has_peak_ ? std::max(peak_since_settle_m_, board.filtered_altitude_m)
+                                         : board.filtered_altitude_m;
+        has_peak_ = true;
+      }
+    }
+    if (since_latch_s >= kTurnSettleS) {
+      const double alt = board.filtered_altitude_m;
+      const bool still_shoaling = board.altitude_valid &&
+                                  alt < altitude_at_latch_m_ - kShallowerMarginM &&
+                                  alt <= min_since_latch_m_ + 0.5 * kShallowerMarginM;
+      const bool shoaling_again =
+          board.altitude_valid && has_peak_ && alt < peak_since_settle_m_ - kShallowerMarginM;
+      if (still_shoaling || shoaling_again || !board.altitude_valid) {
+        heading_rad_ = wrapAngle(heading_rad_ + 0.5 * kPi);
+        latch(board);
+        ++escalations_;
+      }
     }
   }
   return Command{heading_rad_, speed_mps_, depth_m_};

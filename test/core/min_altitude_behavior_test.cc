@@ -68,6 +68,30 @@ TEST(MinAltitudeBehavior, GivenBottomStillShoalingAfterTheTurnThenHeadingTurnsAQ
   EXPECT_EQ(b.escalationCount(), 1u);
 }
 
+TEST(MinAltitudeBehavior, GivenBottomShoaledDuringTheTurnButDeepeningAgainThenHeadingKept) {
+  // The turn carried the vehicle further in (0.9 -> 0.64 m), but the latched
+  // heading now leads deeper (0.75 m and rising): turning on would head back in.
+  MinAltitudeBehavior b(safety(), MissionConfig{});
+  ASSERT_TRUE(b.tick(board(0.0, 0.9, 0.0)).has_value());  // latched: pi at 0.9 m
+  EXPECT_NEAR(b.tick(board(12.0, 0.64, kPi))->heading_rad, kPi, 1e-12);
+  EXPECT_NEAR(b.tick(board(20.0, 0.75, kPi))->heading_rad, kPi, 1e-12);
+  EXPECT_NEAR(b.tick(board(25.0, 0.80, kPi))->heading_rad, kPi, 1e-12);
+  EXPECT_EQ(b.escalationCount(), 0u);
+}
+
+TEST(MinAltitudeBehavior,
+     GivenBottomDeepensThenShoalsAgainOnTheLatchedHeadingThenTurnsAQuarterMore) {
+  // Never back above the release altitude: the latched heading led deeper
+  // (to 1.4 m), then into a bank again; waiting would ground the vehicle.
+  MinAltitudeBehavior b(safety(), MissionConfig{});
+  ASSERT_TRUE(b.tick(board(0.0, 0.9, 0.0)).has_value());
+  EXPECT_NEAR(b.tick(board(20.0, 1.2, kPi))->heading_rad, kPi, 1e-12);
+  EXPECT_NEAR(b.tick(board(40.0, 1.4, kPi))->heading_rad, kPi, 1e-12);
+  EXPECT_NEAR(b.tick(board(50.0, 1.35, kPi))->heading_rad, kPi, 1e-12) << "within the margin";
+  EXPECT_NEAR(b.tick(board(60.0, 1.25, kPi))->heading_rad, wrapAngle(1.5 * kPi), 1e-12);
+  EXPECT_EQ(b.escalationCount(), 1u);
+}
+
 TEST(MinAltitudeBehavior, GivenNoValidReturnWhileEngagedThenHeadingTurnsAQuarterMore) {
   MinAltitudeBehavior b(safety(), MissionConfig{});
   ASSERT_TRUE(b.tick(board(0.0, 0.8, 0.0)).has_value());

@@ -5,11 +5,20 @@
 // it latches the reciprocal of the heading at the moment of triggering
 // (the vehicle came from deeper water) and holds it until the altitude is
 // back above min_altitude_release_m AND the heading has been held for
-// turn_away_hold_s. The latched heading must lead to deeper water: if,
-// kTurnSettleS after latching, the bottom is shallower than at the latch by
-// kShallowerMarginM, or there is no valid return (too shallow to measure),
-// the heading turns a further 90 degrees and is latched again (in a narrow
-// bay the reciprocal can lead into shallower water). Inactive otherwise.
+// turn_away_hold_s. The latched heading must lead to deeper water: from
+// kTurnSettleS after latching on, the heading turns a further 90 degrees and
+// is latched again (in a narrow bay the reciprocal can lead into shallower
+// water) when
+//  (a) the bottom is shallower than at the latch by kShallowerMarginM AND
+//      still at its shallowest since the latch (within half that margin): it
+//      is still shoaling. A bottom that shoaled while the vehicle turned (the
+//      turn carries it a few metres further in) but is getting deeper again
+//      is not (a): turning on from there would head back into the bank;
+//  (b) the bottom is shallower by kShallowerMarginM than the deepest
+//      reading since the turn settled: the heading first led deeper, now
+//      shallower (a sill, or a bank met on the new heading); or
+//  (c) there is no valid return (too shallow to measure).
+// Inactive otherwise.
 // Real-time safe.
 #pragma once
 
@@ -45,6 +54,11 @@ class MinAltitudeBehavior final : public Behavior {
   std::uint64_t escalations_ = 0;
   Time latched_at_;
   double altitude_at_latch_m_ = 0.0;
+  double min_since_latch_m_ = 0.0;    ///< shallowest filtered altitude since the latch
+  double peak_since_settle_m_ = 0.0;  ///< deepest since the turn settled (valid if has_peak_)
+  bool has_peak_ = false;
+
+  void latch(const Blackboard& board) noexcept;
 };
 
 }  // namespace trench_finder::core
