@@ -413,8 +413,15 @@ std::optional<Command> TrenchFinderBehavior::actWaypoint(const Blackboard& board
       has_ranked_ = true;
     }
     if (!status_.has_target_cell) break;
-    if ((board.now - target_since_).seconds() <= config_.planner.waypoint_timeout_s) break;
-    candidates_.remove(status_.target_cell);  // abandoned: not reached in time
+    // The way to the target runs into shallow water (the minimum-altitude
+    // reflex turns the vehicle away and the straight course would lead it
+    // back, until the timeout): give the target up, as a region is.
+    const bool blocked = shallow_onset_;
+    shallow_onset_ = false;
+    if (!blocked && (board.now - target_since_).seconds() <= config_.planner.waypoint_timeout_s) {
+      break;
+    }
+    candidates_.remove(status_.target_cell);  // abandoned: blocked or not reached in time
     ++status_.abandoned_candidates;
     status_.has_target_cell = false;
   }

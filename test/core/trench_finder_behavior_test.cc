@@ -43,6 +43,8 @@ class TrenchFinderTest : public ::testing::Test {
     b.navigation_valid = nav_valid;
     b.pose.position_m = Point2(x, y);
     b.pose.heading_rad = heading;
+    b.altitude_valid = altitude_valid;
+    b.filtered_altitude_m = altitude_m;
     for (const Point2& p : sensed) {
       b.sensed[static_cast<std::size_t>(b.sensed_count)].position_m = p;
       ++b.sensed_count;
@@ -78,6 +80,8 @@ class TrenchFinderTest : public ::testing::Test {
   TrenchFinderConfig cfg = testConfig();
   std::unique_ptr<TrenchFinderBehavior> tf;
   double t = 0.0;
+  bool altitude_valid = false;  // the filtered altitude every step() publishes
+  double altitude_m = 5.0;
 };
 
 TEST_F(TrenchFinderTest, Rule1GivenFirstTickThenDelayAndNoCommand) {
@@ -259,6 +263,28 @@ TEST_F(TrenchFinderTest, WaypointGivenTargetNotReachedInTimeThenItIsAbandoned) {
   EXPECT_FALSE(tf->candidates().contains(first));
   EXPECT_EQ(tf->candidates().size(), before - 1);
   EXPECT_NE(tf->status().target_cell, first);
+}
+
+TEST_F(TrenchFinderTest, WaypointGivenShallowWaterOnTheWayThenTargetAbandonedAtOnce) {
+  toWaypoint();
+  altitude_valid = true;
+  step(211.0, 150.0);  // deep: nothing happens
+  const Cell first = tf->status().target_cell;
+  const int before = tf->candidates().size();
+  EXPECT_EQ(tf->status().abandoned_candidates, 0u);
+  altitude_m = 0.5 * cfg.safety.min_altitude_m;  // the minimum-altitude reflex takes over
+  step(212.0, 150.0);
+  EXPECT_EQ(tf->status().abandoned_candidates, 1u);
+  EXPECT_FALSE(tf->candidates().contains(first));
+  EXPECT_EQ(tf->candidates().size(), before - 1);
+  ASSERT_TRUE(tf->status().has_target_cell);
+  EXPECT_NE(tf->status().target_cell, first);
+  // Still shallow (no new onset): the new target is kept.
+  const Cell second = tf->status().target_cell;
+  step(212.5, 150.0);
+  EXPECT_EQ(tf->status().abandoned_candidates, 1u);
+  EXPECT_EQ(tf->status().target_cell, second);
+  EXPECT_EQ(tf->state(), S::kWaypoint);
 }
 
 TEST_F(TrenchFinderTest, Rule10GivenWaypointWhenLastCandidateVisitedThenSearchGoesToLargestRegion) {

@@ -47,7 +47,12 @@
 //     follow: hold the heading of the moment of detection; waypoint: steer to
 //     the best-ranked candidate cell (re-ranked whenever the maps change or
 //     the target is reached; a target not reached within waypoint_timeout_s
-//     is abandoned); boundary: steer to the zone centre.
+//     is abandoned, and so is a target whose way runs into shallow water:
+//     the filtered altitude falls below safety.min_altitude_m while steering
+//     to it, so the minimum-altitude reflex turns the vehicle away and the
+//     straight course would take it back into the bank until the timeout;
+//     the paper leaves unreachable waypoints open); boundary: steer to the
+//     zone centre.
 //
 // Seek new features (paper Sec. V): when C empties, the search state goes to
 // the centre of the largest unmapped region (unmapped_region.h), runs the
