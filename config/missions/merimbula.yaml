@@ -18,9 +18,23 @@ behavior:
       vehicle_depth_m: 1.0
     # The paper's cost function, eq. (1) (alpha 1/m, beta 10/rad), instead of Table I's LOOKUP:
     # on this basin LOOKUP strands candidates and sends the vehicle into the shallow entrance
-    # channel (5 seeds: 0.34 at 5 h, 0.64 at 10 h, 1 grounding); COST gives 0.41 / 0.80, none.
+    # channel (5 seeds: 0.34 at 5 h, 0.64 at 10 h, 1 grounding); COST gave 0.41 / 0.80, none.
+    # With detections placed where the depth passes 7 m (not where it leaves
+    # the dead band) and the safety margin below: 0.42 / 0.82 (seeds 1-5),
+    # 0.41 / 0.83 (seeds 1-20), no grounding. Limits: ~5000 s of spiral
+    # search from 400 m; loop done at 9-9.6 h; at that point ~0.85 of the
+    # contour cells hold a crossing (the zig-zag never crosses the rest);
+    # in ~1 seed in 6 a tracking front dies and C empties early.
     planner:
       method: cost
+    # The lake's banks slope up to ~0.1 m/m (e.g. east of the loop at 1400E
+    # 1150N) and the vehicle runs 1 m deep: with the default 1.0 m minimum
+    # altitude (bottom 2 m) the turn away carries it to within 0.1-0.2 m of
+    # the bottom, and 2 of 15 further seeds grounded. 1.5 m (bottom 2.5 m)
+    # keeps >= 0.6 m (seeds 1-20); the 7 m contour is far deeper.
+    safety:
+      min_altitude_m: 1.5
+      min_altitude_release_m: 2.0
 start: {north_m: 800, east_m: 650, compass_heading_deg: 90}
 duration_s: 36000          # 10 h
 seed: 1

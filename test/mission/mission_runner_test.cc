@@ -111,8 +111,10 @@ TEST(MissionRunner, GivenMerimbulaThenRealContourIsFoundAndTrackedWithoutGroundi
   EXPECT_GE(m.feature_precision, 0.9);
   EXPECT_NEAR(m.contour_length_m, 3524.0, 50.0);
   ASSERT_EQ(m.coverage_over_time.size(), 6u);  // 1, 2, 3, 5, 8, 10 h
-  EXPECT_GE(m.coverage_over_time[3].contour_coverage, 0.35) << "at 5 h (measured 0.40)";
-  EXPECT_GE(m.coverage_over_time.back().contour_coverage, 0.72) << "at 10 h (measured 0.80)";
+  // Seed 1 (mean of seeds 1-5: 0.42 at 5 h, 0.82 at 10 h). Seed 1's loop
+  // tracking stalls on the west branch, leaving ~0.1 of the loop unmapped.
+  EXPECT_GE(m.coverage_over_time[3].contour_coverage, 0.35) << "at 5 h (measured 0.45)";
+  EXPECT_GE(m.coverage_over_time.back().contour_coverage, 0.72) << "at 10 h (measured 0.74)";
 }
 
 TEST(MissionRunner, GivenMissingGridThenLoadWorldFailsWithThePath) {
