@@ -1,7 +1,7 @@
 # The trench_finder behavior's state, once per control tick.
 Header header                # stamp: the control tick; frame_id: the map frame of the grids (odom)
-string state                 # state of the adaptive behavior (trench_finder: initialize, transit, search,
-                             # follow, waypoint, boundary, seek, done; baselines: their own)
+string state                 # state of the adaptive behavior (trench_finder: initialize, delay, transit,
+                             # survey, search, follow, waypoint, boundary; the baselines: their own)
 string search_mode           # the configured search pattern: spiral, lawnmower, box, wagon_wheel, reactive
 string search_phase          # the phase of the running search ("" when not searching)
 bool has_waypoint

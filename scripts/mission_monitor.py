@@ -331,8 +331,8 @@ def main():
     else:
         # Our own signal handlers: rospy's would shut the node down without the summary.
         rospy.init_node("mission_monitor", anonymous=True, disable_signals=True)
-        rospy.Subscriber("sim_status", SimStatus, progress.on_status, queue_size=100)
-        rospy.Subscriber("behavior_state", BehaviorState, progress.on_state, queue_size=10)
+        rospy.Subscriber("sim_status", SimStatus, progress.on_status, queue_size=1000)
+        rospy.Subscriber("behavior_state", BehaviorState, progress.on_state, queue_size=1000)
 
     # Wall-clock loop: with /use_sim_time, rospy.sleep would follow the simulator's clock.
     next_print = time.monotonic()

@@ -214,9 +214,11 @@ void BehaviorNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   const InputVerdict v =
       odom_gate_.check(msg->header.frame_id, stamp, toCoreTime(ros::Time::now()), finite);
   if (v != InputVerdict::kAccept) {
-    ROS_WARN_THROTTLE(10.0, "trench_finder_behavior: odometry rejected (%s; frame '%s', expected "
-                            "'%s')", toString(v), msg->header.frame_id.c_str(),
-                      odom_gate_.expectedFrame().c_str());
+    if (warnNow(&last_odom_warning_)) {
+      ROS_WARN("trench_finder_behavior: odometry rejected (%s; frame '%s', expected '%s'; "
+               "counted in behavior_state)", toString(v), msg->header.frame_id.c_str(),
+               odom_gate_.expectedFrame().c_str());
+    }
   }
   if (params_.lockstep) {
     if (v == InputVerdict::kAccept) pending_nav_.push_back(nav);
@@ -237,9 +239,11 @@ void BehaviorNode::onRange(const sensor_msgs::Range::ConstPtr& msg) {
   const InputVerdict v =
       range_gate_.check(msg->header.frame_id, stamp, toCoreTime(ros::Time::now()), finite);
   if (v != InputVerdict::kAccept) {
-    ROS_WARN_THROTTLE(10.0, "trench_finder_behavior: altimeter rejected (%s; frame '%s', "
-                            "expected '%s')", toString(v), msg->header.frame_id.c_str(),
-                      range_gate_.expectedFrame().c_str());
+    if (warnNow(&last_range_warning_)) {
+      ROS_WARN("trench_finder_behavior: altimeter rejected (%s; frame '%s', expected '%s'; "
+               "counted in behavior_state)", toString(v), msg->header.frame_id.c_str(),
+               range_gate_.expectedFrame().c_str());
+    }
   }
   if (params_.lockstep) {
     if (v == InputVerdict::kAccept) pending_alt_.push_back(a);
@@ -287,15 +291,31 @@ void BehaviorNode::tryLockstepTick() {
   tick(step_time_);
 }
 
-void BehaviorNode::onTimer(const ros::TimerEvent& /*event*/) {
-  tick(toCoreTime(ros::Time::now()));
+void BehaviorNode::onTimer(const ros::TimerEvent& event) {
+  // The expected time of this period, not now(): when a timer on sim time catches up after
+  // a jump of /clock, its callbacks run back to back, each for its own period.
+  const core::Time t = toCoreTime(event.current_expected);
+  if (has_ticked_ && t <= last_tick_) return;  // the clock went backwards or stood still
+  has_ticked_ = true;
+  last_tick_ = t;
+  tick(t);
+}
+
+bool BehaviorNode::warnNow(ros::WallTime* last) {
+  // Throttled on the wall clock: under /clock a sim-time throttle would fire at the speed-up.
+  const ros::WallTime now = ros::WallTime::now();
+  if (!last->isZero() && (now - *last).toSec() < 10.0) return false;
+  *last = now;
+  return true;
 }
 
 void BehaviorNode::tick(core::Time now) {
   const core::ArbiterResult r = stack_->tick(now);
   if (r.rejected) {
-    ROS_WARN_THROTTLE(10.0, "trench_finder_behavior: tick at %.3f s rejected (time did not "
-                            "advance)", now.seconds());
+    if (warnNow(&last_tick_warning_)) {
+      ROS_WARN("trench_finder_behavior: tick at %.3f s rejected (time did not advance)",
+               now.seconds());
+    }
     return;
   }
   const ros::Time stamp = toRosTime(now);

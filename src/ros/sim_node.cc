@@ -296,6 +296,11 @@ int SimNode::run() {
               params_.startup_timeout_s, params_.lockstep ? " and 'sim_status'" : "");
     return 1;
   }
+  if (!params_.lockstep && params_.speedup == 0.0) {
+    ROS_WARN("trench_finder_sim: free_run with speedup 0 runs as fast as the simulator can, "
+             "faster than the behavior can answer: the loop is then nearly open. Use lockstep "
+             "for fast, exact runs.");
+  }
   ROS_INFO("trench_finder_sim: %s, %s, %lld steps of %.3f s", params_.mission.name.c_str(),
            params_.lockstep ? "lockstep" : "free-running",
            static_cast<long long>(plant_.tickCount()), plant_.period().seconds());

@@ -28,9 +28,13 @@ class ClosedLoop(unittest.TestCase):
         cls.out = rospy.get_param("/trench_finder_sim/output_dir")
         cls.states = util.Recorder("behavior_state", BehaviorState, queue_size=10000)
         cls.status = util.Recorder("sim_status", SimStatus, keep=50, queue_size=10000)
-        cls.seen = util.wait_sim_done(
-            cls.out, lambda: any(m.finished for m in cls.status.snapshot()), RUN_TIMEOUT_S
-        )
+        cls.down = None
+        try:
+            cls.seen = util.wait_sim_done(
+                cls.out, lambda: any(m.finished for m in cls.status.snapshot()), RUN_TIMEOUT_S
+            )
+        except util.NodesDown as e:
+            cls.seen, cls.down = None, str(e)
         cls.maps = None
         cls.maps_error = None
         try:
@@ -52,6 +56,7 @@ class ClosedLoop(unittest.TestCase):
         return result
 
     def setUp(self):
+        self.assertIsNone(self.down, self.down)
         self.assertIsNotNone(self.seen, "the simulator did not finish within %.0f wall s "
                              "(last sim_status: %s)" % (RUN_TIMEOUT_S, self.status.last()))
 

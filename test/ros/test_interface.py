@@ -90,7 +90,17 @@ class Interface(unittest.TestCase):
             wants_wp = any(m.has_waypoint for m in r["behavior_state"].snapshot())
             return many and some and (r["waypoint"].n() >= 1 or not wants_wp)
 
-        util.wall_wait(enough, WAIT_S, 0.2)
+        def enough_or_down():
+            if enough():
+                return True
+            if time.monotonic() - cls.t0 > util.STARTUP_GRACE_S and util.missing_nodes():
+                return True  # a node died: fail now, with the names, not after WAIT_S
+            return False
+
+        util.wall_wait(enough_or_down, WAIT_S, 0.2)
+        cls.down = [] if enough() else util.missing_nodes()
+        if cls.down:
+            return
         # A little more traffic for the tf buffer, then the tf checks while the sim still runs.
         time.sleep(1.0)
         cls.published = dict(rospy.get_published_topics())
@@ -117,6 +127,10 @@ class Interface(unittest.TestCase):
             worst = max(worst, math.hypot(p.x - q.x, p.y - q.y))
             n += 1
         return worst, n, errors[:3]
+
+    def setUp(self):
+        self.assertFalse(self.down, "%s not running (died at start? see the rostest log)"
+                         % ", ".join(self.down))
 
     def msgs(self, key):
         m = self.rec[key].snapshot()

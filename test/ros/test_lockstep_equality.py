@@ -41,9 +41,13 @@ class LockstepEquality(unittest.TestCase):
         rospy.init_node("test_lockstep_equality")
         cls.ros_out = rospy.get_param("/trench_finder_sim/output_dir")
         cls.status = util.Recorder("sim_status", SimStatus, keep=20, queue_size=10000)
-        cls.seen = util.wait_sim_done(
-            cls.ros_out, lambda: any(m.finished for m in cls.status.snapshot()), RUN_TIMEOUT_S
-        )
+        cls.down = None
+        try:
+            cls.seen = util.wait_sim_done(
+                cls.ros_out, lambda: any(m.finished for m in cls.status.snapshot()), RUN_TIMEOUT_S
+            )
+        except util.NodesDown as e:
+            cls.seen, cls.down = None, str(e)
         cls.runner_out = tempfile.mkdtemp(prefix="trench_finder_runner_")
         cls.runner_cmd = ["rosrun", util.PKG, "trench_finder_mission_runner", "--mission",
                           util.mission_path(), "--seed", str(SEED)]
@@ -69,6 +73,7 @@ class LockstepEquality(unittest.TestCase):
         return result
 
     def setUp(self):
+        self.assertIsNone(self.down, self.down)
         self.assertIsNotNone(self.seen, "the lockstep ROS mission did not finish within %.0f "
                              "wall s (last sim_status: %s)" % (RUN_TIMEOUT_S, self.status.last()))
         self.assertIn(self.runner_rc, (0, 3), "the headless runner failed (exit %s):\n$ %s\n%s"

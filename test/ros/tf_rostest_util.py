@@ -77,17 +77,37 @@ def node_registered(name):
         return False
 
 
+NODES = ("/trench_finder_behavior", "/trench_finder_sim")
+STARTUP_GRACE_S = 30.0  # wall: a node not registered by then has died at start
+
+
+def missing_nodes(nodes=NODES):
+    return [n for n in nodes if not node_registered(n)]
+
+
+class NodesDown(Exception):
+    """A node of the .test is not running (it died at start: see the rostest log)."""
+
+
 def wait_sim_done(output_dir, finished_pred, timeout_s, sim_node="/trench_finder_sim"):
     """Waits until the simulator node is done: a finished sim_status was seen (finished_pred())
     or its metrics.json exists and the node has left the master; then until it has left.
-    Returns a description of what was seen (for failure messages), or None on timeout."""
+    Returns a description of what was seen (for failure messages), or None on timeout.
+    Raises NodesDown when a node is not running before the mission ended."""
     metrics = os.path.join(output_dir, "metrics.json")
+    start = time.monotonic()
 
     def done():
         if finished_pred():
             return "finished sim_status"
         if os.path.isfile(metrics) and not node_registered(sim_node):
             return "metrics.json written and the sim node gone"
+        if time.monotonic() - start > STARTUP_GRACE_S:
+            gone = missing_nodes()
+            if gone:
+                raise NodesDown("%s not running %.0f s after the start and no metrics.json in %s "
+                                "(died at start? see the rostest log)"
+                                % (", ".join(gone), STARTUP_GRACE_S, output_dir))
         return None
 
     seen = wall_wait(done, timeout_s, 0.2)

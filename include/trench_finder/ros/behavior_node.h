@@ -84,6 +84,7 @@ class BehaviorNode {
   void publishTrack(ros::Time stamp);
   void publishCandidates(ros::Time stamp);
   [[nodiscard]] InputCounters counters() const;
+  static bool warnNow(ros::WallTime* last);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -118,6 +119,11 @@ class BehaviorNode {
   bool step_expects_altimeter_ = false;
 
   core::Command last_command_{};
+  bool has_ticked_ = false;
+  core::Time last_tick_;
+  ros::WallTime last_odom_warning_;
+  ros::WallTime last_range_warning_;
+  ros::WallTime last_tick_warning_;
   trench_finder::BehaviorState state_msg_;
   nav_msgs::Path track_;
   std::vector<core::RankedCandidate> ranked_;
