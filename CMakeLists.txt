@@ -142,6 +142,12 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
       target_link_libraries(trench_finder_mission_runner PRIVATE trench_finder_mission)
       target_compile_options(trench_finder_mission_runner PRIVATE ${TF_WARNINGS})
     endif()
+    if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/results_main.cc)
+      # docs/RESULTS.md from the batch sweeps' run records (scripts/make_results.sh).
+      add_executable(trench_finder_results nodes/results_main.cc)
+      target_link_libraries(trench_finder_results PRIVATE trench_finder_mission)
+      target_compile_options(trench_finder_results PRIVATE ${TF_WARNINGS})
+    endif()
   endif()
 endif()
 
