@@ -43,8 +43,8 @@ for t in "${targets[@]}"; do
 done
 
 failed=()
+mkdir -p out/sweeps
 if [ $skip_runs -eq 0 ]; then
-  mkdir -p out/sweeps
   [ ${#sweeps[@]} -eq 0 ] && echo "make_results: no sweep files in config/sweeps/" >&2
   for s in "${sweeps[@]}"; do
     echo "== sweep $s"
