@@ -743,7 +743,11 @@ class Builder {
     line();
 
     // Curves.
-    const double end_h = maxDuration_h(w.runs);
+    // The adaptive behaviors' mission length: a longer lawnmower survey (48 h) would squash
+    // their curves; its later coverage is in the tables.
+    const RunSet adaptive =
+        filterRuns(w.runs, [](const RunRecord& r) { return r.behavior() != "lawnmower"; });
+    const double end_h = maxDuration_h(adaptive.empty() ? w.runs : adaptive);
     const std::vector<double> grid = timeGrid(end_h, 0.1);
     std::vector<PlotSeries> series;
     int k = 0;
@@ -868,7 +872,11 @@ class Builder {
     line(head);
     line(rule);
     std::vector<PlotSeries> series;
-    const double end_h = maxDuration_h(w.runs);
+    // The adaptive behaviors' mission length: a longer lawnmower survey (48 h) would squash
+    // their curves; its later coverage is in the tables.
+    const RunSet adaptive =
+        filterRuns(w.runs, [](const RunRecord& r) { return r.behavior() != "lawnmower"; });
+    const double end_h = maxDuration_h(adaptive.empty() ? w.runs : adaptive);
     const std::vector<double> grid = timeGrid(end_h, 0.1);
     int k = 0;
     for (const RunGroup& b : behaviors) {
