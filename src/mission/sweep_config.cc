@@ -1,0 +1,566 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/sweep_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "trench_finder/mission/mission_config.h"
+
+namespace trench_finder::mission {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxStarts = 100000;
+constexpr std::size_t kMaxCoverageSamples = 100000;
+constexpr std::size_t kMaxRuns = 10000000;
+
+// "file:line:col: key: message" (line and column 1-based; the file alone without a mark).
+std::string at(const std::string& file, const YAML::Node& node, const std::string& key,
+               const std::string& message) {
+  std::ostringstream m;
+  m << file;
+  if (node && !node.Mark().is_null()) {
+    m << ":" << node.Mark().line + 1 << ":" << node.Mark().column + 1;
+  }
+  m << ": " << (key.empty() ? "(root)" : key) << ": " << message;
+  return m.str();
+}
+
+// A name used in run ids, file names and CSV columns.
+bool validName(const std::string& s) {
+  if (s.empty()) return false;
+  for (const char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return s != "." && s != "..";
+}
+
+// The keys of a map node in file order, each with its key node; reports
+// duplicates and keys that are not scalars.
+std::vector<std::pair<std::string, YAML::Node>> keysOf(const YAML::Node& map,
+                                                       const std::string& file,
+                                                       const std::string& where,
+                                                       std::vector<std::string>* errors) {
+  std::vector<std::pair<std::string, YAML::Node>> out;
+  std::set<std::string> seen;
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) {
+      errors->push_back(at(file, kv.first, where, "keys must be plain strings"));
+      continue;
+    }
+    const std::string key = kv.first.Scalar();
+    const std::string dotted = where.empty() ? key : where + "." + key;
+    if (!seen.insert(key).second) {
+      errors->push_back(at(file, kv.first, dotted, "duplicate key"));
+      continue;
+    }
+    out.emplace_back(key, kv.first);
+  }
+  return out;
+}
+
+// Reports every key of `map` not in `allowed`.
+void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& file,
+               const std::string& where, std::vector<std::string>* errors) {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  for (const auto& [key, node] : keysOf(map, file, where, errors)) {
+    if (allowed.count(key) == 0) {
+      errors->push_back(at(file, node, where.empty() ? key : where + "." + key,
+                           "unknown key (allowed: " + list + ")"));
+    }
+  }
+}
+
+bool readNumber(const YAML::Node& v, const std::string& file, const std::string& key, double min,
+                double max, double* out, std::vector<std::string>* errors) {
+  double value = 0.0;
+  if (!v.IsScalar() || v.Tag() == "!" || !YAML::convert<double>::decode(v, value)) {
+    errors->push_back(at(file, v, key, "must be a number"));
+    return false;
+  }
+  if (!std::isfinite(value) || value < min || value > max) {
+    std::ostringstream m;
+    m << "value " << v.Scalar() << " is outside [" << min << ", " << max << "]";
+    errors->push_back(at(file, v, key, m.str()));
+    return false;
+  }
+  *out = value;
+  return true;
+}
+
+bool readUnsigned(const YAML::Node& v, const std::string& file, const std::string& key,
+                  std::uint64_t* out, std::vector<std::string>* errors) {
+  std::uint64_t value = 0;
+  if (!v.IsScalar() || v.Tag() == "!" || v.Scalar().empty() || v.Scalar()[0] == '-' ||
+      !YAML::convert<std::uint64_t>::decode(v, value)) {
+    errors->push_back(at(file, v, key, "must be a non-negative integer"));
+    return false;
+  }
+  *out = value;
+  return true;
+}
+
+bool readString(const YAML::Node& v, const std::string& file, const std::string& key,
+                std::string* out, std::vector<std::string>* errors) {
+  if (!v.IsScalar()) {
+    errors->push_back(at(file, v, key, "must be a string"));
+    return false;
+  }
+  *out = v.Scalar();
+  return true;
+}
+
+// A YAML value as the text mission::loadMission parses again: a scalar's text as
+// written, anything else in flow style.
+std::string yamlText(const YAML::Node& v) {
+  if (v.IsScalar()) return v.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << v;
+  return e.c_str();
+}
+
+// Resolves a mission path written in the sweep file: absolute; else beside the
+// sweep file; else in the source tree; else from the working directory.
+std::string resolvePath(const std::string& written, const std::string& sweep_path) {
+  const fs::path p(written);
+  if (p.is_absolute()) return p.string();
+  const fs::path beside = fs::path(sweep_path).parent_path() / p;
+  if (fs::exists(beside)) return beside.lexically_normal().string();
+  const fs::path in_tree = fs::path(TRENCH_FINDER_SOURCE_DIR) / p;
+  if (fs::exists(in_tree)) return in_tree.lexically_normal().string();
+  const fs::path cwd = fs::current_path() / p;
+  if (fs::exists(cwd)) return cwd.lexically_normal().string();
+  return written;
+}
+
+// Keys the sweep sets itself; an axis may not override them.
+bool reservedKey(const std::string& key) {
+  return key == "duration_s" || key == "seed" || key == "start" || key.rfind("start.", 0) == 0 ||
+         key == "output" || key == "output.coverage_times_h";
+}
+
+// Where an axis value and its keys were written, for the override checks.
+struct ValueMarks {
+  YAML::Node value;
+  std::vector<YAML::Node> keys;  // parallel to SweepAxisValue::overrides
+};
+
+void readAxes(const YAML::Node& axes, const std::string& file, SweepConfig* sweep,
+              std::vector<std::vector<ValueMarks>>* marks, std::vector<std::string>* errors) {
+  if (!axes.IsMap()) {
+    errors->push_back(at(file, axes, "axes", "must be a map of axis name -> values"));
+    return;
+  }
+  for (const auto& [axis_name, axis_key] : keysOf(axes, file, "axes", errors)) {
+    const std::string where = "axes." + axis_name;
+    if (!validName(axis_name)) {
+      errors->push_back(at(file, axis_key, where, "axis names use letters, digits, _ - . only"));
+      continue;
+    }
+    const YAML::Node values = axes[axis_name];
+    if (!values.IsMap() || values.size() == 0) {
+      errors->push_back(at(file, values ? values : axis_key, where,
+                           "must be a non-empty map of value name -> overrides"));
+      continue;
+    }
+    SweepAxis axis;
+    axis.name = axis_name;
+    std::vector<ValueMarks> axis_marks;
+    for (const auto& [value_name, value_key] : keysOf(values, file, where, errors)) {
+      const std::string vwhere = where + "." + value_name;
+      if (!validName(value_name)) {
+        errors->push_back(
+            at(file, value_key, vwhere, "value names use letters, digits, _ - . only"));
+        continue;
+      }
+      const YAML::Node over = values[value_name];
+      SweepAxisValue value;
+      value.name = value_name;
+      ValueMarks vm;
+      vm.value = over ? over : value_key;
+      if (over && !over.IsNull()) {
+        if (!over.IsMap()) {
+          errors->push_back(
+              at(file, over, vwhere, "must be a map of mission keys (as --set) -> values, or {}"));
+          continue;
+        }
+        for (const auto& [key, key_node] : keysOf(over, file, vwhere, errors)) {
+          const std::string kwhere = vwhere + "." + key;
+          const YAML::Node v = over[key];
+          if (key.empty() || key.front() == '.' || key.back() == '.' ||
+              key.find("..") != std::string::npos || key.find('=') != std::string::npos) {
+            errors->push_back(at(file, key_node, kwhere, "not a dotted mission key"));
+            continue;
+          }
+          if (reservedKey(key)) {
+            errors->push_back(
+                at(file, key_node, kwhere,
+                   "is set by the sweep (duration_s, seeds, starts, coverage_step_h)"));
+            continue;
+          }
+          if (!v || v.IsNull()) {
+            errors->push_back(at(file, key_node, kwhere, "needs a value"));
+            continue;
+          }
+          value.overrides.emplace_back(key, yamlText(v));
+          vm.keys.push_back(key_node);
+        }
+      }
+      axis.values.push_back(std::move(value));
+      axis_marks.push_back(std::move(vm));
+    }
+    sweep->axes.push_back(std::move(axis));
+    marks->push_back(std::move(axis_marks));
+  }
+}
+
+// The id of a run without its start and seed: "<world>/<values...>".
+std::string comboId(const SweepConfig& sweep, const SweepRun& run) {
+  std::string id = sweep.worlds[static_cast<std::size_t>(run.world_index)].name;
+  for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
+    id += "/" + sweep.axes[a].values[static_cast<std::size_t>(run.axis_values[a])].name;
+  }
+  return id;
+}
+
+void checkOverrides(const SweepConfig& sweep, const std::vector<std::vector<ValueMarks>>& marks,
+                    const YAML::Node& axes_node, std::vector<std::string>* errors) {
+  const std::string& file = sweep.source_path;
+  // The sweep's own keys alone, once per world (a bad mission file shows here).
+  bool any = false;
+  for (const SweepWorld& w : sweep.worlds) {
+    SweepRun probe;
+    probe.world_index = 0;
+    probe.seed = sweep.seeds.empty() ? 1 : sweep.seeds.front();
+    const MissionLoadResult r = loadMission(w.resolved_path, missionOverrides(sweep, probe));
+    for (const std::string& e : r.errors) {
+      errors->push_back(file + ": missions." + w.name + ": " + e);
+      any = true;
+    }
+  }
+  if (any) return;
+  // One key at a time: the error names the axis value and the key.
+  for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
+    const SweepAxis& axis = sweep.axes[a];
+    for (std::size_t v = 0; v < axis.values.size(); ++v) {
+      const SweepAxisValue& value = axis.values[v];
+      for (std::size_t k = 0; k < value.overrides.size(); ++k) {
+        const auto& [key, text] = value.overrides[k];
+        const std::string where = "axes." + axis.name + "." + value.name + "." + key;
+        for (const SweepWorld& w : sweep.worlds) {
+          const MissionLoadResult r = loadMission(w.resolved_path, {{key, text}});
+          for (const std::string& e : r.errors) {
+            errors->push_back(at(file, marks[a][v].keys[k], where,
+                                 "override '" + key + ": " + text + "' on world " + w.name + " (" +
+                                     w.mission_file + "): " + e));
+          }
+        }
+      }
+    }
+  }
+  if (!errors->empty()) return;
+  // Every world x combination together (contradictions between keys, e.g. alpha = beta = 0).
+  std::set<std::string> done;
+  for (const SweepRun& run : expandSweep(sweep)) {
+    const std::string id = comboId(sweep, run);
+    if (!done.insert(id).second) continue;
+    const MissionLoadResult r =
+        loadMission(sweep.worlds[static_cast<std::size_t>(run.world_index)].resolved_path,
+                    missionOverrides(sweep, run));
+    for (const std::string& e : r.errors) {
+      errors->push_back(at(file, axes_node, "axes", "runs " + id + "/...: " + e));
+    }
+  }
+}
+
+}  // namespace
+
+std::string yamlNumber(double value) {
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.17g", value);
+  return buf;
+}
+
+std::vector<double> coverageTimes_h(double duration_s, double step_h) {
+  std::vector<double> out;
+  if (!(step_h > 0.0) || !(duration_s > 0.0) || !std::isfinite(duration_s)) return out;
+  const double end_h = duration_s / 3600.0;
+  for (std::size_t k = 1; k <= kMaxCoverageSamples; ++k) {
+    const double t = static_cast<double>(k) * step_h;
+    if (t > end_h + 1e-9) break;
+    out.push_back(t);
+  }
+  return out;
+}
+
+Overrides missionOverrides(const SweepConfig& sweep, const SweepRun& run) {
+  Overrides out = run.overrides;
+  out.emplace_back("duration_s", yamlNumber(sweep.duration_s));
+  std::string times = "[";
+  for (const double t : coverageTimes_h(sweep.duration_s, sweep.coverage_step_h)) {
+    times += (times.size() > 1 ? ", " : "") + yamlNumber(t);
+  }
+  times += "]";
+  out.emplace_back("output.coverage_times_h", times);
+  out.emplace_back("seed", std::to_string(run.seed));
+  return out;
+}
+
+std::vector<SweepRun> expandSweep(const SweepConfig& sweep) {
+  std::vector<SweepRun> runs;
+  const int starts = sweep.starts.mode == SweepStarts::Mode::kMission ? 1 : sweep.starts.count;
+  std::size_t combos = 1;
+  for (const SweepAxis& axis : sweep.axes) combos *= axis.values.size();
+  if (combos == 0 || starts <= 0) return runs;
+  for (std::size_t w = 0; w < sweep.worlds.size(); ++w) {
+    for (int s = 0; s < starts; ++s) {
+      for (const std::uint64_t seed : sweep.seeds) {
+        for (std::size_t c = 0; c < combos; ++c) {
+          SweepRun run;
+          run.run_index = static_cast<int>(runs.size());
+          run.world_index = static_cast<int>(w);
+          run.start_index = s;
+          run.seed = seed;
+          run.axis_values.assign(sweep.axes.size(), 0);
+          // The first axis varies slowest.
+          std::size_t rest = c;
+          for (std::size_t a = sweep.axes.size(); a-- > 0;) {
+            const std::size_t n = sweep.axes[a].values.size();
+            run.axis_values[a] = static_cast<int>(rest % n);
+            rest /= n;
+          }
+          for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
+            const SweepAxisValue& v =
+                sweep.axes[a].values[static_cast<std::size_t>(run.axis_values[a])];
+            run.overrides.insert(run.overrides.end(), v.overrides.begin(), v.overrides.end());
+          }
+          run.run_id =
+              comboId(sweep, run) + "/start" + std::to_string(s) + "/seed" + std::to_string(seed);
+          runs.push_back(std::move(run));
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+std::vector<SweepRun> shardOf(const std::vector<SweepRun>& runs, int k, int n) {
+  std::vector<SweepRun> out;
+  if (n < 1 || k < 1 || k > n) return out;
+  for (const SweepRun& r : runs) {
+    if (r.run_index % n == k - 1) out.push_back(r);
+  }
+  return out;
+}
+
+bool parseShard(const std::string& text, int* k, int* n, std::string* error) {
+  const auto slash = text.find('/');
+  auto parse = [](const std::string& s, int* out) {
+    if (s.empty() || s.size() > 9) return false;
+    for (const char c : s) {
+      if (c < '0' || c > '9') return false;
+    }
+    *out = std::stoi(s);
+    return true;
+  };
+  int kk = 0;
+  int nn = 0;
+  if (slash == std::string::npos || !parse(text.substr(0, slash), &kk) ||
+      !parse(text.substr(slash + 1), &nn) || nn < 1 || kk < 1 || kk > nn) {
+    *error = "--shard expects k/N with 1 <= k <= N, got '" + text + "'";
+    return false;
+  }
+  *k = kk;
+  *n = nn;
+  return true;
+}
+
+SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
+  SweepLoadResult result;
+  SweepConfig& s = result.config;
+  std::vector<std::string>& errors = result.errors;
+  s.source_path = path;
+
+  YAML::Node root;
+  {
+    std::ifstream in(path);
+    if (!in) {
+      errors.push_back(path + ": cannot open file");
+      return result;
+    }
+    try {
+      root = YAML::Load(in);
+    } catch (const YAML::Exception& e) {
+      errors.push_back(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+      return result;
+    }
+  }
+  if (!root.IsMap()) {
+    errors.push_back(path + ": a sweep file must be a YAML map");
+    return result;
+  }
+  checkKeys(root,
+            {"name", "description", "missions", "duration_s", "coverage_step_h", "starts", "seeds",
+             "axes"},
+            path, "", &errors);
+
+  s.name = fs::path(path).stem().string();
+  if (root["name"]) {
+    if (readString(root["name"], path, "name", &s.name, &errors) && !validName(s.name)) {
+      errors.push_back(at(path, root["name"], "name", "use letters, digits, _ - . only"));
+    }
+  }
+  if (root["description"])
+    (void)readString(root["description"], path, "description", &s.description, &errors);
+
+  // Worlds.
+  const YAML::Node missions = root["missions"];
+  if (!missions) {
+    errors.push_back(at(path, root, "missions", "is required (world name -> mission file)"));
+  } else if (!missions.IsMap() || missions.size() == 0) {
+    errors.push_back(
+        at(path, missions, "missions", "must be a non-empty map world -> mission file"));
+  } else {
+    for (const auto& [name, key_node] : keysOf(missions, path, "missions", &errors)) {
+      SweepWorld w;
+      w.name = name;
+      if (!validName(name)) {
+        errors.push_back(
+            at(path, key_node, "missions." + name, "world names use letters, digits, _ - . only"));
+        continue;
+      }
+      if (!readString(missions[name], path, "missions." + name, &w.mission_file, &errors)) continue;
+      w.resolved_path = resolvePath(w.mission_file, path);
+      if (!fs::exists(w.resolved_path)) {
+        errors.push_back(at(path, missions[name], "missions." + name,
+                            "no such mission file: " + w.mission_file));
+        continue;
+      }
+      s.worlds.push_back(std::move(w));
+    }
+  }
+
+  if (!root["duration_s"]) {
+    errors.push_back(at(path, root, "duration_s", "is required (seconds, every mission)"));
+  } else {
+    (void)readNumber(root["duration_s"], path, "duration_s", 1.0, 30.0 * 86400.0, &s.duration_s,
+                     &errors);
+  }
+  if (root["coverage_step_h"]) {
+    if (readNumber(root["coverage_step_h"], path, "coverage_step_h", 1e-6, 1e6, &s.coverage_step_h,
+                   &errors) &&
+        s.coverage_step_h * static_cast<double>(kMaxCoverageSamples) < s.duration_s / 3600.0) {
+      errors.push_back(at(path, root["coverage_step_h"], "coverage_step_h",
+                          "gives more than 100000 coverage samples"));
+    }
+  }
+
+  // Starts.
+  const YAML::Node starts = root["starts"];
+  if (starts && !starts.IsNull()) {
+    if (!starts.IsMap()) {
+      errors.push_back(at(path, starts, "starts", "must be a map"));
+    } else {
+      checkKeys(starts, {"mode", "count", "seed", "min_depth_m", "search_origin"}, path, "starts",
+                &errors);
+      std::string mode = "mission";
+      if (starts["mode"]) (void)readString(starts["mode"], path, "starts.mode", &mode, &errors);
+      if (mode == "mission") {
+        s.starts.mode = SweepStarts::Mode::kMission;
+        for (const char* k : {"count", "seed", "min_depth_m", "search_origin"}) {
+          if (starts[k]) {
+            errors.push_back(at(path, starts[k], std::string("starts.") + k,
+                                "only with mode: random (mode mission has one start per world)"));
+          }
+        }
+      } else if (mode == "random") {
+        s.starts.mode = SweepStarts::Mode::kRandom;
+        if (!starts["count"]) {
+          errors.push_back(at(path, starts, "starts.count", "is required with mode: random"));
+        } else {
+          std::uint64_t count = 0;
+          if (readUnsigned(starts["count"], path, "starts.count", &count, &errors)) {
+            if (count < 1 || count > static_cast<std::uint64_t>(kMaxStarts)) {
+              errors.push_back(at(path, starts["count"], "starts.count",
+                                  "must be in [1, " + std::to_string(kMaxStarts) + "]"));
+            } else {
+              s.starts.count = static_cast<int>(count);
+            }
+          }
+        }
+        if (starts["seed"]) {
+          (void)readUnsigned(starts["seed"], path, "starts.seed", &s.starts.seed, &errors);
+        }
+        if (starts["min_depth_m"]) {
+          (void)readNumber(starts["min_depth_m"], path, "starts.min_depth_m", -1e4, 1e4,
+                           &s.starts.min_depth_m, &errors);
+        }
+        if (starts["search_origin"]) {
+          std::string origin;
+          if (readString(starts["search_origin"], path, "starts.search_origin", &origin, &errors)) {
+            if (origin == "start" || origin == "mission") {
+              s.starts.search_origin_at_start = origin == "start";
+            } else {
+              errors.push_back(at(path, starts["search_origin"], "starts.search_origin",
+                                  "'" + origin + "' is not one of start, mission"));
+            }
+          }
+        }
+      } else if (starts["mode"]) {
+        errors.push_back(at(path, starts["mode"], "starts.mode",
+                            "'" + mode + "' is not one of mission, random"));
+      }
+    }
+  }
+
+  // Seeds.
+  const YAML::Node seeds = root["seeds"];
+  if (seeds) {
+    if (!seeds.IsSequence() || seeds.size() == 0) {
+      errors.push_back(at(path, seeds, "seeds", "must be a non-empty list of integers"));
+    } else {
+      s.seeds.clear();
+      std::set<std::uint64_t> seen;
+      for (const auto& v : seeds) {
+        std::uint64_t seed = 0;
+        if (!readUnsigned(v, path, "seeds", &seed, &errors)) continue;
+        if (!seen.insert(seed).second) {
+          errors.push_back(at(path, v, "seeds", "duplicate seed " + std::to_string(seed)));
+          continue;
+        }
+        s.seeds.push_back(seed);
+      }
+    }
+  }
+
+  // Axes.
+  std::vector<std::vector<ValueMarks>> marks;
+  const YAML::Node axes = root["axes"];
+  if (axes && !axes.IsNull()) readAxes(axes, path, &s, &marks, &errors);
+
+  if (errors.empty()) {
+    std::size_t runs =
+        s.worlds.size() * s.seeds.size() *
+        static_cast<std::size_t>(s.starts.mode == SweepStarts::Mode::kRandom ? s.starts.count : 1);
+    for (const SweepAxis& a : s.axes) runs *= a.values.size();
+    if (runs > kMaxRuns) {
+      errors.push_back(path + ": (root): the sweep has " + std::to_string(runs) +
+                       " runs (at most " + std::to_string(kMaxRuns) + ")");
+    }
+  }
+  if (errors.empty() && check_overrides) checkOverrides(s, marks, axes, &errors);
+  return result;
+}
+
+}  // namespace trench_finder::mission
