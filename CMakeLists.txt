@@ -131,8 +131,10 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
     target_include_directories(trench_finder_mission PUBLIC
       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
     target_include_directories(trench_finder_mission SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
+    # The batch runner (batch_runner.cc) runs missions on std::threads.
+    find_package(Threads REQUIRED)
     target_link_libraries(trench_finder_mission PUBLIC trench_finder_sim trench_finder_config
-      PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+      Threads::Threads PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
     target_compile_options(trench_finder_mission PRIVATE ${TF_WARNINGS})
     target_compile_definitions(trench_finder_mission PRIVATE
       TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -141,6 +143,11 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
       add_executable(trench_finder_mission_runner nodes/mission_runner_main.cc)
       target_link_libraries(trench_finder_mission_runner PRIVATE trench_finder_mission)
       target_compile_options(trench_finder_mission_runner PRIVATE ${TF_WARNINGS})
+    endif()
+    if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/batch_runner_main.cc)
+      add_executable(trench_finder_batch nodes/batch_runner_main.cc)
+      target_link_libraries(trench_finder_batch PRIVATE trench_finder_mission)
+      target_compile_options(trench_finder_batch PRIVATE ${TF_WARNINGS})
     endif()
   endif()
 endif()
@@ -221,7 +228,7 @@ if(TF_WITH_CATKIN AND TARGET trench_finder_mission)
     target_compile_options(trench_finder_${node}_node PRIVATE ${TF_WARNINGS})
   endforeach()
   install(TARGETS trench_finder_ros trench_finder_behavior_node trench_finder_sim_node
-    trench_finder_mission_runner
+    trench_finder_mission_runner trench_finder_batch
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
