@@ -1,0 +1,366 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/batch_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "trench_finder/core/frames.h"
+#include "trench_finder/mission/mission_config.h"
+#include "trench_finder/mission/output_writers.h"
+#include "trench_finder/mission/sweep_config.h"
+#include "trench_finder/sim/charles_basin.h"
+
+namespace trench_finder::mission {
+namespace {
+
+const std::string kRoot = TRENCH_FINDER_SOURCE_DIR;
+const std::string kMission1 = kRoot + "/config/missions/mission1.yaml";
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// The text without the values of the two wall-clock fields.
+std::string withoutWallTime(const std::string& text) {
+  static const std::regex json(R"(("wall_time_s"|"real_time_factor"): [^,]*)");
+  return std::regex_replace(text, json, "$1: -");
+}
+
+SweepConfig loadOrDie(const std::string& path) {
+  const SweepLoadResult r = loadSweep(path);
+  std::string all;
+  for (const auto& e : r.errors) all += e + "\n";
+  EXPECT_TRUE(r.ok()) << all;
+  return r.config;
+}
+
+core::Box2 mission1Zone() {
+  const MissionLoadResult m = loadMission(kMission1);
+  EXPECT_TRUE(m.ok());
+  return m.config.behavior.mission.zone;
+}
+
+SweepStarts randomStarts(int count, std::uint64_t seed, double min_depth_m) {
+  SweepStarts s;
+  s.mode = SweepStarts::Mode::kRandom;
+  s.count = count;
+  s.seed = seed;
+  s.min_depth_m = min_depth_m;
+  return s;
+}
+
+TEST(BatchRunner, GivenTheBasinWhenRandomStartsAreDrawnThenInTheZoneInWaterDeepEnough) {
+  const sim::Bathymetry basin = sim::makeCharlesBasin();
+  const core::Box2 zone = mission1Zone();
+  std::vector<StartPose> starts;
+  std::string error;
+  ASSERT_TRUE(drawRandomStarts(zone, basin, randomStarts(200, 7, 3.0), 0, &starts, &error))
+      << error;
+  ASSERT_EQ(starts.size(), 200u);
+  double min_heading = 360.0;
+  double max_heading = 0.0;
+  for (const StartPose& s : starts) {
+    const core::Point2 p = core::fromNorthEast(s.north_m, s.east_m);
+    EXPECT_TRUE(zone.contains(p)) << s.north_m << "N " << s.east_m << "E";
+    const double depth = basin.depth(p);
+    ASSERT_TRUE(std::isfinite(depth));
+    EXPECT_GE(depth, 3.0);
+    EXPECT_GE(s.compass_heading_deg, 0.0);
+    EXPECT_LT(s.compass_heading_deg, 360.0);
+    min_heading = std::min(min_heading, s.compass_heading_deg);
+    max_heading = std::max(max_heading, s.compass_heading_deg);
+  }
+  EXPECT_LT(min_heading, 20.0) << "headings spread over the compass";
+  EXPECT_GT(max_heading, 340.0);
+}
+
+TEST(BatchRunner, GivenTheSameSeedWhenDrawnTwiceThenTheSameStartsAndFewerStartsAreAPrefix) {
+  const sim::Bathymetry basin = sim::makeCharlesBasin();
+  const core::Box2 zone = mission1Zone();
+  std::vector<StartPose> a;
+  std::vector<StartPose> b;
+  std::vector<StartPose> few;
+  std::vector<StartPose> other_seed;
+  std::vector<StartPose> other_world;
+  std::string error;
+  ASSERT_TRUE(drawRandomStarts(zone, basin, randomStarts(30, 7, 3.0), 0, &a, &error));
+  ASSERT_TRUE(drawRandomStarts(zone, basin, randomStarts(30, 7, 3.0), 0, &b, &error));
+  ASSERT_TRUE(drawRandomStarts(zone, basin, randomStarts(10, 7, 3.0), 0, &few, &error));
+  ASSERT_TRUE(drawRandomStarts(zone, basin, randomStarts(30, 8, 3.0), 0, &other_seed, &error));
+  ASSERT_TRUE(drawRandomStarts(zone, basin, randomStarts(30, 7, 3.0), 1, &other_world, &error));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].north_m, b[i].north_m);
+    EXPECT_EQ(a[i].east_m, b[i].east_m);
+    EXPECT_EQ(a[i].compass_heading_deg, b[i].compass_heading_deg);
+    if (i < few.size()) {
+      EXPECT_EQ(a[i].north_m, few[i].north_m);
+    }
+  }
+  EXPECT_NE(a[0].north_m, other_seed[0].north_m);
+  EXPECT_NE(a[0].north_m, other_world[0].north_m) << "each world has its own stream";
+}
+
+TEST(BatchRunner, GivenNoWaterDeepEnoughWhenDrawingThenAnErrorAfterBoundedTries) {
+  const sim::Bathymetry basin = sim::makeCharlesBasin();
+  std::vector<StartPose> starts;
+  std::string error;
+  EXPECT_FALSE(
+      drawRandomStarts(mission1Zone(), basin, randomStarts(3, 7, 1000.0), 0, &starts, &error));
+  EXPECT_NE(error.find("1000 m deep"), std::string::npos) << error;
+  EXPECT_TRUE(starts.empty());
+  // All land (no data).
+  const sim::Bathymetry land(4, 4, 100.0, 0.0, 0.0, std::vector<float>(16, NAN));
+  EXPECT_FALSE(drawRandomStarts({0.0, 0.0, 400.0, 400.0}, land, randomStarts(1, 1, 0.0), 0, &starts,
+                                &error));
+  EXPECT_FALSE(
+      drawRandomStarts({0.0, 0.0, 0.0, 400.0}, basin, randomStarts(1, 1, 0.0), 0, &starts, &error));
+  EXPECT_NE(error.find("empty"), std::string::npos) << error;
+}
+
+TEST(BatchRunner, GivenPolylinesThenTheDistanceIsToTheNearestSegment) {
+  const std::vector<sim::Polyline> lines{{{0.0, 0.0}, {100.0, 0.0}}, {{0.0, 50.0}}};
+  EXPECT_DOUBLE_EQ(distanceToLines({50.0, -10.0}, lines), 10.0) << "to the segment's inside";
+  EXPECT_DOUBLE_EQ(distanceToLines({103.0, 4.0}, lines), 5.0) << "to its end point";
+  EXPECT_DOUBLE_EQ(distanceToLines({0.0, 45.0}, lines), 5.0) << "a one-point polyline";
+  EXPECT_TRUE(std::isnan(distanceToLines({0.0, 0.0}, {})));
+}
+
+// The tiny sweep: the bundled basin, one random start, two behaviors, 10 min.
+std::string tinySweep(const std::string& name, const std::string& extra_starts = "") {
+  return "name: " + name +
+         "\n"
+         "missions: {basin: " +
+         kMission1 +
+         "}\n"
+         "duration_s: 600\n"
+         "coverage_step_h: 0.05\n"
+         "starts: {mode: random, count: 1, seed: 3, min_depth_m: 3.0" +
+         extra_starts +
+         "}\n"
+         "seeds: [1]\n"
+         "axes:\n"
+         "  behavior:\n"
+         "    trench_finder: {}\n"
+         "    reactive: {behavior.overrides.adaptive.kind: reactive}\n";
+}
+
+TEST(BatchRunner, GivenATinySweepWhenRunOnOneAndTwoThreadsThenIdenticalFilesButWallTime) {
+  const SweepConfig sweep = loadOrDie(writeTemp("tiny.yaml", tinySweep("tiny")));
+  BatchOptions one;
+  one.jobs = 1;
+  one.out_dir = ::testing::TempDir() + "batch_j1";
+  BatchOptions two = one;
+  two.jobs = 2;
+  two.out_dir = ::testing::TempDir() + "batch_j2";
+  int calls = 0;
+  two.progress = [&calls](int done, int total, int, double fraction) {
+    ++calls;
+    EXPECT_LE(done, total);
+    EXPECT_GE(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+  };
+  const BatchResult r1 = runBatch(sweep, one);
+  const BatchResult r2 = runBatch(sweep, two);
+  ASSERT_TRUE(r1.ok()) << r1.error;
+  ASSERT_TRUE(r2.ok()) << r2.error;
+  EXPECT_EQ(r1.runs, 2);
+  EXPECT_EQ(r1.failed, 0);
+  EXPECT_EQ(r2.jobs, 2);
+  EXPECT_GE(calls, 1) << "the final progress report";
+  EXPECT_EQ(r1.jsonl_path, one.out_dir + "/tiny.jsonl");
+  const std::string j1 = readFile(r1.jsonl_path);
+  const std::string j2 = readFile(r2.jsonl_path);
+  ASSERT_EQ(lines(j1).size(), 2u);
+  EXPECT_EQ(withoutWallTime(j1), withoutWallTime(j2));
+  EXPECT_NE(withoutWallTime(j1), j1) << "the wall-time fields are there";
+  const std::vector<std::string> csv1 = lines(readFile(r1.csv_path));
+  const std::vector<std::string> csv2 = lines(readFile(r2.csv_path));
+  ASSERT_EQ(csv1.size(), 3u) << "header + 2 rows";
+  ASSERT_EQ(csv2.size(), 3u);
+  EXPECT_EQ(csv1[0], csv2[0]);
+  // The CSV rows match too apart from wall_time_s and real_time_factor (columns 23, 24).
+  const std::vector<std::string> header = [&] {
+    std::vector<std::string> cols;
+    std::istringstream in(csv1[0]);
+    for (std::string c; std::getline(in, c, ',');) cols.push_back(c);
+    return cols;
+  }();
+  auto fields = [](const std::string& row) {
+    std::vector<std::string> cols;
+    std::istringstream in(row);
+    for (std::string c; std::getline(in, c, ',');) cols.push_back(c);
+    if (!row.empty() && row.back() == ',') cols.push_back("");
+    return cols;
+  };
+  for (std::size_t i = 1; i < 3; ++i) {
+    std::vector<std::string> a = fields(csv1[i]);
+    std::vector<std::string> b = fields(csv2[i]);
+    ASSERT_EQ(a.size(), header.size()) << csv1[i];
+    ASSERT_EQ(b.size(), header.size());
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      if (header[c] == "wall_time_s" || header[c] == "real_time_factor") continue;
+      EXPECT_EQ(a[c], b[c]) << header[c];
+    }
+  }
+}
+
+TEST(BatchRunner, GivenARunWhenWrittenThenTheContractKeysInOrder) {
+  const SweepConfig sweep = loadOrDie(writeTemp("keys.yaml", tinySweep("keys")));
+  BatchOptions options;
+  options.jobs = 2;
+  options.out_dir = ::testing::TempDir() + "batch_keys";
+  const BatchResult r = runBatch(sweep, options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  const std::vector<std::string> l = lines(readFile(r.jsonl_path));
+  ASSERT_EQ(l.size(), 2u);
+  const std::string& line = l[1];
+  EXPECT_EQ(line.rfind("{\"run_index\": 1, \"run_id\": \"basin/reactive/start0/seed1\", "
+                       "\"sweep\": \"keys\", \"world\": \"basin\", \"mission_file\": \"" +
+                           kMission1 +
+                           "\", \"axes\": {\"behavior\": \"reactive\"}, \"overrides\": "
+                           "{\"behavior.overrides.adaptive.kind\": \"reactive\"}, \"seed\": 1, "
+                           "\"start_index\": 0, \"start\": {\"north_m\": ",
+                       0),
+            0u)
+      << line;
+  std::size_t at = 0;
+  for (const char* key : {"\"start_distance_to_contour_m\": ",
+                          "\"duration_s\": 600, ",
+                          "\"contour_coverage\": ",
+                          "\"feature_precision\": ",
+                          "\"time_on_target\": ",
+                          "\"path_length_m\": ",
+                          "\"revisit_ratio\": ",
+                          "\"time_to_first_detection_s\": ",
+                          "\"nav_error_final_m\": ",
+                          "\"nav_error_max_m\": ",
+                          "\"grounded\": ",
+                          "\"sim_time_s\": 600, ",
+                          "\"wall_time_s\": ",
+                          "\"real_time_factor\": ",
+                          "\"contour_cells\": ",
+                          "\"contour_cells_mapped\": ",
+                          "\"feature_cells\": ",
+                          "\"visited_cells\": ",
+                          "\"contour_length_m\": ",
+                          "\"adaptive_behavior\": \"reactive_baseline\", ",
+                          "\"features_lost\": ",
+                          "\"turns\": ",
+                          "\"state_transitions\": ",
+                          "\"time_to_coverage_s\": {\"0.5\": ",
+                          "\"0.8\": ",
+                          "\"0.9\": ",
+                          "\"coverage_over_time\": [[0.05, ",
+                          "[0.1, ",
+                          "[0.15, ",
+                          "\"error\": null}"}) {
+    const std::size_t p = line.find(key, at);
+    ASSERT_NE(p, std::string::npos) << "missing or out of order: " << key << "\n" << line;
+    at = p;
+  }
+  // coverage_over_time: 0.05 h steps to 10 min, then the end (1/6 h) once.
+  EXPECT_EQ(line.find("[0.2, "), std::string::npos) << "past the duration";
+  const std::size_t end = line.find("[0.166667, ");
+  ASSERT_NE(end, std::string::npos) << "the end is added";
+  EXPECT_EQ(line.find("[0.166667, ", end + 1), std::string::npos);
+  EXPECT_NE(line.find("]], \"error\": null}", end), std::string::npos) << "the end is last";
+  EXPECT_EQ(line.back(), '}');
+}
+
+TEST(BatchRunner, GivenStartsThatCannotBeDrawnThenEveryRunCarriesTheErrorAndNoMetrics) {
+  SweepConfig sweep = loadOrDie(writeTemp("dry.yaml", tinySweep("dry")));
+  sweep.starts.min_depth_m = 1000.0;  // no such water in the basin
+  BatchOptions options;
+  options.jobs = 2;
+  options.out_dir = ::testing::TempDir() + "batch_dry";
+  const BatchResult r = runBatch(sweep, options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.runs, 2);
+  EXPECT_EQ(r.failed, 2);
+  const std::vector<std::string> l = lines(readFile(r.jsonl_path));
+  ASSERT_EQ(l.size(), 2u);
+  for (const std::string& line : l) {
+    EXPECT_NE(line.find("\"error\": \"world basin: no random start 0"), std::string::npos) << line;
+    EXPECT_EQ(line.find("contour_coverage"), std::string::npos) << "metrics absent";
+    EXPECT_EQ(line.find("\"start\""), std::string::npos) << "no start drawn";
+  }
+  const std::vector<std::string> csv = lines(readFile(r.csv_path));
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_NE(csv[1].find("no random start 0"), std::string::npos) << csv[1];
+  EXPECT_NE(batchSummary(sweep, options, r).find("2 failed"), std::string::npos);
+}
+
+TEST(BatchRunner, GivenAShardThenItsOwnFilesWithItsRunsOnly) {
+  const SweepConfig sweep = loadOrDie(writeTemp("sharded.yaml", tinySweep("sharded")));
+  BatchOptions options;
+  options.jobs = 1;
+  options.shard_k = 2;
+  options.shard_n = 2;
+  options.out_dir = ::testing::TempDir() + "batch_shard";
+  const BatchResult r = runBatch(sweep, options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.jsonl_path, options.out_dir + "/sharded.shard-2-of-2.jsonl");
+  EXPECT_EQ(r.csv_path, options.out_dir + "/sharded.shard-2-of-2.csv");
+  const std::vector<std::string> l = lines(readFile(r.jsonl_path));
+  ASSERT_EQ(l.size(), 1u);
+  EXPECT_EQ(l[0].rfind("{\"run_index\": 1, ", 0), 0u) << l[0];
+  options.shard_k = 3;
+  EXPECT_FALSE(runBatch(sweep, options).ok()) << "k > N";
+}
+
+TEST(BatchRunner, GivenRandomStartsThenTheMissionStartsThereWithTheSearchOriginThereToo) {
+  // The JSON line carries the drawn start; the search origin moves with it.
+  const SweepConfig sweep = loadOrDie(writeTemp("origin.yaml", tinySweep("origin")));
+  const sim::Bathymetry basin = sim::makeCharlesBasin();
+  std::vector<StartPose> starts;
+  std::string error;
+  ASSERT_TRUE(drawRandomStarts(mission1Zone(), basin, sweep.starts, 0, &starts, &error));
+  BatchOptions options;
+  options.jobs = 1;
+  options.out_dir = ::testing::TempDir() + "batch_origin";
+  const BatchResult r = runBatch(sweep, options);
+  ASSERT_TRUE(r.ok());
+  const std::string line = lines(readFile(r.jsonl_path)).at(0);
+  EXPECT_NE(line.find("\"start\": {\"north_m\": " + jsonNumber(starts[0].north_m) +
+                      ", \"east_m\": " + jsonNumber(starts[0].east_m)),
+            std::string::npos)
+      << line;
+  // With search_origin: mission the trench_finder transits to [800N, 700E] first, so its
+  // 10-min path differs from the one searching at the start.
+  SweepConfig transit = sweep;
+  transit.starts.search_origin_at_start = false;
+  transit.name = "origin_transit";
+  const BatchResult t = runBatch(transit, options);
+  ASSERT_TRUE(t.ok());
+  const std::string transit_line = lines(readFile(t.jsonl_path)).at(0);
+  auto field = [](const std::string& s, const std::string& key) {
+    const std::size_t p = s.find("\"" + key + "\": ");
+    return s.substr(p, s.find(',', p) - p);
+  };
+  EXPECT_NE(field(line, "visited_cells"), field(transit_line, "visited_cells"));
+}
+
+}  // namespace
+}  // namespace trench_finder::mission
