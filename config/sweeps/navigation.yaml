@@ -4,8 +4,8 @@
 name: navigation
 description: >-
   trench_finder under navigation error: perfect, Mission 3 with 0.011 m/s E current, Mission 3 as
-  printed (0.11 m/s E), and half the Mission 3 biases with the weak current; 30 random starts per
-  world, 10 h.
+  printed (0.11 m/s E), and half of every Mission 3 error (biases and weak current); 30 random
+  starts per world, 10 h.
 missions:
   basin: config/missions/mission1.yaml
   merimbula: config/missions/merimbula.yaml
@@ -30,8 +30,8 @@ axes:
       navigation.speed_bias_mps: -0.05
       current.north_mps: 0.004
       current.east_mps: 0.11
-    half_bias:               # half the Mission 3 biases, the weak current
-      navigation.heading_bias_deg: -0.55
-      navigation.speed_bias_mps: -0.025
-      current.north_mps: 0.004
-      current.east_mps: 0.011
+    half_bias:               # half of every Mission 3 error (biases and the weak current):
+      navigation.heading_bias_deg: -0.55   # about half the drift. (Halving the biases alone
+      navigation.speed_bias_mps: -0.025    # under the full weak current gives about the same
+      current.north_mps: 0.002             # ~400 m error as mission3_weak: part of the
+      current.east_mps: 0.0055             # biases' drift offsets the current's.)

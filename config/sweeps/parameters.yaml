@@ -21,7 +21,9 @@ axes:
     default: {}              # Table I: cell 10 m, lookup, spiral, radius 2
     cell_5m: {behavior.overrides.mission.cell_size_m: 5.0}
     cell_20m: {behavior.overrides.mission.cell_size_m: 20.0}
-    # COST, eq. (1): alpha [1/m] weighs the distance, beta [1/rad] the heading change.
+    # COST, eq. (1): alpha [1/m] weighs the distance, beta [1/rad] the heading change. The
+    # ranking depends on beta / alpha only (scaling both changes no choice), so the grid is in
+    # that ratio: 0 (distance only), 1, 10 (the paper's), 100 m/rad, and heading only.
     cost_a1_b0:
       behavior.overrides.planner.method: cost
       behavior.overrides.planner.cost_alpha_per_m: 1.0
