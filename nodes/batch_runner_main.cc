@@ -5,6 +5,7 @@
 // Usage: --help. Formats: docs/SWEEPS.md.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -115,14 +116,24 @@ int main(int argc, char** argv) {
 
   const bool bar = !args.quiet && isatty(STDERR_FILENO) != 0;
   if (bar) {
-    options.progress = [&sweep](int done, int total, int failed, double fraction) {
+    const auto start = std::chrono::steady_clock::now();
+    options.progress = [&sweep, start](int done, int total, int failed, double fraction) {
       const int width = 40;
       const int filled = static_cast<int>(fraction * width + 0.5);
-      std::fprintf(stderr, "\r%s [%s%s] %3d%%  %d / %d runs%s", sweep.name.c_str(),
+      const double elapsed_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const std::string eta = fraction > 0.01 && done < total
+                                  ? ", ~" +
+                                        std::to_string(static_cast<int>(
+                                            elapsed_s * (1.0 - fraction) / fraction / 60.0 + 0.5)) +
+                                        " min left"
+                                  : "";
+      const std::string failures = failed > 0 ? ", " + std::to_string(failed) + " failed" : "";
+      std::fprintf(stderr, "\r%s [%s%s] %3d%%  %d / %d runs%s%s   ", sweep.name.c_str(),
                    std::string(static_cast<std::size_t>(filled), '#').c_str(),
                    std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
-                   static_cast<int>(fraction * 100.0 + 0.5), done, total,
-                   failed > 0 ? (", " + std::to_string(failed) + " failed").c_str() : "");
+                   static_cast<int>(fraction * 100.0 + 0.5), done, total, failures.c_str(),
+                   eta.c_str());
       if (done == total) std::fputc('\n', stderr);
       std::fflush(stderr);
     };
