@@ -13,7 +13,11 @@ behavior:
   config: config/trench_finder.yaml
   overrides:
     mission:
-      zone: {west_m: 0.0, south_m: 0.0, east_m: 2000.0, north_m: 1600.0}
+      # 30 m inside the 2000 x 1600 m grid, with no operating margin (safety.region_margin_m
+      # below): off the grid is "no data", i.e. land, so a vehicle that left the zone by the
+      # default 200 m margin grounded there (the reactive baseline in 71 of 100 random starts).
+      # The turn back at the zone edge overshoots by about one turning diameter (~10 m).
+      zone: {west_m: 30.0, south_m: 30.0, east_m: 1970.0, north_m: 1570.0}
       search_origin: {north_m: 800, east_m: 650}
       vehicle_depth_m: 1.0
     # The paper's cost function, eq. (1) (alpha 1/m, beta 10/rad), instead of Table I's LOOKUP:
@@ -35,6 +39,7 @@ behavior:
     safety:
       min_altitude_m: 1.5
       min_altitude_release_m: 2.0
+      region_margin_m: 0.0
 start: {north_m: 800, east_m: 650, compass_heading_deg: 90}
 duration_s: 36000          # 10 h
 seed: 1
