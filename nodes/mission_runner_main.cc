@@ -126,9 +126,8 @@ int main(int argc, char** argv) {
   if (!result.ok) return fail(result.error);
   const mission::Metrics& m = result.metrics;
   std::vector<std::string> errors;
-  const int failures =
-      mission::writeMissionOutputs(out, cfg, world, result, mission::productsOf(runner.stack()),
-                                   &errors);
+  const int failures = mission::writeMissionOutputs(out, cfg, world, result,
+                                                    mission::productsOf(runner.stack()), &errors);
   for (const std::string& e : errors) {
     std::fprintf(stderr, "trench_finder_mission_runner: %s\n", e.c_str());
   }

@@ -26,17 +26,23 @@ namespace trench_finder::ros1 {
 namespace {
 
 const std::set<std::string> kNodeKeys = {
-    "config_file",          "mission_file",      "overrides",         "lockstep",
-    "odom_frame",           "altimeter_frame",   "max_sample_age_s",  "map_publish_period_s",
-    "track_publish_period_s", "track_spacing_s", "candidate_markers", "output_dir"};
+    "config_file",      "mission_file",         "overrides",
+    "lockstep",         "odom_frame",           "altimeter_frame",
+    "max_sample_age_s", "map_publish_period_s", "track_publish_period_s",
+    "track_spacing_s",  "candidate_markers",    "output_dir"};
 
 const char* searchModeName(core::SearchMode m) {
   switch (m) {
-    case core::SearchMode::kSpiral: return "spiral";
-    case core::SearchMode::kLawnmower: return "lawnmower";
-    case core::SearchMode::kBox: return "box";
-    case core::SearchMode::kWagonWheel: return "wagon_wheel";
-    case core::SearchMode::kReactive: return "reactive";
+    case core::SearchMode::kSpiral:
+      return "spiral";
+    case core::SearchMode::kLawnmower:
+      return "lawnmower";
+    case core::SearchMode::kBox:
+      return "box";
+    case core::SearchMode::kWagonWheel:
+      return "wagon_wheel";
+    case core::SearchMode::kReactive:
+      return "reactive";
   }
   return "?";
 }
@@ -118,8 +124,9 @@ bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
     return false;
   }
   if (!overrides.empty() && mission_file.empty()) {
-    errors->push_back(ns + "/overrides: only with ~mission_file (set configuration keys as "
-                           "private parameters instead)");
+    errors->push_back(ns +
+                      "/overrides: only with ~mission_file (set configuration keys as "
+                      "private parameters instead)");
   }
   const YAML::Node config_keys = withoutKeys(params, kNodeKeys);
 
@@ -190,8 +197,8 @@ BehaviorNode::BehaviorNode(ros::NodeHandle nh, ros::NodeHandle pnh,
   if (params_.lockstep) {
     status_sub_ = nh_.subscribe("sim_status", 100, &BehaviorNode::onSimStatus, this, hints);
   } else {
-    timer_ = nh_.createTimer(ros::Duration(stack_->period().seconds()), &BehaviorNode::onTimer,
-                             this);
+    timer_ =
+        nh_.createTimer(ros::Duration(stack_->period().seconds()), &BehaviorNode::onTimer, this);
   }
   ranked_.resize(static_cast<std::size_t>(params_.candidate_markers));
   track_.header.frame_id = params_.odom_frame;
@@ -215,9 +222,10 @@ void BehaviorNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
       odom_gate_.check(msg->header.frame_id, stamp, toCoreTime(ros::Time::now()), finite);
   if (v != InputVerdict::kAccept) {
     if (warnNow(&last_odom_warning_)) {
-      ROS_WARN("trench_finder_behavior: odometry rejected (%s; frame '%s', expected '%s'; "
-               "counted in behavior_state)", toString(v), msg->header.frame_id.c_str(),
-               odom_gate_.expectedFrame().c_str());
+      ROS_WARN(
+          "trench_finder_behavior: odometry rejected (%s; frame '%s', expected '%s'; "
+          "counted in behavior_state)",
+          toString(v), msg->header.frame_id.c_str(), odom_gate_.expectedFrame().c_str());
     }
   }
   if (params_.lockstep) {
@@ -240,9 +248,10 @@ void BehaviorNode::onRange(const sensor_msgs::Range::ConstPtr& msg) {
       range_gate_.check(msg->header.frame_id, stamp, toCoreTime(ros::Time::now()), finite);
   if (v != InputVerdict::kAccept) {
     if (warnNow(&last_range_warning_)) {
-      ROS_WARN("trench_finder_behavior: altimeter rejected (%s; frame '%s', expected '%s'; "
-               "counted in behavior_state)", toString(v), msg->header.frame_id.c_str(),
-               range_gate_.expectedFrame().c_str());
+      ROS_WARN(
+          "trench_finder_behavior: altimeter rejected (%s; frame '%s', expected '%s'; "
+          "counted in behavior_state)",
+          toString(v), msg->header.frame_id.c_str(), range_gate_.expectedFrame().c_str());
     }
   }
   if (params_.lockstep) {
@@ -367,9 +376,8 @@ void BehaviorNode::publishTick(const core::ArbiterResult& r, ros::Time stamp) {
   s.header.stamp = stamp;
   s.header.frame_id = params_.odom_frame;
   s.state = as.state;
-  s.search_phase = is_tf && st.state == core::TrenchFinderState::kSearch
-                       ? core::toString(st.search_phase)
-                       : "";
+  s.search_phase =
+      is_tf && st.state == core::TrenchFinderState::kSearch ? core::toString(st.search_phase) : "";
   s.has_waypoint = as.has_target;
   s.waypoint.x = as.target_m.x();
   s.waypoint.y = as.target_m.y();
@@ -446,8 +454,8 @@ void BehaviorNode::publishCandidates(ros::Time stamp) {
     return;
   }
   const core::Blackboard& board = stack_->blackboard();
-  const int n = stack_->trenchFinder().rank(board.pose, ranked_.data(),
-                                            static_cast<int>(ranked_.size()));
+  const int n =
+      stack_->trenchFinder().rank(board.pose, ranked_.data(), static_cast<int>(ranked_.size()));
   candidates_pub_.publish(candidateMarkers(ranked_.data(), n, params_.config.mission.cell_size_m,
                                            params_.odom_frame, stamp));
 }
@@ -480,16 +488,15 @@ bool BehaviorNode::writeMaps(std::string* error) const {
   const std::vector<int>& candidates = p.candidates;
   const std::string dir = params_.output_dir + "/";
   const core::Box2& zone = params_.config.mission.zone;
-  bool ok = mission::writeMapCsv(dir + "feature_map.csv", maps, mission::MapLayer::kFeatures,
-                                 error);
-  ok = mission::writeMapCsv(dir + "visitation_map.csv", maps, mission::MapLayer::kVisits,
-                            error) && ok;
-  ok = mission::drawMapFigure(dir + "feature_map.png", maps, mission::MapFigureKind::kFeature,
-                              zone, "trench_finder_behavior: feature map", candidates, error) &&
+  bool ok =
+      mission::writeMapCsv(dir + "feature_map.csv", maps, mission::MapLayer::kFeatures, error);
+  ok = mission::writeMapCsv(dir + "visitation_map.csv", maps, mission::MapLayer::kVisits, error) &&
        ok;
-  ok = mission::drawMapFigure(dir + "visitation_map.png", maps,
-                              mission::MapFigureKind::kVisitation, zone,
-                              "trench_finder_behavior: visitation map", candidates, error) &&
+  ok = mission::drawMapFigure(dir + "feature_map.png", maps, mission::MapFigureKind::kFeature, zone,
+                              "trench_finder_behavior: feature map", candidates, error) &&
+       ok;
+  ok = mission::drawMapFigure(dir + "visitation_map.png", maps, mission::MapFigureKind::kVisitation,
+                              zone, "trench_finder_behavior: visitation map", candidates, error) &&
        ok;
   return ok;
 }

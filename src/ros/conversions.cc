@@ -147,8 +147,7 @@ bool mapsFromMessages(const nav_msgs::OccupancyGrid& feature_grid,
              std::to_string(geometry.cols()) + " x " + std::to_string(geometry.rows());
     return false;
   }
-  if (std::fabs(static_cast<double>(feature_grid.info.resolution) - geometry.cellSize_m()) >
-          1e-3 ||
+  if (std::fabs(static_cast<double>(feature_grid.info.resolution) - geometry.cellSize_m()) > 1e-3 ||
       std::fabs(feature_grid.info.origin.position.x - geometry.zone().west_m) > 1e-6 ||
       std::fabs(feature_grid.info.origin.position.y - geometry.zone().south_m) > 1e-6) {
     *error = "the behavior's map placement (cell size, origin) differs from the mission's grid";

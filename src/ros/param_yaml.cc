@@ -52,8 +52,8 @@ std::vector<std::pair<std::string, std::string>> flattenYaml(const YAML::Node& n
   std::vector<std::pair<std::string, std::string>> out;
   if (!node.IsMap()) return out;
   for (const auto& kv : node) {
-    const std::string key = prefix.empty() ? kv.first.as<std::string>()
-                                           : prefix + "." + kv.first.as<std::string>();
+    const std::string key =
+        prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>();
     if (kv.second.IsMap()) {
       auto sub = flattenYaml(kv.second, key);
       out.insert(out.end(), sub.begin(), sub.end());

@@ -24,9 +24,9 @@ namespace trench_finder::ros1 {
 namespace {
 
 const std::set<std::string> kSimKeys = {
-    "mission_file", "seed",       "overrides",     "output_dir",   "mode",
-    "speedup",      "step_timeout_s", "startup_timeout_s", "map_frame", "odom_frame",
-    "base_frame",   "altimeter_frame"};
+    "mission_file", "seed",       "overrides",      "output_dir",
+    "mode",         "speedup",    "step_timeout_s", "startup_timeout_s",
+    "map_frame",    "odom_frame", "base_frame",     "altimeter_frame"};
 
 template <typename T>
 void readParam(const YAML::Node& params, const std::string& ns, const std::string& key, T* out,
@@ -109,8 +109,9 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
   if (!(out->step_timeout_s > 0.0)) errors->push_back(ns + "/step_timeout_s: must be > 0");
   if (!(out->startup_timeout_s > 0.0)) errors->push_back(ns + "/startup_timeout_s: must be > 0");
   if (mission_file.empty()) {
-    errors->push_back(ns + "/mission_file: required (a mission file, e.g. config/missions/"
-                           "mission1.yaml)");
+    errors->push_back(ns +
+                      "/mission_file: required (a mission file, e.g. config/missions/"
+                      "mission1.yaml)");
     return false;
   }
   std::vector<std::pair<std::string, std::string>> ov;
@@ -291,15 +292,17 @@ void SimNode::takeTick(mission::BehaviorTick* tick) {
 int SimNode::run() {
   wall_start_ = ros::WallTime::now();
   if (!waitForBehavior()) {
-    ROS_FATAL("trench_finder_sim: no behavior node connected within %.0f s (it must publish "
-              "'command' and 'behavior_state' and subscribe to 'odom', 'altimeter'%s)",
-              params_.startup_timeout_s, params_.lockstep ? " and 'sim_status'" : "");
+    ROS_FATAL(
+        "trench_finder_sim: no behavior node connected within %.0f s (it must publish "
+        "'command' and 'behavior_state' and subscribe to 'odom', 'altimeter'%s)",
+        params_.startup_timeout_s, params_.lockstep ? " and 'sim_status'" : "");
     return 1;
   }
   if (!params_.lockstep && params_.speedup == 0.0) {
-    ROS_WARN("trench_finder_sim: free_run with speedup 0 runs as fast as the simulator can, "
-             "faster than the behavior can answer: the loop is then nearly open. Use lockstep "
-             "for fast, exact runs.");
+    ROS_WARN(
+        "trench_finder_sim: free_run with speedup 0 runs as fast as the simulator can, "
+        "faster than the behavior can answer: the loop is then nearly open. Use lockstep "
+        "for fast, exact runs.");
   }
   ROS_INFO("trench_finder_sim: %s, %s, %lld steps of %.3f s", params_.mission.name.c_str(),
            params_.lockstep ? "lockstep" : "free-running",
@@ -364,8 +367,7 @@ int SimNode::finish(const std::string& run_error) {
       products.candidates.assign(srv.response.candidates.begin(), srv.response.candidates.end());
       products.final_state = srv.response.state;
       products.adaptive_behavior = srv.response.adaptive_behavior;
-      products.abandoned_candidates =
-          static_cast<std::int64_t>(srv.response.abandoned_candidates);
+      products.abandoned_candidates = static_cast<std::int64_t>(srv.response.abandoned_candidates);
       products.features_lost = static_cast<std::int64_t>(srv.response.features_lost);
       products.turns = static_cast<std::int64_t>(srv.response.turns);
       products.state_transitions = static_cast<std::int64_t>(srv.response.state_transitions);

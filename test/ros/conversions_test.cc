@@ -119,8 +119,8 @@ TEST(GridConversion, GivenMapsWhenPublishedThenGridLayoutMatchesTheCoreIndexOrde
   EXPECT_DOUBLE_EQ(grid.info.origin.position.y, 200.0);
   EXPECT_EQ(grid.data[static_cast<std::size_t>(g.index({3, 2}))], 100);
   EXPECT_EQ(grid.data[static_cast<std::size_t>(g.index({7, 4}))], 100);
-  EXPECT_EQ(grid.data[0], 0);    // visited, no feature
-  EXPECT_EQ(grid.data[1], -1);   // never sensed
+  EXPECT_EQ(grid.data[0], 0);   // visited, no feature
+  EXPECT_EQ(grid.data[1], -1);  // never sensed
   const nav_msgs::OccupancyGrid visited = visitedGrid(maps, "odom", ros::Time(5, 0));
   EXPECT_EQ(visited.data[static_cast<std::size_t>(g.index({3, 2}))], 100);  // saturated
   EXPECT_EQ(visited.data[1], 0);

@@ -53,8 +53,8 @@ TEST(ParamYaml, GivenNestedKeysWhenFlattenedThenDottedPathsWithYamlValues) {
 }
 
 TEST(ParamYaml, GivenNodeKeysWhenDroppedThenOnlyConfigKeysRemain) {
-  const YAML::Node n = withoutKeys(YAML::Load("lockstep: true\ndetection: {threshold: 7}"),
-                                   {"lockstep"});
+  const YAML::Node n =
+      withoutKeys(YAML::Load("lockstep: true\ndetection: {threshold: 7}"), {"lockstep"});
   EXPECT_FALSE(n["lockstep"]);
   EXPECT_TRUE(n["detection"]);
 }

@@ -22,9 +22,9 @@ namespace trench_finder::mission {
 
 /// What the behavior holds at the end of a mission.
 struct BehaviorProducts {
-  core::FeatureMaps maps;        ///< feature and visitation maps (with visit counts)
-  std::vector<int> candidates;   ///< candidate cells left (GridGeometry::index), in list order
-  std::string final_state;       ///< state name of the adaptive behavior
+  core::FeatureMaps maps;       ///< feature and visitation maps (with visit counts)
+  std::vector<int> candidates;  ///< candidate cells left (GridGeometry::index), in list order
+  std::string final_state;      ///< state name of the adaptive behavior
   std::int64_t abandoned_candidates = 0;
   std::string adaptive_behavior = "trench_finder";  ///< adaptive.kind's behavior name
   std::int64_t features_lost = 0;                   ///< baselines: follows that lost the feature

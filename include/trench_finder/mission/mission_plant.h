@@ -43,9 +43,9 @@ struct PlantStep {
   core::NavigationSample nav;
   bool has_altimeter = false;  ///< an altimeter sample was due at t_k
   core::AltimeterSample altimeter;
-  double bottom_depth_m = 0.0;    ///< true bottom depth below the vehicle (NaN over land)
-  double true_altitude_m = 0.0;   ///< bottom - vehicle depth (NaN over land)
-  bool grounded = false;          ///< over land, or the bottom at or above the vehicle
+  double bottom_depth_m = 0.0;   ///< true bottom depth below the vehicle (NaN over land)
+  double true_altitude_m = 0.0;  ///< bottom - vehicle depth (NaN over land)
+  bool grounded = false;         ///< over land, or the bottom at or above the vehicle
 };
 
 /// The navigation sample as a behavior receives it through nav_msgs/Odometry: the heading

@@ -33,14 +33,14 @@ struct BehaviorTick {
   std::string state;  ///< trench_finder state name
   bool has_waypoint = false;
   core::Point2 waypoint_m{0.0, 0.0};
-  std::string winner;      ///< winning behavior ("" if none)
-  std::string adaptive;    ///< the behavior in the adaptive slot (a safety event is any other)
+  std::string winner;    ///< winning behavior ("" if none)
+  std::string adaptive;  ///< the behavior in the adaptive slot (a safety event is any other)
   /// State changes since the previous record, each "from -> to: reason" (at most one per
   /// control tick; several when a free-running ROS simulator records a slower step).
   std::vector<std::string> transitions;
   bool filter_ready = false;
-  double bottom_depth_m = 0.0;  ///< filtered bottom depth (valid when filter_ready)
-  bool mission_complete = false;  ///< the mission timer has expired
+  double bottom_depth_m = 0.0;                  ///< filtered bottom depth (valid when filter_ready)
+  bool mission_complete = false;                ///< the mission timer has expired
   const core::Detection* detections = nullptr;  ///< new detections this step
   int detection_count = 0;
   const core::SensedPoint* sensed = nullptr;  ///< valid filtered samples this step

@@ -17,7 +17,10 @@
 //                 runner's closed loop exactly.
 #pragma once
 
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Range.h>
 
 #include <deque>
 #include <memory>
@@ -33,10 +36,6 @@
 #include "trench_finder/core/frames.h"
 #include "trench_finder/core/waypoint_ranker.h"
 #include "trench_finder/ros/input_gate.h"
-
-#include <nav_msgs/Odometry.h>
-#include <nav_msgs/Path.h>
-#include <sensor_msgs/Range.h>
 
 namespace trench_finder::ros1 {
 

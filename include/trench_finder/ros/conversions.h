@@ -75,8 +75,9 @@ struct RangeDescription {
 
 /// Ranked candidates as markers: one sphere per candidate (id = rank, best first, green
 /// to red by rank) and a DELETEALL first so that stale markers disappear.
-[[nodiscard]] visualization_msgs::MarkerArray candidateMarkers(
-    const core::RankedCandidate* ranked, int count, double cell_size_m,
-    const std::string& frame_id, ros::Time stamp);
+[[nodiscard]] visualization_msgs::MarkerArray candidateMarkers(const core::RankedCandidate* ranked,
+                                                               int count, double cell_size_m,
+                                                               const std::string& frame_id,
+                                                               ros::Time stamp);
 
 }  // namespace trench_finder::ros1

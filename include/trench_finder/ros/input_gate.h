@@ -19,11 +19,16 @@ enum class InputVerdict { kAccept, kWrongFrame, kNotFinite, kOutOfOrder, kStale 
 
 constexpr const char* toString(InputVerdict v) noexcept {
   switch (v) {
-    case InputVerdict::kAccept: return "accepted";
-    case InputVerdict::kWrongFrame: return "wrong frame";
-    case InputVerdict::kNotFinite: return "not finite";
-    case InputVerdict::kOutOfOrder: return "out of order";
-    case InputVerdict::kStale: return "stale";
+    case InputVerdict::kAccept:
+      return "accepted";
+    case InputVerdict::kWrongFrame:
+      return "wrong frame";
+    case InputVerdict::kNotFinite:
+      return "not finite";
+    case InputVerdict::kOutOfOrder:
+      return "out of order";
+    case InputVerdict::kStale:
+      return "stale";
   }
   return "?";
 }
@@ -77,10 +82,18 @@ class InputGate {
         has_last_ = true;
         last_ = stamp;
         break;
-      case InputVerdict::kWrongFrame: ++counters_.wrong_frame; break;
-      case InputVerdict::kNotFinite: ++counters_.not_finite; break;
-      case InputVerdict::kOutOfOrder: ++counters_.out_of_order; break;
-      case InputVerdict::kStale: ++counters_.stale; break;
+      case InputVerdict::kWrongFrame:
+        ++counters_.wrong_frame;
+        break;
+      case InputVerdict::kNotFinite:
+        ++counters_.not_finite;
+        break;
+      case InputVerdict::kOutOfOrder:
+        ++counters_.out_of_order;
+        break;
+      case InputVerdict::kStale:
+        ++counters_.stale;
+        break;
     }
     return v;
   }
