@@ -54,22 +54,6 @@ std::string defaultOutputDir() {
   return std::string(user != nullptr ? user : ".") + "/.ros/trench_finder";
 }
 
-// Reads one node parameter from the YAML form of the private namespace.
-template <typename T>
-bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, T* out,
-               std::vector<std::string>* errors) {
-  const YAML::Node v = params[key];
-  if (!v) return true;
-  try {
-    *out = v.as<T>();
-    return true;
-  } catch (const YAML::Exception&) {
-    errors->push_back(ns + "/" + key + ": wrong type (value '" +
-                      (v.IsScalar() ? v.Scalar() : std::string("<not a scalar>")) + "')");
-    return false;
-  }
-}
-
 void checkPositive(double v, const std::string& name, std::vector<std::string>* errors) {
   if (!(v > 0.0) || !std::isfinite(v)) {
     errors->push_back(name + ": must be a finite number > 0 (got " + std::to_string(v) + ")");
@@ -81,23 +65,14 @@ void checkPositive(double v, const std::string& name, std::vector<std::string>* 
 bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
                             std::vector<std::string>* errors) {
   const std::string ns = pnh.getNamespace();
-  XmlRpc::XmlRpcValue all;
-  YAML::Node params(YAML::NodeType::Map);
-  if (ros::param::get(ns, all) && all.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
-    params = toYaml(all);
-  }
+  const YAML::Node params = parametersUnder(ns);
   const std::size_t before = errors->size();
   std::string config_file;
   std::string mission_file;
-  std::vector<std::string> overrides;
+  std::vector<std::pair<std::string, std::string>> overrides;
   readParam(params, ns, "config_file", &config_file, errors);
   readParam(params, ns, "mission_file", &mission_file, errors);
-  if (params["overrides"]) {
-    std::string why;
-    if (!readOverrideList(params["overrides"], &overrides, &why)) {
-      errors->push_back(ns + "/overrides: " + why);
-    }
-  }
+  readOverrides(params, ns, &overrides, errors);
   readParam(params, ns, "lockstep", &out->lockstep, errors);
   readParam(params, ns, "odom_frame", &out->odom_frame, errors);
   readParam(params, ns, "altimeter_frame", &out->altimeter_frame, errors);
@@ -132,15 +107,7 @@ bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
 
   if (!mission_file.empty()) {
     // The behavior section of a mission file, exactly as the headless runner reads it.
-    std::vector<std::pair<std::string, std::string>> ov;
-    for (const std::string& o : overrides) {
-      const auto eq = o.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        errors->push_back(ns + "/overrides: expected key.path=value, got '" + o + "'");
-        continue;
-      }
-      ov.emplace_back(o.substr(0, eq), o.substr(eq + 1));
-    }
+    std::vector<std::pair<std::string, std::string>> ov = overrides;
     for (auto& kv : flattenYaml(config_keys, "behavior.overrides")) ov.push_back(kv);
     const mission::MissionLoadResult loaded = mission::loadMission(mission_file, ov);
     for (const std::string& e : loaded.errors) errors->push_back(e);

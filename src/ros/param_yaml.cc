@@ -1,6 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/ros/param_yaml.h"
 
+#include <ros/param.h>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -106,6 +108,34 @@ bool readOverrideList(const YAML::Node& node, std::vector<std::string>* out, std
     return false;
   }
   return true;
+}
+
+void readOverrides(const YAML::Node& params, const std::string& ns,
+                   std::vector<std::pair<std::string, std::string>>* out,
+                   std::vector<std::string>* errors) {
+  if (!params["overrides"]) return;
+  std::vector<std::string> items;
+  std::string why;
+  if (!readOverrideList(params["overrides"], &items, &why)) {
+    errors->push_back(ns + "/overrides: " + why);
+    return;
+  }
+  for (const std::string& o : items) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      errors->push_back(ns + "/overrides: expected key.path=value, got '" + o + "'");
+      continue;
+    }
+    out->emplace_back(o.substr(0, eq), o.substr(eq + 1));
+  }
+}
+
+YAML::Node parametersUnder(const std::string& ns) {
+  XmlRpc::XmlRpcValue all;
+  if (ros::param::get(ns, all) && all.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
+    return toYaml(all);
+  }
+  return YAML::Node(YAML::NodeType::Map);
 }
 
 YAML::Node withoutKeys(const YAML::Node& node, const std::set<std::string>& drop) {

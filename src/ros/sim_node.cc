@@ -28,19 +28,6 @@ const std::set<std::string> kSimKeys = {
     "mode",         "speedup",    "step_timeout_s", "startup_timeout_s",
     "map_frame",    "odom_frame", "base_frame",     "altimeter_frame"};
 
-template <typename T>
-void readParam(const YAML::Node& params, const std::string& ns, const std::string& key, T* out,
-               std::vector<std::string>* errors) {
-  const YAML::Node v = params[key];
-  if (!v) return;
-  try {
-    *out = v.as<T>();
-  } catch (const YAML::Exception&) {
-    errors->push_back(ns + "/" + key + ": wrong type (value '" +
-                      (v.IsScalar() ? v.Scalar() : std::string("<not a scalar>")) + "')");
-  }
-}
-
 geometry_msgs::TransformStamped transform(ros::Time stamp, const std::string& parent,
                                           const std::string& child, double x, double y, double z,
                                           double yaw_rad) {
@@ -67,11 +54,7 @@ struct SimNode::Broadcasters {
 bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
                        std::vector<std::string>* errors) {
   const std::string ns = pnh.getNamespace();
-  XmlRpc::XmlRpcValue all;
-  YAML::Node params(YAML::NodeType::Map);
-  if (ros::param::get(ns, all) && all.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
-    params = toYaml(all);
-  }
+  const YAML::Node params = parametersUnder(ns);
   const std::size_t before = errors->size();
   for (const auto& kv : params) {
     const std::string key = kv.first.as<std::string>();
@@ -79,14 +62,9 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
   }
   std::string mission_file;
   std::string mode = "lockstep";
-  std::vector<std::string> overrides;
+  std::vector<std::pair<std::string, std::string>> overrides;
   readParam(params, ns, "mission_file", &mission_file, errors);
-  if (params["overrides"]) {
-    std::string why;
-    if (!readOverrideList(params["overrides"], &overrides, &why)) {
-      errors->push_back(ns + "/overrides: " + why);
-    }
-  }
+  readOverrides(params, ns, &overrides, errors);
   readParam(params, ns, "mode", &mode, errors);
   readParam(params, ns, "speedup", &out->speedup, errors);
   readParam(params, ns, "step_timeout_s", &out->step_timeout_s, errors);
@@ -118,14 +96,7 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
   if (params["seed"]) {
     ov.emplace_back("seed", params["seed"].IsScalar() ? params["seed"].Scalar() : "?");
   }
-  for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      errors->push_back(ns + "/overrides: expected key.path=value, got '" + o + "'");
-      continue;
-    }
-    ov.emplace_back(o.substr(0, eq), o.substr(eq + 1));
-  }
+  ov.insert(ov.end(), overrides.begin(), overrides.end());
   const mission::MissionLoadResult loaded = mission::loadMission(mission_file, ov);
   for (const std::string& e : loaded.errors) errors->push_back(e);
   if (!loaded.ok()) return false;

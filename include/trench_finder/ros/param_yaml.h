@@ -33,6 +33,33 @@ void mergeYaml(YAML::Node base, const YAML::Node& overlay);
 [[nodiscard]] bool readOverrideList(const YAML::Node& node, std::vector<std::string>* out,
                                     std::string* error);
 
+/// The `overrides` parameter of `params` (readOverrideList) as (key.path, value) pairs, the
+/// mission loader's overrides; each bad item adds "<ns>/overrides: ..." to `*errors`.
+void readOverrides(const YAML::Node& params, const std::string& ns,
+                   std::vector<std::pair<std::string, std::string>>* out,
+                   std::vector<std::string>* errors);
+
+/// Every parameter under the namespace `ns` (e.g. a node's private namespace) as one YAML
+/// map; an empty map when there is none.
+[[nodiscard]] YAML::Node parametersUnder(const std::string& ns);
+
+/// Reads `params[key]` into `*out` when present (absent: `*out` keeps its default). A value of
+/// the wrong type adds "<ns>/<key>: wrong type (value '...')" to `*errors` and returns false.
+template <typename T>
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, T* out,
+               std::vector<std::string>* errors) {
+  const YAML::Node v = params[key];
+  if (!v) return true;
+  try {
+    *out = v.as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    errors->push_back(ns + "/" + key + ": wrong type (value '" +
+                      (v.IsScalar() ? v.Scalar() : std::string("<not a scalar>")) + "')");
+    return false;
+  }
+}
+
 /// `node` without the top-level keys in `drop` (node-only parameters).
 [[nodiscard]] YAML::Node withoutKeys(const YAML::Node& node, const std::set<std::string>& drop);
 
