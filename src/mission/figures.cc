@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <utility>
 
+#include "trench_finder/mission/image_text.h"
 #include "trench_finder/mission/output_writers.h"
 
 namespace trench_finder::mission {
@@ -118,26 +119,10 @@ std::string dropNegativeZero(std::string s) {
   return s;
 }
 
-std::string fixedText(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-  return dropNegativeZero(buf);
-}
-
 std::string shortText(double v) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%g", v);
   return dropNegativeZero(buf);
-}
-
-// putText draws ASCII only: other bytes become '?'.
-std::string ascii(const std::string& s) {
-  std::string out = s;
-  for (char& c : out) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u > 0x7e) c = '?';
-  }
-  return out;
 }
 
 // ---------------------------------------------------------------------------
@@ -260,12 +245,7 @@ void drawBox(cv::Mat& plot, const FigureLayout& l, const core::Box2& b, const cv
 
 void putLabel(cv::Mat& img, const std::string& s, cv::Point org, double scale, int thickness,
               const cv::Scalar& colour = kBlack) {
-  cv::putText(img, ascii(s), org, kFont, scale, colour, thickness, cv::LINE_AA);
-}
-
-int textWidth(const std::string& s, double scale, int thickness) {
-  int baseline = 0;
-  return cv::getTextSize(ascii(s), kFont, scale, thickness, &baseline).width;
+  cv::putText(img, asciiText(s), org, kFont, scale, colour, thickness, cv::LINE_AA);
 }
 
 // A round tick step (1, 2 or 5 x 10^k m) giving at most kMaxTicks ticks over `span_m`.
@@ -375,22 +355,6 @@ int drawLegend(Canvas& c, int top, const std::vector<LegendEntry>& entries) {
 }
 
 // Writes `image` to `path`, encoded by the path's extension (PNG when it has none).
-bool saveImage(const std::string& path, const cv::Mat& image, std::string* error) {
-  std::string ext = ".png";
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
-    ext = path.substr(dot);
-    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  }
-  std::vector<uchar> bytes;
-  if (!cv::imencode(ext, image, bytes)) {
-    setError(error, "cannot write '" + path + "': OpenCV cannot encode '" + ext + "'");
-    return false;
-  }
-  return writeTextFile(path, std::string(bytes.begin(), bytes.end()), error);
-}
-
 // Runs `draw` with OpenCV / allocation errors turned into `*error`.
 template <typename Draw>
 bool guarded(const std::string& path, std::string* error, Draw draw) {

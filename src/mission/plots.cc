@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "trench_finder/mission/image_text.h"
 #include "trench_finder/mission/output_writers.h"
 
 namespace trench_finder::mission {
@@ -65,23 +66,9 @@ cv::Scalar bgr(int index) {
   return cv::Scalar(c[2], c[1], c[0]);
 }
 
-std::string ascii(const std::string& s) {
-  std::string out = s;
-  for (char& c : out) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u > 0x7e) c = '?';
-  }
-  return out;
-}
-
 void putLabel(cv::Mat& img, const std::string& s, cv::Point org, double scale, int thickness,
               const cv::Scalar& colour = kBlack) {
-  cv::putText(img, ascii(s), org, kFont, scale, colour, thickness, cv::LINE_AA);
-}
-
-int textWidth(const std::string& s, double scale, int thickness) {
-  int baseline = 0;
-  return cv::getTextSize(ascii(s), kFont, scale, thickness, &baseline).width;
+  cv::putText(img, asciiText(s), org, kFont, scale, colour, thickness, cv::LINE_AA);
 }
 
 // A round tick step (1, 2 or 5 x 10^k) giving at most kMaxTicks ticks over `span`.
@@ -98,14 +85,6 @@ double tickStep(double span) {
 int decimalsFor(double step) {
   if (step >= 1.0) return 0;
   return std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-}
-
-std::string fixedText(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-  std::string s = buf;
-  if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
 }
 
 struct Range {
@@ -233,22 +212,6 @@ void drawLine(cv::Mat& plot, const Mapping& m, const PlotSeries& s, const cv::Sc
       }
     }
   }
-}
-
-bool saveImage(const std::string& path, const cv::Mat& image, std::string* error) {
-  std::string ext = ".png";
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
-    ext = path.substr(dot);
-    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  }
-  std::vector<uchar> bytes;
-  if (!cv::imencode(ext, image, bytes)) {
-    setError(error, "cannot write '" + path + "': OpenCV cannot encode '" + ext + "'");
-    return false;
-  }
-  return writeTextFile(path, std::string(bytes.begin(), bytes.end()), error);
 }
 
 bool draw(const std::string& path, const std::vector<PlotSeries>& series, const LineChartOptions& o,
