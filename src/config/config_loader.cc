@@ -603,6 +603,24 @@ std::string syntaxError(const std::string& source, const YAML::ParserException& 
 
 }  // namespace
 
+bool loadYamlFile(const std::string& path, YAML::Node* out, std::string* error) {
+  try {
+    std::error_code ec;
+    std::ifstream in(path);
+    if (std::filesystem::is_directory(path, ec) || !in) {
+      *error = path + ": cannot open file";
+      return false;
+    }
+    *out = YAML::Load(in);
+    return true;
+  } catch (const YAML::ParserException& e) {
+    *error = syntaxError(path, e);
+  } catch (const std::exception& e) {
+    *error = path + ": cannot read file: " + e.what();
+  }
+  return false;
+}
+
 LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name) {
   try {
     return load(node, source_name);

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -224,16 +223,9 @@ MissionLoadResult loadMission(const std::string& path,
 
   YAML::Node root;
   {
-    std::ifstream in(path);
-    if (!in) {
-      errors.push_back(path + ": cannot open file");
-      return result;
-    }
-    try {
-      root = YAML::Load(in);
-    } catch (const YAML::Exception& e) {
-      errors.push_back(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    std::string error;
+    if (!config::loadYamlFile(path, &root, &error)) {
+      errors.push_back(error);
       return result;
     }
   }

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "trench_finder/config/config_yaml.h"
 #include "trench_finder/mission/mission_config.h"
 
 namespace trench_finder::mission {
@@ -393,16 +393,9 @@ SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
 
   YAML::Node root;
   {
-    std::ifstream in(path);
-    if (!in) {
-      errors.push_back(path + ": cannot open file");
-      return result;
-    }
-    try {
-      root = YAML::Load(in);
-    } catch (const YAML::Exception& e) {
-      errors.push_back(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    std::string error;
+    if (!config::loadYamlFile(path, &root, &error)) {
+      errors.push_back(error);
       return result;
     }
   }

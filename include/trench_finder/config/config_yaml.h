@@ -22,6 +22,11 @@
 
 namespace trench_finder::config {
 
+/// Parses the YAML file `path` into `*out`: false with `*error` = "<path>: cannot open file"
+/// or "<path>:<line>:<column>: YAML syntax error: ..." (the messages of every loader here:
+/// behavior configs, mission files, sweep files). Never throws.
+[[nodiscard]] bool loadYamlFile(const std::string& path, YAML::Node* out, std::string* error);
+
 /// Reads the config from `node`; `source_name` stands for the file name in messages.
 [[nodiscard]] LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name);
 
