@@ -752,6 +752,89 @@ bool drawMapFigure(const std::string& path, const core::FeatureMaps& maps, MapFi
   });
 }
 
+bool drawCoverageFigure(const std::string& path, const core::GridGeometry& g,
+                        const std::vector<std::uint8_t>& contour_cells,
+                        const std::vector<std::uint8_t>& true_feature_cells,
+                        const std::vector<std::uint8_t>& crossed_cells,
+                        const std::vector<sim::Polyline>& contour, const core::Box2& zone,
+                        const std::string& title, std::string* error) {
+  return guarded(path, error, [&]() {
+    const auto cells = static_cast<std::size_t>(g.cellCount());
+    if (cells == 0 || contour_cells.size() < cells || true_feature_cells.size() < cells ||
+        (!crossed_cells.empty() && crossed_cells.size() < cells)) {
+      setError(error,
+               "cannot write '" + path + "': no cells, or coverage layers smaller than the grid");
+      return false;
+    }
+    core::Box2 view;
+    bool empty = true;
+    const core::Box2& gz = g.zone();
+    growBox(&view, &empty,
+            {gz.west_m, gz.south_m, gz.west_m + g.cols() * g.cellSize_m(),
+             gz.south_m + g.rows() * g.cellSize_m()});
+    if (validBox(zone)) growBox(&view, &empty, zone);
+    FigureLayout layout;
+    if (!figureLayout(view, 1000, &layout)) {
+      setError(error, "cannot write '" + path + "': no valid area to draw");
+      return false;
+    }
+    Canvas c = makeCanvas(layout);
+    cv::Mat plot = c.plot();
+    const double cell = g.cellSize_m();
+    auto edgeX = [&](int col) {
+      return static_cast<int>(std::lround(plotPx(layout, {gz.west_m + col * cell, 0.0}).x()));
+    };
+    auto edgeY = [&](int row) {
+      return static_cast<int>(std::lround(plotPx(layout, {0.0, gz.south_m + row * cell}).y()));
+    };
+    const cv::Scalar kMapped = kGreen;
+    const cv::Scalar kMissedCrossed = kOrange;
+    const cv::Scalar kMissed(200, 60, 150);  // purple (BGR)
+    int counts[5] = {0, 0, 0, 0, 0};
+    for (std::size_t i = 0; i < cells; ++i) {
+      const CoverageCell v = coverageCell(i, contour_cells, true_feature_cells, crossed_cells);
+      ++counts[static_cast<int>(v)];
+      if (v == CoverageCell::kNone) continue;
+      const cv::Scalar& colour = v == CoverageCell::kMapped          ? kMapped
+                                 : v == CoverageCell::kMissedCrossed ? kMissedCrossed
+                                 : v == CoverageCell::kMissed        ? kMissed
+                                                                     : kRed;
+      const core::Cell k = g.cellOf(static_cast<int>(i));
+      const int x0 = edgeX(k.col);
+      const int y0 = edgeY(k.row + 1);
+      cv::rectangle(
+          plot,
+          cv::Rect(x0, y0, std::max(1, edgeX(k.col + 1) - x0), std::max(1, edgeY(k.row) - y0)),
+          colour, cv::FILLED);
+    }
+    drawPolylines(plot, layout, contour, kBlack, 1);
+    drawBox(plot, layout, zone, kBlack, 2);
+    drawAxes(c);
+    drawTitle(c, title);
+    const int contour_total = counts[1] + counts[2] + counts[4];
+    std::vector<LegendEntry> legend = {
+        {"contour cell mapped", kMapped, LegendStyle::kFilledBox},
+        {"missed, track crossed it", kMissedCrossed, LegendStyle::kFilledBox},
+        {"missed, never crossed", kMissed, LegendStyle::kFilledBox},
+        {"detection off the contour", kRed, LegendStyle::kFilledBox},
+        {"true contour", kBlack, LegendStyle::kLine}};
+    if (validBox(zone)) legend.push_back({"search zone", kBlack, LegendStyle::kOutlineBox});
+    int y = drawLegend(c, c.layout.plot_top_px, legend) + 24;
+    const int x0 = c.plotRight() + kSideGap;
+    const std::vector<std::string> notes = {"contour cells: " + std::to_string(contour_total),
+                                            "mapped: " + std::to_string(counts[2]),
+                                            "crossed, missed: " + std::to_string(counts[4]),
+                                            "never crossed: " + std::to_string(counts[1]),
+                                            "off the contour: " + std::to_string(counts[3]),
+                                            "cell: " + shortText(cell) + " m"};
+    for (const std::string& note : notes) {
+      putLabel(c.image, note, {x0, y}, kLabelScale, 1);
+      y += 22;
+    }
+    return saveImage(path, c.image, error);
+  });
+}
+
 core::Box2 contourFigureView(const std::vector<sim::Polyline>& estimated,
                              const std::vector<sim::Polyline>& truth, const core::Box2& zone) {
   core::Box2 box;

@@ -2,6 +2,7 @@
 #include "trench_finder/mission/metrics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace trench_finder::mission {
@@ -14,6 +15,7 @@ MetricsAccumulator::MetricsAccumulator(const core::GridGeometry& geometry,
   near_contour_.assign(static_cast<std::size_t>(n), 0);
   features_.assign(static_cast<std::size_t>(n), 0);
   entered_.assign(static_cast<std::size_t>(n), 0);
+  crossed_.assign(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i) {
     if (contour_[static_cast<std::size_t>(i)] == 0) continue;
     ++contour_count_;
@@ -63,6 +65,30 @@ void MetricsAccumulator::onDetection(double t_s, const core::Point2& true_point_
   if (contour_[i] != 0) ++contour_mapped_;
 }
 
+void MetricsAccumulator::onTrueDepth(const core::Point2& truth_m, double bottom_depth_m,
+                                     double level_m) {
+  if (!std::isfinite(bottom_depth_m) || !std::isfinite(level_m)) {
+    has_depth_ = false;
+    return;
+  }
+  const double side = bottom_depth_m - level_m;
+  if (has_depth_ && ((last_depth_m_ < 0.0) != (side < 0.0))) {
+    const double f = last_depth_m_ / (last_depth_m_ - side);
+    const core::Point2 p = last_depth_point_ + f * (truth_m - last_depth_point_);
+    core::Cell c;
+    if (geometry_.cellAt(p, &c) && geometry_.zone().contains(p)) {
+      const auto i = static_cast<std::size_t>(geometry_.index(c));
+      if (contour_[i] != 0 && crossed_[i] == 0) {
+        crossed_[i] = 1;
+        ++contour_crossed_;
+      }
+    }
+  }
+  has_depth_ = true;
+  last_depth_m_ = side;
+  last_depth_point_ = truth_m;
+}
+
 double MetricsAccumulator::coverage() const {
   return contour_count_ > 0 ? static_cast<double>(contour_mapped_) / contour_count_ : 0.0;
 }
@@ -89,6 +115,9 @@ Metrics MetricsAccumulator::finish(int behavior_feature_cells, int visited_cells
   m.sim_time_s = sim_time_s_;
   m.contour_cells = contour_count_;
   m.contour_cells_mapped = contour_mapped_;
+  m.contour_cells_crossed = contour_crossed_;
+  m.contour_crossed =
+      contour_count_ > 0 ? static_cast<double>(contour_crossed_) / contour_count_ : 0.0;
   m.feature_cells = behavior_feature_cells;
   m.visited_cells = visited_cells;
   return m;

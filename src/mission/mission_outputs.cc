@@ -63,6 +63,8 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
   check(writeEventsCsv(dir + "events.csv", result.record, &error));
   check(writeMapCsv(dir + "feature_map.csv", maps, MapLayer::kFeatures, &error));
   check(writeMapCsv(dir + "visitation_map.csv", maps, MapLayer::kVisits, &error));
+  check(writeCoverageMapCsv(dir + "coverage_map.csv", maps.geometry(), result.true_contour_cells,
+                            result.true_feature_cells, result.true_crossed_cells, &error));
 
   const std::vector<sim::Polyline> true_contour = sim::contourLines(world, level);
   const std::vector<sim::Polyline> estimated =
@@ -87,6 +89,10 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
   check(drawMapFigure(dir + "overlay_map.png", maps, MapFigureKind::kOverlay, zone,
                       cfg.name + ": feature map over the visitation map", behavior.candidates,
                       &error));
+  check(drawCoverageFigure(dir + "coverage_map.png", maps.geometry(), result.true_contour_cells,
+                           result.true_feature_cells, result.true_crossed_cells,
+                           result.target_contour, zone,
+                           cfg.name + ": the contour cells judged (true positions)", &error));
   check(drawContourFigure(dir + "estimated_contour.png", estimated, true_contour, zone,
                           cfg.name + ": contour estimated from the mission data", &error));
 
@@ -135,7 +141,11 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
                      "cells left (cf. Figs. 18, 23)"},
                     {"estimated_contour.png",
                      "Contour estimated from the mission data against "
-                     "the true contour (cf. Fig. 27)"}};
+                     "the true contour (cf. Fig. 27)"},
+                    {"coverage_map.png",
+                     "The true contour cells contour_coverage judges: mapped, missed though the "
+                     "track crossed them, never crossed; detections off the contour "
+                     "(docs/METRICS.md)"}};
   check(writeReport(dir + "report.md", report, &error));
   return failures;
 }

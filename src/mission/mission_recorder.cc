@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "trench_finder/core/trench_finder_state.h"
+#include "trench_finder/mission/output_writers.h"
 #include "trench_finder/mission/target_contour.h"
 
 namespace trench_finder::mission {
@@ -79,6 +80,8 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
     }
     const core::Point2 true_point = d.position_m + offset;
     rec.detections.push_back({t_s, d.position_m, true_point, d.signal});
+    rec.events.push_back({t_s, "detection", "filtered signal " + fixedOrEmpty(d.signal, 3),
+                          true_point, d.position_m});
     metrics_.onDetection(t_s, true_point);
     zone_metrics_.onDetection(t_s, true_point);
     if (first_detection_s_ < 0.0) first_detection_s_ = t_s;
@@ -91,6 +94,7 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
     last_altitude_ = step.altimeter.valid ? step.altimeter.altitude_m : kNaN;
   }
   metrics_.onTick(t_s, truth_xy, est_xy, step.dt_s);
+  metrics_.onTrueDepth(truth_xy, step.bottom_depth_m, config_.output.target_level_m);
 
   // Events.
   for (const std::string& transition : tick.transitions) {
@@ -155,6 +159,7 @@ MissionResult MissionRecorder::finish(int feature_cells, int visited_cells, doub
   result.zone_contour_length_m = lengthInside(all_lines_, config_.behavior.mission.zone);
   result.metrics.coverage_over_time = result.record.coverage_over_time;
   result.true_feature_cells = metrics_.trueFeatureCells();
+  result.true_crossed_cells = metrics_.crossedCells();
   result.metrics.wall_time_s = wall_s;
   result.metrics.real_time_factor = wall_s > 0.0 ? result.metrics.sim_time_s / wall_s : 0.0;
   result.ok = true;

@@ -337,6 +337,46 @@ bool writeMapCsv(const std::string& path, const core::FeatureMaps& maps, MapLaye
   return writeTextFile(path, out, error);
 }
 
+CoverageCell coverageCell(std::size_t i, const std::vector<std::uint8_t>& contour,
+                          const std::vector<std::uint8_t>& features,
+                          const std::vector<std::uint8_t>& crossed) {
+  const bool on = i < contour.size() && contour[i] != 0;
+  const bool mapped = i < features.size() && features[i] != 0;
+  if (!on) return mapped ? CoverageCell::kOffContour : CoverageCell::kNone;
+  if (mapped) return CoverageCell::kMapped;
+  return i < crossed.size() && crossed[i] != 0 ? CoverageCell::kMissedCrossed
+                                               : CoverageCell::kMissed;
+}
+
+bool writeCoverageMapCsv(const std::string& path, const core::GridGeometry& g,
+                         const std::vector<std::uint8_t>& contour_cells,
+                         const std::vector<std::uint8_t>& true_feature_cells,
+                         const std::vector<std::uint8_t>& crossed_cells, std::string* error) {
+  const std::size_t cells = static_cast<std::size_t>(g.cellCount());
+  if (contour_cells.size() < cells || true_feature_cells.size() < cells ||
+      (!crossed_cells.empty() && crossed_cells.size() < cells)) {
+    setError(error, "cannot write '" + path + "': coverage layers smaller than the map grid");
+    return false;
+  }
+  std::string out = "# rows=" + std::to_string(g.rows()) + " cols=" + std::to_string(g.cols()) +
+                    " cell_size_m=" + compactNumber(g.cellSize_m()) +
+                    " west_m=" + compactNumber(g.zone().west_m) +
+                    " south_m=" + compactNumber(g.zone().south_m) +
+                    " layer=coverage values=0_none,1_missed,2_mapped,3_off_contour,"
+                    "4_missed_though_crossed order=north_row_first,west_col_first\n";
+  out.reserve(out.size() + cells * 2);
+  for (int row = g.rows() - 1; row >= 0; --row) {
+    for (int col = 0; col < g.cols(); ++col) {
+      if (col > 0) out += ',';
+      const auto i = static_cast<std::size_t>(g.index(core::Cell{col, row}));
+      out += static_cast<char>('0' + static_cast<int>(coverageCell(
+                                         i, contour_cells, true_feature_cells, crossed_cells)));
+    }
+    out += '\n';
+  }
+  return writeTextFile(path, out, error);
+}
+
 // ---------------------------------------------------------------------------
 // JSON writers.
 // ---------------------------------------------------------------------------
@@ -418,6 +458,11 @@ std::vector<MetricEntry> metricEntries(const Metrics& m) {
        "true contour cells inside the zone (denominator of contour_coverage)", ""},
       {F::ofInteger("contour_cells_mapped", m.contour_cells_mapped),
        "true contour cells held by the true-position feature map (numerator)", ""},
+      {F::ofInteger("contour_cells_crossed", m.contour_cells_crossed),
+       "true contour cells in which the true track crossed the level (a perfect detector's most)",
+       ""},
+      {F::ofNumber("contour_crossed", m.contour_crossed),
+       "contour_cells_crossed / contour_cells: the path-limited ceiling of contour_coverage", ""},
       {F::ofInteger("feature_cells", m.feature_cells),
        "cells in the behavior's own feature map (its frame)", ""},
       {F::ofInteger("visited_cells", m.visited_cells),

@@ -364,6 +364,53 @@ TEST(DrawMapFigure, GivenUninitialisedMapsOrMissingFolderWhenDrawnThenError) {
 }
 
 // ---------------------------------------------------------------------------
+// Coverage figure.
+// ---------------------------------------------------------------------------
+
+TEST(DrawCoverageFigure, GivenEachKindOfCellWhenDrawnThenItsColourWhereItIs) {
+  const core::Box2 zone{0.0, 0.0, 2000.0, 1000.0};
+  const core::GridGeometry g(zone, 10.0);
+  const auto n = static_cast<std::size_t>(g.cellCount());
+  std::vector<std::uint8_t> contour(n, 0);
+  std::vector<std::uint8_t> features(n, 0);
+  std::vector<std::uint8_t> crossed(n, 0);
+  const auto at = [&](const core::Point2& p) {
+    core::Cell c;
+    EXPECT_TRUE(g.cellAt(p, &c));
+    return static_cast<std::size_t>(g.index(c));
+  };
+  const core::Point2 mapped(505.0, 505.0);
+  const core::Point2 missed_crossed(1005.0, 505.0);
+  const core::Point2 missed(1505.0, 505.0);
+  const core::Point2 off(505.0, 805.0);
+  contour[at(mapped)] = 1;
+  features[at(mapped)] = 1;
+  contour[at(missed_crossed)] = 1;
+  crossed[at(missed_crossed)] = 1;
+  contour[at(missed)] = 1;
+  features[at(off)] = 1;
+  const std::string path = scratchDir() + "/coverage.png";
+  std::string error;
+  ASSERT_TRUE(drawCoverageFigure(path, g, contour, features, crossed, {}, zone, "coverage", &error))
+      << error;
+  core::FeatureMaps maps;
+  maps.init(g);
+  FigureLayout l;
+  ASSERT_TRUE(figureLayout(mapFigureView(maps, zone), 1000, &l));
+  const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(pixelAt(img, l, mapped), cv::Vec3b(0, 190, 0)) << "mapped: green";
+  EXPECT_EQ(pixelAt(img, l, missed_crossed), cv::Vec3b(0, 140, 255)) << "crossed: orange";
+  EXPECT_EQ(pixelAt(img, l, missed), cv::Vec3b(200, 60, 150)) << "never crossed: purple";
+  EXPECT_TRUE(isRed(pixelAt(img, l, off))) << "detection off the contour";
+  EXPECT_TRUE(isWhite(pixelAt(img, l, {1505.0, 805.0})));
+  // Short layers are an error naming the file, not a crash.
+  EXPECT_FALSE(drawCoverageFigure(path, g, std::vector<std::uint8_t>(3, 0), features, {}, {}, zone,
+                                  "", &error));
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+}
+
+// ---------------------------------------------------------------------------
 // Contour figure.
 // ---------------------------------------------------------------------------
 

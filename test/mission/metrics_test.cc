@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace trench_finder::mission {
 namespace {
@@ -55,6 +56,40 @@ TEST(Metrics, GivenTrackThenPathTimeOnTargetRevisitsAndNavErrors) {
   EXPECT_NEAR(out.revisit_ratio, 2.0, 0.11);
   EXPECT_DOUBLE_EQ(out.time_to_first_detection_s, -1.0);
   EXPECT_FALSE(out.grounded);
+}
+
+TEST(Metrics, GivenTrueDepthsThenCrossingsMarkTheContourCellsTheTrackCrossedOnce) {
+  Fixture f;
+  MetricsAccumulator m(f.geometry, f.contour());
+  // The bottom deepens eastward: depth = x / 10, so the 5.5 m level lies at x = 55 (column 5).
+  const auto depth = [](const core::Point2& p) { return p.x() / 10.0; };
+  const auto pass = [&](double y, double x0, double x1) {
+    // Each pass starts afresh (a NaN sample: no side known), so the jump between passes is
+    // not taken for a crossing.
+    m.onTrueDepth(core::Point2(x0, y), std::numeric_limits<double>::quiet_NaN(), 5.5);
+    for (int i = 0; i <= 100; ++i) {
+      const core::Point2 p(x0 + (x1 - x0) * i / 100.0, y);
+      m.onTrueDepth(p, depth(p), 5.5);
+    }
+  };
+  pass(5.0, 40.0, 70.0);   // row 0: crosses at x = 55
+  pass(5.0, 70.0, 40.0);   // row 0 again: the same cell, counted once
+  pass(25.0, 40.0, 70.0);  // row 2
+  pass(45.0, 40.0, 50.0);  // row 4: stays shallower, no crossing
+  // Over land (NaN) the track loses its previous side: no crossing is invented across it.
+  m.onTrueDepth(core::Point2(50.0, 65.0), depth(core::Point2(50.0, 65.0)), 5.5);
+  m.onTrueDepth(core::Point2(55.0, 65.0), std::numeric_limits<double>::quiet_NaN(), 5.5);
+  m.onTrueDepth(core::Point2(60.0, 65.0), depth(core::Point2(60.0, 65.0)), 5.5);
+  // A crossing outside the contour cells (level 7.5 at x = 75, column 7) is not counted.
+  m.onTrueDepth(core::Point2(70.0, 85.0), std::numeric_limits<double>::quiet_NaN(), 7.5);
+  for (int i = 0; i <= 10; ++i) {
+    const core::Point2 p(70.0 + i, 85.0);
+    m.onTrueDepth(p, depth(p), 7.5);
+  }
+  const Metrics out = m.finish(0, 0);
+  EXPECT_EQ(out.contour_cells_crossed, 2);
+  EXPECT_DOUBLE_EQ(out.contour_crossed, 0.2);
+  EXPECT_EQ(out.contour_cells_mapped, 0);  // crossing is not detecting
 }
 
 }  // namespace

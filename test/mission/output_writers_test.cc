@@ -430,6 +430,45 @@ TEST(WriteMapCsv, GivenMissingFolderWhenWrittenThenErrorNamesPath) {
   EXPECT_NE(error.find(path), std::string::npos) << error;
 }
 
+TEST(WriteCoverageMapCsv, GivenContourAndTrueFeaturesWhenWrittenThenMissedMappedAndOffContour) {
+  const std::string path = scratchDir() + "/coverage.csv";
+  const core::GridGeometry g(core::Box2{100.0, 200.0, 130.0, 220.0}, 10.0);  // 3 x 2
+  std::vector<std::uint8_t> contour(6, 0);
+  std::vector<std::uint8_t> features(6, 0);
+  contour[static_cast<std::size_t>(g.index({1, 0}))] = 1;  // mapped
+  features[static_cast<std::size_t>(g.index({1, 0}))] = 1;
+  contour[static_cast<std::size_t>(g.index({1, 1}))] = 1;   // missed, never crossed
+  features[static_cast<std::size_t>(g.index({2, 1}))] = 1;  // off the contour
+  contour[static_cast<std::size_t>(g.index({0, 0}))] = 1;   // missed although crossed
+  std::vector<std::uint8_t> crossed(6, 0);
+  crossed[static_cast<std::size_t>(g.index({0, 0}))] = 1;
+  crossed[static_cast<std::size_t>(g.index({1, 0}))] = 1;  // crossed and mapped: mapped
+  std::string error;
+  ASSERT_TRUE(writeCoverageMapCsv(path, g, contour, features, crossed, &error)) << error;
+  const auto rows = lines(readFile(path));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_NE(rows[0].find("layer=coverage"), std::string::npos);
+  EXPECT_NE(rows[0].find("order=north_row_first,west_col_first"), std::string::npos);
+  EXPECT_EQ(rows[1], "0,1,3") << "north row: missed contour cell, then a detection off it";
+  EXPECT_EQ(rows[2], "4,2,0") << "south row: missed though crossed, then mapped";
+  // Without the crossed layer every unmapped contour cell is plainly missed.
+  ASSERT_TRUE(writeCoverageMapCsv(path, g, contour, features, {}, &error)) << error;
+  EXPECT_EQ(lines(readFile(path))[2], "1,2,0");
+}
+
+TEST(WriteCoverageMapCsv, GivenLayersSmallerThanTheGridWhenWrittenThenErrorNamesPath) {
+  const std::string path = scratchDir() + "/coverage_short.csv";
+  const core::GridGeometry g(core::Box2{100.0, 200.0, 130.0, 220.0}, 10.0);
+  std::string error;
+  EXPECT_FALSE(writeCoverageMapCsv(path, g, std::vector<std::uint8_t>(5, 0),
+                                   std::vector<std::uint8_t>(6, 0), {}, &error));
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_FALSE(writeCoverageMapCsv(path, g, std::vector<std::uint8_t>(6, 0),
+                                   std::vector<std::uint8_t>(6, 0), std::vector<std::uint8_t>(2, 1),
+                                   &error));
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+}
+
 // ---------------------------------------------------------------------------
 // GeoJSON.
 // ---------------------------------------------------------------------------
@@ -611,9 +650,9 @@ TEST(WriteMetricsJson, GivenMissingFolderWhenWrittenThenErrorNamesPath) {
   EXPECT_NE(error.find(path), std::string::npos) << error;
 }
 
-TEST(MetricEntries, GivenMetricsWhenListedThenSeventeenKeysWithMeanings) {
+TEST(MetricEntries, GivenMetricsWhenListedThenNineteenKeysWithMeanings) {
   const auto entries = metricEntries(sampleMetrics());
-  ASSERT_EQ(entries.size(), 17u);
+  ASSERT_EQ(entries.size(), 19u);
   for (const auto& e : entries) {
     EXPECT_FALSE(e.meaning.empty()) << e.field.key;
   }
@@ -621,6 +660,8 @@ TEST(MetricEntries, GivenMetricsWhenListedThenSeventeenKeysWithMeanings) {
   EXPECT_EQ(entries[8].field.kind, JsonField::Kind::kBool);
   EXPECT_EQ(entries[12].field.kind, JsonField::Kind::kInteger);
   EXPECT_EQ(entries[3].unit, "m");
+  EXPECT_EQ(entries[14].field.key, "contour_cells_crossed");
+  EXPECT_EQ(entries[15].field.key, "contour_crossed");
 }
 
 // ---------------------------------------------------------------------------

@@ -112,6 +112,19 @@ enum class MapFigureKind {
                                  const std::string& title, const std::vector<int>& candidate_cells,
                                  std::string* error);
 
+/// The judged map (docs/METRICS.md, coverage_map.csv): each true contour cell coloured by
+/// coverageCell() (mapped green, missed though crossed orange, never crossed purple), the
+/// true-position detections off the contour red, the true `contour` line in black, the `zone`
+/// as a black rectangle; counts in the side panel. The layers are row-major over `geometry`
+/// (`crossed` may be empty). False when the grid has no cells or the layers are short.
+[[nodiscard]] bool drawCoverageFigure(const std::string& path, const core::GridGeometry& geometry,
+                                      const std::vector<std::uint8_t>& contour_cells,
+                                      const std::vector<std::uint8_t>& true_feature_cells,
+                                      const std::vector<std::uint8_t>& crossed_cells,
+                                      const std::vector<sim::Polyline>& contour,
+                                      const core::Box2& zone, const std::string& title,
+                                      std::string* error);
+
 // ---------------------------------------------------------------------------
 // Estimated contour figure (Fig. 27).
 // ---------------------------------------------------------------------------

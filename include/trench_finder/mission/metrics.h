@@ -28,6 +28,10 @@ struct Metrics {
   // Supporting figures.
   int contour_cells = 0;  ///< true contour cells inside the zone
   int contour_cells_mapped = 0;
+  /// True contour cells in which the true track crossed the target level: the most a
+  /// perfect detector could have mapped along this path (the path-limited ceiling).
+  int contour_cells_crossed = 0;
+  double contour_crossed = 0.0;  ///< contour_cells_crossed / contour_cells
   int feature_cells = 0;
   int visited_cells = 0;
   double contour_length_m = 0.0;  ///< true target contour inside the zone
@@ -53,6 +57,10 @@ class MetricsAccumulator {
   void onTick(double t_s, const core::Point2& truth_m, const core::Point2& estimate_m, double dt_s);
   /// A detection, placed where the vehicle truly was.
   void onDetection(double t_s, const core::Point2& true_point_m);
+  /// Once per tick, the true bottom depth under the true position (NaN over land): a change
+  /// of side of `level_m` between two ticks is a true crossing, placed by linear
+  /// interpolation, and marks its cell crossed.
+  void onTrueDepth(const core::Point2& truth_m, double bottom_depth_m, double level_m);
   void onGrounded() { grounded_ = true; }
 
   /// Fraction of true contour cells held by the true-position feature map so far.
@@ -63,6 +71,8 @@ class MetricsAccumulator {
 
   [[nodiscard]] const std::vector<std::uint8_t>& trueFeatureCells() const { return features_; }
   [[nodiscard]] const std::vector<std::uint8_t>& contourCells() const { return contour_; }
+  /// 1 = a true contour cell the true track crossed the level in (onTrueDepth).
+  [[nodiscard]] const std::vector<std::uint8_t>& crossedCells() const { return crossed_; }
 
  private:
   core::GridGeometry geometry_;
@@ -70,7 +80,12 @@ class MetricsAccumulator {
   std::vector<std::uint8_t> near_contour_;  // contour dilated by one cell (Chebyshev)
   std::vector<std::uint8_t> features_;      // true-position feature cells
   std::vector<std::uint8_t> entered_;
+  std::vector<std::uint8_t> crossed_;  // true contour cells the true track crossed the level in
   int contour_count_ = 0;
+  int contour_crossed_ = 0;
+  bool has_depth_ = false;
+  double last_depth_m_ = 0.0;
+  core::Point2 last_depth_point_{0.0, 0.0};
   int contour_mapped_ = 0;
   double sim_time_s_ = 0.0;
   double on_target_s_ = 0.0;

@@ -56,6 +56,7 @@ struct MissionResult {
   Metrics metrics;
   std::vector<std::uint8_t> true_contour_cells;  ///< over the behavior's map grid
   std::vector<std::uint8_t> true_feature_cells;  ///< detections placed at the true positions
+  std::vector<std::uint8_t> true_crossed_cells;  ///< contour cells the true track crossed
   std::vector<sim::Polyline> target_contour;     ///< the true contour judged (output.target_near)
   double zone_coverage = 0.0;                    ///< coverage of every contour in the zone
   double zone_contour_length_m = 0.0;

@@ -100,6 +100,30 @@ enum class MapLayer {
 [[nodiscard]] bool writeMapCsv(const std::string& path, const core::FeatureMaps& maps,
                                MapLayer layer, std::string* error);
 
+/// The value of one cell of the judged map (docs/METRICS.md, coverage_map.csv).
+enum class CoverageCell : std::uint8_t {
+  kNone = 0,           ///< not a true contour cell, no detection
+  kMissed = 1,         ///< true contour cell, not mapped, the true track never crossed it
+  kMapped = 2,         ///< true contour cell held by the true-position feature map
+  kOffContour = 3,     ///< a true-position detection outside the true contour cells
+  kMissedCrossed = 4,  ///< true contour cell, not mapped, although the true track crossed it
+};
+
+/// Classifies cell `i` of the three layers (row-major over one geometry; a missing
+/// `crossed` entry counts as not crossed).
+[[nodiscard]] CoverageCell coverageCell(std::size_t i, const std::vector<std::uint8_t>& contour,
+                                        const std::vector<std::uint8_t>& features,
+                                        const std::vector<std::uint8_t>& crossed);
+
+/// The map the coverage metrics judge, same layout as writeMapCsv, one CoverageCell value per
+/// cell. `contour_cells` and `true_feature_cells` must cover `geometry`; `crossed_cells` may
+/// be empty (no cell crossed).
+[[nodiscard]] bool writeCoverageMapCsv(const std::string& path, const core::GridGeometry& geometry,
+                                       const std::vector<std::uint8_t>& contour_cells,
+                                       const std::vector<std::uint8_t>& true_feature_cells,
+                                       const std::vector<std::uint8_t>& crossed_cells,
+                                       std::string* error);
+
 struct GeoJsonOptions {
   /// Written into the feature's properties after the crs note (e.g. name, level_m, source).
   JsonFields properties;
