@@ -80,7 +80,8 @@ target_include_directories(trench_finder_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(trench_finder_core PUBLIC Eigen3::Eigen)
 target_compile_options(trench_finder_core PRIVATE ${TF_WARNINGS})
-set_target_properties(trench_finder_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(trench_finder_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
+add_library(trench_finder::core ALIAS trench_finder_core)  # as the installed package names it
 
 # ---------------------------------------------------------------------------
 # Config loader (yaml-cpp): outside the core.
@@ -94,8 +95,10 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
   target_link_libraries(trench_finder_config PUBLIC trench_finder_core yaml-cpp)
   target_compile_options(trench_finder_config PRIVATE ${TF_WARNINGS})
   target_compile_definitions(trench_finder_config PUBLIC
-    TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  set_target_properties(trench_finder_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    $<BUILD_INTERFACE:TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}">)
+  set_target_properties(trench_finder_config PROPERTIES POSITION_INDEPENDENT_CODE ON
+    EXPORT_NAME config)
+  add_library(trench_finder::config ALIAS trench_finder_config)
 endif()
 
 # ---------------------------------------------------------------------------
@@ -280,6 +283,49 @@ if(TRENCH_FINDER_BUILD_BENCHMARKS)
       target_include_directories(${n} PRIVATE ${PROJECT_SOURCE_DIR}/test)
       target_compile_options(${n} PRIVATE ${TF_WARNINGS})
     endforeach()
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------
+# Plain CMake install: the core (and the YAML loader when built) as a CMake package,
+# find_package(trench_finder) -> trench_finder::core, trench_finder::config (README,
+# "Building the core alone"). Tested by the install_consumer test below.
+# ---------------------------------------------------------------------------
+if(NOT TF_WITH_CATKIN)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(TF_EXPORT_TARGETS trench_finder_core)
+  set(TF_EXPORT_CONFIG OFF)
+  if(TARGET trench_finder_config)
+    list(APPEND TF_EXPORT_TARGETS trench_finder_config)
+    set(TF_EXPORT_CONFIG ON)
+  endif()
+  install(TARGETS ${TF_EXPORT_TARGETS} EXPORT trench_finderTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/trench_finder/core
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/trench_finder)
+  if(TF_EXPORT_CONFIG)
+    install(DIRECTORY include/trench_finder/config
+      DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/trench_finder)
+    install(FILES config/trench_finder.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/trench_finder)
+  endif()
+  set(TF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/trench_finder)
+  install(EXPORT trench_finderTargets NAMESPACE trench_finder:: DESTINATION ${TF_CMAKE_DIR})
+  configure_package_config_file(cmake/trench_finderConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/trench_finderConfig.cmake INSTALL_DESTINATION ${TF_CMAKE_DIR})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/trench_finderConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/trench_finderConfig.cmake
+    ${PROJECT_BINARY_DIR}/trench_finderConfigVersion.cmake DESTINATION ${TF_CMAKE_DIR})
+  if(TRENCH_FINDER_BUILD_TESTS AND NOT TRENCH_FINDER_SANITIZE)
+    # Install this build into build/<dir>/install_test and build a firmware-style consumer
+    # against it (test/install/consumer).
+    add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DGENERATOR=${CMAKE_GENERATOR}"
+      -P ${PROJECT_SOURCE_DIR}/test/install/consumer_test.cmake)
+    set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
   endif()
 endif()
 
