@@ -4,6 +4,8 @@
 // writes its outputs. Usage: --help.
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -28,7 +30,21 @@ constexpr const char* kUsage =
     "  --seed N         random seed (overrides the file's seed)\n"
     "  --set K=V        override one key of the mission file, e.g.\n"
     "                   --set duration_s=3600 --set behavior.overrides.search.mode=lawnmower\n"
-    "  --quiet          no progress bar\n";
+    "  --quiet          no progress bar\n"
+    "Ctrl-C (SIGINT) or SIGTERM ends the mission after the current step and writes every\n"
+    "output for the part run (exit 130); a second one kills the runner at once.\n"
+    "Exit: 0 done, 1 configuration/world error, 2 an output failed, 3 grounded, 130 stopped.\n";
+
+// Set by the signal handler, read by the mission loop every step.
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void onStopSignal(int /*signal*/) {
+  g_stop.store(true, std::memory_order_relaxed);
+  // A second signal takes the default action: the user can still kill a stuck run.
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "trench_finder_mission_runner: %s\n", message.c_str());
@@ -121,8 +137,13 @@ int main(int argc, char** argv) {
   };
 
   mission::MissionRunner runner(cfg, world);
-  mission::MissionResult result =
-      bar ? runner.run(progress) : runner.run(std::function<void(double)>());
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  mission::MissionResult result = runner.run(
+      bar ? std::function<void(double)>(progress) : std::function<void(double)>(), &g_stop);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (bar && result.interrupted) std::fputc('\n', stderr);
   if (!result.ok) return fail(result.error);
   const mission::Metrics& m = result.metrics;
   std::vector<std::string> errors;
@@ -131,6 +152,9 @@ int main(int argc, char** argv) {
   for (const std::string& e : errors) {
     std::fprintf(stderr, "trench_finder_mission_runner: %s\n", e.c_str());
   }
-  std::printf("%s\n", mission::summaryLine(cfg, m, failures > 0).c_str());
-  return failures > 0 ? 2 : (m.grounded ? 3 : 0);
+  std::printf("%s%s\n", mission::summaryLine(cfg, m, failures > 0).c_str(),
+              result.interrupted ? " (INTERRUPTED: outputs hold the part run)" : "");
+  if (failures > 0) return 2;
+  if (result.interrupted) return 130;
+  return m.grounded ? 3 : 0;
 }

@@ -113,6 +113,7 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
   extra.push_back(JsonField::ofInteger("candidates_left",
                                        static_cast<std::int64_t>(behavior.candidates.size())));
   extra.push_back(JsonField::ofInteger("abandoned_candidates", behavior.abandoned_candidates));
+  extra.push_back(JsonField::ofBool("interrupted", result.interrupted));
   check(writeMetricsJson(dir + "metrics.json", m, extra, &error));
 
   ReportInput report;

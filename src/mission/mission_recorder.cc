@@ -2,6 +2,7 @@
 #include "trench_finder/mission/mission_recorder.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "trench_finder/core/trench_finder_state.h"
@@ -144,10 +145,21 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
     return true;
   }
   if (tick.mission_complete) {
+    timer_expired_ = true;
     rec.events.push_back({t_s, "end", "mission timer expired", truth_xy, est_xy});
     return true;
   }
   return last_step;
+}
+
+void MissionRecorder::markInterrupted(const PlantStep& step) {
+  if (grounded_ || timer_expired_) return;  // the mission had ended by itself at that step
+  result_.interrupted = true;
+  char detail[96];
+  std::snprintf(detail, sizeof detail, "stopped at t = %.1f s of %.1f s (signal)", step.t_s,
+                config_.duration_s);
+  result_.record.events.push_back(
+      {step.t_s, "interrupted", detail, step.truth.pose.position_m, step.nav.pose.position_m});
 }
 
 MissionResult MissionRecorder::finish(int feature_cells, int visited_cells, double wall_s) {

@@ -33,7 +33,8 @@ MissionRunner::MissionRunner(const MissionConfig& config, const sim::Bathymetry&
   stack_ = std::make_unique<core::BehaviorStack>(config_.behavior);
 }
 
-MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
+MissionResult MissionRunner::run(const std::function<void(double)>& progress,
+                                 const std::atomic<bool>* stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   MissionPlant plant(config_, world_);
   MissionRecorder recorder(config_, world_, stack_->adaptive().adaptiveMaps().geometry());
@@ -50,7 +51,11 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress) {
     const core::ArbiterResult r = stack_->tick(step.now);
     if (r.has_command) command = r.command;
     fillBehaviorTick(*stack_, r, &report);
-    if (recorder.record(step, report, k == ticks)) break;
+    const bool stopped = stop != nullptr && stop->load(std::memory_order_relaxed) && k < ticks;
+    if (recorder.record(step, report, k == ticks || stopped)) {
+      if (stopped) recorder.markInterrupted(step);
+      break;
+    }
     if (progress && k >= next_progress) {
       progress(static_cast<double>(k) / static_cast<double>(ticks));
       next_progress += progress_step;

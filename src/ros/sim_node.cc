@@ -297,6 +297,7 @@ int SimNode::run() {
           error = text;
         } else {
           error = "interrupted";
+          recorder_->markInterrupted(step);
         }
         break;
       }
@@ -316,6 +317,7 @@ int SimNode::run() {
     if (end) break;
     if (!ros::ok()) {
       error = "interrupted";
+      recorder_->markInterrupted(step);
       break;
     }
   }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -186,6 +187,37 @@ TEST(MissionFloors, GivenMerimbulaOverFiveSeedsThenFloorsAtFiveHoursAndThePathLi
   // cells (contour_crossed; docs/METRICS.md): a regression guard, not the floor.
   EXPECT_GE(m.coverage_end, 0.80) << "measured 0.821 (the issue's floor 0.85 is not met)";
   EXPECT_GE(m.coverage_end, m.crossed_end - 0.05) << "detections lost along the path";
+}
+
+TEST(MissionRunner, GivenStopRaisedMidMissionThenEndsAfterThatStepRecordedAsInterrupted) {
+  const MissionLoadResult loaded =
+      loadMission(kMissions + "mission1.yaml", {{"duration_s", "3600"}});
+  ASSERT_TRUE(loaded.ok());
+  sim::Bathymetry world;
+  std::string error;
+  ASSERT_TRUE(loadWorld(loaded.config.world, &world, &error)) << error;
+  std::atomic<bool> stop{false};
+  MissionRunner runner(loaded.config, world);
+  const MissionResult r = runner.run(
+      [&](double f) {
+        if (f >= 0.3) stop.store(true);
+      },
+      &stop);
+  ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_NEAR(r.metrics.sim_time_s, 0.3 * 3600.0, 0.02 * 3600.0);
+  ASSERT_FALSE(r.record.events.empty());
+  EXPECT_EQ(r.record.events.back().kind, "interrupted");
+  ASSERT_FALSE(r.record.track.empty());
+  EXPECT_DOUBLE_EQ(r.record.track.back().t_s, r.metrics.sim_time_s) << "the last step is a row";
+  EXPECT_GT(r.metrics.contour_cells_mapped, 0) << "the part run is kept";
+
+  // Never raised: the mission runs to its end, not interrupted.
+  std::atomic<bool> never{false};
+  MissionRunner whole(loaded.config, world);
+  const MissionResult w = whole.run({}, &never);
+  EXPECT_FALSE(w.interrupted);
+  EXPECT_NEAR(w.metrics.sim_time_s, 3600.0, 0.2);
 }
 
 TEST(MissionRunner, GivenMissingGridThenLoadWorldFailsWithThePath) {

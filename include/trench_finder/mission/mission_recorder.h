@@ -62,6 +62,8 @@ struct MissionResult {
   double zone_contour_length_m = 0.0;
   std::vector<CoverageAt> zone_coverage_over_time;
   bool ok = false;
+  bool interrupted =
+      false;  ///< stopped before its end (markInterrupted): outputs hold the part run
   std::string error;
 };
 
@@ -74,6 +76,9 @@ class MissionRecorder {
   /// Records one step. Returns true when the mission ends with it: grounded, the
   /// behavior's mission timer expired, or `last_step`.
   bool record(const PlantStep& step, const BehaviorTick& tick, bool last_step);
+  /// The mission was stopped after `step` (SIGINT / SIGTERM in the runner): an "interrupted"
+  /// event, and MissionResult::interrupted. Call after record(step, ..., true).
+  void markInterrupted(const PlantStep& step);
 
   /// Coverage of the target contour so far.
   [[nodiscard]] double coverage() const { return metrics_.coverage(); }
@@ -95,6 +100,7 @@ class MissionRecorder {
   std::string last_winner_;
   double last_altitude_;
   bool grounded_ = false;
+  bool timer_expired_ = false;
   double first_detection_s_ = -1.0;
   /// Recent (stamp, truth - estimate) pairs: detections stamped at an earlier step
   /// (free-running ROS) are placed with the navigation error of their own moment.

@@ -16,6 +16,7 @@
 // node in between, and gives the same result in lockstep mode.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -37,9 +38,13 @@ namespace trench_finder::mission {
 
 class MissionRunner {
  public:
-  /// `progress(fraction)` is called about every 1% of the mission (may be empty).
   MissionRunner(const MissionConfig& config, const sim::Bathymetry& world);
-  MissionResult run(const std::function<void(double)>& progress = {});
+  /// `progress(fraction)` is called about every 1% of the mission (may be empty). When `stop`
+  /// becomes true (e.g. from a signal handler; checked every step) the mission ends after the
+  /// current step, recorded as interrupted (MissionResult::interrupted): the outputs then hold
+  /// everything up to that step.
+  MissionResult run(const std::function<void(double)>& progress = {},
+                    const std::atomic<bool>* stop = nullptr);
   [[nodiscard]] const core::BehaviorStack& stack() const { return *stack_; }
 
  private:
