@@ -11,6 +11,7 @@
 #include <string>
 
 #include "trench_finder/mission/batch_runner.h"
+#include "trench_finder/mission/stop_signal.h"
 #include "trench_finder/mission/sweep_config.h"
 
 namespace {
@@ -27,7 +28,10 @@ constexpr const char* kUsage =
     "  --jobs J       threads (default: the number of cores)\n"
     "  --quiet        no progress bar\n"
     "  --list         print the run ids (of the shard) and exit\n"
-    "exit status: 0 ok, 1 configuration error, 2 some runs failed (their lines carry \"error\")\n";
+    "Ctrl-C (SIGINT) or SIGTERM: no further run starts, the runs under way finish and are\n"
+    "written (exit 130); a second one kills the batch at once.\n"
+    "exit status: 0 ok, 1 configuration error, 2 some runs failed (their lines carry \"error\"),\n"
+    "130 stopped by a signal (the lines written are the runs done)\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "trench_finder_batch: %s\n", message.c_str());
@@ -138,8 +142,12 @@ int main(int argc, char** argv) {
       std::fflush(stderr);
     };
   }
+  options.stop = mission::installStopSignals();
   const mission::BatchResult result = mission::runBatch(sweep, options);
+  mission::restoreDefaultSignals();
   if (!result.ok()) return fail(result.error);
+  if (bar && result.interrupted) std::fputc('\n', stderr);
   std::printf("%s\n", mission::batchSummary(sweep, options, result).c_str());
-  return result.failed > 0 ? 2 : 0;
+  if (result.failed > 0) return 2;
+  return result.interrupted ? 130 : 0;
 }

@@ -4,8 +4,6 @@
 // writes its outputs. Usage: --help.
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +14,7 @@
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_runner.h"
+#include "trench_finder/mission/stop_signal.h"
 
 namespace {
 
@@ -34,17 +33,6 @@ constexpr const char* kUsage =
     "Ctrl-C (SIGINT) or SIGTERM ends the mission after the current step and writes every\n"
     "output for the part run (exit 130); a second one kills the runner at once.\n"
     "Exit: 0 done, 1 configuration/world error, 2 an output failed, 3 grounded, 130 stopped.\n";
-
-// Set by the signal handler, read by the mission loop every step.
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
-
-extern "C" void onStopSignal(int /*signal*/) {
-  g_stop.store(true, std::memory_order_relaxed);
-  // A second signal takes the default action: the user can still kill a stuck run.
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "trench_finder_mission_runner: %s\n", message.c_str());
@@ -137,12 +125,10 @@ int main(int argc, char** argv) {
   };
 
   mission::MissionRunner runner(cfg, world);
-  std::signal(SIGINT, onStopSignal);
-  std::signal(SIGTERM, onStopSignal);
-  mission::MissionResult result = runner.run(
-      bar ? std::function<void(double)>(progress) : std::function<void(double)>(), &g_stop);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  const std::atomic<bool>* stop = mission::installStopSignals();
+  mission::MissionResult result =
+      runner.run(bar ? std::function<void(double)>(progress) : std::function<void(double)>(), stop);
+  mission::restoreDefaultSignals();
   if (bar && result.interrupted) std::fputc('\n', stderr);
   if (!result.ok) return fail(result.error);
   const mission::Metrics& m = result.metrics;

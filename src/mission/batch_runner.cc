@@ -462,8 +462,12 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   int grounded = 0;
   bool write_failed = false;
 
+  const auto stopRequested = [&]() {
+    return options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
+  };
   auto worker = [&](int slot) {
     for (;;) {
+      if (stopRequested()) return;
       const int i = next.fetch_add(1);
       if (i >= result.runs) return;
       {
@@ -514,13 +518,20 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
     std::unique_lock<std::mutex> lock(mutex);
     const auto interval =
         std::chrono::duration<double>(std::max(0.01, options.progress_interval_s));
-    while (done < result.runs) {
+    // Until every run is done, or a stop was asked and the runs under way are done (a
+    // worker that took a run just before the stop still finishes it before join()).
+    const auto under_way = [&]() {
+      return std::count_if(current.begin(), current.end(), [](int c) { return c >= 0; });
+    };
+    while (done < result.runs && !(stopRequested() && under_way() == 0)) {
       changed.wait_for(lock, interval);
       if (done < result.runs) report(lock);
     }
     report(lock);
   }
   for (std::thread& t : threads) t.join();
+  result.done = done;
+  result.interrupted = done < result.runs;
 
   result.failed = failed;
   result.grounded = grounded;
@@ -537,6 +548,9 @@ std::string batchSummary(const SweepConfig& sweep, const BatchOptions& options,
   std::string s = "sweep " + sweep.name + ": " + std::to_string(result.runs) + " runs";
   if (options.shard_n > 1) {
     s += " (shard " + std::to_string(options.shard_k) + "/" + std::to_string(options.shard_n) + ")";
+  }
+  if (result.interrupted) {
+    s += " (INTERRUPTED after " + std::to_string(result.done) + ": the rest did not run)";
   }
   s += ", " + std::to_string(result.failed) + " failed, " + std::to_string(result.grounded) +
        " grounded, " + formatDuration(result.wall_s) + " on " + std::to_string(result.jobs) +

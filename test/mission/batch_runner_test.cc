@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -224,6 +225,41 @@ TEST(BatchRunner, GivenATinySweepWhenRunOnOneAndTwoThreadsThenIdenticalFilesButW
       EXPECT_EQ(a[c], b[c]) << header[c];
     }
   }
+}
+
+TEST(BatchRunner, GivenStopRaisedWhenRunningThenNoNewRunStartsAndEveryDoneRunIsWritten) {
+  std::string sweep_text = tinySweep("stopped");
+  sweep_text.replace(sweep_text.find("count: 1"), 8, "count: 4");  // 8 runs
+  const SweepConfig sweep = loadOrDie(writeTemp("stopped.yaml", sweep_text));
+  std::atomic<bool> stop{false};
+  BatchOptions options;
+  options.jobs = 1;
+  options.out_dir = ::testing::TempDir() + "batch_stopped";
+  options.progress_interval_s = 0.01;
+  options.progress = [&stop](int done, int, int, double) {
+    if (done >= 2) stop.store(true);
+  };
+  options.stop = &stop;
+  const BatchResult r = runBatch(sweep, options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.runs, 8);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_GE(r.done, 2);
+  EXPECT_LT(r.done, 8);
+  EXPECT_EQ(lines(readFile(r.jsonl_path)).size(), static_cast<std::size_t>(r.done));
+  EXPECT_EQ(lines(readFile(r.csv_path)).size(), static_cast<std::size_t>(r.done) + 1);
+  EXPECT_NE(batchSummary(sweep, options, r).find("INTERRUPTED"), std::string::npos);
+
+  // Raised before the start: nothing runs, the files hold the CSV header only.
+  BatchOptions before = options;
+  before.progress = {};
+  before.out_dir = ::testing::TempDir() + "batch_stopped_before";
+  const BatchResult none = runBatch(sweep, before);
+  ASSERT_TRUE(none.ok()) << none.error;
+  EXPECT_EQ(none.done, 0);
+  EXPECT_TRUE(none.interrupted);
+  EXPECT_TRUE(readFile(none.jsonl_path).empty());
+  EXPECT_EQ(lines(readFile(none.csv_path)).size(), 1u);
 }
 
 TEST(BatchRunner, GivenARunWhenWrittenThenTheContractKeysInOrder) {

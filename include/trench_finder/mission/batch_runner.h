@@ -26,6 +26,7 @@
 // Not real-time code: everything here allocates and may block.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -93,12 +94,17 @@ struct BatchOptions {
   /// (runs done, runs in the shard, runs failed, fraction of the shard's simulated time done).
   std::function<void(int, int, int, double)> progress;
   double progress_interval_s = 0.5;
+  /// When it becomes true (e.g. from a signal handler) no further run starts; the runs under
+  /// way finish and are written, then runBatch returns with BatchResult::interrupted.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct BatchResult {
   int runs = 0;
   int failed = 0;  ///< runs whose line carries an "error"
   int grounded = 0;
+  int done = 0;              ///< runs that ran and were written (== runs unless interrupted)
+  bool interrupted = false;  ///< BatchOptions::stop ended the batch early
   double wall_s = 0.0;
   int jobs = 1;
   std::string jsonl_path;
