@@ -114,6 +114,7 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
                                        static_cast<std::int64_t>(behavior.candidates.size())));
   extra.push_back(JsonField::ofInteger("abandoned_candidates", behavior.abandoned_candidates));
   extra.push_back(JsonField::ofBool("interrupted", result.interrupted));
+  extra.push_back(JsonField::ofNumber("zone_exhausted_s", result.zone_exhausted_s));
   check(writeMetricsJson(dir + "metrics.json", m, extra, &error));
 
   ReportInput report;

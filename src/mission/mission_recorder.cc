@@ -35,6 +35,8 @@ void fillBehaviorTick(const core::BehaviorStack& stack, const core::ArbiterResul
   out->filter_ready = board.filter_ready;
   out->bottom_depth_m = board.bottom_depth_m;
   out->mission_complete = stack.missionTimer().expired();
+  out->zone_exhausted = stack.kind() == core::BehaviorKind::kTrenchFinder &&
+                        stack.trenchFinder().status().zone_exhausted;
   out->detections = board.detections.data();
   out->detection_count = board.detection_count;
   out->sensed = board.sensed.data();
@@ -100,6 +102,13 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
   // Events.
   for (const std::string& transition : tick.transitions) {
     rec.events.push_back({t_s, "state", transition, truth_xy, est_xy});
+  }
+  if (tick.zone_exhausted && !zone_exhausted_) {
+    zone_exhausted_ = true;
+    result_.zone_exhausted_s = t_s;
+    rec.events.push_back({t_s, "exhausted",
+                          "every unmapped region searched: the behavior holds at the zone centre",
+                          truth_xy, est_xy});
   }
   if (tick.winner != last_winner_) {
     if (tick.winner != tick.adaptive && !tick.winner.empty()) {

@@ -16,6 +16,7 @@
 #include "trench_finder/SimStatus.h"
 #include "trench_finder/core/frames.h"
 #include "trench_finder/core/grid_geometry.h"
+#include "trench_finder/core/trench_finder_state.h"
 #include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/ros/conversions.h"
 #include "trench_finder/ros/param_yaml.h"
@@ -254,6 +255,7 @@ void SimNode::takeTick(mission::BehaviorTick* tick) {
   tick->filter_ready = s.filter_ready;
   tick->bottom_depth_m = s.bottom_depth_m;
   tick->mission_complete = s.mission_complete;
+  tick->zone_exhausted = s.search_phase == core::toString(core::SearchPhase::kExhausted);
   tick->detections = detections_.data();
   tick->detection_count = static_cast<int>(detections_.size());
   tick->sensed = sensed_.data();

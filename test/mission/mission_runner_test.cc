@@ -220,6 +220,27 @@ TEST(MissionRunner, GivenStopRaisedMidMissionThenEndsAfterThatStepRecordedAsInte
   EXPECT_NEAR(w.metrics.sim_time_s, 3600.0, 0.2);
 }
 
+TEST(MissionRunner, GivenASmallZoneThenItIsExhaustedOnceWithAnEventAndTheTime) {
+  // 400 x 400 m around the start: the trench's north edge is tracked across it, the rest is
+  // searched region by region until no region is left.
+  const MissionResult r =
+      runMission("mission1", {{"duration_s", "14400"},
+                              {"behavior.overrides.mission.zone",
+                               "{west_m: 500, south_m: 600, east_m: 900, north_m: 1000}"}});
+  ASSERT_TRUE(r.ok);
+  ASSERT_GT(r.zone_exhausted_s, 0.0);
+  EXPECT_LT(r.zone_exhausted_s, 14400.0);
+  int events = 0;
+  for (const MissionEvent& e : r.record.events) {
+    if (e.kind != "exhausted") continue;
+    ++events;
+    EXPECT_DOUBLE_EQ(e.t_s, r.zone_exhausted_s);
+  }
+  EXPECT_EQ(events, 1) << "reported once, when it happens";
+  // Mission 1 as shipped never runs out of zone in 5 h.
+  EXPECT_LT(runMission("mission1", {{"duration_s", "3600"}}).zone_exhausted_s, 0.0);
+}
+
 TEST(MissionRunner, GivenMissingGridThenLoadWorldFailsWithThePath) {
   WorldConfig w;
   w.type = WorldConfig::Type::kGrid;

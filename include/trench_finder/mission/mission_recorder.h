@@ -39,8 +39,11 @@ struct BehaviorTick {
   /// control tick; several when a free-running ROS simulator records a slower step).
   std::vector<std::string> transitions;
   bool filter_ready = false;
-  double bottom_depth_m = 0.0;                  ///< filtered bottom depth (valid when filter_ready)
-  bool mission_complete = false;                ///< the mission timer has expired
+  double bottom_depth_m = 0.0;    ///< filtered bottom depth (valid when filter_ready)
+  bool mission_complete = false;  ///< the mission timer has expired
+  /// trench_finder has searched every unmapped region and holds at the zone centre (its
+  /// search phase "exhausted"; BehaviorState.search_phase over ROS).
+  bool zone_exhausted = false;
   const core::Detection* detections = nullptr;  ///< new detections this step
   int detection_count = 0;
   const core::SensedPoint* sensed = nullptr;  ///< valid filtered samples this step
@@ -59,6 +62,7 @@ struct MissionResult {
   std::vector<std::uint8_t> true_crossed_cells;  ///< contour cells the true track crossed
   std::vector<sim::Polyline> target_contour;     ///< the true contour judged (output.target_near)
   double zone_coverage = 0.0;                    ///< coverage of every contour in the zone
+  double zone_exhausted_s = -1.0;                ///< when the zone was exhausted (-1: never)
   double zone_contour_length_m = 0.0;
   std::vector<CoverageAt> zone_coverage_over_time;
   bool ok = false;
@@ -101,6 +105,7 @@ class MissionRecorder {
   double last_altitude_;
   bool grounded_ = false;
   bool timer_expired_ = false;
+  bool zone_exhausted_ = false;
   double first_detection_s_ = -1.0;
   /// Recent (stamp, truth - estimate) pairs: detections stamped at an earlier step
   /// (free-running ROS) are placed with the navigation error of their own moment.
