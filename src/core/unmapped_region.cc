@@ -93,50 +93,47 @@ bool UnmappedRegionFinder::covered(const Cell& c) const noexcept {
   return geometry_.contains(c) && covered_[static_cast<std::size_t>(geometry_.index(c))] != 0;
 }
 
-bool UnmappedRegionFinder::find(const FeatureMaps& maps, double min_radius_m,
-                                UnmappedRegion* out) noexcept {
+void UnmappedRegionFinder::transform(const std::vector<std::uint16_t>& visits,
+                                     bool edge_is_mapped) noexcept {
   const int cols = geometry_.cols();
   const int rows = geometry_.rows();
-  if (out == nullptr || cols <= 0 || rows <= 0) return false;
-  const auto n = static_cast<std::size_t>(geometry_.cellCount());
-  if (maps.geometry().cols() != cols || maps.geometry().rows() != rows ||
-      maps.visitLayer().size() != n || covered_.size() != n) {
-    return false;  // maps of another grid (or init() not called)
-  }
-  const std::vector<std::uint16_t>& visits = maps.visitLayer();
+  const double ring = edge_is_mapped ? 0.0 : kFar;
   double* f = tmp_.data();
   double* d = line_out_.data();
-
-  // Pass 1, along each row: positions 0 and cols + 1 are the mapped ring outside the grid.
+  // Pass 1, along each row: positions 0 and cols + 1 are the ring outside the grid.
   for (int row = 0; row < rows; ++row) {
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(cols);
-    f[0] = 0.0;
+    f[0] = ring;
     for (int col = 0; col < cols; ++col) {
       const std::size_t i = base + static_cast<std::size_t>(col);
       f[col + 1] = (visits[i] != 0 || covered_[i] != 0) ? 0.0 : kFar;
     }
-    f[cols + 1] = 0.0;
+    f[cols + 1] = ring;
     distanceTransform1d(f, cols + 2, d, v_.data(), z_.data());
     for (int col = 0; col < cols; ++col) dist_[base + static_cast<std::size_t>(col)] = d[col + 1];
   }
   // Pass 2, along each column, again with the ring at both ends.
   for (int col = 0; col < cols; ++col) {
-    f[0] = 0.0;
+    f[0] = ring;
     for (int row = 0; row < rows; ++row) {
       f[row + 1] = dist_[static_cast<std::size_t>(row) * static_cast<std::size_t>(cols) +
                          static_cast<std::size_t>(col)];
     }
-    f[rows + 1] = 0.0;
+    f[rows + 1] = ring;
     distanceTransform1d(f, rows + 2, d, v_.data(), z_.data());
     for (int row = 0; row < rows; ++row) {
       dist_[static_cast<std::size_t>(row) * static_cast<std::size_t>(cols) +
             static_cast<std::size_t>(col)] = d[row + 1];
     }
   }
+}
 
+int UnmappedRegionFinder::farthest(double* best_d2) const noexcept {
   // The farthest free cell; ties to the cell nearest the grid centre, then the lowest index.
+  const int cols = geometry_.cols();
+  const int rows = geometry_.rows();
   int best = -1;
-  double best_d2 = 0.0;
+  double d2_best = 0.0;
   std::int64_t best_centre2 = 0;
   for (int row = 0; row < rows; ++row) {
     for (int col = 0; col < cols; ++col) {
@@ -148,16 +145,44 @@ bool UnmappedRegionFinder::find(const FeatureMaps& maps, double min_radius_m,
       const std::int64_t dx = 2 * static_cast<std::int64_t>(col) + 1 - cols;
       const std::int64_t dy = 2 * static_cast<std::int64_t>(row) + 1 - rows;
       const std::int64_t centre2 = dx * dx + dy * dy;
-      if (best < 0 || d2 > best_d2 || (d2 == best_d2 && centre2 < best_centre2)) {
+      if (best < 0 || d2 > d2_best || (d2 == d2_best && centre2 < best_centre2)) {
         best = static_cast<int>(i);
-        best_d2 = d2;
+        d2_best = d2;
         best_centre2 = centre2;
       }
     }
   }
-  if (best < 0) return false;
-  const double radius_m = std::sqrt(best_d2) * geometry_.cellSize_m();
-  if (!(radius_m >= min_radius_m)) return false;
+  *best_d2 = d2_best;
+  return best;
+}
+
+bool UnmappedRegionFinder::find(const FeatureMaps& maps, double min_radius_m,
+                                UnmappedRegion* out) noexcept {
+  const int cols = geometry_.cols();
+  const int rows = geometry_.rows();
+  if (out == nullptr || cols <= 0 || rows <= 0) return false;
+  const auto n = static_cast<std::size_t>(geometry_.cellCount());
+  if (maps.geometry().cols() != cols || maps.geometry().rows() != rows ||
+      maps.visitLayer().size() != n || covered_.size() != n) {
+    return false;  // maps of another grid (or init() not called)
+  }
+  const double cell = geometry_.cellSize_m();
+  double d2 = 0.0;
+  transform(maps.visitLayer(), /*edge_is_mapped=*/true);
+  int best = farthest(&d2);
+  double radius_m = best >= 0 ? std::sqrt(d2) * cell : 0.0;
+  if (best < 0 || !(radius_m >= min_radius_m)) {
+    // No disc inside the zone is wide enough. A strip along the zone edge may still lie far
+    // from every track (the edge is not a track: nothing passed within half a lap of it), so
+    // measure the distance to visited and covered cells only; the pattern there is clipped
+    // to the zone. The largest such distance is at most the zone's diagonal.
+    transform(maps.visitLayer(), /*edge_is_mapped=*/false);
+    best = farthest(&d2);
+    if (best < 0) return false;
+    const Box2& zone = geometry_.zone();
+    radius_m = std::min(std::sqrt(d2) * cell, std::hypot(zone.width_m(), zone.height_m()));
+    if (!(radius_m >= min_radius_m)) return false;
+  }
   out->centre_cell = geometry_.cellOf(best);
   out->centre_m = geometry_.cellCentre(out->centre_cell);
   out->radius_m = radius_m;

@@ -207,6 +207,36 @@ TEST(UnmappedRegionFinder, GivenSymmetricPlateauWhenFindThenDeterministicTieBrea
   EXPECT_DOUBLE_EQ(region.radius_m, kCell);
 }
 
+TEST(UnmappedRegionFinder, GivenAStripAlongTheEdgeFarFromTracksWhenNoDiscFitsThenTheStripIsFound) {
+  // 40 x 4 cells (400 x 40 m): no disc inside the zone is wider than 2 cells, less than the
+  // 49.5 m a spiral search asks; the only track is at the west end, so the east end lies
+  // 39 cells from it and must still be searched.
+  Fixture f(Box2{0.0, 0.0, 400.0, 40.0}, kCell);
+  f.visitColumn(0);
+  const double min_radius_m = 49.5;
+  UnmappedRegion region;
+  ASSERT_TRUE(f.finder.find(f.maps, min_radius_m, &region));
+  EXPECT_EQ(region.centre_cell.col, 39) << "the cell farthest from the track";
+  EXPECT_NEAR(region.radius_m, 390.0, 1e-9);
+  // Searched there (covered out to that radius): nothing is left.
+  f.finder.markCovered(region.centre_m, region.radius_m);
+  EXPECT_FALSE(f.finder.find(f.maps, min_radius_m, &region));
+}
+
+TEST(UnmappedRegionFinder, GivenAStripAlongTheEdgeNextToATrackWhenFindThenSearchedAlready) {
+  // A 3-cell strip along the south edge with a track along its north side: every strip cell
+  // is within 30 m of the track (half a spiral lap is 49.5 m), so the zone is exhausted.
+  Fixture f(Box2{0.0, 0.0, 200.0, 100.0}, kCell);
+  for (int row = 3; row < f.geometry.rows(); ++row) {
+    for (int col = 0; col < f.geometry.cols(); ++col) f.maps.markVisited(Cell{col, row});
+  }
+  UnmappedRegion region;
+  EXPECT_FALSE(f.finder.find(f.maps, 49.5, &region));
+  EXPECT_TRUE(f.finder.find(f.maps, 25.0, &region)) << "a smaller minimum keeps it";
+  EXPECT_EQ(region.centre_cell.row, 0);
+  EXPECT_NEAR(region.radius_m, 30.0, 1e-9);
+}
+
 TEST(UnmappedRegionFinder, GivenMapsOfAnotherGridWhenFindThenFalse) {
   Fixture f(Box2{0.0, 0.0, 100.0, 60.0}, kCell);
   FeatureMaps other;

@@ -9,6 +9,12 @@
 // just outside the grid counts as mapped, so on an empty map the radius is
 // half the shorter side of the grid. A spiral of that radius centred there
 // "covers the area".
+// When no such disc reaches the minimum radius, a strip along the zone edge
+// can still lie far from every track (the edge is not a track, so the "tracks
+// passed within half a lap" argument does not hold there): find() then
+// measures the distance to visited and covered cells only, and returns the
+// cell farthest from them with that distance as the radius (at most the
+// zone's diagonal); the search pattern there is clipped to the zone.
 // Ties (a plateau of equal distance, e.g. the long axis of an empty
 // rectangular zone) break to the cell nearest the grid centre, then to the
 // lowest cell index, so the result is deterministic and an empty zone gives
@@ -50,6 +56,13 @@ class UnmappedRegionFinder {
                           UnmappedRegion* out) noexcept;
 
  private:
+  /// dist_ <- squared distance [cells^2] of each cell to the nearest visited or covered cell,
+  /// and to the ring of cells outside the grid when `edge_is_mapped`.
+  void transform(const std::vector<std::uint16_t>& visits, bool edge_is_mapped) noexcept;
+  /// The free cell with the largest dist_ (ties: nearest the grid centre, then lowest index);
+  /// -1 when there is none. `*best_d2` its dist_.
+  int farthest(double* best_d2) const noexcept;
+
   GridGeometry geometry_;
   std::vector<std::uint8_t> covered_;
   std::vector<double> dist_;      // work buffer: squared distance transform [cells^2]
