@@ -20,12 +20,14 @@ using namespace trench_finder;  // NOLINT(google-build-using-namespace): a main 
 
 constexpr const char* kUsage =
     "usage: trench_finder_batch --sweep FILE [--out DIR] [--shard k/N] [--jobs J]\n"
-    "                           [--quiet] [--list]\n"
+    "                           [--resume] [--quiet] [--list]\n"
     "  --sweep FILE   sweep file (config/sweeps/*.yaml; format: docs/SWEEPS.md)\n"
     "  --out DIR      output folder (default: out/sweeps); writes <name>[.shard-k-of-N].jsonl\n"
     "                 and .csv\n"
     "  --shard k/N    run only the runs with run_index % N == k - 1 (1 <= k <= N)\n"
     "  --jobs J       threads (default: the number of cores)\n"
+    "  --resume       keep the runs the output files already hold (a batch stopped by Ctrl-C or\n"
+    "                 killed) and run the rest; the files must be of this sweep and shard\n"
     "  --quiet        no progress bar\n"
     "  --list         print the run ids (of the shard) and exit\n"
     "Ctrl-C (SIGINT) or SIGTERM: no further run starts, the runs under way finish and are\n"
@@ -80,6 +82,8 @@ bool parseArgs(int argc, char** argv, Args* args, std::string* error) {
       args->options.jobs = static_cast<int>(j);
     } else if (a == "--quiet") {
       args->quiet = true;
+    } else if (a == "--resume") {
+      args->options.resume = true;
     } else if (a == "--list") {
       args->list = true;
     } else {

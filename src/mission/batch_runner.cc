@@ -12,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <string_view>
 #include <thread>
 
 #include "trench_finder/core/frames.h"
@@ -404,6 +405,93 @@ std::string outputStem(const std::string& out_dir, const SweepConfig& sweep, int
   return stem;
 }
 
+namespace {
+
+std::vector<std::string> splitLines(const std::string& text, bool* last_complete) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) {
+      out.push_back(text.substr(start));
+      *last_complete = false;
+      return out;
+    }
+    out.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  *last_complete = true;
+  return out;
+}
+
+bool readWhole(const std::string& path, std::string* out) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) return false;
+  char buf[65536];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) out->append(buf, n);
+  return std::ferror(f.get()) == 0;
+}
+
+// The runs a previous batch of this sweep and shard wrote: the longest prefix of `runs` that
+// both files hold whole, as the text to keep (CSV with its header). False with `*error` when a
+// file holds something else.
+bool resumablePrefix(const SweepConfig& sweep, const std::vector<SweepRun>& runs,
+                     const std::string& jsonl_path, const std::string& csv_path,
+                     std::string* keep_jsonl, std::string* keep_csv, int* count,
+                     std::string* error) {
+  *count = 0;
+  keep_jsonl->clear();
+  *keep_csv = csvHeader(sweep) + "\n";
+  std::string jsonl;
+  std::string csv;
+  const bool have_jsonl = readWhole(jsonl_path, &jsonl);
+  const bool have_csv = readWhole(csv_path, &csv);
+  if (!have_jsonl || !have_csv) return true;  // nothing to resume: a fresh batch
+  bool jsonl_complete = true;
+  bool csv_complete = true;
+  std::vector<std::string> jl = splitLines(jsonl, &jsonl_complete);
+  std::vector<std::string> cl = splitLines(csv, &csv_complete);
+  if (!jsonl_complete) jl.pop_back();  // cut by a kill while writing
+  if (!csv_complete) cl.pop_back();
+  if (cl.empty()) return true;
+  if (cl.front() != csvHeader(sweep)) {
+    *error = "--resume: " + csv_path + " has another header than this sweep's (axes changed?)";
+    return false;
+  }
+  cl.erase(cl.begin());
+  for (std::size_t k = 0; k < jl.size(); ++k) {
+    const std::string expected = k < runs.size()
+                                     ? "{\"run_index\": " + std::to_string(runs[k].run_index) +
+                                           ", \"run_id\": " + jsonString(runs[k].run_id) + ","
+                                     : std::string();
+    if (expected.empty() || jl[k].rfind(expected, 0) != 0 || jl[k].back() != '}') {
+      *error = "--resume: line " + std::to_string(k + 1) + " of " + jsonl_path + " is not run " +
+               (k < runs.size() ? "'" + runs[k].run_id + "'" : std::string("(none)")) +
+               " of this sweep and shard; remove the files or run without --resume";
+      return false;
+    }
+  }
+  for (std::size_t k = 0; k < cl.size() && k < jl.size(); ++k) {
+    const std::string expected =
+        std::to_string(runs[k].run_index) + "," + csvField(runs[k].run_id) + ",";
+    if (cl[k].rfind(expected, 0) != 0) {
+      *error = "--resume: row " + std::to_string(k + 1) + " of " + csv_path + " is not run '" +
+               runs[k].run_id + "'; remove the files or run without --resume";
+      return false;
+    }
+  }
+  // A kill between the two writes of a run leaves one more JSON line than CSV rows.
+  const std::size_t n = std::min(jl.size(), cl.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    *keep_jsonl += jl[k] + "\n";
+    *keep_csv += cl[k] + "\n";
+  }
+  *count = static_cast<int>(n);
+  return true;
+}
+
+}  // namespace
+
 BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   BatchResult result;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -429,6 +517,13 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   const std::string stem = outputStem(options.out_dir, sweep, options.shard_k, options.shard_n);
   result.jsonl_path = stem + ".jsonl";
   result.csv_path = stem + ".csv";
+  std::string keep_jsonl;
+  std::string keep_csv = csvHeader(sweep) + "\n";
+  int resumed = 0;
+  if (options.resume && !resumablePrefix(sweep, runs, result.jsonl_path, result.csv_path,
+                                         &keep_jsonl, &keep_csv, &resumed, &result.error)) {
+    return result;
+  }
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> jsonl(std::fopen(result.jsonl_path.c_str(), "wb"),
                                                         &std::fclose);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv(std::fopen(result.csv_path.c_str(), "wb"),
@@ -437,9 +532,11 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
     result.error = "cannot write " + (jsonl ? result.csv_path : result.jsonl_path);
     return result;
   }
-  const std::string header = csvHeader(sweep) + "\n";
-  std::fwrite(header.data(), 1, header.size(), csv.get());
+  std::fwrite(keep_jsonl.data(), 1, keep_jsonl.size(), jsonl.get());
+  std::fwrite(keep_csv.data(), 1, keep_csv.size(), csv.get());
+  std::fflush(jsonl.get());
   std::fflush(csv.get());
+  result.resumed = resumed;
 
   // The worlds this shard needs, each loaded once (read-only afterwards).
   std::vector<WorldState> worlds(sweep.worlds.size());
@@ -449,17 +546,25 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   }
 
   // Workers take runs in order; finished outcomes are written in run order.
-  std::atomic<int> next{0};
+  std::atomic<int> next{resumed};
   std::vector<std::atomic<double>> fractions(static_cast<std::size_t>(jobs));
   std::vector<int> current(static_cast<std::size_t>(jobs), -1);
   for (auto& f : fractions) f.store(0.0);
   std::mutex mutex;
   std::condition_variable changed;
   std::vector<std::optional<RunOutcome>> pending(runs.size());
-  std::size_t next_write = 0;
-  int done = 0;
+  auto next_write = static_cast<std::size_t>(resumed);
+  int done = resumed;
+  // The kept runs count in the summary as if they had run now.
   int failed = 0;
   int grounded = 0;
+  for (std::size_t start = 0; start < keep_jsonl.size();) {
+    const std::size_t end = keep_jsonl.find('\n', start);
+    const std::string_view line(keep_jsonl.data() + start, end - start);
+    if (line.find("\"error\": null") == std::string_view::npos) ++failed;
+    if (line.find("\"grounded\": true") != std::string_view::npos) ++grounded;
+    start = end + 1;
+  }
   bool write_failed = false;
 
   const auto stopRequested = [&]() {
@@ -549,6 +654,7 @@ std::string batchSummary(const SweepConfig& sweep, const BatchOptions& options,
   if (options.shard_n > 1) {
     s += " (shard " + std::to_string(options.shard_k) + "/" + std::to_string(options.shard_n) + ")";
   }
+  if (result.resumed > 0) s += " (" + std::to_string(result.resumed) + " kept from the files)";
   if (result.interrupted) {
     s += " (INTERRUPTED after " + std::to_string(result.done) + ": the rest did not run)";
   }

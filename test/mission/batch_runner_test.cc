@@ -262,6 +262,57 @@ TEST(BatchRunner, GivenStopRaisedWhenRunningThenNoNewRunStartsAndEveryDoneRunIsW
   EXPECT_EQ(lines(readFile(none.csv_path)).size(), 1u);
 }
 
+TEST(BatchRunner, GivenAStoppedBatchWhenResumedThenTheFilesEndAsAnUninterruptedBatchWritesThem) {
+  std::string sweep_text = tinySweep("resumed");
+  sweep_text.replace(sweep_text.find("count: 1"), 8, "count: 3");  // 6 runs
+  const SweepConfig sweep = loadOrDie(writeTemp("resumed.yaml", sweep_text));
+  BatchOptions whole;
+  whole.jobs = 2;
+  whole.out_dir = ::testing::TempDir() + "batch_whole";
+  const BatchResult reference = runBatch(sweep, whole);
+  ASSERT_TRUE(reference.ok()) << reference.error;
+  ASSERT_EQ(reference.done, 6);
+
+  std::atomic<bool> stop{false};
+  BatchOptions part = whole;
+  part.out_dir = ::testing::TempDir() + "batch_part";
+  part.jobs = 1;
+  part.progress_interval_s = 0.01;
+  part.progress = [&stop](int done, int, int, double) {
+    if (done >= 2) stop.store(true);
+  };
+  part.stop = &stop;
+  const BatchResult first = runBatch(sweep, part);
+  ASSERT_TRUE(first.ok()) << first.error;
+  ASSERT_TRUE(first.interrupted);
+  ASSERT_LT(first.done, 6);
+  // A second Ctrl-C killed it while it wrote its next line.
+  { std::ofstream(first.jsonl_path, std::ios::app) << "{\"run_index\": 4, \"run_i"; }
+
+  BatchOptions again = whole;
+  again.out_dir = part.out_dir;
+  again.resume = true;
+  const BatchResult rest = runBatch(sweep, again);
+  ASSERT_TRUE(rest.ok()) << rest.error;
+  EXPECT_EQ(rest.resumed, first.done);
+  EXPECT_EQ(rest.done, 6);
+  EXPECT_FALSE(rest.interrupted);
+  EXPECT_EQ(withoutWallTime(readFile(rest.jsonl_path)),
+            withoutWallTime(readFile(reference.jsonl_path)));
+  EXPECT_EQ(lines(readFile(rest.csv_path)).size(), 7u);
+  EXPECT_EQ(lines(readFile(rest.csv_path))[0], lines(readFile(reference.csv_path))[0]);
+  EXPECT_NE(batchSummary(sweep, again, rest).find("kept from the files"), std::string::npos);
+
+  // Files of another sweep (here: a run id changed) are not resumed, nor touched.
+  std::string jsonl = readFile(rest.jsonl_path);
+  jsonl.replace(jsonl.find("start0"), 6, "start9");
+  { std::ofstream(rest.jsonl_path) << jsonl; }
+  const BatchResult refused = runBatch(sweep, again);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.error.find("line 1"), std::string::npos) << refused.error;
+  EXPECT_EQ(readFile(rest.jsonl_path), jsonl);
+}
+
 TEST(BatchRunner, GivenARunWhenWrittenThenTheContractKeysInOrder) {
   const SweepConfig sweep = loadOrDie(writeTemp("keys.yaml", tinySweep("keys")));
   BatchOptions options;

@@ -97,6 +97,11 @@ struct BatchOptions {
   /// When it becomes true (e.g. from a signal handler) no further run starts; the runs under
   /// way finish and are written, then runBatch returns with BatchResult::interrupted.
   const std::atomic<bool>* stop = nullptr;
+  /// Keep the runs the output files already hold (a batch stopped by a signal, or killed) and
+  /// run only the rest, appending: the files end as an uninterrupted batch writes them (wall
+  /// times aside). The files must be of this sweep and shard: a line that is not the run its
+  /// position says is an error (nothing is run or written); a partial last line is dropped.
+  bool resume = false;
 };
 
 struct BatchResult {
@@ -104,6 +109,7 @@ struct BatchResult {
   int failed = 0;  ///< runs whose line carries an "error"
   int grounded = 0;
   int done = 0;              ///< runs that ran and were written (== runs unless interrupted)
+  int resumed = 0;           ///< of those, kept from the files (BatchOptions::resume)
   bool interrupted = false;  ///< BatchOptions::stop ended the batch early
   double wall_s = 0.0;
   int jobs = 1;
