@@ -88,22 +88,6 @@ TEST(MissionRunner, GivenSameSeedThenIdenticalRecordAndDifferentSeedDiffers) {
   EXPECT_NE(a.record.track.back().truth.position_m, c.record.track.back().truth.position_m);
 }
 
-TEST(MissionRunner, GivenMission2ThenSpiralFindsTheNorthEastTrenchAndBothPitsAreMapped) {
-  const MissionResult r = runMission("mission2");
-  ASSERT_TRUE(r.ok);
-  ASSERT_FALSE(r.record.detections.empty());
-  const core::Point2 first = r.record.detections.front().true_m;
-  const core::Point2 pit1(1380.0, 1380.0);
-  const core::Point2 pit2(1570.0, 1295.0);
-  EXPECT_LT(std::min((first - pit1).norm(), (first - pit2).norm()), 200.0)
-      << "the first detection is on the north-east trench";
-  const core::GridGeometry g(core::Box2{200.0, 200.0, 2000.0, 1600.0}, 10.0);
-  EXPECT_GE(featureCellsNear(r, g, pit1, 130.0), 10);
-  EXPECT_GE(featureCellsNear(r, g, pit2, 130.0), 10);
-  EXPECT_FALSE(r.metrics.grounded);
-  EXPECT_GE(r.metrics.feature_precision, 0.95);
-}
-
 TEST(MissionRunner, GivenMission3WithATenthOfTheCurrentThenPaperSizedDriftAndFeatureKept) {
   const MissionResult r = runMission("mission3_weak_current");
   ASSERT_TRUE(r.ok);
@@ -167,6 +151,23 @@ TEST(MissionFloors, GivenMission1OverFiveSeedsThenMeanCoverageAtLeastPointEightI
   EXPECT_GE(m.coverage_end, 0.80) << "measured 0.876";
   EXPECT_EQ(m.grounded, 0);
   EXPECT_GE(m.min_precision, 0.95);
+}
+
+TEST(MissionFloors, GivenMission2OverFiveSeedsThenEverySeedFindsTheNorthEastTrenchAndBothPits) {
+  const core::Point2 pit1(1380.0, 1380.0);
+  const core::Point2 pit2(1570.0, 1295.0);
+  const core::GridGeometry g(core::Box2{200.0, 200.0, 2000.0, 1600.0}, 10.0);
+  for (int seed = 1; seed <= 5; ++seed) {
+    const MissionResult r = runMission("mission2", {{"seed", std::to_string(seed)}});
+    ASSERT_TRUE(r.ok);
+    ASSERT_FALSE(r.record.detections.empty()) << "seed " << seed;
+    const core::Point2 first = r.record.detections.front().true_m;
+    EXPECT_LT(std::min((first - pit1).norm(), (first - pit2).norm()), 200.0) << "seed " << seed;
+    EXPECT_GE(featureCellsNear(r, g, pit1, 130.0), 10) << "seed " << seed;
+    EXPECT_GE(featureCellsNear(r, g, pit2, 130.0), 10) << "seed " << seed;
+    EXPECT_FALSE(r.metrics.grounded) << "seed " << seed;
+    EXPECT_GE(r.metrics.feature_precision, 0.95) << "seed " << seed;
+  }
 }
 
 TEST(MissionFloors, GivenMission3WeakCurrentOverFiveSeedsThenPaperSizedDriftAndHalfTheContour) {
