@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cinttypes>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -72,15 +73,15 @@ std::string csvValue(const JsonField& f) {
 }
 
 std::string formatDuration(double s) {
-  const long total = static_cast<long>(std::lround(std::max(0.0, s)));
+  const std::int64_t total = std::llround(std::max(0.0, s));
   char buf[48];
   if (total >= 3600) {
-    std::snprintf(buf, sizeof(buf), "%ldh%02ldm%02lds", total / 3600, (total / 60) % 60,
-                  total % 60);
+    std::snprintf(buf, sizeof(buf), "%" PRId64 "h%02" PRId64 "m%02" PRId64 "s", total / 3600,
+                  (total / 60) % 60, total % 60);
   } else if (total >= 60) {
-    std::snprintf(buf, sizeof(buf), "%ldm%02lds", total / 60, total % 60);
+    std::snprintf(buf, sizeof(buf), "%" PRId64 "m%02" PRId64 "s", total / 60, total % 60);
   } else {
-    std::snprintf(buf, sizeof(buf), "%lds", total);
+    std::snprintf(buf, sizeof(buf), "%" PRId64 "s", total);
   }
   return buf;
 }

@@ -540,8 +540,10 @@ std::vector<sim::Polyline> estimatedContour(const MissionRecord& record,
   std::vector<float> north_first(south_first.size());
   for (int row = 0; row < rows; ++row) {
     for (int col = 0; col < cols; ++col) {
-      north_first[static_cast<std::size_t>((rows - 1 - row) * cols + col)] =
-          south_first[static_cast<std::size_t>(row * cols + col)];
+      const auto c = static_cast<std::size_t>(col);
+      const auto n = static_cast<std::size_t>(cols);
+      north_first[static_cast<std::size_t>(rows - 1 - row) * n + c] =
+          south_first[static_cast<std::size_t>(row) * n + c];
     }
   }
   return sim::contourLines(north_first, rows, cols, geometry.cellSize_m(), geometry.zone().west_m,

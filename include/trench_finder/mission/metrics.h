@@ -93,8 +93,8 @@ class MetricsAccumulator {
   bool has_last_ = false;
   core::Point2 last_truth_{0.0, 0.0};
   int last_cell_ = -1;
-  long entries_ = 0;
-  long distinct_ = 0;
+  std::int64_t entries_ = 0;
+  std::int64_t distinct_ = 0;
   double first_detection_s_ = -1.0;
   double nav_error_final_m_ = 0.0;
   double nav_error_max_m_ = 0.0;
