@@ -621,6 +621,14 @@ bool loadYamlFile(const std::string& path, YAML::Node* out, std::string* error) 
   return false;
 }
 
+bool loadYamlMapFile(const std::string& path, const std::string& what, YAML::Node* out,
+                     std::string* error) {
+  if (!loadYamlFile(path, out, error)) return false;
+  if (out->IsMap()) return true;
+  *error = path + ": a " + what + " must be a YAML map";
+  return false;
+}
+
 LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name) {
   try {
     return load(node, source_name);

@@ -224,14 +224,10 @@ MissionLoadResult loadMission(const std::string& path,
   YAML::Node root;
   {
     std::string error;
-    if (!config::loadYamlFile(path, &root, &error)) {
+    if (!config::loadYamlMapFile(path, "mission file", &root, &error)) {
       errors.push_back(error);
       return result;
     }
-  }
-  if (!root.IsMap()) {
-    errors.push_back(path + ": a mission file must be a YAML map");
-    return result;
   }
   for (const auto& [key, value] : overrides) {
     std::string error;

@@ -394,14 +394,10 @@ SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
   YAML::Node root;
   {
     std::string error;
-    if (!config::loadYamlFile(path, &root, &error)) {
+    if (!config::loadYamlMapFile(path, "sweep file", &root, &error)) {
       errors.push_back(error);
       return result;
     }
-  }
-  if (!root.IsMap()) {
-    errors.push_back(path + ": a sweep file must be a YAML map");
-    return result;
   }
   checkKeys(root,
             {"name", "description", "missions", "duration_s", "coverage_step_h", "starts", "seeds",

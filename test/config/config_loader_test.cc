@@ -306,6 +306,19 @@ TEST(ConfigLoader, GivenNonPositiveBaselineParametersWhenLoadedThenErrorsAtTheir
   EXPECT_TRUE(hasError(r, {"k.yaml:5:", "adaptive.sclc.lost_timeout_s", "must be > 0"})) << dump(r);
 }
 
+TEST(LoadYamlMapFile, GivenAListOrAMissingFileThenFalseNamingTheFileAndWhatWasExpected) {
+  const TempFile list("list.yaml", "- a\n- b\n");
+  YAML::Node root;
+  std::string error;
+  EXPECT_FALSE(loadYamlMapFile(list.path(), "mission file", &root, &error));
+  EXPECT_EQ(error, list.path() + ": a mission file must be a YAML map");
+  EXPECT_FALSE(loadYamlMapFile(list.path() + ".missing", "sweep file", &root, &error));
+  EXPECT_EQ(error, list.path() + ".missing: cannot open file");
+  const TempFile map("map.yaml", "a: 1\n");
+  ASSERT_TRUE(loadYamlMapFile(map.path(), "mission file", &root, &error)) << error;
+  EXPECT_EQ(root["a"].as<int>(), 1);
+}
+
 TEST(ConfigLoader, GivenEmptyDocumentWhenLoadedThenDefaultsAndNoErrors) {
   const LoadResult r = loadConfigString("", "empty.yaml");
   ASSERT_TRUE(r.ok()) << dump(r);

@@ -27,6 +27,11 @@ namespace trench_finder::config {
 /// behavior configs, mission files, sweep files). Never throws.
 [[nodiscard]] bool loadYamlFile(const std::string& path, YAML::Node* out, std::string* error);
 
+/// loadYamlFile() of a file whose top level must be a map: also false with
+/// `*error` = "<path>: a <what> must be a YAML map" (e.g. what = "mission file").
+[[nodiscard]] bool loadYamlMapFile(const std::string& path, const std::string& what,
+                                   YAML::Node* out, std::string* error);
+
 /// Reads the config from `node`; `source_name` stands for the file name in messages.
 [[nodiscard]] LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name);
 
