@@ -88,6 +88,8 @@ safety:
   turn_away_hold_s: 30.0         # [s] ... and after holding the new heading this long, >= 0
   region_margin_m: 200.0         # [m] operating box = zone inflated by this, >= 0
   mission_time_limit_s: 18000.0  # [s] mission timer (5 h battery, paper Sec. VI), > 0
+  on_zone_exhausted: hold        # every unmapped region searched: hold at the zone centre until
+                                 # the timer (hold) or end the mission there (end); paper: silent
 
 adaptive:                        # the behavior in the adaptive slot (priority 100) of the stack
   kind: trench_finder            # trench_finder (the paper's, Sec. V) | reactive (Fig. 5 baseline)

@@ -475,6 +475,7 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
   using core::RegionSide;
   using core::SearchMode;
   using core::SurveyPattern;
+  using core::ZoneExhaustedAction;
   return {
       {"arbiter", section({{"tick_rate_hz", number(&c->arbiter.tick_rate_hz)}})},
       {"sensor", section({
@@ -555,6 +556,9 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
                      {"turn_away_hold_s", number(&c->safety.turn_away_hold_s)},
                      {"region_margin_m", number(&c->safety.region_margin_m)},
                      {"mission_time_limit_s", number(&c->safety.mission_time_limit_s)},
+                     {"on_zone_exhausted", enumeration(&c->safety.on_zone_exhausted,
+                                                       {{"hold", ZoneExhaustedAction::kHold},
+                                                        {"end", ZoneExhaustedAction::kEnd}})},
                  })},
       {"adaptive",
        section({

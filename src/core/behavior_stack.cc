@@ -12,6 +12,7 @@ BehaviorStack::BehaviorStack(const TrenchFinderConfig& config)
       region_(config.safety, config.mission),
       timer_(config.safety),
       arbiter_(config.arbiter) {
+  end_when_exhausted_ = config.safety.on_zone_exhausted == ZoneExhaustedAction::kEnd;
   switch (kind_) {
     case BehaviorKind::kReactive:
       adaptive_ = &reactive_.emplace(config);
@@ -47,7 +48,12 @@ ArbiterResult BehaviorStack::tick(Time now) noexcept {
   ticked_ = true;
   last_tick_ = now;
   sensors_.publish(now, &board_);
-  return arbiter_.tick(board_);
+  const ArbiterResult result = arbiter_.tick(board_);
+  if (end_when_exhausted_ && kind_ == BehaviorKind::kTrenchFinder &&
+      trench_finder_.status().zone_exhausted && !timer_.expired()) {
+    timer_.endNow();
+  }
+  return result;
 }
 
 }  // namespace trench_finder::core

@@ -106,8 +106,11 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
   if (tick.zone_exhausted && !zone_exhausted_) {
     zone_exhausted_ = true;
     result_.zone_exhausted_s = t_s;
+    const bool ends = config_.behavior.safety.on_zone_exhausted == core::ZoneExhaustedAction::kEnd;
     rec.events.push_back({t_s, "exhausted",
-                          "every unmapped region searched: the behavior holds at the zone centre",
+                          ends ? "every unmapped region searched: the mission ends"
+                               : "every unmapped region searched: the behavior holds at the zone "
+                                 "centre",
                           truth_xy, est_xy});
   }
   if (tick.winner != last_winner_) {
@@ -155,7 +158,11 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
   }
   if (tick.mission_complete) {
     timer_expired_ = true;
-    rec.events.push_back({t_s, "end", "mission timer expired", truth_xy, est_xy});
+    rec.events.push_back({t_s, "end",
+                          zone_exhausted_ && t_s + 1e-9 < config_.duration_s
+                              ? "mission ended: zone exhausted (safety.on_zone_exhausted: end)"
+                              : "mission timer expired",
+                          truth_xy, est_xy});
     return true;
   }
   return last_step;

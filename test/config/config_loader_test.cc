@@ -256,6 +256,7 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "safety.turn_away_hold_s",
       "safety.region_margin_m",
       "safety.mission_time_limit_s",
+      "safety.on_zone_exhausted",
       "adaptive.kind",
       "adaptive.reactive.lost_distance_m",
       "adaptive.reactive.turn_timeout_s",
@@ -304,6 +305,21 @@ TEST(ConfigLoader, GivenNonPositiveBaselineParametersWhenLoadedThenErrorsAtTheir
   EXPECT_TRUE(hasError(r, {"k.yaml:3:", "adaptive.reactive.lost_distance_m", "must be > 0"}))
       << dump(r);
   EXPECT_TRUE(hasError(r, {"k.yaml:5:", "adaptive.sclc.lost_timeout_s", "must be > 0"})) << dump(r);
+}
+
+TEST(ConfigLoader, GivenOnZoneExhaustedWhenLoadedThenHoldByDefaultEndOrAnErrorNamingTheValues) {
+  const TempFile none("exhausted_default.yaml", "safety: {min_altitude_m: 1.0}\n");
+  const LoadResult d = loadConfigFile(none.path());
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.config.safety.on_zone_exhausted, core::ZoneExhaustedAction::kHold);
+  const TempFile end("exhausted_end.yaml", "safety:\n  on_zone_exhausted: end\n");
+  const LoadResult e = loadConfigFile(end.path());
+  ASSERT_TRUE(e.ok());
+  EXPECT_EQ(e.config.safety.on_zone_exhausted, core::ZoneExhaustedAction::kEnd);
+  const TempFile bad("exhausted_bad.yaml", "safety:\n  on_zone_exhausted: stop\n");
+  const LoadResult b = loadConfigFile(bad.path());
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.errors.front().find("hold, end"), std::string::npos) << b.errors.front();
 }
 
 TEST(LoadYamlMapFile, GivenAListOrAMissingFileThenFalseNamingTheFileAndWhatWasExpected) {

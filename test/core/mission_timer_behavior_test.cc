@@ -30,5 +30,18 @@ TEST(MissionTimerBehavior, GivenTimeLimitThenInactiveBeforeAndSurfacesAfter) {
   EXPECT_TRUE(b.tick(at(1200.0)).has_value()) << "stays expired";
 }
 
+TEST(MissionTimerBehavior, GivenEndNowBeforeTheLimitThenItSurfacesFromTheNextTick) {
+  SafetyConfig s;
+  s.mission_time_limit_s = 100.0;
+  MissionTimerBehavior b(s);
+  EXPECT_FALSE(b.tick(at(0.0)).has_value());
+  b.endNow();
+  EXPECT_TRUE(b.expired());
+  const auto cmd = b.tick(at(10.0));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_DOUBLE_EQ(cmd->speed_mps, 0.0);
+  EXPECT_DOUBLE_EQ(cmd->depth_m, 0.0);
+}
+
 }  // namespace
 }  // namespace trench_finder::core

@@ -238,6 +238,21 @@ TEST(MissionRunner, GivenASmallZoneThenItIsExhaustedOnceWithAnEventAndTheTime) {
     EXPECT_DOUBLE_EQ(e.t_s, r.zone_exhausted_s);
   }
   EXPECT_EQ(events, 1) << "reported once, when it happens";
+  EXPECT_NEAR(r.metrics.sim_time_s, 14400.0, 0.2) << "on_zone_exhausted: hold (default)";
+
+  // on_zone_exhausted: end stops the mission there, with the same map up to that moment.
+  const MissionResult e =
+      runMission("mission1", {{"duration_s", "14400"},
+                              {"behavior.overrides.mission.zone",
+                               "{west_m: 500, south_m: 600, east_m: 900, north_m: 1000}"},
+                              {"behavior.overrides.safety.on_zone_exhausted", "end"}});
+  ASSERT_TRUE(e.ok);
+  EXPECT_DOUBLE_EQ(e.zone_exhausted_s, r.zone_exhausted_s);
+  EXPECT_NEAR(e.metrics.sim_time_s, e.zone_exhausted_s, 0.2);
+  EXPECT_EQ(e.metrics.contour_cells_mapped, r.metrics.contour_cells_mapped);
+  ASSERT_FALSE(e.record.events.empty());
+  EXPECT_EQ(e.record.events.back().kind, "end");
+  EXPECT_NE(e.record.events.back().detail.find("zone exhausted"), std::string::npos);
   // Mission 1 as shipped never runs out of zone in 5 h.
   EXPECT_LT(runMission("mission1", {{"duration_s", "3600"}}).zone_exhausted_s, 0.0);
 }

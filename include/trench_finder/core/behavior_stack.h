@@ -102,6 +102,7 @@ class BehaviorStack {
   Blackboard board_;
   bool ticked_ = false;
   Time last_tick_;
+  bool end_when_exhausted_ = false;  ///< safety.on_zone_exhausted == kEnd
 };
 
 }  // namespace trench_finder::core

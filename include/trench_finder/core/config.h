@@ -33,6 +33,9 @@ enum class SurveyPattern { kNone, kSpiral, kLawnmower };
 /// (Sec. V: the simple reactive system of Fig. 5, state-configured layered
 /// control of Fig. 8) or an operator's plain lawnmower survey of the zone.
 enum class BehaviorKind { kTrenchFinder, kReactive, kSclc, kLawnmower };
+/// What trench_finder does once it has searched every unmapped region (the paper is silent):
+/// hold at the zone centre until the mission timer, or end the mission there and then.
+enum class ZoneExhaustedAction { kHold, kEnd };
 
 /// Sensor processing (filtering and validity of altimeter samples).
 struct SensorConfig {
@@ -109,6 +112,9 @@ struct SafetyConfig {
   double turn_away_hold_s = 30.0;         ///< [s] ... and after holding the new heading this long
   double region_margin_m = 200.0;         ///< [m] operating box = zone inflated by this
   double mission_time_limit_s = 18000.0;  ///< [s] mission timer (5 h battery, paper Sec. VI)
+  /// kEnd: the mission timer ends the mission (its surface command) once trench_finder has
+  /// searched every unmapped region, instead of holding at the zone centre until the limit.
+  ZoneExhaustedAction on_zone_exhausted = ZoneExhaustedAction::kHold;
 };
 
 struct ArbiterConfig {

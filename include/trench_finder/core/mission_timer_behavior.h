@@ -20,6 +20,9 @@ class MissionTimerBehavior final : public Behavior {
   std::optional<Command> tick(const Blackboard& board) noexcept override;
 
   [[nodiscard]] bool expired() const noexcept { return expired_; }
+  /// Ends the mission before the limit (safety.on_zone_exhausted: end): from the next tick on
+  /// the timer wins as if the limit had passed.
+  void endNow() noexcept { expired_ = true; }
   [[nodiscard]] Duration elapsed() const noexcept { return elapsed_; }
 
  private:
