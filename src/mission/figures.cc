@@ -610,8 +610,11 @@ bool drawTrackFigure(const std::string& path, const sim::Bathymetry& bathymetry,
   });
 }
 
-core::Box2 mapFigureView(const core::FeatureMaps& maps, const core::Box2& zone) {
-  const core::GridGeometry& g = maps.geometry();
+namespace {
+
+// The area of a map-grid figure: the grid's cells (which may extend past the zone's east /
+// north edge) and the zone.
+core::Box2 gridFigureView(const core::GridGeometry& g, const core::Box2& zone) {
   core::Box2 box;
   bool empty = true;
   if (g.cols() > 0 && g.rows() > 0) {
@@ -622,6 +625,27 @@ core::Box2 mapFigureView(const core::FeatureMaps& maps, const core::Box2& zone) 
   }
   if (validBox(zone)) growBox(&box, &empty, zone);
   return empty ? core::Box2{} : box;
+}
+
+// The pixels of one grid cell: integer edges shared by neighbours, no gaps, no overlaps.
+cv::Rect cellRectPx(const FigureLayout& layout, const core::GridGeometry& g, const core::Cell& k) {
+  const core::Box2& gz = g.zone();
+  const double cell = g.cellSize_m();
+  auto edgeX = [&](int col) {
+    return static_cast<int>(std::lround(plotPx(layout, {gz.west_m + col * cell, 0.0}).x()));
+  };
+  auto edgeY = [&](int row) {
+    return static_cast<int>(std::lround(plotPx(layout, {0.0, gz.south_m + row * cell}).y()));
+  };
+  const int x0 = edgeX(k.col);
+  const int y0 = edgeY(k.row + 1);
+  return cv::Rect(x0, y0, std::max(1, edgeX(k.col + 1) - x0), std::max(1, edgeY(k.row) - y0));
+}
+
+}  // namespace
+
+core::Box2 mapFigureView(const core::FeatureMaps& maps, const core::Box2& zone) {
+  return gridFigureView(maps.geometry(), zone);
 }
 
 bool drawMapFigure(const std::string& path, const core::FeatureMaps& maps, MapFigureKind kind,
@@ -641,20 +665,8 @@ bool drawMapFigure(const std::string& path, const core::FeatureMaps& maps, MapFi
     }
     Canvas c = makeCanvas(layout);
     cv::Mat plot = c.plot();
-    const core::Box2& gz = g.zone();
     const double cell = g.cellSize_m();
-    // Integer cell edges shared by neighbours: no gaps, no overlaps.
-    auto edgeX = [&](int col) {
-      return static_cast<int>(std::lround(plotPx(layout, {gz.west_m + col * cell, 0.0}).x()));
-    };
-    auto edgeY = [&](int row) {
-      return static_cast<int>(std::lround(plotPx(layout, {0.0, gz.south_m + row * cell}).y()));
-    };
-    auto cellRect = [&](const core::Cell& k) {
-      const int x0 = edgeX(k.col);
-      const int y0 = edgeY(k.row + 1);
-      return cv::Rect(x0, y0, std::max(1, edgeX(k.col + 1) - x0), std::max(1, edgeY(k.row) - y0));
-    };
+    auto cellRect = [&](const core::Cell& k) { return cellRectPx(layout, g, k); };
     const double cell_px = cell * layout.px_per_m;
     const bool symbols = cell_px >= kSymbolMinCellPx;
 
@@ -766,27 +778,14 @@ bool drawCoverageFigure(const std::string& path, const core::GridGeometry& g,
                "cannot write '" + path + "': no cells, or coverage layers smaller than the grid");
       return false;
     }
-    core::Box2 view;
-    bool empty = true;
-    const core::Box2& gz = g.zone();
-    growBox(&view, &empty,
-            {gz.west_m, gz.south_m, gz.west_m + g.cols() * g.cellSize_m(),
-             gz.south_m + g.rows() * g.cellSize_m()});
-    if (validBox(zone)) growBox(&view, &empty, zone);
     FigureLayout layout;
-    if (!figureLayout(view, 1000, &layout)) {
+    if (!figureLayout(gridFigureView(g, zone), 1000, &layout)) {
       setError(error, "cannot write '" + path + "': no valid area to draw");
       return false;
     }
     Canvas c = makeCanvas(layout);
     cv::Mat plot = c.plot();
     const double cell = g.cellSize_m();
-    auto edgeX = [&](int col) {
-      return static_cast<int>(std::lround(plotPx(layout, {gz.west_m + col * cell, 0.0}).x()));
-    };
-    auto edgeY = [&](int row) {
-      return static_cast<int>(std::lround(plotPx(layout, {0.0, gz.south_m + row * cell}).y()));
-    };
     const cv::Scalar kMapped = kGreen;
     const cv::Scalar kMissedCrossed = kOrange;
     const cv::Scalar kMissed(200, 60, 150);  // purple (BGR)
@@ -799,13 +798,7 @@ bool drawCoverageFigure(const std::string& path, const core::GridGeometry& g,
                                  : v == CoverageCell::kMissedCrossed ? kMissedCrossed
                                  : v == CoverageCell::kMissed        ? kMissed
                                                                      : kRed;
-      const core::Cell k = g.cellOf(static_cast<int>(i));
-      const int x0 = edgeX(k.col);
-      const int y0 = edgeY(k.row + 1);
-      cv::rectangle(
-          plot,
-          cv::Rect(x0, y0, std::max(1, edgeX(k.col + 1) - x0), std::max(1, edgeY(k.row) - y0)),
-          colour, cv::FILLED);
+      cv::rectangle(plot, cellRectPx(layout, g, g.cellOf(static_cast<int>(i))), colour, cv::FILLED);
     }
     drawPolylines(plot, layout, contour, kBlack, 1);
     drawBox(plot, layout, zone, kBlack, 2);
