@@ -61,6 +61,12 @@ search:
   wagon_wheel_spokes: 8          # legs radiating from the centre, 3..64
   lookahead_m: 15.0              # [m] carrot distance along a pattern's path, > 0
   random_seed: 1                 # reactive search headings (unsigned 64-bit)
+  seek: regions                  # C empty ("seek new features"): regions = the paper (largest
+                                 # unmapped region first); ends_first (beyond the paper) = first
+                                 # re-acquire the feature past each open end of the feature map
+  end_lead_m: 20.0               # [m] ends_first: spiral centre this far past the end, >= 0
+  end_lap_m: 20.0                # [m] ends_first: lap spacing of that spiral, > 0
+  end_radius_m: 60.0             # [m] ends_first: its extent, > 0
 
 survey:
   pattern: none                  # optional coarse survey before search: none | spiral | lawnmower

@@ -31,6 +31,17 @@ behavior:
     # in ~1 seed in 6 a tracking front dies and C empties early.
     planner:
       method: cost
+    # Table I's "moving window" has no length; the default is 5 pings (1 s at 5 Hz).
+    # Here 3: the shortest window whose output noise (0.03 m / sqrt(3) = 0.017 m)
+    # stays inside the +/-0.02 m dead band. It also reports the 7 m level where
+    # the track passes within a centimetre or two of depth of it (slopes at the
+    # contour 0.004-0.03 m/m, median 0.011: within a few metres of the line), so
+    # the zig-zag's near misses map their cells too. 10 h means over seeds 1-20
+    # by window: 2: 0.875 (one seed 0.665; precision 0.997: 0.021 m of noise
+    # chatters in the band), 3: 0.860, 4: 0.849, 5: 0.822, 9: 0.832; never
+    # grounded. Seeds 1-5 with 3: 0.433 at 5 h, 0.859 at 10 h (docs/MISSIONS.md).
+    sensor:
+      filter_window_samples: 3
     # The lake's banks slope up to ~0.1 m/m (e.g. east of the loop at 1400E
     # 1150N) and the vehicle runs 1 m deep: with the default 1.0 m minimum
     # altitude (bottom 2 m) the turn away carries it to within 0.1-0.2 m of

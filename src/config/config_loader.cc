@@ -474,6 +474,7 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
   using core::RankingMethod;
   using core::RegionSide;
   using core::SearchMode;
+  using core::SeekMode;
   using core::SurveyPattern;
   using core::ZoneExhaustedAction;
   return {
@@ -527,6 +528,11 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
            {"wagon_wheel_spokes", integer(&c->search.wagon_wheel_spokes)},
            {"lookahead_m", number(&c->search.lookahead_m)},
            {"random_seed", unsigned64(&c->search.random_seed)},
+           {"seek", enumeration(&c->search.seek, {{"regions", SeekMode::kRegions},
+                                                  {"ends_first", SeekMode::kEndsFirst}})},
+           {"end_lead_m", number(&c->search.end_lead_m)},
+           {"end_lap_m", number(&c->search.end_lap_m)},
+           {"end_radius_m", number(&c->search.end_radius_m)},
        })},
       {"survey",
        section({

@@ -20,6 +20,7 @@ TrenchFinderBehavior::TrenchFinderBehavior(const TrenchFinderConfig& config)
   candidates_.init(geometry_, config_.planner.adjacency_radius_cells);
   ranker_.init(config_.planner, geometry_);
   regions_.init(geometry_);
+  ends_.init(geometry_);
   follower_.speed_mps = config_.mission.cruise_speed_mps;
   follower_.depth_m = config_.mission.vehicle_depth_m;
   follower_.arrival_radius_m = config_.mission.arrival_radius_m;
@@ -222,8 +223,10 @@ void TrenchFinderBehavior::enter(TrenchFinderState to, const Blackboard& board,
 
 void TrenchFinderBehavior::startSearch(const Blackboard& board, TrenchFinderState from) noexcept {
   const SearchPhase phase = status_.search_phase;
-  const bool in_progress = phase == SearchPhase::kInitialPattern ||
-                           phase == SearchPhase::kToRegion || phase == SearchPhase::kRegionPattern;
+  const bool in_progress =
+      phase == SearchPhase::kInitialPattern || phase == SearchPhase::kToRegion ||
+      phase == SearchPhase::kRegionPattern || phase == SearchPhase::kToFeatureEnd ||
+      phase == SearchPhase::kFeatureEndPattern;
   if (from == S::kBoundary && in_progress) return;  // resume where the zone edge interrupted
   if (!initial_search_started_) {
     initial_search_started_ = true;
@@ -238,7 +241,20 @@ void TrenchFinderBehavior::startSearch(const Blackboard& board, TrenchFinderStat
   seekNextRegion(board);
 }
 
+bool TrenchFinderBehavior::seekFeatureEnd(const Blackboard& board) noexcept {
+  if (config_.search.seek != SeekMode::kEndsFirst) return false;
+  if (!ends_.find(maps_, board.pose.position_m, config_.search.end_lead_m, &end_)) return false;
+  ends_.markTried(end_.cell);
+  ++status_.feature_ends_tried;
+  status_.search_phase = SearchPhase::kToFeatureEnd;
+  const double d = (end_.restart_m - board.pose.position_m).norm();
+  region_deadline_ = board.now + Duration::fromSeconds(2.0 * d / config_.mission.cruise_speed_mps +
+                                                       config_.planner.waypoint_timeout_s);
+  return true;
+}
+
 void TrenchFinderBehavior::seekNextRegion(const Blackboard& board) noexcept {
+  if (seekFeatureEnd(board)) return;
   if (regions_.find(maps_, minRegionRadius(), &region_)) {
     status_.search_phase = SearchPhase::kToRegion;
     const double d = (region_.centre_m - board.pose.position_m).norm();
@@ -380,6 +396,33 @@ std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) 
         status_.has_target = true;
         status_.target_m = region_.centre_m;
         return follower_.steer(pose, region_.centre_m);
+      case SearchPhase::kToFeatureEnd:
+        if (shallow_onset_ || board.now > region_deadline_) {
+          // Shallow water on the way, or not reached in time: give this end up.
+          shallow_onset_ = false;
+          seekNextRegion(board);
+          continue;
+        }
+        if (follower_.arrived(pose, end_.restart_m)) {
+          pattern_centre_m_ = end_.restart_m;
+          pattern_radius_m_ = config_.search.end_radius_m;
+          PatternParams p = patternParams(end_.restart_m, config_.search.end_radius_m);
+          p.interval_m = config_.search.end_lap_m / (2.0 * kPi);  // the spiral's r = a * theta
+          startPattern(patterns_.get(SearchMode::kSpiral), p, board);
+          status_.search_phase = SearchPhase::kFeatureEndPattern;
+          continue;
+        }
+        status_.has_target = true;
+        status_.target_m = end_.restart_m;
+        return follower_.steer(pose, end_.restart_m);
+      case SearchPhase::kFeatureEndPattern: {
+        const PatternGoal goal = updatePattern(board);
+        if (goal.kind != PatternGoal::Kind::kDone) return fromGoal(goal, pose);
+        regions_.markCovered(pattern_centre_m_, pattern_radius_m_);
+        ++status_.feature_ends_searched;
+        seekNextRegion(board);
+        continue;
+      }
       case SearchPhase::kExhausted:
         break;
     }

@@ -179,6 +179,10 @@ void checkSearch(const SearchConfig& c, Checker* k) {
   k->intRange("search.wagon_wheel_spokes", "wagon wheel spoke count", "", c.wagon_wheel_spokes,
               kMinSpokes, kMaxSpokes);
   k->positive("search.lookahead_m", "lookahead distance", "m", c.lookahead_m);
+  k->enumerator("search.seek", "seek mode", c.seek, SeekMode::kEndsFirst);
+  k->nonNegative("search.end_lead_m", "feature end lead", "m", c.end_lead_m);
+  k->positive("search.end_lap_m", "feature end spiral lap spacing", "m", c.end_lap_m);
+  k->positive("search.end_radius_m", "feature end spiral radius", "m", c.end_radius_m);
 }
 
 void checkSurvey(const SurveyConfig& c, Checker* k) {

@@ -462,7 +462,7 @@ std::vector<MetricEntry> metricEntries(const Metrics& m) {
        "true contour cells in which the true track crossed the level (a perfect detector's most)",
        ""},
       {F::ofNumber("contour_crossed", m.contour_crossed),
-       "contour_cells_crossed / contour_cells: the path-limited ceiling of contour_coverage", ""},
+       "contour_cells_crossed / contour_cells: the path's limit for contour_coverage", ""},
       {F::ofInteger("feature_cells", m.feature_cells),
        "cells in the behavior's own feature map (its frame)", ""},
       {F::ofInteger("visited_cells", m.visited_cells),

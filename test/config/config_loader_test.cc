@@ -147,6 +147,10 @@ TEST(ConfigLoader, GivenShippedConfigWhenLoadedThenEveryValueEqualsTheStructDefa
   EXPECT_EQ(c.search.wagon_wheel_spokes, d.search.wagon_wheel_spokes);
   EXPECT_EQ(c.search.lookahead_m, d.search.lookahead_m);
   EXPECT_EQ(c.search.random_seed, d.search.random_seed);
+  EXPECT_EQ(c.search.seek, d.search.seek);
+  EXPECT_EQ(c.search.end_lead_m, d.search.end_lead_m);
+  EXPECT_EQ(c.search.end_lap_m, d.search.end_lap_m);
+  EXPECT_EQ(c.search.end_radius_m, d.search.end_radius_m);
   EXPECT_EQ(c.survey.pattern, d.survey.pattern);
   EXPECT_EQ(c.survey.interval_factor, d.survey.interval_factor);
   EXPECT_EQ(c.mission.zone.west_m, d.mission.zone.west_m);
@@ -237,6 +241,10 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "search.wagon_wheel_spokes",
       "search.lookahead_m",
       "search.random_seed",
+      "search.seek",
+      "search.end_lead_m",
+      "search.end_lap_m",
+      "search.end_radius_m",
       "survey.pattern",
       "survey.interval_factor",
       "mission.zone.west_m",
@@ -320,6 +328,25 @@ TEST(ConfigLoader, GivenOnZoneExhaustedWhenLoadedThenHoldByDefaultEndOrAnErrorNa
   const LoadResult b = loadConfigFile(bad.path());
   ASSERT_FALSE(b.ok());
   EXPECT_NE(b.errors.front().find("hold, end"), std::string::npos) << b.errors.front();
+}
+
+TEST(ConfigLoader, GivenSeekWhenLoadedThenRegionsByDefaultEndsFirstOrAnErrorNamingTheValues) {
+  const TempFile none("seek_default.yaml", "search: {interval_m: 15.75}\n");
+  const LoadResult d = loadConfigFile(none.path());
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.config.search.seek, core::SeekMode::kRegions) << "the paper's rule by default";
+  const TempFile ends("seek_ends.yaml",
+                      "search:\n  seek: ends_first\n  end_lead_m: 0\n  end_radius_m: 45\n");
+  const LoadResult e = loadConfigFile(ends.path());
+  ASSERT_TRUE(e.ok());
+  EXPECT_EQ(e.config.search.seek, core::SeekMode::kEndsFirst);
+  EXPECT_EQ(e.config.search.end_lead_m, 0.0);
+  EXPECT_EQ(e.config.search.end_radius_m, 45.0);
+  const TempFile bad("seek_bad.yaml", "search:\n  seek: ends\n  end_lap_m: 0\n");
+  const LoadResult b = loadConfigFile(bad.path());
+  ASSERT_FALSE(b.ok());
+  EXPECT_TRUE(hasError(b, {"seek_bad.yaml:2:", "search.seek", "regions, ends_first"})) << dump(b);
+  EXPECT_TRUE(hasError(b, {"search.end_lap_m", "0 m"})) << dump(b);
 }
 
 TEST(LoadYamlMapFile, GivenAListOrAMissingFileThenFalseNamingTheFileAndWhatWasExpected) {

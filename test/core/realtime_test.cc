@@ -106,6 +106,20 @@ TEST(Realtime, GivenEverySearchModeAndSurveyThenNoAllocation) {
   }
 }
 
+TEST(Realtime, GivenSeekEndsFirstThenFeatureEndsAreTriedWithoutAllocation) {
+  TrenchFinderConfig c = baseConfig();
+  c.search.seek = SeekMode::kEndsFirst;
+  const StraightTrench trench;
+  ClosedLoop<StraightTrench> loop(c, trench, Pose2{Point2(150.0, 500.0), 0.0}, 11);
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 36000; ++i) (void)loop.step();
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0);
+  EXPECT_GT(loop.stack.trenchFinder().status().feature_ends_tried, 0u)
+      << "the run must reach the ends-first phase for this test to mean anything";
+}
+
 TEST(Realtime, CounterWorks) {
   g_allocations = 0;
   g_counting = true;

@@ -77,6 +77,24 @@ class TrenchFinderTest : public ::testing::Test {
     ASSERT_EQ(tf->state(), S::kWaypoint);
   }
 
+  /// ... -> search; a chain of feature cells along row 15, columns 10..15 (centres x 105..155
+  /// m, y 155 m); every candidate visited: C is empty and the seek-new-features rule runs.
+  void chainThenEmptyCandidates() {
+    toSearch();
+    for (int col = 10; col <= 15; ++col) {
+      const Point2 p(5.0 + 10.0 * col, 155.0);
+      step(p.x(), p.y(), 0.0, {p}, {p});
+    }
+    for (int i = 0; i < 400 && !tf->candidates().empty(); ++i) {
+      const Point2 c =
+          tf->geometry().cellCentre(tf->geometry().cellOf(tf->candidates().indexAt(0)));
+      step(c.x(), c.y(), 0.0, {c});
+    }
+    ASSERT_TRUE(tf->candidates().empty());
+    if (tf->state() != S::kSearch) step(130.0, 130.0);
+    ASSERT_EQ(tf->state(), S::kSearch);
+  }
+
   TrenchFinderConfig cfg = testConfig();
   std::unique_ptr<TrenchFinderBehavior> tf;
   double t = 0.0;
@@ -299,6 +317,66 @@ TEST_F(TrenchFinderTest, Rule10GivenWaypointWhenLastCandidateVisitedThenSearchGo
   EXPECT_EQ(tf->state(), S::kSearch);
   EXPECT_EQ(tf->status().search_phase, SearchPhase::kToRegion);
   EXPECT_TRUE(tf->status().has_target);
+}
+
+TEST_F(TrenchFinderTest, SeekEndsFirstGivenChainWithTwoTipsThenOneTipThenTheOtherThenSpiralsThere) {
+  cfg.search.seek = SeekMode::kEndsFirst;
+  chainThenEmptyCandidates();
+  ASSERT_EQ(tf->state(), S::kSearch);
+  ASSERT_EQ(tf->status().search_phase, SearchPhase::kToFeatureEnd);
+  EXPECT_EQ(tf->status().feature_ends_tried, 1u);
+  const Point2 west_restart(105.0 - cfg.search.end_lead_m, 155.0);
+  const Point2 east_restart(155.0 + cfg.search.end_lead_m, 155.0);
+  const Point2 first = tf->status().target_m;
+  const bool west_first = (first - west_restart).norm() < 1e-9;
+  EXPECT_TRUE(west_first || (first - east_restart).norm() < 1e-9)
+      << "restart point " << first.transpose() << " is neither tip's";
+  // Not reached in time: the other tip.
+  t += 5000.0;
+  step(130.0, 130.0);
+  ASSERT_EQ(tf->status().search_phase, SearchPhase::kToFeatureEnd);
+  EXPECT_EQ(tf->status().feature_ends_tried, 2u);
+  const Point2 second = tf->status().target_m;
+  // Past the other tip, lead_m beyond its tip cell or the one next to it (both are ends;
+  // the nearer is taken).
+  EXPECT_NEAR(second.y(), 155.0, 1e-9);
+  if (west_first) {
+    EXPECT_GE(second.x(), east_restart.x() - 10.0 - 1e-9);
+  } else {
+    EXPECT_LE(second.x(), west_restart.x() + 10.0 + 1e-9);
+  }
+  // Arrival starts the re-acquisition spiral there ...
+  step(second.x(), second.y());
+  EXPECT_EQ(tf->status().search_phase, SearchPhase::kFeatureEndPattern);
+  EXPECT_TRUE(tf->status().has_target);
+  EXPECT_LT((tf->status().target_m - second).norm(), cfg.search.end_radius_m);
+  // ... which a new feature element interrupts (rule 5).
+  const Point2 found = second + Point2(0.0, 20.0);
+  step(found.x(), found.y(), 0.0, {found}, {found});
+  EXPECT_EQ(tf->state(), S::kFollow);
+}
+
+TEST_F(TrenchFinderTest, SeekEndsFirstGivenEveryTipTriedThenTheLargestRegion) {
+  cfg.search.seek = SeekMode::kEndsFirst;
+  chainThenEmptyCandidates();
+  ASSERT_EQ(tf->status().search_phase, SearchPhase::kToFeatureEnd);
+  altitude_valid = true;
+  altitude_m = 0.5 * cfg.safety.min_altitude_m;  // shallow water on the way: given up at once
+  step(130.0, 130.0);
+  ASSERT_EQ(tf->status().search_phase, SearchPhase::kToFeatureEnd) << "the other tip";
+  altitude_m = 5.0;
+  step(130.0, 130.0);
+  t += 5000.0;
+  step(130.0, 130.0);
+  EXPECT_EQ(tf->status().feature_ends_tried, 2u);
+  EXPECT_EQ(tf->status().search_phase, SearchPhase::kToRegion) << "no untried end is left";
+}
+
+TEST_F(TrenchFinderTest, SeekRegionsGivenChainWithTipsThenTheLargestRegionAsThePaper) {
+  ASSERT_EQ(cfg.search.seek, SeekMode::kRegions) << "the paper's rule by default";
+  chainThenEmptyCandidates();
+  EXPECT_EQ(tf->status().search_phase, SearchPhase::kToRegion);
+  EXPECT_EQ(tf->status().feature_ends_tried, 0u);
 }
 
 TEST_F(TrenchFinderTest, Rule3GivenWaypointWhenVehicleLeavesZoneThenBoundarySteersToCentre) {

@@ -57,8 +57,9 @@ TEST(MissionRunner, GivenMission1ThenMainTrenchMappedInFiveHours) {
     EXPECT_GE(m.coverage_over_time[i].contour_coverage,
               m.coverage_over_time[i - 1].contour_coverage);
   }
-  // The path-limited ceiling: a detection is a crossing seen through noise, so the cells the
-  // true track crossed bound the mapped ones but for a few noise-placed detections.
+  // The path's limit: with the default 5-ping filter a detection is a crossing seen through
+  // noise, so the cells the true track crossed bound the mapped ones but for a few
+  // noise-placed detections.
   EXPECT_GT(m.contour_cells_crossed, 0);
   EXPECT_LE(m.contour_cells_mapped, m.contour_cells_crossed + m.contour_cells / 20);
   EXPECT_LE(m.contour_crossed, 1.0);
@@ -113,9 +114,29 @@ TEST(MissionRunner, GivenMerimbulaThenRealContourIsFoundAndTrackedWithoutGroundi
   EXPECT_GE(m.feature_precision, 0.9);
   EXPECT_NEAR(m.contour_length_m, 3524.0, 50.0);
   ASSERT_EQ(m.coverage_over_time.size(), 6u);  // 1, 2, 3, 5, 8, 10 h
-  // Seed 1's loop tracking stalls on the west branch, leaving ~0.1 of the loop unmapped.
-  EXPECT_GE(m.coverage_over_time[3].contour_coverage, 0.35) << "at 5 h (measured 0.45)";
-  EXPECT_GE(m.coverage_over_time.back().contour_coverage, 0.72) << "at 10 h (measured 0.74)";
+  EXPECT_GE(m.coverage_over_time[3].contour_coverage, 0.35) << "at 5 h (measured 0.46)";
+  EXPECT_GE(m.coverage_over_time.back().contour_coverage, 0.82) << "at 10 h (measured 0.859)";
+}
+
+// Beyond the paper (search.seek: ends_first, docs/CONFIG.md): with the default 5-ping filter,
+// seed 1's tracking fronts die on either side of the loop's west branch (~950N and ~1300N)
+// while others still have candidates; when C empties at 7.9 h the paper's rule goes to the
+// largest unmapped region, far to the west, and the branch stays unmapped. Going back past
+// each open end of the feature map first re-acquires it.
+TEST(MissionRunner, GivenMerimbulaSeed1FrontDeathWhenSeekEndsFirstThenTheBranchIsReacquired) {
+  const std::vector<std::pair<std::string, std::string>> base = {
+      {"seed", "1"}, {"behavior.overrides.sensor.filter_window_samples", "5"}};
+  const MissionResult paper = runMission("merimbula", base);
+  std::vector<std::pair<std::string, std::string>> ends = base;
+  ends.emplace_back("behavior.overrides.search.seek", "ends_first");
+  const MissionResult recovered = runMission("merimbula", ends);
+  ASSERT_TRUE(paper.ok);
+  ASSERT_TRUE(recovered.ok);
+  EXPECT_LE(paper.metrics.contour_coverage, 0.76) << "the paper's rule, measured 0.741";
+  EXPECT_GE(recovered.metrics.contour_coverage, 0.84) << "measured 0.859";
+  EXPECT_GE(recovered.metrics.contour_coverage, paper.metrics.contour_coverage + 0.08);
+  EXPECT_GE(recovered.metrics.feature_precision, 0.95);
+  EXPECT_FALSE(recovered.metrics.grounded);
 }
 
 // The floors, as means over seeds 1-5 (docs/MISSIONS.md "Floors").
@@ -178,15 +199,12 @@ TEST(MissionFloors, GivenMission3WeakCurrentOverFiveSeedsThenPaperSizedDriftAndH
   EXPECT_EQ(m.grounded, 0);
 }
 
-TEST(MissionFloors, GivenMerimbulaOverFiveSeedsThenFloorsAtFiveHoursAndThePathLimitAtTen) {
+TEST(MissionFloors, GivenMerimbulaOverFiveSeedsThenFloorsAtFiveAndTenHours) {
   const SeedMeans m = meansOverSeeds("merimbula");
-  EXPECT_GE(m.coverage_at_5h, 0.35) << "measured 0.427";
+  EXPECT_GE(m.coverage_at_5h, 0.35) << "measured 0.433";
+  EXPECT_GE(m.coverage_end, 0.85) << "measured 0.859 (0.859, 0.876, 0.839, 0.851, 0.868)";
   EXPECT_GE(m.min_precision, 0.9);
   EXPECT_EQ(m.grounded, 0);
-  // The 10 h floor is 0.85; the paper's planner reaches 0.821 here (0.741, 0.842,
-  // 0.842, 0.839, 0.839) because its path crosses the 7 m level in only 0.835 of the contour
-  // cells (contour_crossed; docs/METRICS.md): a regression guard, not the floor.
-  EXPECT_GE(m.coverage_end, 0.80) << "measured 0.821 (the issue's floor 0.85 is not met)";
   EXPECT_GE(m.coverage_end, m.crossed_end - 0.05) << "detections lost along the path";
 }
 

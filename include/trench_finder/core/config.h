@@ -36,6 +36,11 @@ enum class BehaviorKind { kTrenchFinder, kReactive, kSclc, kLawnmower };
 /// What trench_finder does once it has searched every unmapped region (the paper is silent):
 /// hold at the zone centre until the mission timer, or end the mission there and then.
 enum class ZoneExhaustedAction { kHold, kEnd };
+/// Seeking new features once the candidate list is empty. kRegions: the
+/// paper's rule (the largest unmapped region first). kEndsFirst (beyond the
+/// paper): first re-acquire the feature past each open end of the feature
+/// map (feature_end.h), then the paper's rule.
+enum class SeekMode { kRegions, kEndsFirst };
 
 /// Sensor processing (filtering and validity of altimeter samples).
 struct SensorConfig {
@@ -86,6 +91,10 @@ struct SearchConfig {
   int wagon_wheel_spokes = 8;     ///< legs radiating from the centre
   double lookahead_m = 15.0;      ///< [m] carrot distance along a pattern's path
   std::uint64_t random_seed = 1;  ///< reactive search headings
+  SeekMode seek = SeekMode::kRegions;  ///< C empty: the paper's rule, or open feature ends first
+  double end_lead_m = 20.0;    ///< [m] ends_first: re-acquisition centre this far past the end
+  double end_lap_m = 20.0;     ///< [m] ends_first: lap spacing of the re-acquisition spiral
+  double end_radius_m = 60.0;  ///< [m] ends_first: extent of that spiral
 };
 
 struct SurveyConfig {

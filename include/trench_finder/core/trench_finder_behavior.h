@@ -63,6 +63,16 @@
 // a lap. When no region is left the zone is exhausted and the vehicle
 // returns to the zone centre.
 //
+// Beyond the paper, `search.seek: ends_first` (default `regions`, the
+// paper): when C empties, the search state first takes the untried open end
+// of the feature map nearest the vehicle (feature_end.h), goes to the point
+// `end_lead_m` past it, and runs a spiral of `end_lap_m` lap spacing out to
+// `end_radius_m` there (any search mode: it is a local re-acquisition); a
+// new feature element interrupts it as any search (rule 5). Each end is
+// tried once; with none left the paper's region rule follows. The way to an
+// end is given up like the way to a region (shallow water, or not reached
+// in time).
+//
 // Stalls: when a search or survey pattern makes no progress for
 // kPatternStallS (typically a safety behavior keeps turning the vehicle away
 // from shallow water the path runs over), the pattern skips
@@ -78,6 +88,7 @@
 #include "trench_finder/core/behavior.h"
 #include "trench_finder/core/candidate_set.h"
 #include "trench_finder/core/config.h"
+#include "trench_finder/core/feature_end.h"
 #include "trench_finder/core/grid_map.h"
 #include "trench_finder/core/pattern_set.h"
 #include "trench_finder/core/trench_finder_state.h"
@@ -109,8 +120,10 @@ struct TrenchFinderStatus {
   std::uint64_t new_feature_elements = 0;
   std::uint64_t abandoned_candidates = 0;
   std::uint64_t regions_searched = 0;
-  std::uint64_t pattern_skips = 0;      ///< stalled or shallow pattern stretches skipped
-  std::uint64_t regions_abandoned = 0;  ///< regions given up (shallow water on the way, timeout)
+  std::uint64_t pattern_skips = 0;       ///< stalled or shallow pattern stretches skipped
+  std::uint64_t regions_abandoned = 0;   ///< regions given up (shallow water on the way, timeout)
+  std::uint64_t feature_ends_tried = 0;  ///< seek ends_first: open feature ends gone to
+  std::uint64_t feature_ends_searched = 0;  ///< ... whose re-acquisition spiral ran to its end
   bool zone_exhausted = false;
 };
 
@@ -154,6 +167,8 @@ class TrenchFinderBehavior final : public Behavior {
   std::optional<Command> actWaypoint(const Blackboard& board) noexcept;
   void startSearch(const Blackboard& board, TrenchFinderState from) noexcept;
   void seekNextRegion(const Blackboard& board) noexcept;
+  /// seek ends_first: sets up the way to the nearest untried feature end; false if none.
+  bool seekFeatureEnd(const Blackboard& board) noexcept;
   [[nodiscard]] PatternParams patternParams(const Point2& centre, double radius_m) const noexcept;
   [[nodiscard]] double minRegionRadius() const noexcept;
   [[nodiscard]] Point2 searchOrigin() const noexcept;
@@ -168,6 +183,7 @@ class TrenchFinderBehavior final : public Behavior {
   CandidateSet candidates_;
   WaypointRanker ranker_;
   UnmappedRegionFinder regions_;
+  FeatureEndFinder ends_;
   PatternSet patterns_;
   WaypointFollower follower_;
 
@@ -201,6 +217,7 @@ class TrenchFinderBehavior final : public Behavior {
   bool survey_under_way_ = false;
   bool survey_done_ = false;
   UnmappedRegion region_{};
+  FeatureEnd end_{};
   double pattern_progress_ = 0.0;
   bool shallow_ = false;
   bool shallow_onset_ = false;

@@ -21,8 +21,18 @@ constexpr int kTrenchFinderStateCount = 8;
 /// Search is either the mission's first search (the configured pattern at
 /// the search origin), or the seek-new-features rule: go to the centre of the
 /// largest unmapped region, run the pattern there over the region's radius,
-/// then the next largest region; kExhausted when no region is left.
-enum class SearchPhase { kNone, kInitialPattern, kToRegion, kRegionPattern, kExhausted };
+/// then the next largest region; kExhausted when no region is left. With
+/// `search.seek: ends_first` the rule first goes past each open end of the
+/// feature map and spirals there (kToFeatureEnd, kFeatureEndPattern).
+enum class SearchPhase {
+  kNone,
+  kInitialPattern,
+  kToRegion,
+  kRegionPattern,
+  kExhausted,
+  kToFeatureEnd,
+  kFeatureEndPattern,
+};
 
 constexpr const char* toString(TrenchFinderState s) noexcept {
   switch (s) {
@@ -58,6 +68,10 @@ constexpr const char* toString(SearchPhase p) noexcept {
       return "region_pattern";
     case SearchPhase::kExhausted:
       return "exhausted";
+    case SearchPhase::kToFeatureEnd:
+      return "to_feature_end";
+    case SearchPhase::kFeatureEndPattern:
+      return "feature_end_pattern";
   }
   return "unknown";
 }

@@ -28,8 +28,9 @@ struct Metrics {
   // Supporting figures.
   int contour_cells = 0;  ///< true contour cells inside the zone
   int contour_cells_mapped = 0;
-  /// True contour cells in which the true track crossed the target level: the most a
-  /// perfect detector could have mapped along this path (the path-limited ceiling).
+  /// True contour cells in which the true track crossed the target level: what a detector
+  /// that fires only on true crossings could map along this path (the path's limit; near
+  /// misses seen through noise can map a few cells more, docs/METRICS.md).
   int contour_cells_crossed = 0;
   double contour_crossed = 0.0;  ///< contour_cells_crossed / contour_cells
   int feature_cells = 0;
