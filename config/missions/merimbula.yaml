@@ -24,11 +24,12 @@ behavior:
     # on this basin LOOKUP strands candidates and sends the vehicle into the shallow entrance
     # channel (5 seeds: 0.34 at 5 h, 0.64 at 10 h, 1 grounding); COST gave 0.41 / 0.80, none.
     # With detections placed where the depth passes 7 m (not where it leaves
-    # the dead band) and the safety margin below: 0.42 / 0.82 (seeds 1-5),
-    # 0.41 / 0.83 (seeds 1-20), no grounding. Limits: ~5000 s of spiral
-    # search from 400 m; loop done at 9-9.6 h; at that point ~0.85 of the
-    # contour cells hold a crossing (the zig-zag never crosses the rest);
-    # in ~1 seed in 6 a tracking front dies and C empties early.
+    # the dead band), the safety margin below and the default 5-ping filter:
+    # 0.42 / 0.82 (seeds 1-5), 0.41 / 0.83 (seeds 1-20), no grounding. Limits
+    # then: ~5000 s of spiral search from 400 m; loop done at 9-9.6 h; ~0.85 of
+    # the contour cells hold a crossing (the zig-zag never crosses the rest);
+    # in ~1 seed in 6 a tracking front dies and C empties early. The filter
+    # below lifts that to 0.43 / 0.86.
     planner:
       method: cost
     # Table I's "moving window" has no length; the default is 5 pings (1 s at 5 Hz).
