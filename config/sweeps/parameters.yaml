@@ -5,7 +5,8 @@
 name: parameters
 description: >-
   trench_finder parameter sensitivity on the basin, one parameter at a time: cell size, LOOKUP vs
-  COST (alpha, beta grid), search mode, adjacency radius; 20 random starts, 10 h.
+  COST (alpha, beta grid), search mode, adjacency radius, altimeter filter window, and the
+  seek-new-features rule (the paper's, or open feature ends first); 20 random starts, 10 h.
 missions:
   basin: config/missions/mission1.yaml
 duration_s: 36000            # 10 h
@@ -49,3 +50,5 @@ axes:
     search_wagon_wheel: {behavior.overrides.search.mode: wagon_wheel}
     adjacency_1: {behavior.overrides.planner.adjacency_radius_cells: 1}
     adjacency_3: {behavior.overrides.planner.adjacency_radius_cells: 3}
+    filter_3: {behavior.overrides.sensor.filter_window_samples: 3}   # default 5 pings
+    seek_ends_first: {behavior.overrides.search.seek: ends_first}     # beyond the paper

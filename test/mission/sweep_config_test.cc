@@ -329,7 +329,7 @@ TEST(SweepConfig, GivenTheShippedSweepsThenTheyLoadWithTheirRunCounts) {
   const struct {
     const char* name;
     std::size_t runs;
-  } sweeps[] = {{"main", 600}, {"lawnmower", 6}, {"navigation", 240}, {"parameters", 260}};
+  } sweeps[] = {{"main", 600}, {"lawnmower", 6}, {"navigation", 240}, {"parameters", 300}};
   for (const auto& s : sweeps) {
     const SweepLoadResult r = loadSweep(kRoot + "/config/sweeps/" + s.name + ".yaml");
     ASSERT_TRUE(r.ok()) << s.name << ": " << allErrors(r.errors);
