@@ -351,6 +351,22 @@ std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexce
   return std::nullopt;
 }
 
+TrenchFinderBehavior::Leg TrenchFinderBehavior::legTo(const Point2& goal,
+                                                      const Blackboard& board) noexcept {
+  if (shallow_onset_ || board.now > region_deadline_) {
+    shallow_onset_ = false;
+    return Leg::kGivenUp;
+  }
+  return follower_.arrived(board.pose, goal) ? Leg::kArrived : Leg::kUnderWay;
+}
+
+std::optional<Command> TrenchFinderBehavior::steerTo(const Pose2& pose,
+                                                     const Point2& goal) noexcept {
+  status_.has_target = true;
+  status_.target_m = goal;
+  return follower_.steer(pose, goal);
+}
+
 std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) noexcept {
   const Pose2& pose = board.pose;
   // At most two phase steps per tick (a finished pattern hands over to the
@@ -370,51 +386,43 @@ std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) 
         continue;
       }
       case SearchPhase::kToRegion:
-        if (shallow_onset_) {
-          // The way to this region runs into shallow water: give the region up.
-          regions_.markCovered(region_.centre_m, region_.radius_m);
-          ++status_.regions_abandoned;
-          seekNextRegion(board);
-          shallow_onset_ = false;
-          continue;
+        switch (legTo(region_.centre_m, board)) {
+          case Leg::kGivenUp:
+            // Shallow water on the way, or unreachable (e.g. the safety behaviors keep
+            // turning the vehicle away): give the region up.
+            regions_.markCovered(region_.centre_m, region_.radius_m);
+            ++status_.regions_abandoned;
+            seekNextRegion(board);
+            continue;
+          case Leg::kArrived:
+            pattern_centre_m_ = region_.centre_m;
+            pattern_radius_m_ = region_.radius_m;
+            startPattern(patterns_.get(config_.search.mode),
+                         patternParams(region_.centre_m, region_.radius_m), board);
+            status_.search_phase = SearchPhase::kRegionPattern;
+            continue;
+          case Leg::kUnderWay:
+            break;
         }
-        if (board.now > region_deadline_) {
-          ++status_.regions_abandoned;
-          // Unreachable (e.g. the safety behaviors keep turning the vehicle away).
-          regions_.markCovered(region_.centre_m, region_.radius_m);
-          seekNextRegion(board);
-          continue;
-        }
-        if (follower_.arrived(pose, region_.centre_m)) {
-          pattern_centre_m_ = region_.centre_m;
-          pattern_radius_m_ = region_.radius_m;
-          startPattern(patterns_.get(config_.search.mode),
-                       patternParams(region_.centre_m, region_.radius_m), board);
-          status_.search_phase = SearchPhase::kRegionPattern;
-          continue;
-        }
-        status_.has_target = true;
-        status_.target_m = region_.centre_m;
-        return follower_.steer(pose, region_.centre_m);
+        return steerTo(pose, region_.centre_m);
       case SearchPhase::kToFeatureEnd:
-        if (shallow_onset_ || board.now > region_deadline_) {
-          // Shallow water on the way, or not reached in time: give this end up.
-          shallow_onset_ = false;
-          seekNextRegion(board);
-          continue;
+        switch (legTo(end_.restart_m, board)) {
+          case Leg::kGivenUp:  // the end stays tried (seekFeatureEnd marked it)
+            seekNextRegion(board);
+            continue;
+          case Leg::kArrived: {
+            pattern_centre_m_ = end_.restart_m;
+            pattern_radius_m_ = config_.search.end_radius_m;
+            PatternParams p = patternParams(end_.restart_m, config_.search.end_radius_m);
+            p.interval_m = config_.search.end_lap_m / (2.0 * kPi);  // the spiral's r = a * theta
+            startPattern(patterns_.get(SearchMode::kSpiral), p, board);
+            status_.search_phase = SearchPhase::kFeatureEndPattern;
+            continue;
+          }
+          case Leg::kUnderWay:
+            break;
         }
-        if (follower_.arrived(pose, end_.restart_m)) {
-          pattern_centre_m_ = end_.restart_m;
-          pattern_radius_m_ = config_.search.end_radius_m;
-          PatternParams p = patternParams(end_.restart_m, config_.search.end_radius_m);
-          p.interval_m = config_.search.end_lap_m / (2.0 * kPi);  // the spiral's r = a * theta
-          startPattern(patterns_.get(SearchMode::kSpiral), p, board);
-          status_.search_phase = SearchPhase::kFeatureEndPattern;
-          continue;
-        }
-        status_.has_target = true;
-        status_.target_m = end_.restart_m;
-        return follower_.steer(pose, end_.restart_m);
+        return steerTo(pose, end_.restart_m);
       case SearchPhase::kFeatureEndPattern: {
         const PatternGoal goal = updatePattern(board);
         if (goal.kind != PatternGoal::Kind::kDone) return fromGoal(goal, pose);

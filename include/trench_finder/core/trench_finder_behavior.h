@@ -164,6 +164,11 @@ class TrenchFinderBehavior final : public Behavior {
   void enter(TrenchFinderState to, const Blackboard& board, const char* reason) noexcept;
   std::optional<Command> act(const Blackboard& board) noexcept;
   std::optional<Command> actSearch(const Blackboard& board) noexcept;
+  /// The way to a region's centre or a feature end's restart point (region_deadline_):
+  /// given up on shallow water or after the deadline, else arrived or under way.
+  enum class Leg { kUnderWay, kGivenUp, kArrived };
+  Leg legTo(const Point2& goal, const Blackboard& board) noexcept;
+  std::optional<Command> steerTo(const Pose2& pose, const Point2& goal) noexcept;
   std::optional<Command> actWaypoint(const Blackboard& board) noexcept;
   void startSearch(const Blackboard& board, TrenchFinderState from) noexcept;
   void seekNextRegion(const Blackboard& board) noexcept;
