@@ -21,7 +21,7 @@ import numpy as np
 import matplotlib.image as mpimg
 
 P = dict(beta=10.0, alpha=1.0, radius=5.0, passm=10.0, dt=0.2, hours=10.0, startx=650.0, starty=800.0,
-         adj=2, hold=0, anyvisit=1, recover=0, rlap=20.0, rmaxr=60.0, ahead=20.0, endr=3, endv=0.5, cs=10.0, W=30.0, S=30.0, E=1970.0, N=1570.0, gain=1.0, spiral=1)
+         adj=2, anyvisit=1, recover=0, rlap=20.0, rmaxr=60.0, ahead=20.0, endr=3, endv=0.5, cs=10.0, W=30.0, S=30.0, E=1970.0, N=1570.0, gain=1.0)
 for a in sys.argv[1:]:
     k, v = a.split('=')
     P[k] = type(P[k])(float(v)) if not isinstance(P[k], int) else int(float(v))
@@ -145,6 +145,17 @@ def visit(c):
     return False
 
 
+def spiral_carrot(centre, theta, lap, x, y, ahead):
+    """Archimedean spiral r = lap * theta / (2 pi) about `centre`: advances theta until the
+    point on it is `ahead` metres from (x, y); returns that point and the new theta."""
+    while True:
+        rr = lap * theta / (2 * math.pi)
+        p = (centre[0] + rr * math.cos(theta), centre[1] + rr * math.sin(theta))
+        if math.hypot(p[0] - x, p[1] - y) >= ahead:
+            return p, theta
+        theta += 0.5 / max(rr, 5.0)
+
+
 x, y, psi = P['startx'], P['starty'], 0.0  # psi: math angle (0 = east)
 u = 1.0; rmax = u / P['radius']
 state = 'search'; follow_from = None; target_cell = None
@@ -160,14 +171,7 @@ for i in range(steps):
     t = (i + 1) * dt
     # steer
     if state == 'search':
-        # Archimedean spiral carrot: radius grows lap per turn; carrot 15 m ahead along arc.
-        rr = lap * spiral_t / (2 * math.pi)
-        cx = spiral_c[0] + rr * math.cos(spiral_t); cy = spiral_c[1] + rr * math.sin(spiral_t)
-        while math.hypot(cx - x, cy - y) < 15.0:
-            spiral_t += 0.5 / max(rr, 5.0)
-            rr = lap * spiral_t / (2 * math.pi)
-            cx = spiral_c[0] + rr * math.cos(spiral_t); cy = spiral_c[1] + rr * math.sin(spiral_t)
-        goal = (cx, cy)
+        goal, spiral_t = spiral_carrot(spiral_c, spiral_t, lap, x, y, 15.0)
     elif state == 'follow':
         goal = None
         if math.hypot(x - follow_from[0], y - follow_from[1]) >= P['passm']:
@@ -203,13 +207,7 @@ for i in range(steps):
             state = 'waypoint'; target_cell = None; changed = True; lap = P_lap
             goal = None
         else:
-            rr = lap * spiral_t / (2 * math.pi)
-            cx = spiral_c[0] + rr * math.cos(spiral_t); cy = spiral_c[1] + rr * math.sin(spiral_t)
-            while math.hypot(cx - x, cy - y) < 10.0:
-                spiral_t += 0.5 / max(rr, 5.0)
-                rr = lap * spiral_t / (2 * math.pi)
-                cx = spiral_c[0] + rr * math.cos(spiral_t); cy = spiral_c[1] + rr * math.sin(spiral_t)
-            goal = (cx, cy)
+            goal, spiral_t = spiral_carrot(spiral_c, spiral_t, lap, x, y, 10.0)
     if goal is not None:
         err = (math.atan2(goal[1] - y, goal[0] - x) - psi + math.pi) % (2 * math.pi) - math.pi
         r = max(-rmax, min(rmax, P['gain'] * err))
