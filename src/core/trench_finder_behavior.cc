@@ -377,11 +377,14 @@ std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) 
         startSearch(board, status_.state);
         continue;
       case SearchPhase::kInitialPattern:
-      case SearchPhase::kRegionPattern: {
+      case SearchPhase::kRegionPattern:
+      case SearchPhase::kFeatureEndPattern: {
         const PatternGoal goal = updatePattern(board);
         if (goal.kind != PatternGoal::Kind::kDone) return fromGoal(goal, pose);
+        // The disc is searched: the region rule will not send the vehicle there again.
         regions_.markCovered(pattern_centre_m_, pattern_radius_m_);
-        ++status_.regions_searched;
+        ++(status_.search_phase == SearchPhase::kFeatureEndPattern ? status_.feature_ends_searched
+                                                                   : status_.regions_searched);
         seekNextRegion(board);
         continue;
       }
@@ -423,14 +426,6 @@ std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) 
             break;
         }
         return steerTo(pose, end_.restart_m);
-      case SearchPhase::kFeatureEndPattern: {
-        const PatternGoal goal = updatePattern(board);
-        if (goal.kind != PatternGoal::Kind::kDone) return fromGoal(goal, pose);
-        regions_.markCovered(pattern_centre_m_, pattern_radius_m_);
-        ++status_.feature_ends_searched;
-        seekNextRegion(board);
-        continue;
-      }
       case SearchPhase::kExhausted:
         break;
     }
