@@ -11,7 +11,8 @@ BehaviorStack::BehaviorStack(const TrenchFinderConfig& config)
       min_altitude_(config.safety, config.mission),
       region_(config.safety, config.mission),
       timer_(config.safety),
-      arbiter_(config.arbiter) {
+      arbiter_(config.arbiter),
+      envelope_(config.safety, config.mission) {
   end_when_exhausted_ = config.safety.on_zone_exhausted == ZoneExhaustedAction::kEnd;
   switch (kind_) {
     case BehaviorKind::kReactive:
@@ -43,12 +44,16 @@ ArbiterResult BehaviorStack::tick(Time now) noexcept {
     // keep the samples queued in the sensor processor for the next good tick.
     Blackboard stale = board_;
     stale.now = now;
-    return arbiter_.tick(stale);
+    ArbiterResult repeated = arbiter_.tick(stale);
+    if (repeated.has_command) repeated.command = envelope_.apply(repeated.command);
+    return repeated;
   }
   ticked_ = true;
   last_tick_ = now;
   sensors_.publish(now, &board_);
-  const ArbiterResult result = arbiter_.tick(board_);
+  ArbiterResult result = arbiter_.tick(board_);
+  envelope_.update(board_);
+  if (result.has_command) result.command = envelope_.apply(result.command);
   if (end_when_exhausted_ && kind_ == BehaviorKind::kTrenchFinder &&
       trench_finder_.status().zone_exhausted && !timer_.expired()) {
     timer_.endNow();

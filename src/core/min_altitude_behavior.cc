@@ -9,13 +9,14 @@ void MinAltitudeBehavior::latch(const Blackboard& board) noexcept {
   latched_at_ = board.now;
   has_peak_ = false;
   if (board.altitude_valid) {
-    altitude_at_latch_m_ = board.filtered_altitude_m;
-    min_since_latch_m_ = board.filtered_altitude_m;
+    altitude_at_latch_m_ = judgedAltitude_m(board);
+    min_since_latch_m_ = altitude_at_latch_m_;
   }
 }
 
 std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexcept {
-  const bool low = board.altitude_valid && board.filtered_altitude_m < safety_.min_altitude_m;
+  const double judged_m = judgedAltitude_m(board);
+  const bool low = board.altitude_valid && judged_m < safety_.min_altitude_m;
   if (!engaged_) {
     if (!low) return std::nullopt;
     engaged_ = true;
@@ -25,7 +26,7 @@ std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexce
     latch(board);
   } else {
     const bool recovered =
-        board.altitude_valid && board.filtered_altitude_m >= safety_.min_altitude_release_m;
+        board.altitude_valid && judged_m >= safety_.min_altitude_release_m;
     const bool held = (board.now - engaged_at_).seconds() >= safety_.turn_away_hold_s;
     if (recovered && held) {
       engaged_ = false;
@@ -40,15 +41,14 @@ std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexce
     // again is (a) not: the turn only carried the vehicle a little further in.
     const double since_latch_s = (board.now - latched_at_).seconds();
     if (board.altitude_valid) {
-      min_since_latch_m_ = std::min(min_since_latch_m_, board.filtered_altitude_m);
+      min_since_latch_m_ = std::min(min_since_latch_m_, judged_m);
       if (since_latch_s >= kTurnSettleS) {
-        peak_since_settle_m_ = has_peak_ ? std::max(peak_since_settle_m_, board.filtered_altitude_m)
-                                         : board.filtered_altitude_m;
+        peak_since_settle_m_ = has_peak_ ? std::max(peak_since_settle_m_, judged_m) : judged_m;
         has_peak_ = true;
       }
     }
     if (since_latch_s >= kTurnSettleS) {
-      const double alt = board.filtered_altitude_m;
+      const double alt = judged_m;
       const bool still_shoaling = board.altitude_valid &&
                                   alt < altitude_at_latch_m_ - kShallowerMarginM &&
                                   alt <= min_since_latch_m_ + 0.5 * kShallowerMarginM;

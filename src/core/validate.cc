@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/frames.h"
 #include "trench_finder/core/moving_average.h"
 
@@ -277,6 +278,19 @@ void checkSafety(const SafetyConfig& c, Checker* k) {
   k->positive("safety.mission_time_limit_s", "mission time limit", "s", c.mission_time_limit_s);
 }
 
+/// The depth envelope's shallowest depth lies within the operating depth (checked when enabled).
+void checkDepthEnvelope(const SafetyConfig& f, const MissionConfig& m, Checker* k) {
+  const bool min_ok = k->nonNegative("safety.min_vehicle_depth_m", "minimum vehicle depth", "m",
+                                     f.min_vehicle_depth_m);
+  if (f.depth_envelope && min_ok && std::isfinite(m.vehicle_depth_m) && m.vehicle_depth_m >= 0.0 &&
+      f.min_vehicle_depth_m > m.vehicle_depth_m) {
+    k->fail("safety.min_vehicle_depth_m",
+            "minimum vehicle depth " + num(f.min_vehicle_depth_m) +
+                " m is deeper than the operating depth " + num(m.vehicle_depth_m) +
+                " m (mission.vehicle_depth_m) while safety.depth_envelope is true");
+  }
+}
+
 void checkAdaptive(const AdaptiveConfig& c, Checker* k) {
   k->enumerator("adaptive.kind", "adaptive behavior kind", c.kind, BehaviorKind::kLawnmower);
   k->positive("adaptive.reactive.lost_distance_m", "reactive lost distance", "m",
@@ -314,16 +328,40 @@ void checkCrossSection(const TrenchFinderConfig& c, Checker* k) {
   // reachable at the operating depth, i.e. its altitude lies above the
   // minimum-altitude safety and within the altimeter's valid range (RANGE:
   // its deepest value). REGION is not checked: one side may still be reachable.
+  // With the depth envelope the safety judges the altitude at the envelope's
+  // shallowest depth, and over the feature the vehicle may be held as shallow
+  // as the envelope settles there.
   const DetectionConfig& d = c.detection;
   const double z = c.mission.vehicle_depth_m;
   if (d.type != DetectionType::kScalar || d.mode == FeatureMode::kRegion || !std::isfinite(z)) {
     return;
   }
+  const bool envelope = f.depth_envelope && std::isfinite(f.min_vehicle_depth_m) &&
+                        f.min_vehicle_depth_m >= 0.0 && f.min_vehicle_depth_m <= z;
+  if (f.depth_envelope && !envelope) return;  // reported at safety.min_vehicle_depth_m
   const bool range_mode = d.mode == FeatureMode::kRange;
   const char* key = range_mode ? "detection.range_max" : "detection.threshold";
   const char* what = range_mode ? "range maximum depth" : "contour depth";
   const double depth = range_mode ? d.range_max : d.threshold;
   if (!std::isfinite(depth)) return;
+  if (envelope) {
+    const double shallowest = f.min_vehicle_depth_m;
+    const double altitude = depth - shallowest;
+    const double settled = DepthEnvelope(f, c.mission).settledLimitOver_m(depth);
+    if (altitude <= f.min_altitude_m) {
+      k->fail(key, std::string(what) + " " + num(depth) + " m is " + num(altitude) +
+                       " m below the minimum vehicle depth " + num(shallowest) +
+                       " m (safety.min_vehicle_depth_m), not above the minimum altitude " +
+                       num(f.min_altitude_m) +
+                       " m (safety.min_altitude_m): the vehicle would be turned away first");
+    } else if (depth - settled > s.max_valid_altitude_m) {
+      k->fail(key, std::string(what) + " " + num(depth) + " m is " + num(depth - settled) +
+                       " m below the depth " + num(settled) +
+                       " m the depth envelope holds over it, beyond the maximum valid altitude " +
+                       num(s.max_valid_altitude_m) + " m (sensor.max_valid_altitude_m)");
+    }
+    return;
+  }
   const double altitude = depth - z;
   if (altitude <= f.min_altitude_m) {
     k->fail(key, std::string(what) + " " + num(depth) + " m is " + num(altitude) +
@@ -352,6 +390,7 @@ std::vector<ConfigError> validate(const TrenchFinderConfig& config) {
   checkSurvey(config.survey, &k);
   checkMission(config.mission, &k);
   checkSafety(config.safety, &k);
+  checkDepthEnvelope(config.safety, config.mission, &k);
   checkAdaptive(config.adaptive, &k);
   checkCrossSection(config, &k);
   return errors;

@@ -206,6 +206,97 @@ TEST(BehaviorStack, GivenStraightTrenchWhenClosedLoopTwoHoursThenContourFoundAnd
   EXPECT_EQ(outside_box_ticks, 0);
 }
 
+// The vehicle held at `vehicle_depth_m` over a flat bottom at `bottom_depth_m`, ticked at 10 Hz.
+struct FlatBottomFeed {
+  BehaviorStack* stack;
+  double bottom_depth_m;
+  double vehicle_depth_m;
+  int tick = 0;
+  ArbiterResult step() {
+    ++tick;
+    const Time now = Time::fromSeconds(0.1 * tick);
+    NavigationSample nav;
+    nav.stamp = now;
+    nav.pose = Pose2{Point2(150.0, 500.0), 0.0};
+    nav.vehicle_depth_m = vehicle_depth_m;
+    nav.speed_mps = 1.0;
+    (void)stack->addNavigation(nav);
+    AltimeterSample alt;
+    alt.stamp = now;
+    alt.altitude_m = bottom_depth_m - vehicle_depth_m;
+    (void)stack->addAltimeter(alt);
+    return stack->tick(now);
+  }
+};
+
+TEST(BehaviorStack, GivenShallowBottomThenTheWinnersDepthIsLimitedAndTheReflexStaysOff) {
+  TrenchFinderConfig cfg = trenchConfig();
+  cfg.mission.vehicle_depth_m = 2.0;  // over 2.6 m: 0.6 m of altitude, 2.1 m at 0.5 m depth
+  BehaviorStack stack(cfg);
+  FlatBottomFeed feed{&stack, 2.6, 2.0};
+  ArbiterResult r;
+  for (int i = 0; i < 300; ++i) r = feed.step();  // past the 10 s delay state
+  ASSERT_TRUE(r.has_command);
+  EXPECT_FALSE(stack.minAltitude().engaged());
+  EXPECT_EQ(stack.minAltitude().triggerCount(), 0u);
+  EXPECT_STREQ(r.winner_name, "trench_finder");
+  const double target = 2.6 - cfg.safety.min_altitude_m - kDepthEnvelopeMarginM;
+  EXPECT_NEAR(r.command.depth_m, target, 1e-9);
+  EXPECT_EQ(stack.depthEnvelope().depthLimit_m(), r.command.depth_m);
+  EXPECT_TRUE(stack.depthEnvelope().limiting());
+  EXPECT_EQ(stack.depthEnvelope().limitedTicks(), 299u) << "every tick after the first";
+  // A rejected tick repeats the limited command.
+  const ArbiterResult repeated = stack.tick(Time::fromSeconds(0.1 * feed.tick));
+  EXPECT_TRUE(repeated.rejected);
+  EXPECT_EQ(repeated.command.depth_m, r.command.depth_m);
+}
+
+TEST(BehaviorStack, GivenShallowBottomWhenEnvelopeOffThenTheReflexTurnsAwayAtTheOperatingDepth) {
+  TrenchFinderConfig cfg = trenchConfig();
+  cfg.mission.vehicle_depth_m = 2.0;
+  cfg.safety.depth_envelope = false;
+  BehaviorStack stack(cfg);
+  FlatBottomFeed feed{&stack, 2.6, 2.0};
+  ArbiterResult r;
+  for (int i = 0; i < 300; ++i) r = feed.step();  // past the 10 s delay state
+  ASSERT_TRUE(r.has_command);
+  EXPECT_TRUE(stack.minAltitude().engaged());
+  EXPECT_STREQ(r.winner_name, "min_altitude");
+  EXPECT_EQ(r.command.depth_m, 2.0);
+  EXPECT_EQ(stack.depthEnvelope().limitedTicks(), 0u);
+}
+
+TEST(BehaviorStack, GivenABottomTooShallowEvenAtTheMinimumDepthThenTheReflexWinsThere) {
+  TrenchFinderConfig cfg = trenchConfig();
+  cfg.mission.vehicle_depth_m = 2.0;
+  BehaviorStack stack(cfg);
+  FlatBottomFeed feed{&stack, 1.4, 0.5};  // 0.9 m of altitude at the 0.5 m minimum depth
+  ArbiterResult r;
+  for (int i = 0; i < 300; ++i) r = feed.step();  // past the 10 s delay state
+  EXPECT_TRUE(stack.minAltitude().engaged());
+  EXPECT_STREQ(r.winner_name, "min_altitude");
+  EXPECT_EQ(r.command.depth_m, cfg.safety.min_vehicle_depth_m) << "the reflex's depth, limited";
+}
+
+TEST(BehaviorStack, GivenDeepWaterThenEnvelopeOnAndOffGiveIdenticalCommands) {
+  TrenchFinderConfig on = trenchConfig();  // 1 m deep over >= 3 m: the envelope never acts
+  TrenchFinderConfig off = on;
+  off.safety.depth_envelope = false;
+  const StraightTrench trench;
+  ClosedLoop<StraightTrench> a(on, trench, Pose2{Point2(150.0, 500.0), 0.0}, 5);
+  ClosedLoop<StraightTrench> b(off, trench, Pose2{Point2(150.0, 500.0), 0.0}, 5);
+  for (int i = 0; i < 20000; ++i) {
+    const ArbiterResult ra = a.step();
+    const ArbiterResult rb = b.step();
+    ASSERT_EQ(ra.winner, rb.winner) << i;
+    ASSERT_EQ(ra.command.heading_rad, rb.command.heading_rad) << i;
+    ASSERT_EQ(ra.command.speed_mps, rb.command.speed_mps) << i;
+    ASSERT_EQ(ra.command.depth_m, rb.command.depth_m) << i;
+  }
+  EXPECT_EQ(a.stack.depthEnvelope().limitedTicks(), 0u);
+  EXPECT_GT(a.stack.trenchFinder().maps().featureCount(), 0);
+}
+
 TEST(BehaviorStack, GivenSameSeedThenIdenticalRunAndDifferentSeedDiffers) {
   const TrenchFinderConfig cfg = trenchConfig();
   const StraightTrench trench;

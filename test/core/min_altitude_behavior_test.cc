@@ -16,12 +16,32 @@ Blackboard board(double t_s, double altitude_m, double heading_rad, bool valid =
   return b;
 }
 
+// The reflex at one constant depth (safety.depth_envelope false, the paper's).
 SafetyConfig safety() {
   SafetyConfig s;
   s.min_altitude_m = 1.0;
   s.min_altitude_release_m = 1.5;
   s.turn_away_hold_s = 30.0;
+  s.depth_envelope = false;
   return s;
+}
+
+// With the depth envelope (the default): minimum depth 0.5 m, so the reflex acts where the
+// bottom is shallower than 0.5 + 1.0 = 1.5 m and releases where it is deeper than 2.0 m.
+SafetyConfig envelopeSafety() {
+  SafetyConfig s = safety();
+  s.depth_envelope = true;
+  s.min_vehicle_depth_m = 0.5;
+  return s;
+}
+
+// The vehicle at `vehicle_depth_m` over a bottom at `bottom_depth_m`.
+Blackboard overBottom(double t_s, double bottom_depth_m, double vehicle_depth_m,
+                      double heading_rad) {
+  Blackboard b = board(t_s, bottom_depth_m - vehicle_depth_m, heading_rad);
+  b.vehicle_depth_m = vehicle_depth_m;
+  b.bottom_depth_m = bottom_depth_m;
+  return b;
 }
 
 TEST(MinAltitudeBehavior, GivenAltitudeAboveMinimumThenInactive) {
@@ -98,6 +118,57 @@ TEST(MinAltitudeBehavior, GivenNoValidReturnWhileEngagedThenHeadingTurnsAQuarter
   const auto cmd = b.tick(board(21.0, 0.0, kPi, /*valid=*/false));
   ASSERT_TRUE(cmd.has_value());
   EXPECT_NEAR(cmd->heading_rad, wrapAngle(1.5 * kPi), 1e-12);
+}
+
+TEST(MinAltitudeBehavior, GivenEnvelopeWhenTheVehicleCanStillRiseThenNoTrigger) {
+  MinAltitudeBehavior b(envelopeSafety(), MissionConfig{});
+  // 2 m deep over a 2.8 m bottom: 0.8 m of altitude, but 2.3 m at the 0.5 m minimum depth.
+  EXPECT_FALSE(b.tick(overBottom(0.0, 2.8, 2.0, 0.0)).has_value());
+  // Risen to 1.0 m over a 1.6 m bottom: 0.6 m now, 1.1 m at the minimum depth.
+  EXPECT_FALSE(b.tick(overBottom(1.0, 1.6, 1.0, 0.0)).has_value());
+  EXPECT_EQ(b.triggerCount(), 0u);
+  EXPECT_NEAR(b.judgedAltitude_m(overBottom(2.0, 1.6, 1.0, 0.0)), 1.1, 1e-12);
+}
+
+TEST(MinAltitudeBehavior, GivenEnvelopeWhenEvenTheMinimumDepthIsTooDeepThenTurnsAway) {
+  MinAltitudeBehavior b(envelopeSafety(), MissionConfig{});
+  // 1.4 m bottom: 0.9 m below the minimum depth, whatever depth the vehicle is at.
+  const auto cmd = b.tick(overBottom(0.0, 1.4, 0.5, 0.3));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_NEAR(cmd->heading_rad, wrapAngle(0.3 + kPi), 1e-12);
+  EXPECT_EQ(b.triggerCount(), 1u);
+  MinAltitudeBehavior lagging(envelopeSafety(), MissionConfig{});
+  EXPECT_TRUE(lagging.tick(overBottom(0.0, 1.4, 0.9, 0.3)).has_value()) << "still rising";
+}
+
+TEST(MinAltitudeBehavior, GivenEnvelopeThenReleaseNeedsTheReleaseAltitudeAtTheMinimumDepth) {
+  MinAltitudeBehavior b(envelopeSafety(), MissionConfig{});
+  ASSERT_TRUE(b.tick(overBottom(0.0, 1.4, 0.5, 0.0)).has_value());
+  // 1.9 m bottom: 1.4 m of altitude at 0.5 m, inside the 1.0-1.5 m band: held.
+  EXPECT_TRUE(b.tick(overBottom(40.0, 1.9, 0.5, kPi)).has_value());
+  // 2.1 m bottom: 1.6 m at the minimum depth (the vehicle itself is deeper, at 0.6 m).
+  EXPECT_FALSE(b.tick(overBottom(41.0, 2.1, 0.6, kPi)).has_value());
+  EXPECT_FALSE(b.engaged());
+}
+
+TEST(MinAltitudeBehavior, GivenEnvelopeThenTheTurnIsJudgedOnTheBottomNotOnTheVehiclesDepth) {
+  // After the latch the bottom shoals 1.3 -> 1.15 m while the vehicle rises 0.9 -> 0.5 m: its
+  // own altitude grows (0.4 -> 0.65 m) but the heading leads shallower, so it escalates ...
+  MinAltitudeBehavior b(envelopeSafety(), MissionConfig{});
+  ASSERT_TRUE(b.tick(overBottom(0.0, 1.3, 0.9, 0.0)).has_value());
+  EXPECT_NEAR(b.tick(overBottom(10.0, 1.25, 0.6, kPi))->heading_rad, kPi, 1e-12);
+  EXPECT_NEAR(b.tick(overBottom(20.0, 1.15, 0.5, kPi))->heading_rad, wrapAngle(1.5 * kPi), 1e-12);
+  EXPECT_EQ(b.escalationCount(), 1u);
+  // ... and a bottom deepening on the new heading keeps it, whatever the vehicle's depth.
+  EXPECT_NEAR(b.tick(overBottom(45.0, 1.35, 0.5, kPi))->heading_rad, wrapAngle(1.5 * kPi), 1e-12);
+  EXPECT_EQ(b.escalationCount(), 1u);
+}
+
+TEST(MinAltitudeBehavior, GivenEnvelopeOffThenTheFilteredAltitudeIsJudged) {
+  MinAltitudeBehavior b(safety(), MissionConfig{});
+  // 0.8 m of altitude at 2 m depth: the paper's reflex turns away although it could rise.
+  EXPECT_TRUE(b.tick(overBottom(0.0, 2.8, 2.0, 0.0)).has_value());
+  EXPECT_NEAR(b.judgedAltitude_m(overBottom(1.0, 2.8, 2.0, 0.0)), 0.8, 1e-12);
 }
 
 TEST(MinAltitudeBehavior, GivenInvalidAltitudeThenNeverTriggers) {

@@ -171,10 +171,18 @@ constexpr RuleCase kRules[] = {
     {"TurnAwayHoldNegative", [](TrenchFinderConfig& c) { c.safety.turn_away_hold_s = -1.0; }, "safety.turn_away_hold_s", "-1"},
     {"RegionMarginNegative", [](TrenchFinderConfig& c) { c.safety.region_margin_m = -10.0; }, "safety.region_margin_m", "-10"},
     {"MissionTimeLimitZero", [](TrenchFinderConfig& c) { c.safety.mission_time_limit_s = 0.0; }, "safety.mission_time_limit_s", "0 s"},
-    {"ContourInsideSafetyAltitude", [](TrenchFinderConfig& c) { c.detection.threshold = 2.5; }, "detection.threshold", "2.5"},
-    {"ContourAboveVehicle", [](TrenchFinderConfig& c) { c.mission.vehicle_depth_m = 8.0; }, "detection.threshold", "-1 m"},
-    {"ContourBeyondAltimeter", [](TrenchFinderConfig& c) { c.detection.threshold = 60.0; }, "detection.threshold", "58"},
-    {"RangeDeepestInsideSafetyAltitude", [](TrenchFinderConfig& c) { c.detection.mode = FeatureMode::kRange; c.detection.range_min = 2.1; c.detection.range_max = 2.9; }, "detection.range_max", "2.9"},
+    {"MinVehicleDepthNegative", [](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = -0.1; }, "safety.min_vehicle_depth_m", "-0.1"},
+    {"MinVehicleDepthBelowOperatingDepth", [](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = 2.5; }, "safety.min_vehicle_depth_m", "2.5 m is deeper than the operating depth 2 m"},
+    // Without the depth envelope the feature must be reachable at the operating depth ...
+    {"ContourInsideSafetyAltitude", [](TrenchFinderConfig& c) { c.safety.depth_envelope = false; c.detection.threshold = 2.5; }, "detection.threshold", "2.5"},
+    {"ContourAboveVehicle", [](TrenchFinderConfig& c) { c.safety.depth_envelope = false; c.mission.vehicle_depth_m = 8.0; }, "detection.threshold", "-1 m"},
+    {"ContourBeyondAltimeter", [](TrenchFinderConfig& c) { c.safety.depth_envelope = false; c.detection.threshold = 60.0; }, "detection.threshold", "58"},
+    {"RangeDeepestInsideSafetyAltitude", [](TrenchFinderConfig& c) { c.safety.depth_envelope = false; c.detection.mode = FeatureMode::kRange; c.detection.range_min = 2.1; c.detection.range_max = 2.9; }, "detection.range_max", "2.9"},
+    // ... with it (the default), at the envelope's minimum depth.
+    {"ContourInsideSafetyAltitudeAtMinimumDepth", [](TrenchFinderConfig& c) { c.detection.threshold = 1.4; }, "detection.threshold", "0.9 m below the minimum vehicle depth 0.5 m (safety.min_vehicle_depth_m)"},
+    {"ContourInsideSafetyAltitudeAtRaisedMinimumDepth", [](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = 2.0; c.detection.threshold = 2.5; }, "detection.threshold", "0.5 m below the minimum vehicle depth 2 m"},
+    {"ContourBeyondAltimeterWithEnvelope", [](TrenchFinderConfig& c) { c.detection.threshold = 60.0; }, "detection.threshold", "58 m below the depth 2 m the depth envelope holds"},
+    {"RangeDeepestInsideSafetyAltitudeAtMinimumDepth", [](TrenchFinderConfig& c) { c.detection.mode = FeatureMode::kRange; c.detection.range_min = 1.0; c.detection.range_max = 1.4; }, "detection.range_max", "1.4"},
 };
 // clang-format on
 
@@ -216,6 +224,26 @@ TEST(Validate, GivenEveryBehaviorKindWhenValidatedThenNoErrors) {
     c.adaptive.kind = k;
     EXPECT_TRUE(validate(c).empty()) << static_cast<int>(k);
   }
+}
+
+TEST(Validate, GivenDepthEnvelopeThenAContourTooShallowForTheOperatingDepthIsReachable) {
+  // 2.5 m: 0.5 m below the operating depth (inside the 1 m minimum altitude), but 2 m
+  // below the envelope's 0.5 m minimum depth.
+  const auto errors = validateWith([](TrenchFinderConfig& c) { c.detection.threshold = 2.5; });
+  EXPECT_TRUE(errors.empty()) << dump(errors);
+}
+
+TEST(Validate, GivenDepthEnvelopeOffThenMinimumVehicleDepthDeeperThanOperatingIsAccepted) {
+  const auto errors = validateWith([](TrenchFinderConfig& c) {
+    c.safety.depth_envelope = false;
+    c.safety.min_vehicle_depth_m = 3.0;
+  });
+  EXPECT_TRUE(errors.empty()) << dump(errors);
+}
+
+TEST(Validate, GivenMinimumVehicleDepthEqualToOperatingDepthThenAccepted) {
+  const auto errors = validateWith([](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = 2.0; });
+  EXPECT_TRUE(errors.empty()) << dump(errors);
 }
 
 TEST(Validate, GivenInvertedRangeWhenModeIsContourThenAccepted) {
@@ -416,6 +444,7 @@ constexpr DoubleField kDoubles[] = {
     {"safety.turn_away_hold_s", [](TrenchFinderConfig& c) -> double& { return c.safety.turn_away_hold_s; }},
     {"safety.region_margin_m", [](TrenchFinderConfig& c) -> double& { return c.safety.region_margin_m; }},
     {"safety.mission_time_limit_s", [](TrenchFinderConfig& c) -> double& { return c.safety.mission_time_limit_s; }},
+    {"safety.min_vehicle_depth_m", [](TrenchFinderConfig& c) -> double& { return c.safety.min_vehicle_depth_m; }},
 };
 // clang-format on
 

@@ -9,7 +9,13 @@
 //          min_altitude     300  (shallow water, banks: turn away)
 //          operating_region 200  (hard box around the zone)
 //          adaptive         100  (trench_finder, or a baseline: adaptive.kind)
-//     -> Arbiter -> Command (heading, speed, depth)
+//     -> Arbiter -> DepthEnvelope -> Command (heading, speed, depth)
+//
+// The depth envelope (depth_envelope.h, safety.depth_envelope) limits the
+// winner's depth, whichever behavior won, so that the vehicle rises over
+// shoaling ground; the minimum-altitude reflex then turns away only where it
+// cannot rise any further. depthEnvelope() gives its current limit and the
+// count of ticks it limited; disabled, the commands are the arbiter's.
 //
 // The minimum-altitude reflex outranks the operating region because the
 // bottom is the nearer danger; the timer outranks both because a vehicle
@@ -32,6 +38,7 @@
 
 #include "trench_finder/core/adaptive_behavior.h"
 #include "trench_finder/core/arbiter.h"
+#include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/lawnmower_survey_behavior.h"
 #include "trench_finder/core/min_altitude_behavior.h"
 #include "trench_finder/core/mission_timer_behavior.h"
@@ -59,7 +66,8 @@ class BehaviorStack {
   bool addNavigation(const NavigationSample& s) noexcept { return sensors_.addNavigation(s); }
   bool addAltimeter(const AltimeterSample& s) noexcept { return sensors_.addAltimeter(s); }
 
-  /// One control cycle at `now` (call once per period()).
+  /// One control cycle at `now` (call once per period()). The command is the
+  /// winner's with its depth limited by the depth envelope.
   ArbiterResult tick(Time now) noexcept;
 
   [[nodiscard]] Duration period() const noexcept { return arbiter_.period(); }
@@ -84,6 +92,8 @@ class BehaviorStack {
   [[nodiscard]] const MinAltitudeBehavior& minAltitude() const noexcept { return min_altitude_; }
   [[nodiscard]] const OperatingRegionBehavior& operatingRegion() const noexcept { return region_; }
   [[nodiscard]] const Arbiter& arbiter() const noexcept { return arbiter_; }
+  /// The depth envelope: depthLimit_m(), limiting(), limitedTicks().
+  [[nodiscard]] const DepthEnvelope& depthEnvelope() const noexcept { return envelope_; }
   [[nodiscard]] const SensorProcessor& sensors() const noexcept { return sensors_; }
 
  private:
@@ -99,6 +109,7 @@ class BehaviorStack {
   OperatingRegionBehavior region_;
   MissionTimerBehavior timer_;
   Arbiter arbiter_;
+  DepthEnvelope envelope_;
   Blackboard board_;
   bool ticked_ = false;
   Time last_tick_;

@@ -124,6 +124,12 @@ struct SafetyConfig {
   /// kEnd: the mission timer ends the mission (its surface command) once trench_finder has
   /// searched every unmapped region, instead of holding at the zone centre until the limit.
   ZoneExhaustedAction on_zone_exhausted = ZoneExhaustedAction::kHold;
+  /// Depth envelope (depth_envelope.h): over shoaling ground the commanded depth rises to keep
+  /// the minimum altitude, never shallower than min_vehicle_depth_m, and the minimum-altitude
+  /// reflex turns away only where even that depth does not keep it. false: the paper's one
+  /// constant depth.
+  bool depth_envelope = true;
+  double min_vehicle_depth_m = 0.5;  ///< [m] shallowest depth the envelope commands
 };
 
 struct ArbiterConfig {

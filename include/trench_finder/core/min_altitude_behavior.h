@@ -1,7 +1,7 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 //
-// Safety behavior: minimum altitude (shallow water, banks). When the
-// filtered altitude falls below min_altitude_m it turns the vehicle away:
+// Safety behavior: minimum altitude (shallow water, banks). When the judged
+// altitude (below) falls below min_altitude_m it turns the vehicle away:
 // it latches the reciprocal of the heading at the moment of triggering
 // (the vehicle came from deeper water) and holds it until the altitude is
 // back above min_altitude_release_m AND the heading has been held for
@@ -19,6 +19,16 @@
 //      shallower (a sill, or a bank met on the new heading); or
 //  (c) there is no valid return (too shallow to measure).
 // Inactive otherwise.
+//
+// The judged altitude: without the depth envelope (safety.depth_envelope
+// false, the paper's constant depth) the filtered altitude. With it
+// (depth_envelope.h) the vehicle rises over shoaling ground, so the reflex
+// judges the altitude the vehicle would have at the envelope's shallowest
+// depth, bottom_depth_m - safety.min_vehicle_depth_m: it triggers only where
+// the vehicle cannot rise any further (the bottom shallower than
+// min_vehicle_depth_m + min_altitude_m) and releases where the bottom is
+// deeper than min_vehicle_depth_m + min_altitude_release_m; (a) and (b)
+// compare bottom depths, which the vehicle's own depth changes do not move.
 // Real-time safe.
 #pragma once
 
@@ -42,6 +52,11 @@ class MinAltitudeBehavior final : public Behavior {
   [[nodiscard]] std::uint64_t triggerCount() const noexcept { return triggers_; }
   /// Latched headings given up because the bottom kept getting shallower.
   [[nodiscard]] std::uint64_t escalationCount() const noexcept { return escalations_; }
+  /// [m] The altitude the reflex judges on `board` (see above); meaningful when altitude_valid.
+  [[nodiscard]] double judgedAltitude_m(const Blackboard& board) const noexcept {
+    return safety_.depth_envelope ? board.bottom_depth_m - safety_.min_vehicle_depth_m
+                                  : board.filtered_altitude_m;
+  }
 
  private:
   SafetyConfig safety_;
