@@ -355,6 +355,18 @@ Handler integer(int* out) {
   };
 }
 
+Handler boolean(bool* out) {
+  return [out](Loader& l, const YAML::Node& v, const std::string& key, const YAML::Mark& m) {
+    if (!l.scalarFor(v, key, m, "true or false")) return;
+    const std::string& t = v.Scalar();
+    if (!isQuoted(v) && (t == "true" || t == "false")) {
+      *out = t == "true";
+      return;
+    }
+    l.error(m, key, "expected true or false, got " + describe(v));
+  };
+}
+
 Handler unsigned64(std::uint64_t* out) {
   return [out](Loader& l, const YAML::Node& v, const std::string& key, const YAML::Mark& m) {
     l.readInteger(v, key, m, out, "a non-negative integer");
@@ -472,6 +484,7 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
   using core::FeatureMode;
   using core::LookupFrame;
   using core::RankingMethod;
+  using core::TrackingMode;
   using core::RegionSide;
   using core::SearchMode;
   using core::SeekMode;
@@ -502,6 +515,19 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
        })},
       {"planner",
        section({
+           {"tracking", enumeration(&c->planner.tracking, {{"paper", TrackingMode::kPaper},
+                                                           {"predictive", TrackingMode::kPredictive}})},
+           {"predictive",
+            section({
+                {"history", integer(&c->planner.predictive.history)},
+                {"min_spacing_m", number(&c->planner.predictive.min_spacing_m)},
+                {"horizon_m", number(&c->planner.predictive.horizon_m)},
+                {"overshoot_min_m", number(&c->planner.predictive.overshoot_min_m)},
+                {"overshoot_max_m", number(&c->planner.predictive.overshoot_max_m)},
+                {"lost_distance_m", number(&c->planner.predictive.lost_distance_m)},
+                {"max_jump_m", number(&c->planner.predictive.max_jump_m)},
+                {"prune_candidates", boolean(&c->planner.predictive.prune_candidates)},
+            })},
            {"adjacency_radius_cells", integer(&c->planner.adjacency_radius_cells)},
            {"method", enumeration(&c->planner.method, {{"lookup", RankingMethod::kLookup},
                                                        {"cost", RankingMethod::kCost}})},

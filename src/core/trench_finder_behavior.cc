@@ -24,6 +24,8 @@ TrenchFinderBehavior::TrenchFinderBehavior(const TrenchFinderConfig& config)
   follower_.speed_mps = config_.mission.cruise_speed_mps;
   follower_.depth_m = config_.mission.vehicle_depth_m;
   follower_.arrival_radius_m = config_.mission.arrival_radius_m;
+  predictive_ = config_.planner.tracking == TrackingMode::kPredictive;
+  tracker_.init(config_.planner.predictive, geometry_);
 }
 
 std::optional<Command> TrenchFinderBehavior::tick(const Blackboard& board) noexcept {
@@ -33,11 +35,24 @@ std::optional<Command> TrenchFinderBehavior::tick(const Blackboard& board) noexc
     state_entered_ = board.now;
   }
   updateMaps(board);
+  if (predictive_) {
+    // Shallow water on the way to the aim: the line leads into a bank; give it up.
+    if (shallow_onset_) tracker_.stop(TrackEnd::kShallow);
+    tracker_.update(board.pose);
+    // Hole filling: once the line is done (mapped ahead) or nothing else is left to follow,
+    // cross again where the weave skipped contour cells.
+    const S st = status_.state;
+    if (!tracker_.active() && (st == S::kWaypoint || st == S::kFollow) &&
+        (tracker_.lastEnd() == TrackEnd::kMappedAhead || candidates_.empty())) {
+      (void)tracker_.startHole(board.pose, maps_);
+    }
+  }
   decide(board);
   std::optional<Command> command = act(board);
   status_.candidate_count = candidates_.size();
   status_.feature_cells = maps_.featureCount();
   status_.visited_cells = maps_.visitedCount();
+  status_.tracking = tracking();
   return command;
 }
 
@@ -73,6 +88,47 @@ void TrenchFinderBehavior::updateMaps(const Blackboard& board) noexcept {
       new_feature_point_m_ = d.position_m;
       ++status_.new_feature_elements;
     }
+    if (predictive_) trackDetection(d, board);
+  }
+}
+
+void TrenchFinderBehavior::trackDetection(const Detection& d, const Blackboard& board) noexcept {
+  // Only where the behavior is after features (not the coarse survey, not outside the zone).
+  const S state = status_.state;
+  if (state != S::kSearch && state != S::kFollow && state != S::kWaypoint && state != S::kTransit) {
+    return;
+  }
+  if (tracker_.fillingHole()) {
+    // A hole crossing: the chain is mapped on both sides; its candidates served.
+    (void)tracker_.onDetection(d.position_m, board.pose, board.side, maps_);
+    Cell hc;
+    if (config_.planner.predictive.prune_candidates && geometry_.cellAt(d.position_m, &hc)) {
+      const int r = config_.planner.adjacency_radius_cells;
+      for (int dr = -r; dr <= r; ++dr) {
+        for (int dc = -r; dc <= r; ++dc) {
+          const Cell c{hc.col + dc, hc.row + dr};
+          if (candidates_.contains(c)) candidates_.remove(c);
+        }
+      }
+    }
+    return;
+  }
+  const bool on_line = tracker_.onDetection(d.position_m, board.pose, board.side, maps_);
+  if (!on_line || !config_.planner.predictive.prune_candidates || tracker_.pointCount() < 2) return;
+  // The line ran through the previous crossing and on to this one: the candidates around
+  // the previous one (not those around this one, the fallback if the line is lost) served.
+  Cell prev;
+  Cell newest;
+  if (!geometry_.cellAt(tracker_.previous(), &prev) || !geometry_.cellAt(d.position_m, &newest)) {
+    return;
+  }
+  const int r = config_.planner.adjacency_radius_cells;
+  for (int dr = -r; dr <= r; ++dr) {
+    for (int dc = -r; dc <= r; ++dc) {
+      const Cell c{prev.col + dc, prev.row + dr};
+      if (std::abs(c.col - newest.col) <= r && std::abs(c.row - newest.row) <= r) continue;
+      if (candidates_.contains(c)) candidates_.remove(c);
+    }
   }
 }
 
@@ -105,6 +161,8 @@ void TrenchFinderBehavior::decide(const Blackboard& board) noexcept {
   const Pose2& pose = board.pose;
   const bool inside = config_.mission.zone.contains(pose.position_m);
   const bool have_candidates = !candidates_.empty();
+  // Predictive tracking steers the waypoint state while its line holds, candidates or not.
+  const bool have_work = have_candidates || tracking();
   const double in_state_s = (board.now - state_entered_).seconds();
 
   // Rules 1 and 2.
@@ -128,7 +186,7 @@ void TrenchFinderBehavior::decide(const Blackboard& board) noexcept {
   // Rule 4.
   if (state == S::kBoundary) {
     if (inside) {
-      if (have_candidates) {
+      if (have_work) {
         enter(S::kWaypoint, board, "back inside the zone, candidates available");
       } else if (survey_under_way_) {
         enter(S::kSurvey, board, "back inside the zone, survey resumes");
@@ -148,8 +206,8 @@ void TrenchFinderBehavior::decide(const Blackboard& board) noexcept {
   switch (state) {
     case S::kFollow:  // Rule 6.
       if ((pose.position_m - follow_from_m_).norm() >= config_.mission.follow_pass_distance_m) {
-        enter(have_candidates ? S::kWaypoint : S::kSearch, board,
-              have_candidates ? "feature passed" : "feature passed, no candidates");
+        enter(have_work ? S::kWaypoint : S::kSearch, board,
+              have_work ? "feature passed" : "feature passed, no candidates");
       }
       break;
     case S::kTransit: {  // Rule 7.
@@ -168,10 +226,10 @@ void TrenchFinderBehavior::decide(const Blackboard& board) noexcept {
       }
       break;
     case S::kSearch:  // Rule 9.
-      if (have_candidates) enter(S::kWaypoint, board, "candidates available");
+      if (have_work) enter(S::kWaypoint, board, "candidates available");
       break;
     case S::kWaypoint:  // Rule 10.
-      if (!have_candidates) enter(S::kSearch, board, "no candidates: seek new features");
+      if (!have_work) enter(S::kSearch, board, "no candidates: seek new features");
       break;
     default:
       break;
@@ -339,9 +397,15 @@ std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexce
     case S::kSearch:
       return actSearch(board);
     case S::kFollow:
+      if (tracking()) return steerTo(pose, tracker_.aim());
       status_.has_target = false;
       return follower_.hold(follow_heading_rad_);
     case S::kWaypoint:
+      if (tracking()) {
+        has_ranked_ = false;  // the fallback ranks afresh when the line ends
+        status_.has_target_cell = false;
+        return steerTo(pose, tracker_.aim());
+      }
       return actWaypoint(board);
     case S::kBoundary:
       status_.has_target = true;

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "trench_finder/core/contour_tracker.h"
 #include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/frames.h"
 #include "trench_finder/core/moving_average.h"
@@ -171,6 +172,35 @@ void checkPlanner(const PlannerConfig& c, Checker* k) {
             "cost weights alpha and beta are both 0: every candidate would cost the same");
   }
   k->positive("planner.waypoint_timeout_s", "waypoint timeout", "s", c.waypoint_timeout_s);
+  k->enumerator("planner.tracking", "tracking mode", c.tracking, TrackingMode::kPredictive);
+  const PredictiveTrackingConfig& p = c.predictive;
+  k->intRange("planner.predictive.history", "tracker history", "detections", p.history, 2,
+              kMaxTrackHistory);
+  k->positive("planner.predictive.min_spacing_m", "tracker crossing spacing", "m",
+              p.min_spacing_m);
+  if (k->positive("planner.predictive.horizon_m", "tracker horizon", "m", p.horizon_m) &&
+      p.horizon_m < p.min_spacing_m) {
+    k->fail("planner.predictive.horizon_m",
+            "tracker horizon " + num(p.horizon_m) + " m is shorter than min_spacing_m " +
+                num(p.min_spacing_m) + " m");
+  }
+  if (p.horizon_m > kMaxTrackHorizonM) {
+    k->fail("planner.predictive.horizon_m", "tracker horizon " + num(p.horizon_m) +
+                                                " m is over the " + num(kMaxTrackHorizonM) +
+                                                " m the walk along the line is bounded to");
+  }
+  const bool lo_ok = k->positive("planner.predictive.overshoot_min_m", "tracker minimum overshoot",
+                                 "m", p.overshoot_min_m);
+  if (k->positive("planner.predictive.overshoot_max_m", "tracker maximum overshoot", "m",
+                  p.overshoot_max_m) &&
+      lo_ok && p.overshoot_max_m < p.overshoot_min_m) {
+    k->fail("planner.predictive.overshoot_max_m",
+            "overshoot_max_m " + num(p.overshoot_max_m) + " m is below overshoot_min_m " +
+                num(p.overshoot_min_m) + " m");
+  }
+  k->positive("planner.predictive.lost_distance_m", "tracker lost distance", "m",
+              p.lost_distance_m);
+  k->positive("planner.predictive.max_jump_m", "tracker jump distance", "m", p.max_jump_m);
 }
 
 void checkSearch(const SearchConfig& c, Checker* k) {

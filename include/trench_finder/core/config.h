@@ -41,6 +41,12 @@ enum class ZoneExhaustedAction { kHold, kEnd };
 /// paper): first re-acquire the feature past each open end of the feature
 /// map (feature_end.h), then the paper's rule.
 enum class SeekMode { kRegions, kEndsFirst };
+/// How the behavior follows a feature once found. kPaper: the paper's waypoint
+/// candidates re-ranked after every map change (Figs. 11, 12, eq. 1). kPredictive
+/// (beyond the paper): the contour's local line is estimated from the recent
+/// crossings and a weave aims each crossing at the next unmapped contour cell
+/// (contour_tracker.h), with the paper's candidates as the fallback.
+enum class TrackingMode { kPaper, kPredictive };
 
 /// Sensor processing (filtering and validity of altimeter samples).
 struct SensorConfig {
@@ -73,7 +79,23 @@ struct LookupTableConfig {
   std::vector<int> ranks;
 };
 
+/// planner.predictive: the predictive tracker (contour_tracker.h).
+struct PredictiveTrackingConfig {
+  int history = 6;               ///< detections in the line fit, 2..kMaxTrackHistory
+  double min_spacing_m = 6.0;    ///< [m] shortest along-contour step between aimed crossings
+  double horizon_m = 40.0;       ///< [m] how far ahead unmapped contour cells are sought
+  double overshoot_min_m = 3.0;  ///< [m] aim at least this far past the predicted line
+  double overshoot_max_m = 20.0;   ///< [m] ... and at most this far
+  double lost_distance_m = 30.0;   ///< [m] past the aim point without a crossing: lost
+  double max_jump_m = 25.0;  ///< [m] a detection farther from the predicted line restarts it
+  /// Tracked crossings clear the waypoint candidates around the previous one (they
+  /// would send the paper's fallback back over a stretch already mapped).
+  bool prune_candidates = true;
+};
+
 struct PlannerConfig {
+  TrackingMode tracking = TrackingMode::kPaper;
+  PredictiveTrackingConfig predictive;
   int adjacency_radius_cells = 2;  ///< Table I; Chebyshev radius around each feature cell
   RankingMethod method = RankingMethod::kLookup;
   LookupTableConfig lookup;

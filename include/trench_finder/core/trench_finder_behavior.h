@@ -88,6 +88,7 @@
 #include "trench_finder/core/behavior.h"
 #include "trench_finder/core/candidate_set.h"
 #include "trench_finder/core/config.h"
+#include "trench_finder/core/contour_tracker.h"
 #include "trench_finder/core/feature_end.h"
 #include "trench_finder/core/grid_map.h"
 #include "trench_finder/core/pattern_set.h"
@@ -125,6 +126,8 @@ struct TrenchFinderStatus {
   std::uint64_t feature_ends_tried = 0;  ///< seek ends_first: open feature ends gone to
   std::uint64_t feature_ends_searched = 0;  ///< ... whose re-acquisition spiral ran to its end
   bool zone_exhausted = false;
+  /// planner.tracking predictive: the tracker steers (follow and waypoint states).
+  bool tracking = false;
 };
 
 constexpr double kPatternStallS = 90.0;         ///< [s] no pattern progress for this long: skip
@@ -150,6 +153,8 @@ class TrenchFinderBehavior final : public Behavior {
   [[nodiscard]] const CandidateSet& candidates() const noexcept { return candidates_; }
   [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
   [[nodiscard]] const TrenchFinderConfig& config() const noexcept { return config_; }
+  /// The predictive tracker (planner.tracking predictive; idle otherwise).
+  [[nodiscard]] const ContourTracker& tracker() const noexcept { return tracker_; }
   /// True when the last tick changed state; then lastTransition() describes it.
   [[nodiscard]] bool transitioned() const noexcept { return transitioned_; }
   [[nodiscard]] const StateTransition& lastTransition() const noexcept { return last_transition_; }
@@ -170,6 +175,9 @@ class TrenchFinderBehavior final : public Behavior {
   Leg legTo(const Point2& goal, const Blackboard& board) noexcept;
   std::optional<Command> steerTo(const Pose2& pose, const Point2& goal) noexcept;
   std::optional<Command> actWaypoint(const Blackboard& board) noexcept;
+  /// Predictive tracking: a detection for the tracker; prunes the candidates behind it.
+  void trackDetection(const Detection& d, const Blackboard& board) noexcept;
+  [[nodiscard]] bool tracking() const noexcept { return predictive_ && tracker_.active(); }
   void startSearch(const Blackboard& board, TrenchFinderState from) noexcept;
   void seekNextRegion(const Blackboard& board) noexcept;
   /// seek ends_first: sets up the way to the nearest untried feature end; false if none.
@@ -191,6 +199,8 @@ class TrenchFinderBehavior final : public Behavior {
   FeatureEndFinder ends_;
   PatternSet patterns_;
   WaypointFollower follower_;
+  ContourTracker tracker_;
+  bool predictive_ = false;
 
   TrenchFinderStatus status_;
   StateTransition last_transition_;
