@@ -94,6 +94,11 @@ safety:
   turn_away_hold_s: 30.0         # [s] ... and after holding the new heading this long, >= 0
   region_margin_m: 200.0         # [m] operating box = zone inflated by this, >= 0
   mission_time_limit_s: 18000.0  # [s] mission timer (5 h battery, paper Sec. VI), > 0
+  depth_envelope: true           # over shoaling ground rise to keep min_altitude_m (+0.25 m)
+                                 # instead of turning away; false: one constant depth (paper)
+  min_vehicle_depth_m: 0.5       # [m] shallowest depth the envelope commands, >= 0,
+                                 # <= mission.vehicle_depth_m; the turn-away acts only where the
+                                 # bottom is shallower than this + min_altitude_m
   on_zone_exhausted: hold        # every unmapped region searched: hold at the zone centre until
                                  # the timer (hold) or end the mission there (end); paper: silent
 

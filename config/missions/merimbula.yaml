@@ -48,10 +48,15 @@ behavior:
     # altitude (bottom 2 m) the turn away carries it to within 0.1-0.2 m of
     # the bottom, and 2 of 15 further seeds grounded. 1.5 m (bottom 2.5 m)
     # keeps >= 0.6 m (seeds 1-20); the 7 m contour is far deeper.
+    # One constant depth (the paper's): with the depth envelope (safety.depth_envelope, the
+    # library default) the vehicle rises to 0.5 m over the flats and turns away only where the
+    # bottom is shallower than 2.0 m instead of 2.5 m; seeds 1-5 then gave 0.430 at 5 h and
+    # 0.842 at 10 h (seed 1: 0.794), against 0.433 / 0.859 without, both never grounded.
     safety:
       min_altitude_m: 1.5
       min_altitude_release_m: 2.0
       region_margin_m: 0.0
+      depth_envelope: false
 start: {north_m: 800, east_m: 650, compass_heading_deg: 90}
 duration_s: 36000          # 10 h
 seed: 1

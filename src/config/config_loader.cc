@@ -588,6 +588,8 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
                      {"turn_away_hold_s", number(&c->safety.turn_away_hold_s)},
                      {"region_margin_m", number(&c->safety.region_margin_m)},
                      {"mission_time_limit_s", number(&c->safety.mission_time_limit_s)},
+                     {"depth_envelope", boolean(&c->safety.depth_envelope)},
+                     {"min_vehicle_depth_m", number(&c->safety.min_vehicle_depth_m)},
                      {"on_zone_exhausted", enumeration(&c->safety.on_zone_exhausted,
                                                        {{"hold", ZoneExhaustedAction::kHold},
                                                         {"end", ZoneExhaustedAction::kEnd}})},

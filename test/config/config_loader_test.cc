@@ -170,6 +170,8 @@ TEST(ConfigLoader, GivenShippedConfigWhenLoadedThenEveryValueEqualsTheStructDefa
   EXPECT_EQ(c.safety.turn_away_hold_s, d.safety.turn_away_hold_s);
   EXPECT_EQ(c.safety.region_margin_m, d.safety.region_margin_m);
   EXPECT_EQ(c.safety.mission_time_limit_s, d.safety.mission_time_limit_s);
+  EXPECT_EQ(c.safety.depth_envelope, d.safety.depth_envelope);
+  EXPECT_EQ(c.safety.min_vehicle_depth_m, d.safety.min_vehicle_depth_m);
   EXPECT_EQ(c.adaptive.kind, d.adaptive.kind);
   EXPECT_EQ(c.adaptive.reactive.lost_distance_m, d.adaptive.reactive.lost_distance_m);
   EXPECT_EQ(c.adaptive.reactive.turn_timeout_s, d.adaptive.reactive.turn_timeout_s);
@@ -264,6 +266,8 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "safety.turn_away_hold_s",
       "safety.region_margin_m",
       "safety.mission_time_limit_s",
+      "safety.depth_envelope",
+      "safety.min_vehicle_depth_m",
       "safety.on_zone_exhausted",
       "adaptive.kind",
       "adaptive.reactive.lost_distance_m",
@@ -328,6 +332,37 @@ TEST(ConfigLoader, GivenOnZoneExhaustedWhenLoadedThenHoldByDefaultEndOrAnErrorNa
   const LoadResult b = loadConfigFile(bad.path());
   ASSERT_FALSE(b.ok());
   EXPECT_NE(b.errors.front().find("hold, end"), std::string::npos) << b.errors.front();
+}
+
+TEST(ConfigLoader, GivenDepthEnvelopeKeysWhenLoadedThenOnByDefaultOffOrErrorsNamingTheKey) {
+  const LoadResult d = loadConfigString("safety: {min_altitude_m: 1.0}\n", "e.yaml");
+  ASSERT_TRUE(d.ok()) << dump(d);
+  EXPECT_TRUE(d.config.safety.depth_envelope);
+  EXPECT_EQ(d.config.safety.min_vehicle_depth_m, 0.5);
+  const LoadResult off = loadConfigString(
+      "safety:\n  depth_envelope: false\n  min_vehicle_depth_m: 1.25\n", "e.yaml");
+  ASSERT_TRUE(off.ok()) << dump(off);
+  EXPECT_FALSE(off.config.safety.depth_envelope);
+  EXPECT_EQ(off.config.safety.min_vehicle_depth_m, 1.25);
+  const LoadResult word = loadConfigString("safety:\n  depth_envelope: yes\n", "e.yaml");
+  EXPECT_TRUE(hasError(word, {"e.yaml:2:3", "safety.depth_envelope", "true or false"}))
+      << dump(word);
+  const LoadResult quoted = loadConfigString("safety:\n  depth_envelope: \"false\"\n", "e.yaml");
+  EXPECT_TRUE(hasError(quoted, {"e.yaml:2:3", "safety.depth_envelope"})) << dump(quoted);
+  // Validation: deeper than the 2 m operating depth, at the key's line.
+  const LoadResult deep = loadConfigString("safety:\n  min_vehicle_depth_m: 2.5\n", "e.yaml");
+  EXPECT_TRUE(hasError(deep, {"e.yaml:2:3: safety.min_vehicle_depth_m: minimum vehicle depth 2.5 m",
+                              "mission.vehicle_depth_m"}))
+      << dump(deep);
+  const LoadResult negative =
+      loadConfigString("safety:\n  min_vehicle_depth_m: -0.5\n", "e.yaml");
+  EXPECT_TRUE(hasError(negative, {"e.yaml:2:3", "safety.min_vehicle_depth_m", "must be >= 0"}))
+      << dump(negative);
+  // The contour must be reachable at the minimum depth: 1.2 m is 0.7 m below 0.5 m.
+  const LoadResult contour =
+      loadConfigString("detection: {threshold: 1.2}\nmission: {vehicle_depth_m: 0.5}\n", "e.yaml");
+  EXPECT_TRUE(hasError(contour, {"detection.threshold", "safety.min_vehicle_depth_m"}))
+      << dump(contour);
 }
 
 TEST(ConfigLoader, GivenSeekWhenLoadedThenRegionsByDefaultEndsFirstOrAnErrorNamingTheValues) {
