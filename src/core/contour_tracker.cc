@@ -13,9 +13,9 @@ constexpr double kFlipMeanAlpha = 0.3;  // running mean of the flip distance
 constexpr double kOvershootGain = 1.5;
 constexpr double kOvershootMarginM = 3.0;
 constexpr double kOverrunRaise = 1.5;
-constexpr double kOverrunLead = 0.5;  // overrun course: across the line, this much forward
-constexpr double kHoleRunUpM = 6.0;   // hole crossing starts this much beyond the overshoot
-constexpr double kHoleArrivalM = 4.0;  // [m] at the hole's approach point
+constexpr double kOverrunLead = 0.5;       // overrun course: across the line, this much forward
+constexpr double kHoleRunUpM = 6.0;        // hole crossing starts this much beyond the overshoot
+constexpr double kHoleArrivalM = 4.0;      // [m] at the hole's approach point
 constexpr double kHoleBudgetFactor = 2.0;  // path allowed for a hole: 2 x distance + 80 m
 constexpr double kHoleBudgetM = 80.0;
 constexpr double kStaleFactor = 3.0;  // newest point farther than this x horizon: restart
@@ -158,7 +158,8 @@ bool ContourTracker::onDetection(const Point2& point_m, const Pose2& pose, int s
       if (on_line) recordHoles(point_m, maps);
       // How far past the line the detector fired: the vehicle is past the crossing.
       const double past_m = std::fabs((pose.position_m - point_m).dot(line_.normalAt(0.0)));
-      flip_mean_m_ = flip_mean_m_ < 0.0 ? past_m : flip_mean_m_ + kFlipMeanAlpha * (past_m - flip_mean_m_);
+      flip_mean_m_ =
+          flip_mean_m_ < 0.0 ? past_m : flip_mean_m_ + kFlipMeanAlpha * (past_m - flip_mean_m_);
     }
   } else if (count_ > 0 && (point_m - point(0)).norm() > config_.max_jump_m) {
     reset();  // the lone point was elsewhere: start over from this one
@@ -375,6 +376,7 @@ bool ContourTracker::startHole(const Pose2& pose, const FeatureMaps& maps) noexc
   hole_from_m_ = hole_now_.point_m + side * (o + kHoleRunUpM) * n;
   hole_to_m_ = hole_now_.point_m - side * o * n;
   hole_budget_m_ = kHoleBudgetFactor * best_d + kHoleBudgetM;
+  last_pose_m_ = pose.position_m;
   hole_ = true;
   hole_approach_ = true;
   active_ = true;

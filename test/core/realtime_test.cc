@@ -120,6 +120,20 @@ TEST(Realtime, GivenSeekEndsFirstThenFeatureEndsAreTriedWithoutAllocation) {
       << "the run must reach the ends-first phase for this test to mean anything";
 }
 
+TEST(Realtime, GivenPredictiveTrackingThenTrackingAndHoleFillingWithoutAllocation) {
+  TrenchFinderConfig c = baseConfig();
+  c.planner.tracking = TrackingMode::kPredictive;
+  const StraightTrench trench;
+  ClosedLoop<StraightTrench> loop(c, trench, Pose2{Point2(150.0, 500.0), 0.0}, 11);
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 30000; ++i) (void)loop.step();
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0);
+  const ContourTrackerCounters& k = loop.stack.trenchFinder().tracker().counters();
+  EXPECT_GT(k.tracked_crossings, 20u) << "the run must track for this test to mean anything";
+}
+
 TEST(Realtime, CounterWorks) {
   g_allocations = 0;
   g_counting = true;

@@ -56,8 +56,8 @@
 
 namespace trench_finder::core {
 
-constexpr int kMaxTrackHistory = 16;   ///< most detections a line fit can use
-constexpr int kMaxTrackHoles = 256;    ///< skipped contour cells remembered for hole filling
+constexpr int kMaxTrackHistory = 16;       ///< most detections a line fit can use
+constexpr int kMaxTrackHoles = 256;        ///< skipped contour cells remembered for hole filling
 constexpr double kMinTrackRadiusM = 15.0;  ///< tightest predicted curve [m]
 constexpr double kMinTrackSpanM = 4.0;     ///< a line needs detections this far apart [m]
 constexpr double kTrackStepM = 1.0;        ///< step of the walk along the predicted line [m]
@@ -87,8 +87,8 @@ enum class TrackEnd { kNone, kLost, kMappedAhead, kZoneEdge, kJump, kShallow };
 
 /// The fitted local contour line.
 struct TrackLine {
-  Point2 anchor_m{0.0, 0.0};  ///< fitted point at the newest detection
-  double heading_rad = 0.0;   ///< tangent direction there (the direction of travel along it)
+  Point2 anchor_m{0.0, 0.0};     ///< fitted point at the newest detection
+  double heading_rad = 0.0;      ///< tangent direction there (the direction of travel along it)
   double curvature_per_m = 0.0;  ///< signed, + = turning left
   /// The predicted contour point `s_m` along the line from the anchor.
   [[nodiscard]] Point2 at(double s_m) const noexcept;
@@ -97,15 +97,15 @@ struct TrackLine {
 };
 
 struct ContourTrackerCounters {
-  std::uint64_t lines_started = 0;    ///< lines restarted (first point, jumps)
-  std::uint64_t aims = 0;             ///< crossings aimed at
+  std::uint64_t lines_started = 0;      ///< lines restarted (first point, jumps)
+  std::uint64_t aims = 0;               ///< crossings aimed at
   std::uint64_t tracked_crossings = 0;  ///< detections on a predicted line
   std::uint64_t lost = 0;
   std::uint64_t mapped_ahead = 0;
   std::uint64_t zone_edge = 0;
   std::uint64_t jumps = 0;
-  std::uint64_t aims_overrun = 0;  ///< aim points reached without a crossing
-  std::uint64_t holes_found = 0;   ///< predicted contour cells a tracked crossing skipped
+  std::uint64_t aims_overrun = 0;   ///< aim points reached without a crossing
+  std::uint64_t holes_found = 0;    ///< predicted contour cells a tracked crossing skipped
   std::uint64_t holes_dropped = 0;  ///< ... not remembered: the hole list was full
   std::uint64_t holes_visited = 0;  ///< holes crossed again (hole filling)
   std::uint64_t holes_filled = 0;   ///< ... where that crossing mapped the cell
@@ -187,7 +187,7 @@ class ContourTracker {
   Point2 crossing_m_{0.0, 0.0};
   double crossing_s_m_ = 0.0;  ///< arc position of the crossing on the line
   Cell target_cell_{};
-  bool overrun_ = false;        ///< aim reached without a crossing: heading on
+  bool overrun_ = false;  ///< aim reached without a crossing: heading on
   Point2 overrun_dir_{1.0, 0.0};
   Point2 overrun_from_m_{0.0, 0.0};
   double overshoot_m_ = 0.0;
@@ -197,8 +197,8 @@ class ContourTracker {
   // Hole filling.
   std::array<TrackHole, kMaxTrackHoles> holes_{};
   int hole_count_ = 0;
-  bool hole_ = false;            ///< the active aim is a hole crossing
-  bool hole_approach_ = false;   ///< on the way to the approach point (else crossing)
+  bool hole_ = false;           ///< the active aim is a hole crossing
+  bool hole_approach_ = false;  ///< on the way to the approach point (else crossing)
   TrackHole hole_now_{};
   Point2 hole_from_m_{0.0, 0.0};  ///< approach point (start of the crossing)
   Point2 hole_to_m_{0.0, 0.0};    ///< end of the crossing, past the line
