@@ -289,7 +289,7 @@ struct LoopStats {
   int depth_reversals = 0;
   std::uint64_t limited_ticks = 0;
   int feature_cells = 0;
-  long allocations = 0;
+  long allocations = 0;  ///< operator new calls while ticking
 };
 
 LoopStats runBasin(bool envelope_on, double hours, std::uint64_t seed) {
@@ -298,12 +298,9 @@ LoopStats runBasin(bool envelope_on, double hours, std::uint64_t seed) {
   LoopStats s;
   ReversalCounter reversals;
   const int ticks = static_cast<int>(hours * 3600.0 / kTickS);
+  g_allocations = 0;
+  g_counting = true;  // every tick, as in realtime_test (the constructor was the setup)
   for (int i = 0; i < ticks; ++i) {
-    const bool count = i == ticks / 2;  // one hour in: every state's buffers are set up
-    if (count) {
-      g_allocations = 0;
-      g_counting = true;
-    }
     const std::uint64_t triggers_before = loop.stack.minAltitude().triggerCount();
     const ArbiterResult r = loop.step();
     if (loop.stack.minAltitude().triggerCount() > triggers_before &&
@@ -364,6 +361,9 @@ TEST(DepthEnvelopeClosedLoop, GivenAShallowBasinThenTheEnvelopeReplacesTurnsAway
     EXPECT_GT(on.limited_ticks, 0u) << "seed " << seed;
     EXPECT_GT(on.feature_cells, 50) << "seed " << seed << ": the contour is still mapped";
     EXPECT_EQ(on.allocations, 0) << "seed " << seed;
+    // The commanded depth turns with the swell (measured ~10 per hour), not with the noise
+    // (the naive tracker above reverses thousands of times an hour).
+    EXPECT_LT(on.depth_reversals, 60.0 * kHours) << "seed " << seed;
   }
 }
 
