@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace trench_finder::mission {
@@ -62,7 +63,12 @@ void MetricsAccumulator::onDetection(double t_s, const core::Point2& true_point_
   const auto i = static_cast<std::size_t>(geometry_.index(c));
   if (features_[i] != 0) return;
   features_[i] = 1;
-  if (contour_[i] != 0) ++contour_mapped_;
+  if (contour_[i] == 0) return;
+  ++contour_mapped_;
+  if (tracked_s_ < 0.0 && coverage() >= kTrackedCoverage) {
+    tracked_s_ = t_s;
+    tracked_cells_ = contour_mapped_;
+  }
 }
 
 void MetricsAccumulator::onTrueDepth(const core::Point2& truth_m, double bottom_depth_m,
@@ -109,6 +115,14 @@ Metrics MetricsAccumulator::finish(int behavior_feature_cells, int visited_cells
   m.revisit_ratio =
       distinct_ > 0 ? static_cast<double>(entries_) / static_cast<double>(distinct_) : 0.0;
   m.time_to_first_detection_s = first_detection_s_;
+  m.time_to_90pct_s = tracked_s_;
+  if (first_detection_s_ >= 0.0) {
+    const double end_s = tracked_s_ >= 0.0 ? tracked_s_ : sim_time_s_;
+    const int cells = tracked_s_ >= 0.0 ? tracked_cells_ : contour_mapped_;
+    const double hours = (end_s - first_detection_s_) / 3600.0;
+    m.tracking_rate_cells_per_h =
+        hours > 0.0 ? cells / hours : std::numeric_limits<double>::quiet_NaN();
+  }
   m.nav_error_final_m = nav_error_final_m_;
   m.nav_error_max_m = nav_error_max_m_;
   m.grounded = grounded_;

@@ -469,6 +469,12 @@ std::vector<MetricEntry> metricEntries(const Metrics& m) {
        "cells in the behavior's own visitation map (its frame)", ""},
       {F::ofNumber("contour_length_m", m.contour_length_m),
        "length of the true target contour inside the zone", "m"},
+      {F::ofNumber("time_to_90pct_s", m.time_to_90pct_s),
+       "sim time at which contour_coverage first reached 0.9 (-1 = never)", "s"},
+      {F::ofNumber("tracking_rate_cells_per_h", m.tracking_rate_cells_per_h),
+       "true contour cells mapped per hour from the first detection to 0.9 coverage (or the "
+       "end; -1 = never detected)",
+       "cells/h"},
   };
 }
 

@@ -601,6 +601,8 @@ bool runFromJson(const JsonValue& value, RunRecord* out, std::string* error) {
   f.count("feature_cells", false, &m.feature_cells);
   f.count("visited_cells", false, &m.visited_cells);
   f.number("contour_length_m", false, &m.contour_length_m);
+  f.number("time_to_90pct_s", false, &m.time_to_90pct_s);
+  f.number("tracking_rate_cells_per_h", false, &m.tracking_rate_cells_per_h);
   f.text("adaptive_behavior", false, &r.adaptive_behavior);
   f.integer("features_lost", false, &r.features_lost);
   f.integer("turns", false, &r.turns);

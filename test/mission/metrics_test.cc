@@ -34,6 +34,44 @@ TEST(Metrics, GivenDetectionsThenCoverageCountsDistinctTrueContourCells) {
   EXPECT_DOUBLE_EQ(out.time_to_first_detection_s, 10.0);
 }
 
+TEST(Metrics, GivenSteadyTrackingThenRateCountsCellsUntilNinetyPercent) {
+  Fixture f;
+  MetricsAccumulator m(f.geometry, f.contour());
+  m.onTick(50.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
+  m.onDetection(80.0, core::Point2(95.0, 95.0));  // off the contour: the first detection
+  // One new contour cell every 360 s from t = 80 s: 10 cells per hour.
+  for (int row = 0; row < 10; ++row) {
+    const double t = 80.0 + 360.0 * row;
+    m.onDetection(t, core::Point2(55.0, 10.0 * row + 5.0));
+    m.onDetection(t + 1.0, core::Point2(56.0, 10.0 * row + 4.0));  // the same cell: no count
+  }
+  m.onTick(7200.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
+  const Metrics out = m.finish(0, 0);
+  // 9 of 10 cells (0.9) at 80 + 8 * 360 = 2960 s; the tenth, later, does not count.
+  EXPECT_DOUBLE_EQ(out.time_to_90pct_s, 2960.0);
+  EXPECT_NEAR(out.tracking_rate_cells_per_h, 9.0 / ((2960.0 - 80.0) / 3600.0), 1e-9);
+  EXPECT_GT(out.tracking_rate_cells_per_h, 10.0);  // 11.25: faster than the steady 10/h
+  EXPECT_LT(out.tracking_rate_cells_per_h, 12.0);
+  EXPECT_DOUBLE_EQ(out.contour_coverage, 1.0);
+}
+
+TEST(Metrics, GivenCoverageNeverAtNinetyPercentThenRateRunsToTheMissionEnd) {
+  Fixture f;
+  MetricsAccumulator m(f.geometry, f.contour());
+  for (int row = 0; row < 5; ++row)
+    m.onDetection(100.0 + 10.0 * row, core::Point2(55.0, 10.0 * row + 5.0));
+  m.onTick(7300.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
+  const Metrics out = m.finish(0, 0);
+  EXPECT_DOUBLE_EQ(out.time_to_90pct_s, -1.0);
+  EXPECT_NEAR(out.tracking_rate_cells_per_h, 5.0 / 2.0, 1e-9);  // 5 cells over 2 h
+
+  MetricsAccumulator never(f.geometry, f.contour());
+  never.onTick(3600.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
+  const Metrics none = never.finish(0, 0);
+  EXPECT_DOUBLE_EQ(none.time_to_90pct_s, -1.0);
+  EXPECT_DOUBLE_EQ(none.tracking_rate_cells_per_h, -1.0);
+}
+
 TEST(Metrics, GivenTrackThenPathTimeOnTargetRevisitsAndNavErrors) {
   Fixture f;
   MetricsAccumulator m(f.geometry, f.contour());

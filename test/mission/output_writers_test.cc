@@ -577,12 +577,26 @@ TEST(WriteMetricsJson, GivenMetricsWhenWrittenThenEveryKeyOnceWithDeterministicV
       << error;
   const std::string text = readFile(path);
   EXPECT_TRUE(validJson(text)) << text;
-  const char* keys[] = {"contour_coverage",  "feature_precision",    "time_on_target",
-                        "path_length_m",     "revisit_ratio",        "time_to_first_detection_s",
-                        "nav_error_final_m", "nav_error_max_m",      "grounded",
-                        "sim_time_s",        "wall_time_s",          "real_time_factor",
-                        "contour_cells",     "contour_cells_mapped", "feature_cells",
-                        "visited_cells",     "contour_length_m",     "coverage_over_time"};
+  const char* keys[] = {"contour_coverage",
+                        "feature_precision",
+                        "time_on_target",
+                        "path_length_m",
+                        "revisit_ratio",
+                        "time_to_first_detection_s",
+                        "nav_error_final_m",
+                        "nav_error_max_m",
+                        "grounded",
+                        "sim_time_s",
+                        "wall_time_s",
+                        "real_time_factor",
+                        "contour_cells",
+                        "contour_cells_mapped",
+                        "feature_cells",
+                        "visited_cells",
+                        "contour_length_m",
+                        "time_to_90pct_s",
+                        "tracking_rate_cells_per_h",
+                        "coverage_over_time"};
   std::size_t last = 0;
   for (const char* k : keys) {
     const std::string quoted = std::string("\"") + k + "\": ";
@@ -650,9 +664,9 @@ TEST(WriteMetricsJson, GivenMissingFolderWhenWrittenThenErrorNamesPath) {
   EXPECT_NE(error.find(path), std::string::npos) << error;
 }
 
-TEST(MetricEntries, GivenMetricsWhenListedThenNineteenKeysWithMeanings) {
+TEST(MetricEntries, GivenMetricsWhenListedThenTwentyOneKeysWithMeanings) {
   const auto entries = metricEntries(sampleMetrics());
-  ASSERT_EQ(entries.size(), 19u);
+  ASSERT_EQ(entries.size(), 21u);
   for (const auto& e : entries) {
     EXPECT_FALSE(e.meaning.empty()) << e.field.key;
   }
@@ -662,6 +676,10 @@ TEST(MetricEntries, GivenMetricsWhenListedThenNineteenKeysWithMeanings) {
   EXPECT_EQ(entries[3].unit, "m");
   EXPECT_EQ(entries[14].field.key, "contour_cells_crossed");
   EXPECT_EQ(entries[15].field.key, "contour_crossed");
+  EXPECT_EQ(entries[19].field.key, "time_to_90pct_s");
+  EXPECT_EQ(entries[19].unit, "s");
+  EXPECT_EQ(entries[20].field.key, "tracking_rate_cells_per_h");
+  EXPECT_EQ(entries[20].unit, "cells/h");
 }
 
 // ---------------------------------------------------------------------------

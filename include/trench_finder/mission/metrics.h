@@ -36,6 +36,11 @@ struct Metrics {
   int feature_cells = 0;
   int visited_cells = 0;
   double contour_length_m = 0.0;  ///< true target contour inside the zone
+  /// First time [s] contour_coverage reached kTrackedCoverage (0.9); -1: never.
+  double time_to_90pct_s = -1.0;
+  /// True contour cells mapped per hour from the first detection to time_to_90pct_s (the
+  /// mission end when never reached); -1: never detected; NaN: the two times coincide.
+  double tracking_rate_cells_per_h = -1.0;
   std::vector<CoverageAt> coverage_over_time;
 };
 
@@ -46,6 +51,9 @@ struct Metrics {
 #include "trench_finder/core/grid_geometry.h"
 
 namespace trench_finder::mission {
+
+/// The coverage at which tracking counts as done (time_to_90pct_s, tracking_rate_cells_per_h).
+constexpr double kTrackedCoverage = 0.9;
 
 /// Accumulates the metrics over a mission, tick by tick, against the true
 /// contour cells of the behavior's map grid. See docs/METRICS.md.
@@ -97,6 +105,8 @@ class MetricsAccumulator {
   std::int64_t entries_ = 0;
   std::int64_t distinct_ = 0;
   double first_detection_s_ = -1.0;
+  double tracked_s_ = -1.0;  // when coverage first reached kTrackedCoverage
+  int tracked_cells_ = 0;    // contour_mapped_ then
   double nav_error_final_m_ = 0.0;
   double nav_error_max_m_ = 0.0;
   bool grounded_ = false;

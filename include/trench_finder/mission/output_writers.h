@@ -152,8 +152,9 @@ struct MetricEntry {
 /// Every Metrics field (not coverage_over_time) in the fixed order of metrics.json:
 /// contour_coverage, feature_precision, time_on_target, path_length_m, revisit_ratio,
 /// time_to_first_detection_s, nav_error_final_m, nav_error_max_m, grounded, sim_time_s,
-/// wall_time_s, real_time_factor, contour_cells, contour_cells_mapped, feature_cells,
-/// visited_cells, contour_length_m.
+/// wall_time_s, real_time_factor, contour_cells, contour_cells_mapped, contour_cells_crossed,
+/// contour_crossed, feature_cells, visited_cells, contour_length_m, time_to_90pct_s,
+/// tracking_rate_cells_per_h.
 [[nodiscard]] std::vector<MetricEntry> metricEntries(const Metrics& metrics);
 
 /// metrics.json: one JSON object with metricEntries() in order, then
