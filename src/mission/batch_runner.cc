@@ -20,6 +20,7 @@
 #include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_runner.h"
 #include "trench_finder/mission/output_writers.h"
+#include "trench_finder/mission/target_contour.h"
 #include "trench_finder/sim/sim_random.h"
 
 namespace trench_finder::mission {
@@ -108,7 +109,7 @@ struct WorldState {
 
 void prepareWorld(const SweepConfig& sweep, int index, WorldState* w) {
   const SweepWorld& sw = sweep.worlds[static_cast<std::size_t>(index)];
-  const MissionLoadResult base = loadMission(sw.resolved_path);
+  const MissionLoadResult base = loadMission(sw.resolved_path, sw.overrides);
   if (!base.ok()) {
     w->error = "mission file " + sw.mission_file + ": " + base.errors.front();
     return;
@@ -122,8 +123,13 @@ void prepareWorld(const SweepConfig& sweep, int index, WorldState* w) {
     w->starts.push_back(startOf(base.config.start));
     return;
   }
+  std::vector<sim::Polyline> target;
+  if (sweep.starts.constrainsContourDistance()) {
+    target = selectTarget(sim::contourLines(w->world, base.config.output.target_level_m),
+                          base.config.output.target_near_m);
+  }
   if (!drawRandomStarts(base.config.behavior.mission.zone, w->world, sweep.starts, index,
-                        &w->starts, &error)) {
+                        &w->starts, &error, target)) {
     w->error = "world " + sw.name + ": " + error;
     w->starts.clear();
   }
@@ -206,10 +212,15 @@ std::string axisValueName(const SweepConfig& sweep, const SweepRun& run, std::si
 
 bool drawRandomStarts(const core::Box2& zone, const sim::Bathymetry& world,
                       const SweepStarts& starts, int world_index, std::vector<StartPose>* out,
-                      std::string* error) {
+                      std::string* error, const std::vector<sim::Polyline>& target_contour) {
   out->clear();
   if (!(zone.width_m() > 0.0) || !(zone.height_m() > 0.0)) {
     *error = "the search zone is empty";
+    return false;
+  }
+  const bool by_distance = starts.constrainsContourDistance();
+  if (by_distance && target_contour.empty()) {
+    *error = "no target contour to place random starts at a distance from";
     return false;
   }
   sim::Random rng(starts.seed, static_cast<std::uint64_t>(world_index));
@@ -220,18 +231,30 @@ bool drawRandomStarts(const core::Box2& zone, const sim::Bathymetry& world,
       s.east_m = rng.uniform(zone.west_m, zone.east_m);
       s.north_m = rng.uniform(zone.south_m, zone.north_m);
       s.compass_heading_deg = rng.uniform(0.0, 360.0);
-      const double depth = world.depth(core::fromNorthEast(s.north_m, s.east_m));
-      if (std::isfinite(depth) && depth >= starts.min_depth_m) {
-        out->push_back(s);
-        found = true;
+      const core::Point2 p = core::fromNorthEast(s.north_m, s.east_m);
+      const double depth = world.depth(p);
+      if (!std::isfinite(depth) || depth < starts.min_depth_m) continue;
+      if (by_distance) {
+        const double d = distanceToLines(p, target_contour);
+        if (!(d >= starts.min_contour_distance_m && d <= starts.max_contour_distance_m)) continue;
       }
+      out->push_back(s);
+      found = true;
     }
     if (!found) {
-      char buf[200];
-      std::snprintf(buf, sizeof(buf),
-                    "no random start %d in water at least %g m deep inside the zone after %d "
-                    "tries",
-                    i, starts.min_depth_m, kMaxStartTries);
+      char buf[300];
+      if (by_distance) {
+        std::snprintf(buf, sizeof(buf),
+                      "no random start %d in water at least %g m deep inside the zone and %g-%g m "
+                      "from the target contour after %d tries",
+                      i, starts.min_depth_m, starts.min_contour_distance_m,
+                      starts.max_contour_distance_m, kMaxStartTries);
+      } else {
+        std::snprintf(buf, sizeof(buf),
+                      "no random start %d in water at least %g m deep inside the zone after %d "
+                      "tries",
+                      i, starts.min_depth_m, kMaxStartTries);
+      }
       *error = buf;
       return false;
     }

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -212,6 +213,48 @@ void readPoseNE(Section s, core::Pose2* pose) {
   pose->heading_rad = core::yawFromCompass(compass_deg * kDegToRad);
 }
 
+// The world keys of a procedural world (sim::ProceduralWorldParams; docs/MISSIONS.md).
+constexpr const char* kProceduralKeys[] = {"seed",
+                                           "level_m",
+                                           "floor_depth_min_m",
+                                           "floor_depth_max_m",
+                                           "floor_clearance_m",
+                                           "trench_count_min",
+                                           "trench_count_max",
+                                           "trench_width_min_m",
+                                           "trench_width_max_m",
+                                           "trench_length_min_m",
+                                           "trench_length_max_m",
+                                           "coasts",
+                                           "islands"};
+
+void count(Section* s, const char* key, int* out, int max) {
+  double v = *out;
+  s->number(key, &v, 0.0, max);
+  if (s->node(key) && v != std::floor(v)) {
+    s->error(s->node(key), key, "must be a whole number");
+    return;
+  }
+  *out = static_cast<int>(v);
+}
+
+void readProceduralKeys(Section* w, WorldConfig* world) {
+  sim::ProceduralWorldParams& p = world->procedural;
+  w->integer("seed", &world->seed);
+  w->number("level_m", &p.level_m, 0.1, 1e4);
+  w->number("floor_depth_min_m", &p.floor_depth_min_m, 0.0, 1e4);
+  w->number("floor_depth_max_m", &p.floor_depth_max_m, 0.0, 1e4);
+  w->number("floor_clearance_m", &p.floor_clearance_m, 0.0, 1e4);
+  count(w, "trench_count_min", &p.trench_count_min, 8);
+  count(w, "trench_count_max", &p.trench_count_max, 8);
+  w->number("trench_width_min_m", &p.trench_width_min_m, 1.0, 1e4);
+  w->number("trench_width_max_m", &p.trench_width_max_m, 1.0, 1e4);
+  w->number("trench_length_min_m", &p.trench_length_min_m, 1.0, 1e5);
+  w->number("trench_length_max_m", &p.trench_length_max_m, 1.0, 1e5);
+  w->boolean("coasts", &p.coasts);
+  w->boolean("islands", &p.islands);
+}
+
 }  // namespace
 
 MissionLoadResult loadMission(const std::string& path,
@@ -252,8 +295,19 @@ MissionLoadResult loadMission(const std::string& path,
     w.string("path", &file);
     w.string("origin", &origin);
     w.boolean("elevation", &m.world.asc_elevation);
+    readProceduralKeys(&w, &m.world);
     w.checkUnknown();
-    if (type == "charles_basin") {
+    if (type != "procedural") {
+      for (const char* key : kProceduralKeys) {
+        if (w.node(key)) w.error(w.node(key), key, "only with type: procedural");
+      }
+    }
+    if (type == "procedural") {
+      m.world.type = WorldConfig::Type::kProcedural;
+      for (const char* key : {"path", "elevation"}) {
+        if (w.node(key)) w.error(w.node(key), key, "not used by a procedural world");
+      }
+    } else if (type == "charles_basin") {
       m.world.type = WorldConfig::Type::kCharlesBasin;
     } else if (type == "grid" || type == "asc") {
       m.world.type = type == "grid" ? WorldConfig::Type::kGrid : WorldConfig::Type::kAsc;
@@ -264,7 +318,8 @@ MissionLoadResult loadMission(const std::string& path,
         if (!fs::exists(m.world.path)) w.error(w.node("path"), "path", "no such file: " + file);
       }
     } else {
-      w.error(w.node("type"), "type", "'" + type + "' is not one of charles_basin, grid, asc");
+      w.error(w.node("type"), "type",
+              "'" + type + "' is not one of charles_basin, grid, asc, procedural");
     }
     if (origin == "lower_left" || origin == "native") {
       m.world.lower_left_origin = origin == "lower_left";
@@ -420,6 +475,21 @@ MissionLoadResult loadMission(const std::string& path,
   // The behavior's detection threshold is the target by default.
   if (!top.node("output") || !top.child("output").node("target_level_m")) {
     m.output.target_level_m = m.behavior.detection.threshold;
+  }
+  // A procedural world is built around the target level unless it names its own.
+  if (m.world.type == WorldConfig::Type::kProcedural) {
+    Section w = top.child("world");
+    if (!w.node("level_m")) m.world.procedural.level_m = m.output.target_level_m;
+    const std::string problem = sim::checkProceduralWorldParams(m.world.procedural);
+    if (!problem.empty()) {
+      const std::string key = problem.substr(0, problem.find(':'));
+      const YAML::Node at = w.node(key);
+      w.error(at ? at : w.self(), key,
+              problem.substr(std::min(problem.size(), key.size() + 2)) +
+                  (at ? ""
+                      : " (level_m is output.target_level_m's " +
+                            std::to_string(m.world.procedural.level_m) + " m)"));
+    }
   }
 
   top.checkUnknown();

@@ -6,6 +6,7 @@
 #include "trench_finder/mission/mission_plant.h"
 #include "trench_finder/mission/mission_recorder.h"
 #include "trench_finder/sim/charles_basin.h"
+#include "trench_finder/sim/procedural_world.h"
 
 namespace trench_finder::mission {
 
@@ -21,6 +22,15 @@ bool loadWorld(const WorldConfig& world, sim::Bathymetry* out, std::string* erro
       return sim::Bathymetry::loadSidecar(world.path, options, out, error);
     case WorldConfig::Type::kAsc:
       return sim::Bathymetry::loadAsc(world.path, options, world.asc_elevation, out, error);
+    case WorldConfig::Type::kProcedural: {
+      const std::string problem = sim::checkProceduralWorldParams(world.procedural);
+      if (!problem.empty()) {
+        *error = "procedural world: " + problem;
+        return false;
+      }
+      *out = sim::makeProceduralWorld(world.procedural, world.seed).bathymetry;
+      return true;
+    }
   }
   *error = "unknown world type";
   return false;

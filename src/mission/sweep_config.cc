@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -143,10 +144,87 @@ std::string resolvePath(const std::string& written, const std::string& sweep_pat
   return written;
 }
 
-// Keys the sweep sets itself; an axis may not override them.
+// Keys the sweep sets itself; an axis may not override them. The world is loaded once per
+// world from its mission file (with the world's own overrides), so an axis cannot change it.
 bool reservedKey(const std::string& key) {
   return key == "duration_s" || key == "seed" || key == "start" || key.rfind("start.", 0) == 0 ||
-         key == "output" || key == "output.coverage_times_h";
+         key == "output" || key == "output.coverage_times_h" || key == "world" ||
+         key.rfind("world.", 0) == 0;
+}
+
+constexpr std::uint64_t kMaxWorldSeeds = 100000;
+
+// One `missions` entry: "name: file" or "name: {mission: file, world_seeds: {first, count}}".
+void readWorld(const std::string& name, const YAML::Node& key_node, const YAML::Node& v,
+               const std::string& path, SweepConfig* s, std::vector<std::string>* errors) {
+  const std::string where = "missions." + name;
+  if (!validName(name)) {
+    errors->push_back(at(path, key_node, where, "world names use letters, digits, _ - . only"));
+    return;
+  }
+  SweepWorld w;
+  w.name = name;
+  std::uint64_t first = 0;
+  std::uint64_t count = 0;
+  const bool generated = v.IsMap();
+  // (A YAML::Node is a reference: assigning one to another would overwrite `v`.)
+  const YAML::Node file_node = generated ? v["mission"] : v;
+  if (generated) {
+    checkKeys(v, {"mission", "world_seeds"}, path, where, errors);
+    if (!file_node) {
+      errors->push_back(at(path, v, where + ".mission", "is required (the base mission file)"));
+      return;
+    }
+    const YAML::Node seeds = v["world_seeds"];
+    if (!seeds) {
+      errors->push_back(
+          at(path, v, where + ".world_seeds", "is required in a map entry ({first: N, count: M})"));
+      return;
+    }
+    if (!seeds.IsMap()) {
+      errors->push_back(at(path, seeds, where + ".world_seeds", "must be {first: N, count: M}"));
+      return;
+    }
+    checkKeys(seeds, {"first", "count"}, path, where + ".world_seeds", errors);
+    if (!seeds["first"] || !seeds["count"]) {
+      errors->push_back(at(path, seeds, where + ".world_seeds", "needs both first and count"));
+      return;
+    }
+    if (!readUnsigned(seeds["first"], path, where + ".world_seeds.first", &first, errors) ||
+        !readUnsigned(seeds["count"], path, where + ".world_seeds.count", &count, errors)) {
+      return;
+    }
+    if (count < 1 || count > kMaxWorldSeeds) {
+      errors->push_back(at(path, seeds["count"], where + ".world_seeds.count",
+                           "must be in [1, " + std::to_string(kMaxWorldSeeds) + "]"));
+      return;
+    }
+    if (first > std::numeric_limits<std::uint64_t>::max() - (count - 1)) {
+      errors->push_back(at(path, seeds["first"], where + ".world_seeds.first",
+                           "first + count - 1 overflows a 64-bit seed"));
+      return;
+    }
+  }
+  if (!readString(file_node, path, generated ? where + ".mission" : where, &w.mission_file,
+                  errors)) {
+    return;
+  }
+  w.resolved_path = resolvePath(w.mission_file, path);
+  if (!fs::exists(w.resolved_path)) {
+    errors->push_back(at(path, file_node, generated ? where + ".mission" : where,
+                         "no such mission file: " + w.mission_file));
+    return;
+  }
+  if (!generated) {
+    s->worlds.push_back(std::move(w));
+    return;
+  }
+  for (std::uint64_t k = 0; k < count; ++k) {
+    SweepWorld g = w;
+    g.name = name + ".w" + std::to_string(first + k);
+    g.overrides.emplace_back("world.seed", std::to_string(first + k));
+    s->worlds.push_back(std::move(g));
+  }
 }
 
 // Where an axis value and its keys were written, for the override checks.
@@ -205,7 +283,8 @@ void readAxes(const YAML::Node& axes, const std::string& file, SweepConfig* swee
           if (reservedKey(key)) {
             errors->push_back(
                 at(file, key_node, kwhere,
-                   "is set by the sweep (duration_s, seeds, starts, coverage_step_h)"));
+                   "is set by the sweep (duration_s, seeds, starts, coverage_step_h; the "
+                   "world comes from its mission file and world_seeds)"));
             continue;
           }
           if (!v || v.IsNull()) {
@@ -238,9 +317,10 @@ void checkOverrides(const SweepConfig& sweep, const std::vector<std::vector<Valu
   const std::string& file = sweep.source_path;
   // The sweep's own keys alone, once per world (a bad mission file shows here).
   bool any = false;
-  for (const SweepWorld& w : sweep.worlds) {
+  for (std::size_t i = 0; i < sweep.worlds.size(); ++i) {
+    const SweepWorld& w = sweep.worlds[i];
     SweepRun probe;
-    probe.world_index = 0;
+    probe.world_index = static_cast<int>(i);
     probe.seed = sweep.seeds.empty() ? 1 : sweep.seeds.front();
     const MissionLoadResult r = loadMission(w.resolved_path, missionOverrides(sweep, probe));
     for (const std::string& e : r.errors) {
@@ -249,7 +329,7 @@ void checkOverrides(const SweepConfig& sweep, const std::vector<std::vector<Valu
     }
   }
   if (any) return;
-  // One key at a time: the error names the axis value and the key.
+  // One key at a time: the error names the axis value and the key (once per mission file).
   for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
     const SweepAxis& axis = sweep.axes[a];
     for (std::size_t v = 0; v < axis.values.size(); ++v) {
@@ -257,7 +337,9 @@ void checkOverrides(const SweepConfig& sweep, const std::vector<std::vector<Valu
       for (std::size_t k = 0; k < value.overrides.size(); ++k) {
         const auto& [key, text] = value.overrides[k];
         const std::string where = "axes." + axis.name + "." + value.name + "." + key;
+        std::set<std::string> files;
         for (const SweepWorld& w : sweep.worlds) {
+          if (!files.insert(w.resolved_path).second) continue;
           const MissionLoadResult r = loadMission(w.resolved_path, {{key, text}});
           for (const std::string& e : r.errors) {
             errors->push_back(at(file, marks[a][v].keys[k], where,
@@ -304,7 +386,11 @@ std::vector<double> coverageTimes_h(double duration_s, double step_h) {
 }
 
 Overrides missionOverrides(const SweepConfig& sweep, const SweepRun& run) {
-  Overrides out = run.overrides;
+  Overrides out;
+  if (run.world_index >= 0 && static_cast<std::size_t>(run.world_index) < sweep.worlds.size()) {
+    out = sweep.worlds[static_cast<std::size_t>(run.world_index)].overrides;
+  }
+  out.insert(out.end(), run.overrides.begin(), run.overrides.end());
   out.emplace_back("duration_s", yamlNumber(sweep.duration_s));
   std::string times = "[";
   for (const double t : coverageTimes_h(sweep.duration_s, sweep.coverage_step_h)) {
@@ -422,21 +508,16 @@ SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
         at(path, missions, "missions", "must be a non-empty map world -> mission file"));
   } else {
     for (const auto& [name, key_node] : keysOf(missions, path, "missions", &errors)) {
-      SweepWorld w;
-      w.name = name;
-      if (!validName(name)) {
-        errors.push_back(
-            at(path, key_node, "missions." + name, "world names use letters, digits, _ - . only"));
-        continue;
+      readWorld(name, key_node, missions[name], path, &s, &errors);
+    }
+    std::set<std::string> names;
+    for (const SweepWorld& w : s.worlds) {
+      if (!names.insert(w.name).second) {
+        errors.push_back(at(path, missions, "missions",
+                            "two worlds are named '" + w.name +
+                                "' (a generated world's name is "
+                                "<key>.w<seed>)"));
       }
-      if (!readString(missions[name], path, "missions." + name, &w.mission_file, &errors)) continue;
-      w.resolved_path = resolvePath(w.mission_file, path);
-      if (!fs::exists(w.resolved_path)) {
-        errors.push_back(at(path, missions[name], "missions." + name,
-                            "no such mission file: " + w.mission_file));
-        continue;
-      }
-      s.worlds.push_back(std::move(w));
     }
   }
 
@@ -461,13 +542,16 @@ SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
     if (!starts.IsMap()) {
       errors.push_back(at(path, starts, "starts", "must be a map"));
     } else {
-      checkKeys(starts, {"mode", "count", "seed", "min_depth_m", "search_origin"}, path, "starts",
-                &errors);
+      checkKeys(starts,
+                {"mode", "count", "seed", "min_depth_m", "search_origin", "min_contour_distance_m",
+                 "max_contour_distance_m"},
+                path, "starts", &errors);
       std::string mode = "mission";
       if (starts["mode"]) (void)readString(starts["mode"], path, "starts.mode", &mode, &errors);
       if (mode == "mission") {
         s.starts.mode = SweepStarts::Mode::kMission;
-        for (const char* k : {"count", "seed", "min_depth_m", "search_origin"}) {
+        for (const char* k : {"count", "seed", "min_depth_m", "search_origin",
+                              "min_contour_distance_m", "max_contour_distance_m"}) {
           if (starts[k]) {
             errors.push_back(at(path, starts[k], std::string("starts.") + k,
                                 "only with mode: random (mode mission has one start per world)"));
@@ -494,6 +578,19 @@ SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
         if (starts["min_depth_m"]) {
           (void)readNumber(starts["min_depth_m"], path, "starts.min_depth_m", -1e4, 1e4,
                            &s.starts.min_depth_m, &errors);
+        }
+        if (starts["min_contour_distance_m"]) {
+          (void)readNumber(starts["min_contour_distance_m"], path, "starts.min_contour_distance_m",
+                           0.0, 1e7, &s.starts.min_contour_distance_m, &errors);
+        }
+        if (starts["max_contour_distance_m"]) {
+          if (readNumber(starts["max_contour_distance_m"], path, "starts.max_contour_distance_m",
+                         0.0, 1e7, &s.starts.max_contour_distance_m, &errors) &&
+              s.starts.max_contour_distance_m < s.starts.min_contour_distance_m) {
+            errors.push_back(at(path, starts["max_contour_distance_m"],
+                                "starts.max_contour_distance_m",
+                                "is below starts.min_contour_distance_m"));
+          }
         }
         if (starts["search_origin"]) {
           std::string origin;

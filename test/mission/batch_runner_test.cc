@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "trench_finder/mission/output_writers.h"
 #include "trench_finder/mission/sweep_config.h"
 #include "trench_finder/sim/charles_basin.h"
+#include "trench_finder/sim/contour.h"
 
 namespace trench_finder::mission {
 namespace {
@@ -352,6 +354,8 @@ TEST(BatchRunner, GivenARunWhenWrittenThenTheContractKeysInOrder) {
                           "\"feature_cells\": ",
                           "\"visited_cells\": ",
                           "\"contour_length_m\": ",
+                          "\"time_to_90pct_s\": ",
+                          "\"tracking_rate_cells_per_h\": ",
                           "\"adaptive_behavior\": \"reactive_baseline\", ",
                           "\"features_lost\": ",
                           "\"turns\": ",
@@ -397,6 +401,81 @@ TEST(BatchRunner, GivenStartsThatCannotBeDrawnThenEveryRunCarriesTheErrorAndNoMe
   ASSERT_EQ(csv.size(), 3u);
   EXPECT_NE(csv[1].find("no random start 0"), std::string::npos) << csv[1];
   EXPECT_NE(batchSummary(sweep, options, r).find("2 failed"), std::string::npos);
+}
+
+TEST(BatchRunner, GivenContourDistancesThenEveryStartLiesThatFarFromTheTarget) {
+  const sim::Bathymetry basin = sim::makeCharlesBasin();
+  const std::vector<sim::Polyline> target = sim::contourLines(basin, 7.0);
+  SweepStarts near = randomStarts(100, 7, 3.0);
+  near.min_contour_distance_m = 200.0;
+  near.max_contour_distance_m = 400.0;
+  std::vector<StartPose> starts;
+  std::string error;
+  ASSERT_TRUE(drawRandomStarts(mission1Zone(), basin, near, 0, &starts, &error, target)) << error;
+  ASSERT_EQ(starts.size(), 100u);
+  for (const StartPose& p : starts) {
+    const double d = distanceToLines(core::fromNorthEast(p.north_m, p.east_m), target);
+    EXPECT_GE(d, 200.0);
+    EXPECT_LE(d, 400.0);
+  }
+  // Deterministic, and the kept starts are the unconstrained draws that satisfy the distance.
+  std::vector<StartPose> again;
+  ASSERT_TRUE(drawRandomStarts(mission1Zone(), basin, near, 0, &again, &error, target));
+  EXPECT_EQ(again.front().north_m, starts.front().north_m);
+  std::vector<StartPose> free_starts;
+  ASSERT_TRUE(
+      drawRandomStarts(mission1Zone(), basin, randomStarts(400, 7, 3.0), 0, &free_starts, &error));
+  std::vector<StartPose> filtered;
+  for (const StartPose& p : free_starts) {
+    const double d = distanceToLines(core::fromNorthEast(p.north_m, p.east_m), target);
+    if (d >= 200.0 && d <= 400.0) filtered.push_back(p);
+  }
+  ASSERT_GE(filtered.size(), 10u);
+  for (std::size_t i = 0; i < 10; ++i) EXPECT_EQ(filtered[i].east_m, starts[i].east_m) << i;
+  // Too far for the zone: an error that says why; no contour: an error too.
+  SweepStarts far = near;
+  far.min_contour_distance_m = 5000.0;
+  far.max_contour_distance_m = 6000.0;
+  EXPECT_FALSE(drawRandomStarts(mission1Zone(), basin, far, 0, &starts, &error, target));
+  EXPECT_NE(error.find("5000-6000 m from the target contour after 10000 tries"), std::string::npos)
+      << error;
+  EXPECT_FALSE(drawRandomStarts(mission1Zone(), basin, near, 0, &starts, &error, {}));
+  EXPECT_NE(error.find("no target contour"), std::string::npos) << error;
+}
+
+TEST(BatchRunner, GivenGeneratedWorldsThenEachRunsOnItsOwnWorldFromItsDistance) {
+  const std::string path = writeTemp(
+      "generated_run.yaml",
+      "name: generated_run\n"
+      "missions: {gen: {mission: " +
+          kRoot +
+          "/config/missions/procedural.yaml, world_seeds: {first: 3, count: 2}}}\n"
+          "duration_s: 600\n"
+          "coverage_step_h: 0.05\n"
+          "starts: {mode: random, count: 1, seed: 7, min_depth_m: 1.5, min_contour_distance_m: "
+          "200, max_contour_distance_m: 1000}\n");
+  const SweepConfig sweep = loadOrDie(path);
+  BatchOptions options;
+  options.jobs = 2;
+  options.out_dir = ::testing::TempDir() + "batch_generated";
+  const BatchResult r = runBatch(sweep, options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.failed, 0);
+  const std::vector<std::string> l = lines(readFile(r.jsonl_path));
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_NE(l[0].find("\"world\": \"gen.w3\""), std::string::npos) << l[0];
+  EXPECT_NE(l[1].find("\"world\": \"gen.w4\""), std::string::npos) << l[1];
+  auto field = [](const std::string& s, const std::string& key) {
+    const std::size_t p = s.find("\"" + key + "\": ");
+    return std::strtod(s.c_str() + p + key.size() + 4, nullptr);
+  };
+  for (const std::string& line : l) {
+    const double d = field(line, "start_distance_to_contour_m");
+    EXPECT_GE(d, 200.0) << line;
+    EXPECT_LE(d, 1000.0) << line;
+  }
+  // Two seeds, two worlds: their contours differ.
+  EXPECT_NE(field(l[0], "contour_length_m"), field(l[1], "contour_length_m"));
 }
 
 TEST(BatchRunner, GivenAShardThenItsOwnFilesWithItsRunsOnly) {

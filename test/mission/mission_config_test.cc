@@ -53,7 +53,7 @@ TEST(MissionConfig, GivenMission3ThenBiasesAndCurrentConverted) {
 
 TEST(MissionConfig, GivenEveryShippedMissionThenItLoads) {
   for (const char* name :
-       {"mission1", "mission2", "mission3", "mission3_weak_current", "merimbula"}) {
+       {"mission1", "mission2", "mission3", "mission3_weak_current", "merimbula", "procedural"}) {
     const MissionLoadResult r = loadMission(kRoot + "/config/missions/" + name + ".yaml");
     EXPECT_TRUE(r.ok()) << name << ": " << (r.errors.empty() ? "" : r.errors.front());
   }
@@ -117,6 +117,81 @@ TEST(MissionConfig, GivenSyntaxErrorThenLineIsReported) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.errors.front().find("YAML syntax error"), std::string::npos);
   EXPECT_EQ(r.errors.front().rfind(path + ":", 0), 0u);
+}
+
+TEST(MissionConfig, GivenTheProceduralMissionThenSeedKeysAndTheTargetLevel) {
+  const MissionLoadResult r = loadMission(kRoot + "/config/missions/procedural.yaml");
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  const WorldConfig& w = r.config.world;
+  EXPECT_EQ(w.type, WorldConfig::Type::kProcedural);
+  EXPECT_EQ(w.seed, 1u);
+  EXPECT_DOUBLE_EQ(w.procedural.level_m, r.config.output.target_level_m);
+  EXPECT_DOUBLE_EQ(w.procedural.level_m, 7.0);
+  EXPECT_DOUBLE_EQ(w.procedural.floor_depth_min_m, 2.0);
+  EXPECT_EQ(w.procedural.trench_count_max, 3);
+  EXPECT_TRUE(w.procedural.islands);
+  EXPECT_DOUBLE_EQ(r.config.duration_s, 36000.0);
+  // --set world.seed=12, and the level follows output.target_level_m unless world.level_m.
+  const MissionLoadResult s =
+      loadMission(kRoot + "/config/missions/procedural.yaml", {{"world.seed", "12"},
+                                                               {"output.target_level_m", "5.5"},
+                                                               {"world.islands", "false"},
+                                                               {"world.trench_width_min_m", "80"}});
+  ASSERT_TRUE(s.ok()) << s.errors.front();
+  EXPECT_EQ(s.config.world.seed, 12u);
+  EXPECT_DOUBLE_EQ(s.config.world.procedural.level_m, 5.5);
+  EXPECT_FALSE(s.config.world.procedural.islands);
+  EXPECT_DOUBLE_EQ(s.config.world.procedural.trench_width_min_m, 80.0);
+  const MissionLoadResult l =
+      loadMission(kRoot + "/config/missions/procedural.yaml", {{"world.level_m", "9"}});
+  ASSERT_TRUE(l.ok()) << l.errors.front();
+  EXPECT_DOUBLE_EQ(l.config.world.procedural.level_m, 9.0);
+  EXPECT_DOUBLE_EQ(l.config.output.target_level_m, 7.0);
+}
+
+TEST(MissionConfig, GivenBadProceduralKeysThenFileLineColumnAndKey) {
+  const std::string path = writeTemp("procedural_bad.yaml",
+                                     "world:\n"
+                                     "  type: procedural\n"
+                                     "  seed: -3\n"
+                                     "  trench_count_max: 2.5\n"
+                                     "  trench_widht_min_m: 50\n"
+                                     "  islands: maybe\n");
+  const MissionLoadResult r = loadMission(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(anyContains(r.errors, path + ":3:9: world.seed: must be a non-negative integer"));
+  EXPECT_TRUE(anyContains(r.errors, path + ":4:21: world.trench_count_max: must be a whole"));
+  EXPECT_TRUE(anyContains(r.errors, path + ":5:3: world.trench_widht_min_m: unknown key"));
+  EXPECT_TRUE(anyContains(r.errors, path + ":6:12: world.islands: must be true or false"));
+
+  // The generator's own checks, at the key that breaks them.
+  const std::string range = writeTemp("procedural_range.yaml",
+                                      "world:\n"
+                                      "  type: procedural\n"
+                                      "  floor_depth_min_m: 5\n"
+                                      "  floor_depth_max_m: 3\n");
+  const MissionLoadResult q = loadMission(range);
+  ASSERT_FALSE(q.ok());
+  EXPECT_TRUE(anyContains(q.errors, range + ":3:22: world.floor_depth_min_m: must be <="))
+      << q.errors.front();
+  // A target level too shallow for any floor names level_m and where it came from.
+  const MissionLoadResult shallow =
+      loadMission(kRoot + "/config/missions/procedural.yaml", {{"output.target_level_m", "1.0"}});
+  ASSERT_FALSE(shallow.ok());
+  EXPECT_TRUE(anyContains(shallow.errors, "world.level_m: leaves no floor"))
+      << shallow.errors.front();
+  EXPECT_TRUE(anyContains(shallow.errors, "output.target_level_m"));
+
+  // Generator keys belong to procedural worlds only; a path does not.
+  const std::string basin = writeTemp("basin_seed.yaml", "world: {type: charles_basin, seed: 3}\n");
+  const MissionLoadResult b = loadMission(basin);
+  ASSERT_FALSE(b.ok());
+  EXPECT_TRUE(anyContains(b.errors, basin + ":1:36: world.seed: only with type: procedural"))
+      << b.errors.front();
+  const std::string with_path =
+      writeTemp("procedural_path.yaml", "world: {type: procedural, path: x.yaml}\n");
+  EXPECT_TRUE(
+      anyContains(loadMission(with_path).errors, "world.path: not used by a procedural world"));
 }
 
 }  // namespace

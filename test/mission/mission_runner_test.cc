@@ -9,9 +9,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "trench_finder/sim/procedural_world.h"
 
 namespace trench_finder::mission {
 namespace {
@@ -273,6 +276,36 @@ TEST(MissionRunner, GivenASmallZoneThenItIsExhaustedOnceWithAnEventAndTheTime) {
   EXPECT_NE(e.record.events.back().detail.find("zone exhausted"), std::string::npos);
   // Mission 1 as shipped never runs out of zone in 5 h.
   EXPECT_LT(runMission("mission1", {{"duration_s", "3600"}}).zone_exhausted_s, 0.0);
+}
+
+TEST(MissionRunner, GivenAProceduralWorldThenLoadWorldBuildsTheGeneratorsGrid) {
+  const MissionLoadResult loaded =
+      loadMission(kMissions + "procedural.yaml", {{"world.seed", "12"}});
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front();
+  sim::Bathymetry world;
+  std::string error;
+  ASSERT_TRUE(loadWorld(loaded.config.world, &world, &error)) << error;
+  const sim::Bathymetry direct = sim::makeProceduralWorld({}, 12).bathymetry;
+  ASSERT_EQ(world.data().size(), direct.data().size());
+  EXPECT_EQ(
+      std::memcmp(world.data().data(), direct.data().data(), direct.data().size() * sizeof(float)),
+      0);
+  EXPECT_EQ(world.name(), "procedural_12");
+  WorldConfig bad = loaded.config.world;
+  bad.procedural.trench_count_min = 0;
+  EXPECT_FALSE(loadWorld(bad, &world, &error));
+  EXPECT_NE(error.find("trench_count_min"), std::string::npos) << error;
+}
+
+TEST(MissionRunner, GivenTheProceduralMissionThenItFindsAContourFromTheZoneCentre) {
+  const MissionResult r = runMission("procedural", {{"duration_s", "10800"}});
+  ASSERT_TRUE(r.ok);
+  const Metrics& m = r.metrics;
+  EXPECT_FALSE(m.grounded);
+  EXPECT_GT(m.contour_cells, 100);
+  EXPECT_GT(m.time_to_first_detection_s, 0.0);
+  EXPECT_GT(m.contour_coverage, 0.2);
+  EXPECT_GT(m.tracking_rate_cells_per_h, 0.0);
 }
 
 TEST(MissionRunner, GivenMissingGridThenLoadWorldFailsWithThePath) {

@@ -307,6 +307,92 @@ TEST(SweepConfig, GivenARunWhenItsMissionOverridesAreLoadedThenDurationCoverageT
   EXPECT_EQ(m.config.behavior.planner.adjacency_radius_cells, 3);
 }
 
+const std::string kProcedural = kRoot + "/config/missions/procedural.yaml";
+
+TEST(SweepConfig, GivenWorldSeedsThenOneWorldPerSeedWithItsOwnWorldSeed) {
+  const SweepLoadResult r =
+      loadSweep(writeTemp("generated.yaml",
+                          "missions:\n"
+                          "  basin: " +
+                              kMission1 +
+                              "\n"
+                              "  gen: {mission: " +
+                              kProcedural +
+                              ", world_seeds: {first: 5, count: 3}}\n"
+                              "duration_s: 600\n"
+                              "starts: {mode: random, count: 2, min_contour_distance_m: "
+                              "200, max_contour_distance_m: 1000}\n"
+                              "axes: {behavior: {tf: {}, lm: "
+                              "{behavior.overrides.adaptive.kind: lawnmower}}}\n"));
+  ASSERT_TRUE(r.ok()) << allErrors(r.errors);
+  ASSERT_EQ(r.config.worlds.size(), 4u);
+  EXPECT_EQ(r.config.worlds[1].name, "gen.w5");
+  EXPECT_EQ(r.config.worlds[3].name, "gen.w7");
+  EXPECT_EQ(r.config.worlds[3].mission_file, kProcedural);
+  EXPECT_TRUE(r.config.worlds[0].overrides.empty());
+  EXPECT_EQ(r.config.worlds[2].overrides, (Overrides{{"world.seed", "6"}}));
+  EXPECT_DOUBLE_EQ(r.config.starts.min_contour_distance_m, 200.0);
+  EXPECT_DOUBLE_EQ(r.config.starts.max_contour_distance_m, 1000.0);
+  EXPECT_TRUE(r.config.starts.constrainsContourDistance());
+  const std::vector<SweepRun> runs = expandSweep(r.config);
+  ASSERT_EQ(runs.size(), 4u * 2u * 2u);
+  EXPECT_EQ(runs[4].run_id, "gen.w5/tf/start0/seed1");
+  EXPECT_EQ(runs[15].run_id, "gen.w7/lm/start1/seed1");
+  // The world's seed reaches the mission; the run's own overrides stay the axis's.
+  EXPECT_EQ(runs[15].overrides, (Overrides{{"behavior.overrides.adaptive.kind", "lawnmower"}}));
+  const MissionLoadResult m = loadMission(kProcedural, missionOverrides(r.config, runs[15]));
+  ASSERT_TRUE(m.ok()) << allErrors(m.errors);
+  EXPECT_EQ(m.config.world.seed, 7u);
+  EXPECT_EQ(m.config.behavior.adaptive.kind, core::BehaviorKind::kLawnmower);
+  // Without a distance the starts are unconstrained.
+  EXPECT_FALSE(SweepStarts{}.constrainsContourDistance());
+}
+
+TEST(SweepConfig, GivenBadWorldSeedsOrDistancesThenFileLineAndKey) {
+  const std::string path =
+      writeTemp("generated_bad.yaml",
+                "missions:\n"
+                "  a: {mission: " +
+                    kProcedural +
+                    ", world_seeds: {first: 1, count: 0}}\n"
+                    "  b: {mission: " +
+                    kProcedural +
+                    ", world_seed: {first: 1, count: 2}}\n"
+                    "  c: {world_seeds: {first: 1, count: 2}}\n"
+                    "duration_s: 600\n"
+                    "starts: {mode: random, count: 1, min_contour_distance_m: 500, "
+                    "max_contour_distance_m: 100}\n"
+                    "axes: {x: {y: {world.seed: 3}}}\n");
+  const SweepLoadResult r = loadSweep(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(anyContains(r.errors, path + ":2:") &&
+              anyContains(r.errors, "missions.a.world_seeds.count: must be in [1, 100000]"))
+      << allErrors(r.errors);
+  EXPECT_TRUE(anyContains(r.errors, path + ":3:") &&
+              anyContains(r.errors, "missions.b.world_seed: unknown key"))
+      << allErrors(r.errors);
+  EXPECT_TRUE(anyContains(r.errors, "missions.c.mission: is required")) << allErrors(r.errors);
+  EXPECT_TRUE(anyContains(r.errors, "starts.max_contour_distance_m: is below"))
+      << allErrors(r.errors);
+  EXPECT_TRUE(anyContains(r.errors, "axes.x.y.world.seed: is set by the sweep"))
+      << allErrors(r.errors);
+  // Distances are random-start keys; world_seeds needs a procedural world.
+  const SweepLoadResult mission = loadSweep(writeTemp(
+      "generated_mission.yaml", "missions: {basin: {mission: " + kMission1 +
+                                    ", world_seeds: {first: 1, count: 2}}}\n"
+                                    "duration_s: 600\n"
+                                    "starts: {mode: mission, min_contour_distance_m: 5}\n"));
+  EXPECT_TRUE(anyContains(mission.errors, "starts.min_contour_distance_m: only with mode: random"))
+      << allErrors(mission.errors);
+  const SweepLoadResult basin =
+      loadSweep(writeTemp("generated_basin.yaml", "missions: {basin: {mission: " + kMission1 +
+                                                      ", world_seeds: {first: 1, count: 2}}}\n"
+                                                      "duration_s: 600\n"));
+  EXPECT_TRUE(anyContains(basin.errors, "missions.basin.w1: ") &&
+              anyContains(basin.errors, "world.seed: only with type: procedural"))
+      << allErrors(basin.errors);
+}
+
 TEST(SweepConfig, GivenDurationAndStepThenCoverageTimesUpToTheDuration) {
   const std::vector<double> t = coverageTimes_h(36000.0, 0.1);
   ASSERT_EQ(t.size(), 100u) << "0.1 h steps to 10 h, the 10 h mark included despite rounding";
@@ -329,7 +415,11 @@ TEST(SweepConfig, GivenTheShippedSweepsThenTheyLoadWithTheirRunCounts) {
   const struct {
     const char* name;
     std::size_t runs;
-  } sweeps[] = {{"main", 600}, {"lawnmower", 6}, {"navigation", 240}, {"parameters", 300}};
+  } sweeps[] = {{"main", 600},
+                {"lawnmower", 6},
+                {"navigation", 240},
+                {"parameters", 300},
+                {"procedural", 200}};
   for (const auto& s : sweeps) {
     const SweepLoadResult r = loadSweep(kRoot + "/config/sweeps/" + s.name + ".yaml");
     ASSERT_TRUE(r.ok()) << s.name << ": " << allErrors(r.errors);

@@ -14,7 +14,9 @@
 // Random starts (starts.mode random): per world, from sim::Random(starts.seed,
 // world index): each try draws east in [zone west, east), north in [zone south,
 // north) and a compass heading in [0, 360); a try is kept when the true depth
-// there is a number >= starts.min_depth_m. Start i is the i-th kept try, so a
+// there is a number >= starts.min_depth_m (and, when asked, its distance to the base
+// mission's true target contour is in [starts.min_contour_distance_m,
+// starts.max_contour_distance_m]). Start i is the i-th kept try, so a
 // sweep with fewer starts draws a prefix of the same poses. The zone is the base
 // mission's (behavior.mission.zone, without the axis overrides). More than
 // kMaxStartTries tries for one start is an error for every run of that world.
@@ -51,11 +53,14 @@ struct StartPose {
   double compass_heading_deg = 90.0;
 };
 
-/// The random starts of one world (see above). False with `*error` when a start
-/// needs more than kMaxStartTries tries (or the zone is empty).
+/// The random starts of one world (see above). With starts.min/max_contour_distance_m, a
+/// try is also kept only when its distance to `target_contour` (the base mission's true
+/// target contour) is within them. False with `*error` when a start needs more than
+/// kMaxStartTries tries (or the zone is empty, or a distance is asked and there is no contour).
 [[nodiscard]] bool drawRandomStarts(const core::Box2& zone, const sim::Bathymetry& world,
                                     const SweepStarts& starts, int world_index,
-                                    std::vector<StartPose>* out, std::string* error);
+                                    std::vector<StartPose>* out, std::string* error,
+                                    const std::vector<sim::Polyline>& target_contour = {});
 
 /// Shortest distance [m] from `p` to the polylines; NaN when there are none.
 [[nodiscard]] double distanceToLines(const core::Point2& p,

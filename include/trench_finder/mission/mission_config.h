@@ -22,16 +22,21 @@
 #include "trench_finder/sim/altimeter_model.h"
 #include "trench_finder/sim/current_field.h"
 #include "trench_finder/sim/navigation_model.h"
+#include "trench_finder/sim/procedural_world.h"
 #include "trench_finder/sim/vehicle_model.h"
 
 namespace trench_finder::mission {
 
 struct WorldConfig {
-  enum class Type { kCharlesBasin, kGrid, kAsc };
+  enum class Type { kCharlesBasin, kGrid, kAsc, kProcedural };
   Type type = Type::kCharlesBasin;
   std::string path;  ///< kGrid: the sidecar .yaml; kAsc: the .asc file (resolved)
   bool lower_left_origin = true;
   bool asc_elevation = false;
+  /// kProcedural: the generator's seed and parameters (sim/procedural_world.h); level_m is
+  /// the world's `level_m` key, else output.target_level_m.
+  std::uint64_t seed = 1;
+  sim::ProceduralWorldParams procedural;
 };
 
 struct OutputConfig {

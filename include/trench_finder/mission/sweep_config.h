@@ -8,6 +8,8 @@
 //   name: main
 //   description: ...
 //   missions: {basin: config/missions/mission1.yaml, merimbula: ...}   # world -> base mission
+//     # or, for a procedural world, one world per generator seed (named gen.w1 .. gen.w100):
+//     # gen: {mission: config/missions/procedural.yaml, world_seeds: {first: 1, count: 100}}
 //   duration_s: 36000
 //   coverage_step_h: 0.1
 //   starts: {mode: random, count: 100, seed: 7, min_depth_m: 3.0}
@@ -29,7 +31,9 @@
 // the mission files but not the worlds.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,12 +51,22 @@ struct SweepStarts {
   /// kRandom: the behavior's search origin is moved to the start (so the search begins
   /// where the vehicle is launched, instead of a transit to the mission's origin).
   bool search_origin_at_start = true;
+  /// kRandom: a start is kept only at this distance [m] from the base mission's true target
+  /// contour (default: anywhere).
+  double min_contour_distance_m = 0.0;
+  double max_contour_distance_m = std::numeric_limits<double>::infinity();
+  [[nodiscard]] bool constrainsContourDistance() const {
+    return min_contour_distance_m > 0.0 || std::isfinite(max_contour_distance_m);
+  }
 };
 
 struct SweepWorld {
-  std::string name;           ///< the key in `missions` (run ids, the JSON "world")
+  std::string name;           ///< the key in `missions` (run ids, the JSON "world"); a
+                              ///< generated world: "<key>.w<seed>"
   std::string mission_file;   ///< as written in the sweep file (the JSON "mission_file")
   std::string resolved_path;  ///< the file loaded
+  /// Mission overrides of this world, applied before the run's (world_seeds: world.seed).
+  Overrides overrides;
 };
 
 struct SweepAxisValue {
@@ -112,8 +126,9 @@ struct SweepRun {
 /// 1e-9 h of the duration counts; the runner adds the end itself).
 [[nodiscard]] std::vector<double> coverageTimes_h(double duration_s, double step_h);
 
-/// The overrides of one run for mission::loadMission: the axis overrides, then
-/// duration_s, output.coverage_times_h and seed (the start is added by the batch runner).
+/// The overrides of one run for mission::loadMission: the world's overrides, the axis
+/// overrides, then duration_s, output.coverage_times_h and seed (the start is added by the
+/// batch runner).
 [[nodiscard]] Overrides missionOverrides(const SweepConfig& sweep, const SweepRun& run);
 
 /// A number as YAML text that parses back to the same double ("%.17g").

@@ -1,0 +1,27 @@
+# Issue 11: the behaviors on 100 generated worlds (config/missions/procedural.yaml with world
+# seeds 1-100: 1-3 trenches 60-200 m wide at 7 m, pits, saddles, floor 2-6 m, coasts, islands),
+# one random start per world 200-1000 m from the world's true 7 m contour, simulation seed 1,
+# 10 h. Each world's start is shared by every behavior. A behavior is one line under
+# axes.behavior (a name and its mission overrides).
+# Run: build/default/trench_finder_batch --sweep config/sweeps/procedural.yaml --jobs 2
+# (docs/SWEEPS.md).
+name: procedural
+description: >-
+  The paper's planner vs a lawnmower survey on 100 generated worlds, one random start each
+  200-1000 m from the 7 m contour, 10 h, perfect navigation.
+missions:
+  gen: {mission: config/missions/procedural.yaml, world_seeds: {first: 1, count: 100}}
+duration_s: 36000            # 10 h
+coverage_step_h: 0.1
+starts:
+  mode: random
+  count: 1
+  seed: 7
+  min_depth_m: 1.5           # in water, off the coast and island banks
+  min_contour_distance_m: 200
+  max_contour_distance_m: 1000
+seeds: [1]
+axes:
+  behavior:
+    trench_finder: {}
+    lawnmower: {behavior.overrides.adaptive.kind: lawnmower}
