@@ -52,6 +52,17 @@ planner:
   cost_alpha_per_m: 1.0          # eq. (1) alpha [1/m], weight of distance, >= 0
   cost_beta_per_rad: 10.0        # eq. (1) beta [1/rad], weight of |heading change|, >= 0 (not both 0)
   waypoint_timeout_s: 600.0      # [s] a candidate not reached by then is abandoned, > 0
+  tracking: paper                # paper (candidates re-ranked, the paper) | predictive (beyond the
+                                 # paper: a weave along the line fitted to the recent crossings)
+  predictive:                    # planner.tracking predictive (docs/CONFIG.md)
+    history: 6                   # detections in the line fit, 2..16
+    min_spacing_m: 6.0           # [m] shortest step along the contour between aimed crossings, > 0
+    horizon_m: 40.0              # [m] unmapped contour cells sought this far ahead, min_spacing_m..200
+    overshoot_min_m: 3.0         # [m] aim at least this far past the predicted line, > 0
+    overshoot_max_m: 20.0        # [m] ... at most this far, >= overshoot_min_m
+    lost_distance_m: 30.0        # [m] past the aim without a crossing this far: line lost, > 0
+    max_jump_m: 25.0             # [m] a detection farther off the line restarts it, > 0
+    prune_candidates: true       # tracked crossings remove the candidates behind them
 
 search:
   mode: spiral                   # Table I "Search mode": spiral | lawnmower | box | wagon_wheel | reactive
