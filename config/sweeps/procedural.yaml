@@ -7,7 +7,7 @@
 # (docs/SWEEPS.md).
 name: procedural
 description: >-
-  The paper's planner vs a lawnmower survey on 100 generated worlds, one random start each
+  The paper's planner vs the predictive tracker vs a lawnmower survey on 100 generated worlds, one random start each
   200-1000 m from the 7 m contour, 10 h, perfect navigation.
 missions:
   gen: {mission: config/missions/procedural.yaml, world_seeds: {first: 1, count: 100}}
@@ -23,5 +23,6 @@ starts:
 seeds: [1]
 axes:
   behavior:
-    trench_finder: {}
+    trench_finder: {}                                           # the paper's planner
+    predictive: {behavior.overrides.planner.tracking: predictive}  # beyond the paper
     lawnmower: {behavior.overrides.adaptive.kind: lawnmower}
