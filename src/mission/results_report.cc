@@ -124,6 +124,25 @@ std::string worldTitle(const std::string& w) {
   return w;
 }
 
+// A sweep's generated worlds (world_seeds: "<key>.w<seed>") form one family "<key>": the report
+// pools them (one section and one figure per family, not one per seed).
+std::string worldFamily(const std::string& w) {
+  const std::size_t p = w.rfind(".w");
+  if (p == std::string::npos || p == 0 || p + 2 >= w.size()) return w;
+  for (std::size_t i = p + 2; i < w.size(); ++i) {
+    if (w[i] < '0' || w[i] > '9') return w;
+  }
+  return w.substr(0, p);
+}
+
+// The title of a family of runs: the world's, or "<key> (N generated worlds)".
+std::string familyTitle(const std::string& family, const RunSet& runs) {
+  std::set<std::string> worlds;
+  for (const RunRecord* r : runs) worlds.insert(r->world);
+  if (worlds.size() == 1 && *worlds.begin() == family) return worldTitle(family);
+  return family + " (" + std::to_string(worlds.size()) + " generated worlds)";
+}
+
 int orderRank(const std::vector<std::string>& preferred, const std::string& s) {
   const auto it = std::find(preferred.begin(), preferred.end(), s);
   return it == preferred.end() ? static_cast<int>(preferred.size())
@@ -244,6 +263,9 @@ class Builder {
       return std::string(buf);
     };
     if (std::isfinite(r.duration_s)) set("duration_s", num(r.duration_s));
+    // A generated world's seed is in its name (world_seeds), not in the run's overrides.
+    const std::string family = worldFamily(r.world);
+    if (family != r.world) set("world.seed", r.world.substr(family.size() + 2));
     if (std::isfinite(r.start_north_m)) set("start.north_m", num(r.start_north_m));
     if (std::isfinite(r.start_east_m)) set("start.east_m", num(r.start_east_m));
     if (std::isfinite(r.start_compass_heading_deg)) {
@@ -382,8 +404,9 @@ class Builder {
       int errors = 0;
       for (const RunRecord* r : g.runs) errors += r->ok() ? 0 : 1;
       std::string worlds;
-      for (const RunGroup& w : groupBy(g.runs, [](const RunRecord& r) { return r.world; })) {
-        worlds += (worlds.empty() ? "" : ", ") + w.key;
+      for (const RunGroup& w :
+           groupBy(g.runs, [](const RunRecord& r) { return worldFamily(r.world); })) {
+        worlds += (worlds.empty() ? "" : ", ") + familyTitle(w.key, w.runs);
       }
       std::string axes;
       for (const std::string& a : axisNames(g.runs)) {
@@ -1094,9 +1117,10 @@ class Builder {
     }
     const double end_h = maxDuration_h(runs);
     const std::vector<double> grid = timeGrid(end_h, 0.1);
-    for (const RunGroup& w :
-         ordered(groupBy(runs, [](const RunRecord& r) { return r.world; }), kWorldOrder)) {
-      line("### " + sweep + ": " + worldTitle(w.key));
+    for (const RunGroup& w : ordered(
+             groupBy(runs, [](const RunRecord& r) { return worldFamily(r.world); }), kWorldOrder)) {
+      const std::string title = familyTitle(w.key, w.runs);
+      line("### " + sweep + ": " + title);
       line();
       source({sweep}, w.runs);
       for (const std::string& axis : axisNames(w.runs)) {
@@ -1134,10 +1158,9 @@ class Builder {
         }
         line();
         figure("sweep_" + slug(sweep) + "_" + slug(w.key) + "_" + slug(axis), series,
-               coverageOptions(sweep + ": " + axis + ", " + worldTitle(w.key), "mission time [h]"),
+               coverageOptions(sweep + ": " + axis + ", " + title, "mission time [h]"),
                "Contour coverage vs mission time per value of " + code(axis) + " (sweep " +
-                   code(sweep) + ", " + worldTitle(w.key) +
-                   "; median and IQR; the other axes pooled).");
+                   code(sweep) + ", " + title + "; median and IQR; the other axes pooled).");
       }
     }
   }

@@ -254,6 +254,36 @@ TEST(ResultsReport, GivenNoRunsWhenBuiltThenEverySweepIsReportedMissing) {
   EXPECT_TRUE(b.output.figures.empty());
 }
 
+TEST(ResultsReport, GivenGeneratedWorldsWhenBuiltThenTheyArePooledInOneSection) {
+  const std::string dir = scratchDir();
+  std::filesystem::create_directories(dir + "/runs");
+  std::vector<std::string> lines;
+  int index = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    for (const char* behavior : {"trench_finder", "lawnmower"}) {
+      Synth s;
+      s.sweep = "procedural";
+      s.index = index++;
+      s.world = "gen.w" + std::to_string(seed);
+      s.behavior = behavior;
+      lines.push_back(line(s));
+    }
+  }
+  writeLines(dir + "/runs/procedural.jsonl", lines);
+  const Built b = buildFrom(dir);
+  ASSERT_TRUE(b.ok) << b.error;
+  const std::string& md = b.output.markdown;
+  EXPECT_TRUE(contains(md, "### procedural: gen (3 generated worlds)")) << md;
+  EXPECT_TRUE(contains(md, "| procedural | 6 | 0 | gen (3 generated worlds) |")) << md;
+  EXPECT_FALSE(contains(md, "### procedural: gen.w")) << md;
+  // The reproduction command names the generated world's seed.
+  EXPECT_TRUE(contains(md, "(`gen.w1/trench_finder/start0/seed1`): `") &&
+              contains(md, "--set duration_s=36000 --set world.seed=1 --set start.north_m="))
+      << md;
+  EXPECT_TRUE(contains(md, "| trench_finder | 3 |")) << md;
+  EXPECT_TRUE(contains(md, "| lawnmower | 3 |")) << md;
+}
+
 TEST(ResultsReport, GivenParameterSweepWhenBuiltThenOneTablePerAxis) {
   const std::string dir = scratchDir();
   std::filesystem::create_directories(dir + "/runs");

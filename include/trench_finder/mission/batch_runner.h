@@ -5,8 +5,9 @@
 // aggregate CSV (docs/SWEEPS.md has the schema: the contract with the
 // results generator).
 //
-// Each run: mission::loadMission(base file, the run's overrides + duration_s +
-// output.coverage_times_h + seed + start [+ the search origin at the start])
+// Each run: mission::loadMission(base file, the world's overrides (world_seeds: world.seed) +
+// the run's overrides + duration_s + output.coverage_times_h + seed + start [+ the search
+// origin at the start])
 // -> the world (each world loaded once, shared read-only by every thread:
 // sim::Bathymetry's queries are const and touch no mutable state) ->
 // MissionRunner::run -> the metrics and productsOf(stack).
