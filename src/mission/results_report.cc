@@ -135,12 +135,18 @@ std::string worldFamily(const std::string& w) {
   return w.substr(0, p);
 }
 
-// The title of a family of runs: the world's, or "<key> (N generated worlds)".
-std::string familyTitle(const std::string& family, const RunSet& runs) {
+// A family's name: the world's own, or "<key> (N generated worlds)".
+std::string familyLabel(const std::string& family, const RunSet& runs) {
   std::set<std::string> worlds;
   for (const RunRecord* r : runs) worlds.insert(r->world);
-  if (worlds.size() == 1 && *worlds.begin() == family) return worldTitle(family);
+  if (worlds.size() == 1 && *worlds.begin() == family) return family;
   return family + " (" + std::to_string(worlds.size()) + " generated worlds)";
+}
+
+// A section title: worldTitle() of a single world, else the family's label.
+std::string familyTitle(const std::string& family, const RunSet& runs) {
+  const std::string label = familyLabel(family, runs);
+  return label == family ? worldTitle(family) : label;
 }
 
 int orderRank(const std::vector<std::string>& preferred, const std::string& s) {
@@ -406,7 +412,7 @@ class Builder {
       std::string worlds;
       for (const RunGroup& w :
            groupBy(g.runs, [](const RunRecord& r) { return worldFamily(r.world); })) {
-        worlds += (worlds.empty() ? "" : ", ") + familyTitle(w.key, w.runs);
+        worlds += (worlds.empty() ? "" : ", ") + familyLabel(w.key, w.runs);
       }
       std::string axes;
       for (const std::string& a : axisNames(g.runs)) {
