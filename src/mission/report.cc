@@ -128,7 +128,11 @@ std::string metricValue(const MetricEntry& e) {
     case JsonField::Kind::kNumber:
       break;
   }
-  if (f.key == "time_to_first_detection_s" && f.number < 0.0) return "never (-1)";
+  if ((f.key == "time_to_first_detection_s" || f.key == "time_to_90pct_s" ||
+       f.key == "tracking_rate_cells_per_h") &&
+      f.number < 0.0) {
+    return "never (-1)";
+  }
   std::string v = number(f.number);
   if (std::isfinite(f.number) && !e.unit.empty()) v += " " + e.unit;
   if (isFraction(f.key) && std::isfinite(f.number)) v += " (" + percent(f.number) + ")";

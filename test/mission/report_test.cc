@@ -106,6 +106,8 @@ TEST(ReportMarkdown, GivenUnstatedRunFieldsWhenRenderedThenSaidSo) {
   EXPECT_TRUE(has(md, "- **Seed:** not stated"));
   EXPECT_TRUE(has(md, "- **Wall time:** n/a"));
   EXPECT_TRUE(has(md, "| `time_to_first_detection_s` | never (-1) | "));
+  EXPECT_TRUE(has(md, "| `time_to_90pct_s` | never (-1) | "));
+  EXPECT_TRUE(has(md, "| `tracking_rate_cells_per_h` | never (-1) | "));
   EXPECT_TRUE(has(md, "_No coverage samples were recorded._"));
   EXPECT_TRUE(has(md, "_No figures._"));
 }
