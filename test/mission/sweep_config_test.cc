@@ -419,7 +419,7 @@ TEST(SweepConfig, GivenTheShippedSweepsThenTheyLoadWithTheirRunCounts) {
                 {"lawnmower", 6},
                 {"navigation", 240},
                 {"parameters", 300},
-                {"procedural", 200}};
+                {"procedural", 300}};
   for (const auto& s : sweeps) {
     const SweepLoadResult r = loadSweep(kRoot + "/config/sweeps/" + s.name + ".yaml");
     ASSERT_TRUE(r.ok()) << s.name << ": " << allErrors(r.errors);
