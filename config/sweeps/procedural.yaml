@@ -5,7 +5,7 @@
 # axes.behavior (a name and its mission overrides).
 # Run: build/default/trench_finder_batch --sweep config/sweeps/procedural.yaml --jobs 2
 # (docs/SWEEPS.md). Measured at e071e43 (medians over the 100 worlds; first detection over the
-# runs that detected; tracking rate = time_to_90pct_s's, docs/METRICS.md):
+# runs that detected; tracking rate: tracking_rate_cells_per_h, docs/METRICS.md):
 #   paper planner: first detection 1.30 h (1 never), coverage 5 h 0.28, 10 h 0.59, 1 grounded,
 #                  29.8 contour cells/h, 0.9 reached in 1 world;
 #   predictive:    1.30 h (1 never), 0.79, 0.93, 2 grounded, 118.9 cells/h, 0.9 in 92;
