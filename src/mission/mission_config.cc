@@ -484,11 +484,12 @@ MissionLoadResult loadMission(const std::string& path,
     if (!problem.empty()) {
       const std::string key = problem.substr(0, problem.find(':'));
       const YAML::Node at = w.node(key);
-      w.error(at ? at : w.self(), key,
-              problem.substr(std::min(problem.size(), key.size() + 2)) +
-                  (at ? ""
-                      : " (level_m is output.target_level_m's " +
-                            std::to_string(m.world.procedural.level_m) + " m)"));
+      std::ostringstream message;
+      message << problem.substr(std::min(problem.size(), key.size() + 2));
+      if (key == "level_m" && !at) {
+        message << " (level_m is output.target_level_m's " << m.world.procedural.level_m << " m)";
+      }
+      w.error(at ? at : w.self(), key, message.str());
     }
   }
 
