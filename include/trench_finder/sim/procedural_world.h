@@ -40,10 +40,12 @@
 //    Narrow trenches over a shallow floor are therefore shallow: with
 //    S = 0.1, a 60 m wide trench over a 2 m floor lies < 0.8 m below 7 m.
 //  - Saddles (saddle_count_min..max per trench): stretches where E(s) falls
-//    from E_n to E_s = +-(0.1..0.4) m (a random sign): the axis lies just
+//    from E_n to E_s = +-(0.1..0.4) m (a random sign; a waist needs E_n above
+//    E_s + 0.05 m, else it becomes a split): the axis lies just
 //    below the level (the loop pinches to a waist) or just above it (the
-//    loop splits in two). E(s) ramps over >= 1.5 (E_n - E_s) / (0.25 S)
-//    metres (smoothstep), so the slope along the axis stays <= 0.25 S.
+//    loop splits in two). E(s) ramps (smoothstep) over max(1.5 (E_n - E_s)
+//    / (0.25 S), half the width) metres, so the slope along the axis stays
+//    <= 0.25 S.
 //  - Pits (pit_count_min..max per trench): bowls on the trench floor,
 //    depth e * P(r / rho) added, rho = 0.7 * the half width, centred on the
 //    axis away from saddles, so they deepen the trench without moving its
