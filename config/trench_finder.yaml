@@ -110,6 +110,15 @@ safety:
   min_vehicle_depth_m: 0.5       # [m] shallowest depth the envelope commands, >= 0,
                                  # <= mission.vehicle_depth_m; the turn-away acts only where the
                                  # bottom is shallower than this + min_altitude_m
+  escape: retrace                # min-altitude escape: retrace (steer back along the breadcrumbs
+                                 # to the last safely deep point) | reciprocal (latch the
+                                 # reciprocal heading, +90 deg while shoaling; the paper's missions)
+  escape_speed_fraction: 0.5     # retrace: x cruise while below min_altitude_m or turning, (0, 1]
+  critical_altitude_fraction: 0.5  # retrace: own altitude below this x min_altitude_m: stop and
+                                 # rise to min_vehicle_depth_m (last resort), [0, 1)
+  breadcrumb_spacing_m: 5.0      # [m] retrace: one breadcrumb per this much track, > 0
+  breadcrumb_count: 256          # retrace: breadcrumbs kept (x spacing = track remembered),
+                                 # [2, 100000]
   on_zone_exhausted: hold        # every unmapped region searched: hold at the zone centre until
                                  # the timer (hold) or end the mission there (end); paper: silent
 

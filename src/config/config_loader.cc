@@ -490,6 +490,7 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
   using core::SeekMode;
   using core::SurveyPattern;
   using core::ZoneExhaustedAction;
+  using core::EscapeMode;
   return {
       {"arbiter", section({{"tick_rate_hz", number(&c->arbiter.tick_rate_hz)}})},
       {"sensor", section({
@@ -590,6 +591,14 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
                      {"mission_time_limit_s", number(&c->safety.mission_time_limit_s)},
                      {"depth_envelope", boolean(&c->safety.depth_envelope)},
                      {"min_vehicle_depth_m", number(&c->safety.min_vehicle_depth_m)},
+                     {"escape", enumeration(&c->safety.escape,
+                                            {{"retrace", EscapeMode::kRetrace},
+                                             {"reciprocal", EscapeMode::kReciprocal}})},
+                     {"escape_speed_fraction", number(&c->safety.escape_speed_fraction)},
+                     {"critical_altitude_fraction",
+                      number(&c->safety.critical_altitude_fraction)},
+                     {"breadcrumb_spacing_m", number(&c->safety.breadcrumb_spacing_m)},
+                     {"breadcrumb_count", integer(&c->safety.breadcrumb_count)},
                      {"on_zone_exhausted", enumeration(&c->safety.on_zone_exhausted,
                                                        {{"hold", ZoneExhaustedAction::kHold},
                                                         {"end", ZoneExhaustedAction::kEnd}})},

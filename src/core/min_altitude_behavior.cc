@@ -15,6 +15,10 @@ void MinAltitudeBehavior::latch(const Blackboard& board) noexcept {
 }
 
 std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexcept {
+  return safety_.escape == EscapeMode::kReciprocal ? tickReciprocal(board) : tickRetrace(board);
+}
+
+std::optional<Command> MinAltitudeBehavior::tickReciprocal(const Blackboard& board) noexcept {
   const double judged_m = judgedAltitude_m(board);
   const bool low = board.altitude_valid && judged_m < safety_.min_altitude_m;
   if (!engaged_) {
@@ -62,6 +66,91 @@ std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexce
     }
   }
   return Command{heading_rad_, speed_mps_, depth_m_};
+}
+
+void MinAltitudeBehavior::engageRetrace(const Blackboard& board) noexcept {
+  engaged_ = true;
+  ++triggers_;
+  engaged_at_ = board.now;
+  critical_ = false;
+  rising_ = false;
+  heading_rad_ = wrapAngle(board.pose.heading_rad + kPi);  // no crumb: the reciprocal
+  has_target_ = !crumbs_.empty();
+  if (!has_target_) return;
+  cursor_ = crumbs_.newestSeq();
+  if (!crumbs_.findDeep(cursor_, safeBottomDepth_m(), &target_)) target_ = crumbs_.oldestSeq();
+}
+
+void MinAltitudeBehavior::steerRetrace(const Blackboard& board) noexcept {
+  if (!has_target_ || !board.navigation_valid) return;
+  if (!crumbs_.contains(cursor_) || !crumbs_.contains(target_)) {  // overwritten: hold
+    has_target_ = false;
+    return;
+  }
+  const Point2& p = board.pose.position_m;
+  const double lookahead_m = 2.0 * crumbs_.spacing_m();
+  const auto near = [&](std::uint64_t seq) {
+    return (crumbs_.at(seq).position_m - p).norm() < lookahead_m;
+  };
+  // Walk back past the crumbs within the lookahead and those the vehicle has passed (the
+  // older one nearer than the current one).
+  const auto advance = [&]() {
+    while (cursor_ > target_ &&
+           (near(cursor_) || (crumbs_.at(cursor_ - 1).position_m - p).norm() <
+                                 (crumbs_.at(cursor_).position_m - p).norm())) {
+      --cursor_;
+    }
+  };
+  advance();
+  if (cursor_ == target_ && near(target_)) {
+    // Back at the deep crumb: on to the next safely deep one further back, if any.
+    std::uint64_t next = 0;
+    if (target_ > crumbs_.oldestSeq() && crumbs_.findDeep(target_ - 1, safeBottomDepth_m(), &next)) {
+      target_ = next;
+      advance();
+    } else {
+      has_target_ = false;
+      return;
+    }
+  }
+  heading_rad_ = bearing(p, crumbs_.at(cursor_).position_m);
+}
+
+std::optional<Command> MinAltitudeBehavior::tickRetrace(const Blackboard& board) noexcept {
+  if (board.navigation_valid && board.altitude_valid) {
+    (void)crumbs_.record(board.pose.position_m, board.bottom_depth_m);
+  }
+  const double judged_m = judgedAltitude_m(board);
+  const double critical_m = safety_.critical_altitude_fraction * safety_.min_altitude_m;
+  const bool too_close = board.altitude_valid && board.filtered_altitude_m < critical_m;
+  const bool recovered = board.altitude_valid && judged_m >= safety_.min_altitude_release_m;
+  if (!engaged_) {
+    const bool low = board.altitude_valid && judged_m < safety_.min_altitude_m;
+    if (!low && !too_close) return std::nullopt;
+    engageRetrace(board);
+  } else if (recovered && (board.now - engaged_at_).seconds() >= safety_.turn_away_hold_s) {
+    engaged_ = false;
+    has_target_ = false;
+    critical_ = false;
+    rising_ = false;
+    return std::nullopt;
+  }
+  // Last resort: stop and rise while the vehicle's own altitude is critical (or unknown).
+  if (too_close || !board.altitude_valid) {
+    if (!critical_) ++critical_stops_;
+    critical_ = true;
+    rising_ = true;
+  } else if (critical_ && board.filtered_altitude_m >= 0.5 * (critical_m + safety_.min_altitude_m)) {
+    critical_ = false;
+  }
+  steerRetrace(board);
+  // Slow while below the minimum or still turning (a tighter turn), cruise once on course.
+  const bool slow = (board.altitude_valid && judged_m < safety_.min_altitude_m) ||
+                    headingChange(board.pose.heading_rad, heading_rad_) > kEscapeTurningRad;
+  const double speed_mps =
+      critical_ ? 0.0 : (slow ? safety_.escape_speed_fraction * speed_mps_ : speed_mps_);
+  const double depth_m = rising_ ? std::min(depth_m_, safety_.min_vehicle_depth_m) : depth_m_;
+  return Command{heading_rad_, speed_mps, depth_m};
 }
 
 }  // namespace trench_finder::core

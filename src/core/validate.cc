@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "trench_finder/core/breadcrumbs.h"
 #include "trench_finder/core/contour_tracker.h"
 #include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/frames.h"
@@ -306,6 +307,19 @@ void checkSafety(const SafetyConfig& c, Checker* k) {
   k->nonNegative("safety.turn_away_hold_s", "turn-away hold time", "s", c.turn_away_hold_s);
   k->nonNegative("safety.region_margin_m", "operating region margin", "m", c.region_margin_m);
   k->positive("safety.mission_time_limit_s", "mission time limit", "s", c.mission_time_limit_s);
+  k->enumerator("safety.escape", "minimum-altitude escape", c.escape, EscapeMode::kReciprocal);
+  k->range("safety.escape_speed_fraction", "escape speed fraction", "", c.escape_speed_fraction,
+           0.0, true, 1.0);
+  if (k->finite("safety.critical_altitude_fraction", "critical altitude fraction",
+                c.critical_altitude_fraction) &&
+      !(c.critical_altitude_fraction >= 0.0 && c.critical_altitude_fraction < 1.0)) {
+    k->fail("safety.critical_altitude_fraction",
+            "critical altitude fraction is " + num(c.critical_altitude_fraction) +
+                ", must be in [0, 1) (of safety.min_altitude_m)");
+  }
+  k->positive("safety.breadcrumb_spacing_m", "breadcrumb spacing", "m", c.breadcrumb_spacing_m);
+  k->intRange("safety.breadcrumb_count", "breadcrumb count", "", c.breadcrumb_count, 2,
+              kMaxBreadcrumbs);
 }
 
 /// The depth envelope's shallowest depth lies within the operating depth (checked when enabled).

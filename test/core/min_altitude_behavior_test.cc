@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 namespace trench_finder::core {
 namespace {
 
@@ -23,6 +27,7 @@ SafetyConfig safety() {
   s.min_altitude_release_m = 1.5;
   s.turn_away_hold_s = 30.0;
   s.depth_envelope = false;
+  s.escape = EscapeMode::kReciprocal;  // the tests below up to the retrace section
   return s;
 }
 
@@ -174,6 +179,227 @@ TEST(MinAltitudeBehavior, GivenEnvelopeOffThenTheFilteredAltitudeIsJudged) {
 TEST(MinAltitudeBehavior, GivenInvalidAltitudeThenNeverTriggers) {
   MinAltitudeBehavior b(safety(), MissionConfig{});
   EXPECT_FALSE(b.tick(board(0.0, 0.2, 0.0, /*valid=*/false)).has_value());
+}
+
+// ---- safety.escape: retrace (the default) ----------------------------------------------------
+
+// The paper's constant depth (1 m), min 1.0 / release 1.5 m: the reflex triggers over a bottom
+// shallower than 2.0 m, and a crumb is safely deep where the bottom is at least 2.5 m.
+SafetyConfig retraceSafety() {
+  SafetyConfig s = safety();
+  s.escape = EscapeMode::kRetrace;
+  s.escape_speed_fraction = 0.5;
+  s.critical_altitude_fraction = 0.5;
+  s.breadcrumb_spacing_m = 5.0;
+  s.breadcrumb_count = 64;
+  s.min_vehicle_depth_m = 0.5;
+  return s;
+}
+
+MissionConfig retraceMission() {
+  MissionConfig m;
+  m.vehicle_depth_m = 1.0;
+  m.cruise_speed_mps = 1.0;
+  return m;
+}
+
+// The vehicle at `p`, heading `heading_rad`, 1 m deep over a bottom at `bottom_m`.
+Blackboard at(double t_s, Point2 p, double heading_rad, double bottom_m, double depth_m = 1.0) {
+  Blackboard b = overBottom(t_s, bottom_m, depth_m, heading_rad);
+  b.pose.position_m = p;
+  return b;
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenDefaultConfigThenRetraceIsTheEscape) {
+  EXPECT_EQ(SafetyConfig{}.escape, EscapeMode::kRetrace);
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenAnLShapedTrackThenSteersBackAlongItNotStraightAtTheTarget) {
+  MinAltitudeBehavior b(retraceSafety(), retraceMission());
+  double t = 0.0;
+  // North along x = 0 over deep water (4 m) to (0, 100) ...
+  for (double y = 0.0; y <= 100.0; y += 1.0) {
+    ASSERT_FALSE(b.tick(at(t += 1.0, Point2(0.0, y), 0.5 * kPi, 4.0)).has_value());
+  }
+  // ... then East over 2.2 m: not low enough to trigger, not safely deep either ...
+  for (double x = 1.0; x <= 40.0; x += 1.0) {
+    ASSERT_FALSE(b.tick(at(t += 1.0, Point2(x, 100.0), 0.0, 2.2)).has_value());
+  }
+  // ... until a 1.9 m bottom at (41, 100) triggers.
+  const auto cmd = b.tick(at(t += 1.0, Point2(41.0, 100.0), 0.0, 1.9));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_TRUE(b.retracing());
+  // The target is the last crumb of the deep north leg, (0, 100); the heading is along the
+  // east leg (West, to a crumb >= 10 m back), not the bearing to the target nor simply the
+  // reciprocal of a heading that was, say, a little off East.
+  const Breadcrumb& target = b.breadcrumbs().at(b.targetSeq());
+  EXPECT_NEAR(target.position_m.x(), 0.0, 1e-9);
+  EXPECT_NEAR(target.position_m.y(), 100.0, 1e-9);
+  EXPECT_NEAR(cmd->heading_rad, kPi, 1e-9);
+  EXPECT_NEAR(cmd->speed_mps, 0.5, 1e-12) << "slowed while below the release altitude";
+  EXPECT_NEAR(cmd->depth_m, 1.0, 1e-12);
+  // Back near the corner the heading turns South, down the north leg.
+  const auto corner = b.tick(at(t += 30.0, Point2(3.0, 100.0), kPi, 2.2));
+  ASSERT_TRUE(corner.has_value());
+  EXPECT_LT(corner->heading_rad, -0.25 * kPi);
+  EXPECT_GT(corner->heading_rad, -0.75 * kPi);
+  // Safely deep again and held long enough: released.
+  EXPECT_FALSE(b.tick(at(t += 5.0, Point2(0.0, 95.0), -0.5 * kPi, 4.0)).has_value());
+  EXPECT_EQ(b.triggerCount(), 1u);
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenRecoveredButNotHeldThenCruiseSpeedOnTheSameCourse) {
+  MinAltitudeBehavior b(retraceSafety(), retraceMission());
+  double t = 0.0;
+  for (double x = 0.0; x <= 50.0; x += 1.0) {
+    ASSERT_FALSE(b.tick(at(t += 1.0, Point2(x, 0.0), 0.0, 4.0)).has_value());
+  }
+  ASSERT_TRUE(b.tick(at(t += 1.0, Point2(51.0, 0.0), 0.0, 1.9)).has_value());
+  const auto cmd = b.tick(at(t += 5.0, Point2(49.0, 0.0), kPi, 3.0));
+  ASSERT_TRUE(cmd.has_value()) << "hold time not over";
+  EXPECT_NEAR(cmd->speed_mps, 1.0, 1e-12);
+  EXPECT_NEAR(std::fabs(cmd->heading_rad), kPi, 1e-9);
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenCriticalAltitudeThenStopsAndRisesUntilReleased) {
+  MinAltitudeBehavior b(retraceSafety(), retraceMission());
+  double t = 0.0;
+  for (double x = 0.0; x <= 50.0; x += 1.0) {
+    ASSERT_FALSE(b.tick(at(t += 1.0, Point2(x, 0.0), 0.0, 4.0)).has_value());
+  }
+  ASSERT_TRUE(b.tick(at(t += 1.0, Point2(51.0, 0.0), 0.0, 1.9)).has_value());
+  // 0.4 m of altitude (< 0.5 x 1.0 m): stop, rise to the shallowest depth (0.5 m).
+  auto cmd = b.tick(at(t += 1.0, Point2(52.0, 0.0), 0.0, 1.4));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_TRUE(b.critical());
+  EXPECT_EQ(cmd->speed_mps, 0.0);
+  EXPECT_NEAR(cmd->depth_m, 0.5, 1e-12);
+  EXPECT_EQ(b.criticalCount(), 1u);
+  // Risen to 0.5 m: 0.9 m of altitude, past the 0.75 m midpoint: on, slowly, still shallow.
+  cmd = b.tick(at(t += 2.0, Point2(52.0, 0.0), kPi, 1.4, /*depth_m=*/0.5));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_FALSE(b.critical());
+  EXPECT_NEAR(cmd->speed_mps, 0.5, 1e-12);
+  EXPECT_NEAR(cmd->depth_m, 0.5, 1e-12);
+  // The rise does not fake a recovery: 2.2 m of bottom is 1.2 m at the operating depth.
+  EXPECT_TRUE(b.tick(at(t += 60.0, Point2(45.0, 0.0), kPi, 2.2, 0.5)).has_value());
+  EXPECT_FALSE(b.tick(at(t += 1.0, Point2(40.0, 0.0), kPi, 2.6, 0.5)).has_value());
+  // Next trigger: the operating depth again.
+  for (double x = 40.0; x >= 0.0; x -= 1.0) (void)b.tick(at(t += 1.0, Point2(x, 0.0), kPi, 4.0));
+  cmd = b.tick(at(t += 1.0, Point2(-1.0, 0.0), kPi, 1.9));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_NEAR(cmd->depth_m, 1.0, 1e-12);
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenNoValidAltitudeWhileEngagedThenStops) {
+  MinAltitudeBehavior b(retraceSafety(), retraceMission());
+  ASSERT_TRUE(b.tick(at(0.0, Point2(0.0, 0.0), 0.0, 1.9)).has_value());
+  Blackboard lost = at(1.0, Point2(1.0, 0.0), 0.0, 1.9);
+  lost.altitude_valid = false;
+  const auto cmd = b.tick(lost);
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_EQ(cmd->speed_mps, 0.0);
+  EXPECT_TRUE(b.critical());
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenNoBreadcrumbThenTheReciprocalIsHeld) {
+  MinAltitudeBehavior b(retraceSafety(), retraceMission());
+  Blackboard first = at(0.0, Point2(0.0, 0.0), 0.3, 1.9);
+  first.navigation_valid = false;  // nothing recorded
+  const auto cmd = b.tick(first);
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_FALSE(b.retracing());
+  EXPECT_NEAR(cmd->heading_rad, wrapAngle(0.3 + kPi), 1e-12);
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenVehicleVeryCloseToTheBottomThenTriggersEvenIfItCouldRise) {
+  // With the envelope the judged altitude is at the 0.5 m minimum depth (here 4.5 m), but the
+  // vehicle itself, still 5 m deep, is 0.3 m off a wall: the last resort acts.
+  SafetyConfig s = retraceSafety();
+  s.depth_envelope = true;
+  MissionConfig m = retraceMission();
+  m.vehicle_depth_m = 5.0;
+  MinAltitudeBehavior b(s, m);
+  const auto cmd = b.tick(at(0.0, Point2(0.0, 0.0), 0.0, 5.3, 5.0));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_TRUE(b.critical());
+  EXPECT_EQ(cmd->speed_mps, 0.0);
+  EXPECT_NEAR(cmd->depth_m, 0.5, 1e-12);
+}
+
+// A closed loop into a shoaling bay: a channel 12 m wide running North whose floor shoals
+// from 4 m (y = 0) to 0.5 m (y = 70), between banks that rise 0.6 m per metre from |x| = 6 m
+// up to the surface. The vehicle (1 m deep, 1 m/s, 5 m turning radius at 1 m/s, 0.2 rad/s)
+// drives North up its axis; the reflex (min 1.0, release 1.5 m) takes over at y ~ 40. The
+// reciprocal's 180-degree turn at 5 m radius carries it ~10 m sideways, into the bank; the
+// retrace turns at half speed (2.5 m) back down its own track.
+struct Bay {
+  [[nodiscard]] double depth(const Point2& p) const {
+    const double floor_m = std::clamp(4.0 - 0.05 * p.y(), 0.5, 4.0);
+    const double bank_m = std::max(0.0, std::fabs(p.x()) - 6.0) * 0.6;
+    return std::max(floor_m - bank_m, -1.0);
+  }
+};
+
+struct BayRun {
+  double min_altitude_m = 1e9;
+  bool grounded = false;
+  std::uint64_t triggers = 0;
+};
+
+BayRun runBay(EscapeMode escape, double start_x_m) {
+  SafetyConfig s = retraceSafety();
+  s.escape = escape;
+  const MissionConfig m = retraceMission();
+  MinAltitudeBehavior reflex(s, m);
+  const Bay bay;
+  Pose2 pose{Point2(start_x_m, 0.0), 0.5 * kPi};
+  double depth_m = 1.0;
+  double speed_mps = 1.0;
+  const double dt = 0.1;
+  BayRun r;
+  for (int i = 0; i < 3000; ++i) {  // 300 s
+    Blackboard b;
+    b.now = Time::fromSeconds(i * dt);
+    b.navigation_valid = true;
+    b.pose = pose;
+    b.vehicle_depth_m = depth_m;
+    b.speed_mps = speed_mps;
+    const double altitude = bay.depth(pose.position_m) - depth_m;
+    r.min_altitude_m = std::min(r.min_altitude_m, altitude);
+    if (altitude <= 0.0) {
+      r.grounded = true;
+      break;
+    }
+    b.altitude_valid = altitude >= 0.1;
+    b.filter_ready = true;
+    b.filtered_altitude_m = altitude;
+    b.bottom_depth_m = altitude + depth_m;
+    const std::optional<Command> reflex_cmd = reflex.tick(b);
+    // Below the reflex: the survey drives North.
+    const Command c = reflex_cmd ? *reflex_cmd : Command{0.5 * kPi, 1.0, 1.0};
+    const double err = wrapAngle(c.heading_rad - pose.heading_rad);
+    pose.heading_rad = wrapAngle(pose.heading_rad + std::clamp(err, -0.2 * dt, 0.2 * dt));
+    speed_mps = c.speed_mps;
+    depth_m += std::clamp(c.depth_m - depth_m, -0.3 * dt, 0.3 * dt);
+    pose.position_m += speed_mps * dt * Point2(std::cos(pose.heading_rad), std::sin(pose.heading_rad));
+  }
+  r.triggers = reflex.triggerCount();
+  return r;
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenAShoalingBayThenTheReciprocalGroundsAndTheRetraceDoesNot) {
+  for (const double x0 : {0.0, -1.0, 1.0}) {
+    const BayRun reciprocal = runBay(EscapeMode::kReciprocal, x0);
+    const BayRun retrace = runBay(EscapeMode::kRetrace, x0);
+    EXPECT_LT(reciprocal.min_altitude_m, 0.2) << "start x " << x0;
+    EXPECT_FALSE(retrace.grounded) << "start x " << x0;
+    EXPECT_GE(retrace.min_altitude_m, 0.4) << "start x " << x0;
+    std::printf("bay, start x %+.0f m: lowest altitude reciprocal %.3f m%s, retrace %.3f m\n", x0,
+                reciprocal.min_altitude_m, reciprocal.grounded ? " (grounded)" : "",
+                retrace.min_altitude_m);
+    EXPECT_GE(retrace.triggers, 1u);
+  }
 }
 
 }  // namespace

@@ -36,6 +36,11 @@ enum class BehaviorKind { kTrenchFinder, kReactive, kSclc, kLawnmower };
 /// What trench_finder does once it has searched every unmapped region (the paper is silent):
 /// hold at the zone centre until the mission timer, or end the mission there and then.
 enum class ZoneExhaustedAction { kHold, kEnd };
+/// How the minimum-altitude reflex escapes shallow water (min_altitude_behavior.h):
+/// kRetrace steers back along its breadcrumbs to the last safely deep point, slowed, with a
+/// last-resort stop; kReciprocal latches the reciprocal heading and turns 90 degrees more
+/// while the bottom keeps shoaling (the reflex before the breadcrumbs).
+enum class EscapeMode { kRetrace, kReciprocal };
 /// Seeking new features once the candidate list is empty. kRegions: the
 /// paper's rule (the largest unmapped region first). kEndsFirst (beyond the
 /// paper): first re-acquire the feature past each open end of the feature
@@ -152,6 +157,12 @@ struct SafetyConfig {
   /// constant depth.
   bool depth_envelope = true;
   double min_vehicle_depth_m = 0.5;  ///< [m] shallowest depth the envelope commands
+  /// The minimum-altitude reflex's escape (min_altitude_behavior.h).
+  EscapeMode escape = EscapeMode::kRetrace;
+  double escape_speed_fraction = 0.5;       ///< retrace: x cruise speed below the release, (0, 1]
+  double critical_altitude_fraction = 0.5;  ///< retrace: stop and rise below this x min_altitude_m, [0, 1)
+  double breadcrumb_spacing_m = 5.0;        ///< [m] retrace: one breadcrumb per this much track, > 0
+  int breadcrumb_count = 256;               ///< retrace: breadcrumbs kept, [2, kMaxBreadcrumbs]
 };
 
 struct ArbiterConfig {

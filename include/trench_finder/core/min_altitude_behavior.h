@@ -30,20 +30,63 @@
 // deeper than min_vehicle_depth_m + min_altitude_release_m; (a) and (b)
 // compare bottom depths, which the vehicle's own depth changes do not move.
 // Real-time safe.
+//
+// That is the escape of safety.escape: reciprocal (before the breadcrumbs; the
+// paper's missions keep it). The default, safety.escape: retrace, steers back
+// the way the vehicle came instead of a blind reciprocal:
+//  - breadcrumbs (breadcrumbs.h): every tick with valid navigation and
+//    altitude drops a crumb (position, measured bottom depth) once the vehicle
+//    is safety.breadcrumb_spacing_m from the last one, in a ring of
+//    safety.breadcrumb_count crumbs allocated at construction;
+//  - trigger: the judged altitude below min_altitude_m (the judged altitude
+//    here is bottom_depth_m minus the envelope's shallowest depth with the
+//    envelope, else minus mission.vehicle_depth_m: the altitude at the
+//    operating depth, which the last-resort rise below does not inflate), or
+//    the vehicle's own filtered altitude below the critical altitude (below).
+//    The target is the most recent crumb whose bottom was safely deep (judged
+//    altitude >= min_altitude_release_m there; none: the oldest crumb);
+//  - steering: pure pursuit back along the crumbs, newest to the target: the
+//    heading is the bearing to the first crumb (walking back from the
+//    newest) that is at least 2 x breadcrumb_spacing_m away and not passed
+//    (the next older crumb is not nearer), so the vehicle
+//    follows its own track, water it has already crossed, instead of cutting
+//    a corner. Within that distance of the target, the next older safely
+//    deep crumb becomes the target; none left: the heading is held. No crumb
+//    at all: the reciprocal heading, held;
+//  - speed: safety.escape_speed_fraction x cruise while the judged altitude is
+//    below min_altitude_m or the heading is more than kEscapeTurningRad off
+//    the commanded one (the simulated vehicle's turning radius is speed / max
+//    yaw rate: half speed halves the turn's excursion), cruise otherwise;
+//  - last resort: the filtered altitude (the vehicle's own) below
+//    safety.critical_altitude_fraction x min_altitude_m, or no valid altitude
+//    while engaged: speed 0 (the heading still aims along the crumbs) and the
+//    depth min(safety.min_vehicle_depth_m, mission.vehicle_depth_m) until the
+//    reflex releases; moving on (at the slow speed) once the filtered altitude
+//    is back above the midpoint between the critical and minimum altitudes;
+//  - release: as above (judged >= min_altitude_release_m and held
+//    turn_away_hold_s).
 #pragma once
 
 #include "trench_finder/core/behavior.h"
+#include "trench_finder/core/breadcrumbs.h"
 #include "trench_finder/core/config.h"
 
 namespace trench_finder::core {
 
 constexpr double kTurnSettleS = 20.0;      ///< [s] time for a turn before judging it
 constexpr double kShallowerMarginM = 0.1;  ///< [m] shallower than at the latch by this: wrong way
+/// [rad] retrace: the escape is slowed while the heading is further than this off its command
+constexpr double kEscapeTurningRad = 0.25 * kPi;
 
 class MinAltitudeBehavior final : public Behavior {
  public:
-  MinAltitudeBehavior(const SafetyConfig& safety, const MissionConfig& mission) noexcept
-      : safety_(safety), speed_mps_(mission.cruise_speed_mps), depth_m_(mission.vehicle_depth_m) {}
+  /// Setup: allocates the breadcrumb ring (safety.breadcrumb_count crumbs).
+  MinAltitudeBehavior(const SafetyConfig& safety, const MissionConfig& mission)
+      : safety_(safety),
+        speed_mps_(mission.cruise_speed_mps),
+        depth_m_(mission.vehicle_depth_m),
+        crumbs_(safety.escape == EscapeMode::kRetrace ? safety.breadcrumb_count : 1,
+                safety.breadcrumb_spacing_m) {}
 
   [[nodiscard]] const char* name() const noexcept override { return "min_altitude"; }
   std::optional<Command> tick(const Blackboard& board) noexcept override;
@@ -52,8 +95,22 @@ class MinAltitudeBehavior final : public Behavior {
   [[nodiscard]] std::uint64_t triggerCount() const noexcept { return triggers_; }
   /// Latched headings given up because the bottom kept getting shallower.
   [[nodiscard]] std::uint64_t escalationCount() const noexcept { return escalations_; }
+  /// Last-resort stops (the filtered altitude below the critical altitude; retrace only).
+  [[nodiscard]] std::uint64_t criticalCount() const noexcept { return critical_stops_; }
+  /// Retrace: in the last-resort stop now.
+  [[nodiscard]] bool critical() const noexcept { return critical_; }
+  /// Retrace: steering back along the breadcrumbs now (false: holding a heading).
+  [[nodiscard]] bool retracing() const noexcept { return engaged_ && has_target_; }
+  /// Retrace: the crumb steered at (meaningful while retracing()).
+  [[nodiscard]] std::uint64_t cursorSeq() const noexcept { return cursor_; }
+  /// Retrace: the safely deep crumb steered back to (meaningful while retracing()).
+  [[nodiscard]] std::uint64_t targetSeq() const noexcept { return target_; }
+  [[nodiscard]] const Breadcrumbs& breadcrumbs() const noexcept { return crumbs_; }
   /// [m] The altitude the reflex judges on `board` (see above); meaningful when altitude_valid.
   [[nodiscard]] double judgedAltitude_m(const Blackboard& board) const noexcept {
+    if (safety_.escape == EscapeMode::kRetrace) {
+      return board.bottom_depth_m - (safety_.depth_envelope ? safety_.min_vehicle_depth_m : depth_m_);
+    }
     return safety_.depth_envelope ? board.bottom_depth_m - safety_.min_vehicle_depth_m
                                   : board.filtered_altitude_m;
   }
@@ -72,8 +129,24 @@ class MinAltitudeBehavior final : public Behavior {
   double min_since_latch_m_ = 0.0;    ///< shallowest filtered altitude since the latch
   double peak_since_settle_m_ = 0.0;  ///< deepest since the turn settled (valid if has_peak_)
   bool has_peak_ = false;
+  // Retrace.
+  Breadcrumbs crumbs_;
+  bool has_target_ = false;
+  std::uint64_t cursor_ = 0;  ///< crumb steered at
+  std::uint64_t target_ = 0;  ///< safely deep crumb to get back to
+  bool critical_ = false;     ///< last-resort stop
+  bool rising_ = false;       ///< at the shallowest depth until released
+  std::uint64_t critical_stops_ = 0;
 
   void latch(const Blackboard& board) noexcept;
+  std::optional<Command> tickReciprocal(const Blackboard& board) noexcept;
+  std::optional<Command> tickRetrace(const Blackboard& board) noexcept;
+  void engageRetrace(const Blackboard& board) noexcept;
+  void steerRetrace(const Blackboard& board) noexcept;
+  [[nodiscard]] double safeBottomDepth_m() const noexcept {
+    return (safety_.depth_envelope ? safety_.min_vehicle_depth_m : depth_m_) +
+           safety_.min_altitude_release_m;
+  }
 };
 
 }  // namespace trench_finder::core
