@@ -13,6 +13,7 @@ behavior:
       search_origin: {north_m: 800, east_m: 700}
     safety:
       depth_envelope: false   # the paper's vehicle held one depth (docs/CONFIG.md)
+      escape: reciprocal      # the paper-era reflex: reciprocal heading (docs/CONFIG.md)
 start: {north_m: 800, east_m: 700, compass_heading_deg: 90}
 duration_s: 18000          # 5 h; also the mission timer
 seed: 1

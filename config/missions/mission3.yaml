@@ -15,6 +15,7 @@ behavior:
       search_origin: {north_m: 700, east_m: 800}
     safety:
       depth_envelope: false   # the paper's vehicle held one depth (docs/CONFIG.md)
+      escape: reciprocal      # the paper-era reflex: reciprocal heading (docs/CONFIG.md)
 start: {north_m: 700, east_m: 800, compass_heading_deg: 90}
 duration_s: 30000          # 8 h 20 min
 seed: 1
