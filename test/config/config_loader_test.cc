@@ -172,6 +172,11 @@ TEST(ConfigLoader, GivenShippedConfigWhenLoadedThenEveryValueEqualsTheStructDefa
   EXPECT_EQ(c.safety.mission_time_limit_s, d.safety.mission_time_limit_s);
   EXPECT_EQ(c.safety.depth_envelope, d.safety.depth_envelope);
   EXPECT_EQ(c.safety.min_vehicle_depth_m, d.safety.min_vehicle_depth_m);
+  EXPECT_EQ(c.safety.escape, d.safety.escape);
+  EXPECT_EQ(c.safety.escape_speed_fraction, d.safety.escape_speed_fraction);
+  EXPECT_EQ(c.safety.critical_altitude_fraction, d.safety.critical_altitude_fraction);
+  EXPECT_EQ(c.safety.breadcrumb_spacing_m, d.safety.breadcrumb_spacing_m);
+  EXPECT_EQ(c.safety.breadcrumb_count, d.safety.breadcrumb_count);
   EXPECT_EQ(c.adaptive.kind, d.adaptive.kind);
   EXPECT_EQ(c.adaptive.reactive.lost_distance_m, d.adaptive.reactive.lost_distance_m);
   EXPECT_EQ(c.adaptive.reactive.turn_timeout_s, d.adaptive.reactive.turn_timeout_s);
@@ -268,6 +273,11 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "safety.mission_time_limit_s",
       "safety.depth_envelope",
       "safety.min_vehicle_depth_m",
+      "safety.escape",
+      "safety.escape_speed_fraction",
+      "safety.critical_altitude_fraction",
+      "safety.breadcrumb_spacing_m",
+      "safety.breadcrumb_count",
       "safety.on_zone_exhausted",
       "adaptive.kind",
       "adaptive.reactive.lost_distance_m",
@@ -293,6 +303,41 @@ TEST(ConfigLoader, GivenEachBehaviorKindWhenLoadedThenSelected) {
     ASSERT_TRUE(r.ok()) << name << "\n" << dump(r);
     EXPECT_EQ(r.config.adaptive.kind, kind) << name;
   }
+}
+
+TEST(ConfigLoader, GivenEachEscapeAndTheRetraceKeysWhenLoadedThenSelected) {
+  const LoadResult r = loadConfigString(
+      "safety:\n  escape: reciprocal\n  escape_speed_fraction: 0.3\n"
+      "  critical_altitude_fraction: 0.25\n  breadcrumb_spacing_m: 2.5\n"
+      "  breadcrumb_count: 1000\n",
+      "e.yaml");
+  ASSERT_TRUE(r.ok()) << dump(r);
+  EXPECT_EQ(r.config.safety.escape, core::EscapeMode::kReciprocal);
+  EXPECT_EQ(r.config.safety.escape_speed_fraction, 0.3);
+  EXPECT_EQ(r.config.safety.critical_altitude_fraction, 0.25);
+  EXPECT_EQ(r.config.safety.breadcrumb_spacing_m, 2.5);
+  EXPECT_EQ(r.config.safety.breadcrumb_count, 1000);
+  const LoadResult retrace = loadConfigString("safety:\n  escape: retrace\n", "e.yaml");
+  ASSERT_TRUE(retrace.ok()) << dump(retrace);
+  EXPECT_EQ(retrace.config.safety.escape, core::EscapeMode::kRetrace);
+}
+
+TEST(ConfigLoader, GivenUnknownEscapeWhenLoadedThenErrorNamesTheKeyAndTheChoices) {
+  const LoadResult r = loadConfigString("safety:\n  escape: reverse\n", "e.yaml");
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(hasError(r, {"safety.escape", "'reverse'", "retrace, reciprocal"})) << dump(r);
+}
+
+TEST(ConfigLoader, GivenBadRetraceValuesWhenLoadedThenEachKeyIsReported) {
+  const LoadResult r = loadConfigString(
+      "safety:\n  escape_speed_fraction: 0\n  critical_altitude_fraction: 1\n"
+      "  breadcrumb_spacing_m: -1\n  breadcrumb_count: 1\n",
+      "e.yaml");
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(hasError(r, {"safety.escape_speed_fraction"})) << dump(r);
+  EXPECT_TRUE(hasError(r, {"safety.critical_altitude_fraction"})) << dump(r);
+  EXPECT_TRUE(hasError(r, {"safety.breadcrumb_spacing_m"})) << dump(r);
+  EXPECT_TRUE(hasError(r, {"safety.breadcrumb_count"})) << dump(r);
 }
 
 TEST(ConfigLoader, GivenMisspelledBehaviorKindWhenLoadedThenErrorSuggestsTheRightOne) {

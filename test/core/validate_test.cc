@@ -182,6 +182,14 @@ constexpr RuleCase kRules[] = {
     {"MissionTimeLimitZero", [](TrenchFinderConfig& c) { c.safety.mission_time_limit_s = 0.0; }, "safety.mission_time_limit_s", "0 s"},
     {"MinVehicleDepthNegative", [](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = -0.1; }, "safety.min_vehicle_depth_m", "-0.1"},
     {"MinVehicleDepthBelowOperatingDepth", [](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = 2.5; }, "safety.min_vehicle_depth_m", "2.5 m is deeper than the operating depth 2 m"},
+    {"EscapeSpeedFractionZero", [](TrenchFinderConfig& c) { c.safety.escape_speed_fraction = 0.0; }, "safety.escape_speed_fraction", "0, must be in (0, 1]"},
+    {"EscapeSpeedFractionAboveOne", [](TrenchFinderConfig& c) { c.safety.escape_speed_fraction = 1.5; }, "safety.escape_speed_fraction", "1.5"},
+    {"CriticalAltitudeFractionOne", [](TrenchFinderConfig& c) { c.safety.critical_altitude_fraction = 1.0; }, "safety.critical_altitude_fraction", "1, must be in [0, 1)"},
+    {"CriticalAltitudeFractionNegative", [](TrenchFinderConfig& c) { c.safety.critical_altitude_fraction = -0.1; }, "safety.critical_altitude_fraction", "-0.1"},
+    {"BreadcrumbSpacingZero", [](TrenchFinderConfig& c) { c.safety.breadcrumb_spacing_m = 0.0; }, "safety.breadcrumb_spacing_m", "0 m"},
+    {"BreadcrumbCountOne", [](TrenchFinderConfig& c) { c.safety.breadcrumb_count = 1; }, "safety.breadcrumb_count", "1, must be in [2, 100000]"},
+    {"BreadcrumbCountHuge", [](TrenchFinderConfig& c) { c.safety.breadcrumb_count = 100001; }, "safety.breadcrumb_count", "100001"},
+    {"EscapeOutOfRange", [](TrenchFinderConfig& c) { c.safety.escape = static_cast<EscapeMode>(7); }, "safety.escape", "7"},
     // Without the depth envelope the feature must be reachable at the operating depth ...
     {"ContourInsideSafetyAltitude", [](TrenchFinderConfig& c) { c.safety.depth_envelope = false; c.detection.threshold = 2.5; }, "detection.threshold", "2.5"},
     {"ContourAboveVehicle", [](TrenchFinderConfig& c) { c.safety.depth_envelope = false; c.mission.vehicle_depth_m = 8.0; }, "detection.threshold", "-1 m"},
@@ -454,6 +462,9 @@ constexpr DoubleField kDoubles[] = {
     {"safety.region_margin_m", [](TrenchFinderConfig& c) -> double& { return c.safety.region_margin_m; }},
     {"safety.mission_time_limit_s", [](TrenchFinderConfig& c) -> double& { return c.safety.mission_time_limit_s; }},
     {"safety.min_vehicle_depth_m", [](TrenchFinderConfig& c) -> double& { return c.safety.min_vehicle_depth_m; }},
+    {"safety.escape_speed_fraction", [](TrenchFinderConfig& c) -> double& { return c.safety.escape_speed_fraction; }},
+    {"safety.critical_altitude_fraction", [](TrenchFinderConfig& c) -> double& { return c.safety.critical_altitude_fraction; }},
+    {"safety.breadcrumb_spacing_m", [](TrenchFinderConfig& c) -> double& { return c.safety.breadcrumb_spacing_m; }},
 };
 // clang-format on
 
