@@ -114,8 +114,8 @@ safety:
                                  # to the last safely deep point) | reciprocal (latch the
                                  # reciprocal heading, +90 deg while shoaling; the paper's missions)
   escape_speed_fraction: 0.5     # retrace: x cruise while below min_altitude_m or turning, (0, 1]
-  critical_altitude_fraction: 0.5  # retrace: own altitude below this x min_altitude_m: stop and
-                                 # rise to min_vehicle_depth_m (last resort), [0, 1)
+  critical_altitude_fraction: 0.5  # retrace: own altitude below this x min_altitude_m: stop 10 s,
+                                 # rise to min_vehicle_depth_m, creep back (last resort), [0, 1)
   breadcrumb_spacing_m: 5.0      # [m] retrace: one breadcrumb per this much track, > 0
   breadcrumb_count: 256          # retrace: breadcrumbs kept (x spacing = track remembered),
                                  # [2, 100000]

@@ -133,14 +133,19 @@ std::optional<Command> MinAltitudeBehavior::tickRetrace(const Blackboard& board)
     has_target_ = false;
     critical_ = false;
     rising_ = false;
+    was_too_close_ = false;
     return std::nullopt;
   }
-  // Last resort: stop and rise while the vehicle's own altitude is critical (or unknown).
-  if (too_close || !board.altitude_valid) {
+  // Last resort: on reaching the critical altitude (or with none valid), stop and rise for
+  // kCriticalStopS (the heading still turns to the crumbs), then creep back along them.
+  const bool newly_close = too_close && !was_too_close_;
+  was_too_close_ = too_close;
+  if (newly_close || !board.altitude_valid) {
     if (!critical_) ++critical_stops_;
     critical_ = true;
+    critical_at_ = board.now;
     rising_ = true;
-  } else if (critical_ && board.filtered_altitude_m >= 0.5 * (critical_m + safety_.min_altitude_m)) {
+  } else if (critical_ && (board.now - critical_at_).seconds() >= kCriticalStopS) {
     critical_ = false;
   }
   steerRetrace(board);

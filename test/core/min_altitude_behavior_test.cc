@@ -275,8 +275,13 @@ TEST(MinAltitudeBehaviorRetrace, GivenCriticalAltitudeThenStopsAndRisesUntilRele
   EXPECT_EQ(cmd->speed_mps, 0.0);
   EXPECT_NEAR(cmd->depth_m, 0.5, 1e-12);
   EXPECT_EQ(b.criticalCount(), 1u);
-  // Risen to 0.5 m: 0.9 m of altitude, past the 0.75 m midpoint: on, slowly, still shallow.
+  // Risen to 0.5 m (0.9 m of altitude): still stopped until kCriticalStopS is over ...
   cmd = b.tick(at(t += 2.0, Point2(52.0, 0.0), kPi, 1.4, /*depth_m=*/0.5));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_TRUE(b.critical());
+  EXPECT_EQ(cmd->speed_mps, 0.0);
+  // ... then on along the crumbs, slowly, still shallow.
+  cmd = b.tick(at(t += kCriticalStopS, Point2(52.0, 0.0), kPi, 1.4, /*depth_m=*/0.5));
   ASSERT_TRUE(cmd.has_value());
   EXPECT_FALSE(b.critical());
   EXPECT_NEAR(cmd->speed_mps, 0.5, 1e-12);
@@ -289,6 +294,32 @@ TEST(MinAltitudeBehaviorRetrace, GivenCriticalAltitudeThenStopsAndRisesUntilRele
   cmd = b.tick(at(t += 1.0, Point2(-1.0, 0.0), kPi, 1.9));
   ASSERT_TRUE(cmd.has_value());
   EXPECT_NEAR(cmd->depth_m, 1.0, 1e-12);
+}
+
+TEST(MinAltitudeBehaviorRetrace, GivenStillBelowTheCriticalAltitudeAfterTheStopThenCreepsBack) {
+  // A flat shoal: even at the shallowest depth the altitude stays critical. Waiting for it
+  // would hold the vehicle there for ever; it creeps back along its crumbs instead.
+  MinAltitudeBehavior b(retraceSafety(), retraceMission());
+  double t = 0.0;
+  for (double x = 0.0; x <= 50.0; x += 1.0) {
+    ASSERT_FALSE(b.tick(at(t += 1.0, Point2(x, 0.0), 0.0, 4.0)).has_value());
+  }
+  ASSERT_TRUE(b.tick(at(t += 0.1, Point2(50.5, 0.0), 0.0, 1.4)).has_value());
+  EXPECT_TRUE(b.critical());
+  auto cmd = b.tick(at(t += kCriticalStopS - 1.0, Point2(50.5, 0.0), kPi, 0.9, 0.5));
+  EXPECT_EQ(cmd->speed_mps, 0.0);
+  cmd = b.tick(at(t += 1.0, Point2(50.5, 0.0), kPi, 0.9, 0.5));
+  EXPECT_FALSE(b.critical());
+  EXPECT_NEAR(cmd->speed_mps, 0.5, 1e-12);
+  EXPECT_NEAR(std::fabs(cmd->heading_rad), kPi, 1e-9);
+  EXPECT_NEAR(cmd->depth_m, 0.5, 1e-12);
+  EXPECT_EQ(b.criticalCount(), 1u);
+  // Below the critical altitude again after having been above it: a new stop.
+  (void)b.tick(at(t += 1.0, Point2(49.5, 0.0), kPi, 1.5, 0.5));
+  cmd = b.tick(at(t += 1.0, Point2(48.5, 0.0), kPi, 0.9, 0.5));
+  EXPECT_TRUE(b.critical());
+  EXPECT_EQ(cmd->speed_mps, 0.0);
+  EXPECT_EQ(b.criticalCount(), 2u);
 }
 
 TEST(MinAltitudeBehaviorRetrace, GivenNoValidAltitudeWhileEngagedThenStops) {

@@ -57,12 +57,14 @@
 //    below min_altitude_m or the heading is more than kEscapeTurningRad off
 //    the commanded one (the simulated vehicle's turning radius is speed / max
 //    yaw rate: half speed halves the turn's excursion), cruise otherwise;
-//  - last resort: the filtered altitude (the vehicle's own) below
-//    safety.critical_altitude_fraction x min_altitude_m, or no valid altitude
-//    while engaged: speed 0 (the heading still aims along the crumbs) and the
-//    depth min(safety.min_vehicle_depth_m, mission.vehicle_depth_m) until the
-//    reflex releases; moving on (at the slow speed) once the filtered altitude
-//    is back above the midpoint between the critical and minimum altitudes;
+//  - last resort: when the filtered altitude (the vehicle's own) falls below
+//    safety.critical_altitude_fraction x min_altitude_m, or while there is no
+//    valid altitude during an escape: speed 0 for kCriticalStopS (the heading
+//    still turns to the crumbs), then on along them at the slow speed (a
+//    vehicle that waited for the altitude to come back could wait for ever
+//    over a flat shoal); from the first stop to the release the depth is
+//    min(safety.min_vehicle_depth_m, mission.vehicle_depth_m). A new stop
+//    needs the altitude to fall below the critical one again;
 //  - release: as above (judged >= min_altitude_release_m and held
 //    turn_away_hold_s).
 #pragma once
@@ -77,6 +79,8 @@ constexpr double kTurnSettleS = 20.0;      ///< [s] time for a turn before judgi
 constexpr double kShallowerMarginM = 0.1;  ///< [m] shallower than at the latch by this: wrong way
 /// [rad] retrace: the escape is slowed while the heading is further than this off its command
 constexpr double kEscapeTurningRad = 0.25 * kPi;
+/// [s] retrace: a last-resort stop lasts this long (rise 0.5 m at 0.3 m/s, turn to the crumbs)
+constexpr double kCriticalStopS = 10.0;
 
 class MinAltitudeBehavior final : public Behavior {
  public:
@@ -136,6 +140,8 @@ class MinAltitudeBehavior final : public Behavior {
   std::uint64_t target_ = 0;  ///< safely deep crumb to get back to
   bool critical_ = false;     ///< last-resort stop
   bool rising_ = false;       ///< at the shallowest depth until released
+  bool was_too_close_ = false;  ///< the filtered altitude was below the critical one last tick
+  Time critical_at_;
   std::uint64_t critical_stops_ = 0;
 
   void latch(const Blackboard& board) noexcept;
