@@ -52,8 +52,8 @@ planner:
   cost_alpha_per_m: 1.0          # eq. (1) alpha [1/m], weight of distance, >= 0
   cost_beta_per_rad: 10.0        # eq. (1) beta [1/rad], weight of |heading change|, >= 0 (not both 0)
   waypoint_timeout_s: 600.0      # [s] a candidate not reached by then is abandoned, > 0
-  tracking: paper                # paper (candidates re-ranked, the paper) | predictive (beyond the
-                                 # paper: a weave along the line fitted to the recent crossings)
+  tracking: predictive           # predictive (beyond the paper: a weave along the line fitted to the
+                                 # recent crossings) | paper (candidates re-ranked; the paper's missions)
   predictive:                    # planner.tracking predictive (docs/CONFIG.md)
     history: 6                   # detections in the line fit, 2..16
     min_spacing_m: 6.0           # [m] shortest step along the contour between aimed crossings, > 0

@@ -30,7 +30,11 @@ behavior:
     # the contour cells hold a crossing (the zig-zag never crosses the rest);
     # in ~1 seed in 6 a tracking front dies and C empties early. The filter
     # below lifts that to 0.43 / 0.86.
+    # The paper's planner: this mission is the real-data counterpart of the paper's comparison
+    # (docs/RESULTS.md, the floors in docs/MISSIONS.md). The library default, the predictive
+    # tracker: --set behavior.overrides.planner.tracking=predictive (docs/CONFIG.md).
     planner:
+      tracking: paper
       method: cost
     # Table I's "moving window" has no length; the default is 5 pings (1 s at 5 Hz).
     # Here 3: the shortest window whose output noise (0.03 m / sqrt(3) = 0.017 m)

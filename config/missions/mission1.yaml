@@ -9,6 +9,8 @@ world:
 behavior:
   config: config/trench_finder.yaml   # Table I
   overrides:
+    planner:
+      tracking: paper         # the paper's planner (the library default is predictive)
     mission:
       search_origin: {north_m: 800, east_m: 700}
     safety:

@@ -10,6 +10,8 @@ world:
 behavior:
   config: config/trench_finder.yaml
   overrides:
+    planner:
+      tracking: paper         # the paper's planner (the library default is predictive)
     mission:
       search_origin: {north_m: 1550, east_m: 900}   # first point inside the zone south of the launch
     safety:

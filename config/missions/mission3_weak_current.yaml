@@ -10,6 +10,8 @@ world:
 behavior:
   config: config/trench_finder.yaml
   overrides:
+    planner:
+      tracking: paper         # the paper's planner (the library default is predictive)
     mission:
       search_origin: {north_m: 700, east_m: 800}
     safety:

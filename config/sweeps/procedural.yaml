@@ -29,6 +29,6 @@ starts:
 seeds: [1]
 axes:
   behavior:
-    trench_finder: {}                                           # the paper's planner
-    predictive: {behavior.overrides.planner.tracking: predictive}  # beyond the paper
+    trench_finder: {behavior.overrides.planner.tracking: paper}  # the paper's planner
+    predictive: {}                           # the library default (planner.tracking: predictive)
     lawnmower: {behavior.overrides.adaptive.kind: lawnmower}

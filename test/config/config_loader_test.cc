@@ -141,6 +141,15 @@ TEST(ConfigLoader, GivenShippedConfigWhenLoadedThenEveryValueEqualsTheStructDefa
   EXPECT_EQ(c.planner.cost_alpha_per_m, d.planner.cost_alpha_per_m);
   EXPECT_EQ(c.planner.cost_beta_per_rad, d.planner.cost_beta_per_rad);
   EXPECT_EQ(c.planner.waypoint_timeout_s, d.planner.waypoint_timeout_s);
+  EXPECT_EQ(c.planner.tracking, d.planner.tracking);
+  EXPECT_EQ(c.planner.predictive.history, d.planner.predictive.history);
+  EXPECT_EQ(c.planner.predictive.min_spacing_m, d.planner.predictive.min_spacing_m);
+  EXPECT_EQ(c.planner.predictive.horizon_m, d.planner.predictive.horizon_m);
+  EXPECT_EQ(c.planner.predictive.overshoot_min_m, d.planner.predictive.overshoot_min_m);
+  EXPECT_EQ(c.planner.predictive.overshoot_max_m, d.planner.predictive.overshoot_max_m);
+  EXPECT_EQ(c.planner.predictive.lost_distance_m, d.planner.predictive.lost_distance_m);
+  EXPECT_EQ(c.planner.predictive.max_jump_m, d.planner.predictive.max_jump_m);
+  EXPECT_EQ(c.planner.predictive.prune_candidates, d.planner.predictive.prune_candidates);
   EXPECT_EQ(c.search.mode, d.search.mode);
   EXPECT_EQ(c.search.interval_m, d.search.interval_m);
   EXPECT_EQ(c.search.max_radius_m, d.search.max_radius_m);
@@ -242,6 +251,15 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "planner.cost_alpha_per_m",
       "planner.cost_beta_per_rad",
       "planner.waypoint_timeout_s",
+      "planner.tracking",
+      "planner.predictive.history",
+      "planner.predictive.min_spacing_m",
+      "planner.predictive.horizon_m",
+      "planner.predictive.overshoot_min_m",
+      "planner.predictive.overshoot_max_m",
+      "planner.predictive.lost_distance_m",
+      "planner.predictive.max_jump_m",
+      "planner.predictive.prune_candidates",
       "search.mode",
       "search.interval_m",
       "search.max_radius_m",
@@ -290,6 +308,47 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
 // ---------------------------------------------------------------------------
 // Values and conversions
 // ---------------------------------------------------------------------------
+
+TEST(ConfigLoader, GivenTrackingModesAndTheTrackerKeysWhenLoadedThenSelected) {
+  const LoadResult r = loadConfigString(
+      "planner:\n  tracking: paper\n  predictive:\n    history: 8\n    min_spacing_m: 7.5\n"
+      "    horizon_m: 50\n    overshoot_min_m: 2\n    overshoot_max_m: 9\n"
+      "    lost_distance_m: 40\n    max_jump_m: 30\n    prune_candidates: false\n",
+      "t.yaml");
+  ASSERT_TRUE(r.ok()) << dump(r);
+  EXPECT_EQ(r.config.planner.tracking, core::TrackingMode::kPaper);
+  const core::PredictiveTrackingConfig& p = r.config.planner.predictive;
+  EXPECT_EQ(p.history, 8);
+  EXPECT_EQ(p.min_spacing_m, 7.5);
+  EXPECT_EQ(p.horizon_m, 50.0);
+  EXPECT_EQ(p.overshoot_min_m, 2.0);
+  EXPECT_EQ(p.overshoot_max_m, 9.0);
+  EXPECT_EQ(p.lost_distance_m, 40.0);
+  EXPECT_EQ(p.max_jump_m, 30.0);
+  EXPECT_FALSE(p.prune_candidates);
+  const LoadResult d = loadConfigString("planner:\n  tracking: predictive\n", "t.yaml");
+  ASSERT_TRUE(d.ok()) << dump(d);
+  EXPECT_EQ(d.config.planner.tracking, core::TrackingMode::kPredictive);
+  EXPECT_EQ(core::TrenchFinderConfig{}.planner.tracking, core::TrackingMode::kPredictive)
+      << "the library default";
+}
+
+TEST(ConfigLoader, GivenBadTrackerValuesWhenLoadedThenErrorsNameFileLineAndKey) {
+  const LoadResult r = loadConfigString(
+      "planner:\n  tracking: predictve\n  predictive:\n    prune_candidates: yes\n"
+      "    horizon_m: 300\n",
+      "t.yaml");
+  ASSERT_FALSE(r.ok());
+  const std::string all = dump(r);
+  EXPECT_NE(all.find("t.yaml:2:"), std::string::npos) << all;
+  EXPECT_NE(all.find("planner.tracking"), std::string::npos) << all;
+  EXPECT_NE(all.find("t.yaml:4:"), std::string::npos) << all;
+  EXPECT_NE(all.find("planner.predictive.prune_candidates: expected true or false"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("t.yaml:5:"), std::string::npos) << all;
+  EXPECT_NE(all.find("planner.predictive.horizon_m"), std::string::npos) << all;
+}
 
 TEST(ConfigLoader, GivenEachBehaviorKindWhenLoadedThenSelected) {
   const std::vector<std::pair<std::string, core::BehaviorKind>> kinds = {

@@ -24,6 +24,7 @@ TrenchFinderConfig testConfig() {
   c.mission.delay_s = 1.0;
   c.mission.follow_pass_distance_m = 10.0;
   c.planner.waypoint_timeout_s = 600.0;
+  c.planner.tracking = TrackingMode::kPaper;  // the rules as the paper's planner runs them
   return c;
 }
 

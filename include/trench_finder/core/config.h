@@ -99,7 +99,7 @@ struct PredictiveTrackingConfig {
 };
 
 struct PlannerConfig {
-  TrackingMode tracking = TrackingMode::kPaper;
+  TrackingMode tracking = TrackingMode::kPredictive;  ///< the library default (beyond the paper)
   PredictiveTrackingConfig predictive;
   int adjacency_radius_cells = 2;  ///< Table I; Chebyshev radius around each feature cell
   RankingMethod method = RankingMethod::kLookup;
