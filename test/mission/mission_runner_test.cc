@@ -144,6 +144,7 @@ TEST(MissionRunner, GivenMerimbulaSeed1FrontDeathWhenSeekEndsFirstThenTheBranchI
 
 // The floors, as means over seeds 1-5 (docs/MISSIONS.md "Floors").
 struct SeedMeans {
+  double coverage_at_1h = 0.0;
   double coverage_at_5h = 0.0;
   double coverage_end = 0.0;
   double crossed_end = 0.0;
@@ -152,13 +153,17 @@ struct SeedMeans {
   int grounded = 0;
 };
 
-SeedMeans meansOverSeeds(const std::string& name, int seeds = 5) {
+SeedMeans meansOverSeeds(const std::string& name, int seeds = 5,
+                         const std::vector<std::pair<std::string, std::string>>& extra = {}) {
   SeedMeans out;
   for (int seed = 1; seed <= seeds; ++seed) {
-    const MissionResult r = runMission(name, {{"seed", std::to_string(seed)}});
+    std::vector<std::pair<std::string, std::string>> overrides = {{"seed", std::to_string(seed)}};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    const MissionResult r = runMission(name, overrides);
     EXPECT_TRUE(r.ok) << name << " seed " << seed;
     const Metrics& m = r.metrics;
     for (const CoverageAt& c : m.coverage_over_time) {
+      if (std::abs(c.t_h - 1.0) < 1e-9) out.coverage_at_1h += c.contour_coverage / seeds;
       if (std::abs(c.t_h - 5.0) < 1e-9) out.coverage_at_5h += c.contour_coverage / seeds;
     }
     out.coverage_end += m.contour_coverage / seeds;
@@ -168,6 +173,26 @@ SeedMeans meansOverSeeds(const std::string& name, int seeds = 5) {
     out.grounded += m.grounded ? 1 : 0;
   }
   return out;
+}
+
+// The predictive tracker (planner.tracking: predictive, the library default; the mission files
+// select the paper's planner), from the same starts.
+const std::vector<std::pair<std::string, std::string>> kPredictive = {
+    {"behavior.overrides.planner.tracking", "predictive"}};
+
+TEST(MissionFloors, GivenMission1WithThePredictiveTrackerThenThreeTimesThePaperInTheFirstHour) {
+  const SeedMeans m = meansOverSeeds("mission1", 5, kPredictive);
+  EXPECT_GE(m.coverage_at_1h, 0.70) << "measured 0.81 (the paper's planner: 0.27)";
+  EXPECT_GE(m.coverage_end, 0.92) << "at 5 h, measured 0.941 (0.940, 0.931, 0.961, 0.931, 0.940)";
+  EXPECT_EQ(m.grounded, 0);
+}
+
+TEST(MissionFloors, GivenMerimbulaWithThePredictiveTrackerThenTwiceThePaperAtFiveHours) {
+  const SeedMeans m = meansOverSeeds("merimbula", 5, kPredictive);
+  EXPECT_GE(m.coverage_at_5h, 0.78) << "measured 0.828 (the paper's planner: 0.433)";
+  EXPECT_GE(m.coverage_end, 0.84) << "at 10 h, measured 0.866 (0.854, 0.870, 0.868, 0.854, 0.885)";
+  EXPECT_GE(m.min_precision, 0.95);
+  EXPECT_EQ(m.grounded, 0);
 }
 
 TEST(MissionFloors, GivenMission1OverFiveSeedsThenMeanCoverageAtLeastPointEightInFiveHours) {
