@@ -39,4 +39,14 @@ bool Breadcrumbs::findDeep(std::uint64_t from_seq, double min_bottom_depth_m,
   }
 }
 
+std::uint64_t Breadcrumbs::deepest(std::uint64_t from_seq) const noexcept {
+  const std::uint64_t oldest = oldestSeq();
+  std::uint64_t s = std::max(std::min(from_seq, newestSeq()), oldest);
+  std::uint64_t best = s;
+  for (; s > oldest; --s) {
+    if (at(s - 1).bottom_depth_m > at(best).bottom_depth_m) best = s - 1;
+  }
+  return best;
+}
+
 }  // namespace trench_finder::core

@@ -74,17 +74,22 @@ void MinAltitudeBehavior::engageRetrace(const Blackboard& board) noexcept {
   engaged_at_ = board.now;
   critical_ = false;
   rising_ = false;
+  critical_armed_ = true;
   heading_rad_ = wrapAngle(board.pose.heading_rad + kPi);  // no crumb: the reciprocal
+  latch(board);
   has_target_ = !crumbs_.empty();
   if (!has_target_) return;
   cursor_ = crumbs_.newestSeq();
-  if (!crumbs_.findDeep(cursor_, safeBottomDepth_m(), &target_)) target_ = crumbs_.oldestSeq();
+  if (!crumbs_.findDeep(cursor_, safeBottomDepth_m(), &target_)) {
+    target_ = crumbs_.deepest(cursor_);  // none safely deep: the deepest known
+  }
 }
 
 void MinAltitudeBehavior::steerRetrace(const Blackboard& board) noexcept {
   if (!has_target_ || !board.navigation_valid) return;
-  if (!crumbs_.contains(cursor_) || !crumbs_.contains(target_)) {  // overwritten: hold
+  if (!crumbs_.contains(cursor_) || !crumbs_.contains(target_)) {  // overwritten
     has_target_ = false;
+    latch(board);
     return;
   }
   const Point2& p = board.pose.position_m;
@@ -103,17 +108,47 @@ void MinAltitudeBehavior::steerRetrace(const Blackboard& board) noexcept {
   };
   advance();
   if (cursor_ == target_ && near(target_)) {
-    // Back at the deep crumb: on to the next safely deep one further back, if any.
+    // Back at the target: on to the next safely deep crumb further back, else to an older one
+    // deeper than this; none: the crumbs know no deeper water.
     std::uint64_t next = 0;
-    if (target_ > crumbs_.oldestSeq() && crumbs_.findDeep(target_ - 1, safeBottomDepth_m(), &next)) {
+    const bool older = target_ > crumbs_.oldestSeq();
+    if (older && crumbs_.findDeep(target_ - 1, safeBottomDepth_m(), &next)) {
+      target_ = next;
+      advance();
+    } else if (older && crumbs_.at(next = crumbs_.deepest(target_ - 1)).bottom_depth_m >
+                            crumbs_.at(target_).bottom_depth_m + kShallowerMarginM) {
       target_ = next;
       advance();
     } else {
       has_target_ = false;
+      latch(board);
       return;
     }
   }
   heading_rad_ = bearing(p, crumbs_.at(cursor_).position_m);
+}
+
+void MinAltitudeBehavior::escalateIfShoaling(const Blackboard& board, double judged_m) noexcept {
+  // The reciprocal escape's test that the held heading leads deeper (see tickReciprocal).
+  const double since_latch_s = (board.now - latched_at_).seconds();
+  if (board.altitude_valid) {
+    min_since_latch_m_ = std::min(min_since_latch_m_, judged_m);
+    if (since_latch_s >= kTurnSettleS) {
+      peak_since_settle_m_ = has_peak_ ? std::max(peak_since_settle_m_, judged_m) : judged_m;
+      has_peak_ = true;
+    }
+  }
+  if (since_latch_s < kTurnSettleS) return;
+  const bool still_shoaling = board.altitude_valid &&
+                              judged_m < altitude_at_latch_m_ - kShallowerMarginM &&
+                              judged_m <= min_since_latch_m_ + 0.5 * kShallowerMarginM;
+  const bool shoaling_again =
+      board.altitude_valid && has_peak_ && judged_m < peak_since_settle_m_ - kShallowerMarginM;
+  if (still_shoaling || shoaling_again) {
+    heading_rad_ = wrapAngle(heading_rad_ + 0.5 * kPi);
+    latch(board);
+    ++escalations_;
+  }
 }
 
 std::optional<Command> MinAltitudeBehavior::tickRetrace(const Blackboard& board) noexcept {
@@ -133,22 +168,30 @@ std::optional<Command> MinAltitudeBehavior::tickRetrace(const Blackboard& board)
     has_target_ = false;
     critical_ = false;
     rising_ = false;
-    was_too_close_ = false;
     return std::nullopt;
   }
   // Last resort: on reaching the critical altitude (or with none valid), stop and rise for
-  // kCriticalStopS (the heading still turns to the crumbs), then creep back along them.
-  const bool newly_close = too_close && !was_too_close_;
-  was_too_close_ = too_close;
-  if (newly_close || !board.altitude_valid) {
+  // kCriticalStopS (the heading still turns to the crumbs), then creep back along them. A
+  // new stop: the altitude below the critical one after having been kCriticalRearmM above
+  // it, or kCriticalRearmM below the altitude of the last stop (noise about the threshold
+  // must not hold the vehicle for ever).
+  if (board.altitude_valid && board.filtered_altitude_m >= critical_m + kCriticalRearmM) {
+    critical_armed_ = true;
+  }
+  const bool worse = critical_stops_ > 0 && rising_ && board.altitude_valid &&
+                     board.filtered_altitude_m < stop_altitude_m_ - kCriticalRearmM;
+  if ((too_close && critical_armed_) || worse || !board.altitude_valid) {
     if (!critical_) ++critical_stops_;
     critical_ = true;
+    critical_armed_ = false;
     critical_at_ = board.now;
     rising_ = true;
+    if (board.altitude_valid) stop_altitude_m_ = board.filtered_altitude_m;
   } else if (critical_ && (board.now - critical_at_).seconds() >= kCriticalStopS) {
     critical_ = false;
   }
   steerRetrace(board);
+  if (!has_target_) escalateIfShoaling(board, judged_m);
   // Slow while below the minimum or still turning (a tighter turn), cruise once on course.
   const bool slow = (board.altitude_valid && judged_m < safety_.min_altitude_m) ||
                     headingChange(board.pose.heading_rad, heading_rad_) > kEscapeTurningRad;

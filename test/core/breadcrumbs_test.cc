@@ -82,6 +82,10 @@ TEST(Breadcrumbs, FindDeepGivesTheMostRecentCrumbAtLeastThatDeep) {
   EXPECT_FALSE(b.findDeep(b.newestSeq(), 5.0, &seq));
   EXPECT_TRUE(b.findDeep(1000, 2.0, &seq)) << "from past the newest: from the newest";
   EXPECT_EQ(seq, 5u);
+  EXPECT_EQ(b.deepest(b.newestSeq()), 0u);
+  EXPECT_EQ(b.deepest(3), 0u);
+  ASSERT_TRUE(b.record(Point2(10.0, 0.0), 4.0));
+  EXPECT_EQ(b.deepest(b.newestSeq()), 6u) << "the most recent of equals";
 }
 
 // The whole stack, default escape (retrace), over a basin 3 m deep whose West side is a bank

@@ -322,6 +322,31 @@ TEST(MinAltitudeBehaviorRetrace, GivenStillBelowTheCriticalAltitudeAfterTheStopT
   EXPECT_EQ(b.criticalCount(), 2u);
 }
 
+TEST(MinAltitudeBehaviorRetrace, GivenNoiseAboutTheCriticalAltitudeThenNoFurtherStops) {
+  // A shoal 1.25 m deep at the 0.5 m shallowest depth: the filtered altitude wanders about the
+  // 0.75 m critical altitude (here 1.5 x 0.5). Re-stopping on each crossing would hold the
+  // vehicle there for ever.
+  SafetyConfig s = retraceSafety();
+  s.min_altitude_m = 1.5;
+  s.min_altitude_release_m = 2.0;
+  MinAltitudeBehavior b(s, retraceMission());
+  double t = 0.0;
+  for (double x = 0.0; x <= 50.0; x += 1.0) {
+    ASSERT_FALSE(b.tick(at(t += 1.0, Point2(x, 0.0), 0.0, 4.0)).has_value());
+  }
+  ASSERT_TRUE(b.tick(at(t += 0.1, Point2(50.5, 0.0), 0.0, 1.7)).has_value());  // 0.7 m: stop
+  EXPECT_EQ(b.criticalCount(), 1u);
+  for (int i = 0; i < 600; ++i) {
+    const double noise_m = (i % 2 == 0 ? 0.04 : -0.04);
+    (void)b.tick(at(t += 0.1, Point2(50.5 - 0.05 * i, 0.0), kPi, 1.25 + noise_m, 0.5));
+  }
+  EXPECT_EQ(b.criticalCount(), 1u);
+  EXPECT_FALSE(b.critical());
+  const auto cmd = b.tick(at(t += 0.1, Point2(20.0, 0.0), kPi, 1.25, 0.5));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_NEAR(cmd->speed_mps, 0.5, 1e-12);
+}
+
 TEST(MinAltitudeBehaviorRetrace, GivenNoValidAltitudeWhileEngagedThenStops) {
   MinAltitudeBehavior b(retraceSafety(), retraceMission());
   ASSERT_TRUE(b.tick(at(0.0, Point2(0.0, 0.0), 0.0, 1.9)).has_value());

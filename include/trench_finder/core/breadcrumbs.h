@@ -64,6 +64,8 @@ class Breadcrumbs {
   /// min_bottom_depth_m deep: true and its number in *seq, or false.
   bool findDeep(std::uint64_t from_seq, double min_bottom_depth_m,
                 std::uint64_t* seq) const noexcept;
+  /// The deepest crumb at or before `from_seq` (the most recent of equals); precondition: !empty().
+  [[nodiscard]] std::uint64_t deepest(std::uint64_t from_seq) const noexcept;
 
  private:
   std::vector<Breadcrumb> ring_;

@@ -81,6 +81,9 @@ constexpr double kShallowerMarginM = 0.1;  ///< [m] shallower than at the latch 
 constexpr double kEscapeTurningRad = 0.25 * kPi;
 /// [s] retrace: a last-resort stop lasts this long (rise 0.5 m at 0.3 m/s, turn to the crumbs)
 constexpr double kCriticalStopS = 10.0;
+/// [m] retrace: a new stop needs the altitude this far above the critical one first, or this
+/// far below the last stop's (more than the filtered altitude's noise)
+constexpr double kCriticalRearmM = 0.2;
 
 class MinAltitudeBehavior final : public Behavior {
  public:
@@ -140,7 +143,8 @@ class MinAltitudeBehavior final : public Behavior {
   std::uint64_t target_ = 0;  ///< safely deep crumb to get back to
   bool critical_ = false;     ///< last-resort stop
   bool rising_ = false;       ///< at the shallowest depth until released
-  bool was_too_close_ = false;  ///< the filtered altitude was below the critical one last tick
+  bool critical_armed_ = true;  ///< a new stop may start on the critical altitude
+  double stop_altitude_m_ = 0.0;  ///< filtered altitude at the last stop
   Time critical_at_;
   std::uint64_t critical_stops_ = 0;
 
@@ -149,6 +153,7 @@ class MinAltitudeBehavior final : public Behavior {
   std::optional<Command> tickRetrace(const Blackboard& board) noexcept;
   void engageRetrace(const Blackboard& board) noexcept;
   void steerRetrace(const Blackboard& board) noexcept;
+  void escalateIfShoaling(const Blackboard& board, double judged_m) noexcept;
   [[nodiscard]] double safeBottomDepth_m() const noexcept {
     return (safety_.depth_envelope ? safety_.min_vehicle_depth_m : depth_m_) +
            safety_.min_altitude_release_m;
