@@ -6,6 +6,8 @@
 // Run: build/default/tick_benchmark
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "support/closed_loop.h"
@@ -26,6 +28,13 @@ TrenchFinderConfig paperConfig() {
   TrenchFinderConfig c;  // Table I: zone [200 200; 2000 1600], 10 m cells -> 180 x 140
   c.mission.vehicle_depth_m = 1.0;
   c.safety.mission_time_limit_s = 1e9;
+  c.planner.tracking = trench_finder::core::TrackingMode::kPaper;
+  return c;
+}
+
+TrenchFinderConfig predictiveConfig() {
+  TrenchFinderConfig c = paperConfig();
+  c.planner.tracking = trench_finder::core::TrackingMode::kPredictive;  // the library default
   return c;
 }
 
@@ -38,22 +47,35 @@ StraightTrench paperTrench() {
 // Warm up for one simulated hour, so that the maps and candidate list are
 // populated, then time each further control cycle (the plant step is
 // included; BM_PlantOnly gives its share).
-void BM_StackTickMidMission(benchmark::State& state) {
-  const TrenchFinderConfig cfg = paperConfig();
+void stackTickMidMission(benchmark::State& state, const TrenchFinderConfig& cfg) {
   const StraightTrench trench = paperTrench();
   ClosedLoop<StraightTrench> loop(cfg, trench, Pose2{cfg.mission.search_origin_m, 0.0}, 1);
   for (int i = 0; i < 36000; ++i) (void)loop.step();
   const auto& st = loop.stack.trenchFinder().status();
   state.counters["feature_cells_at_start"] = st.feature_cells;
   state.counters["candidates_at_start"] = st.candidate_count;
+  double worst_us = 0.0;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(loop.step());
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    worst_us = std::max(worst_us, us);
   }
   state.counters["feature_cells_at_end"] = st.feature_cells;
   state.counters["map_cells"] = loop.stack.trenchFinder().geometry().cellCount();
+  state.counters["worst_tick_us"] = worst_us;  // plant step and clock reads included
+}
+void BM_StackTickMidMission(benchmark::State& state) { stackTickMidMission(state, paperConfig()); }
+void BM_StackTickMidMissionPredictive(benchmark::State& state) {
+  stackTickMidMission(state, predictiveConfig());
 }
 // A fixed second hour of mission, so that the figure is mid-mission.
 BENCHMARK(BM_StackTickMidMission)->Unit(benchmark::kMicrosecond)->Iterations(36000)->Repetitions(5);
+BENCHMARK(BM_StackTickMidMissionPredictive)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(36000)
+    ->Repetitions(5);
 
 void BM_PlantOnly(benchmark::State& state) {
   trench_finder::test::KinematicVehicle v;
