@@ -61,6 +61,14 @@ behavior:
       min_altitude_release_m: 2.0
       region_margin_m: 0.0
       depth_envelope: false
+      # The minimum-altitude escape (safety.escape, docs/CONFIG.md): the library's retrace, at
+      # cruise speed. Slowed to half speed (the library default) it gave, seeds 1-5, 0.357 at 5 h
+      # and 0.846 at 10 h; at cruise 0.435 / 0.864 (the reciprocal before it: 0.433 / 0.859).
+      # 100 random starts x paper / predictive / reactive, 10 h: no grounding either way (the
+      # reciprocal: 1, the predictive tracker into a bay); mean coverage at cruise 0.853 / 0.872
+      # / 0.551, at half speed 0.855 / 0.870 / 0.494 (reciprocal 0.857 / 0.871 / 0.529). The
+      # lake's banks (<= ~0.1 m/m) leave room for the 5 m turning radius.
+      escape_speed_fraction: 1.0
 start: {north_m: 800, east_m: 650, compass_heading_deg: 90}
 duration_s: 36000          # 10 h
 seed: 1

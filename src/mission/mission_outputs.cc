@@ -31,6 +31,8 @@ BehaviorProducts productsOf(const core::BehaviorStack& stack) {
       p.candidates.push_back(tf.candidates().indexAt(i));
     }
     p.abandoned_candidates = static_cast<std::int64_t>(tf.status().abandoned_candidates);
+    p.has_tracker = tf.config().planner.tracking == core::TrackingMode::kPredictive;
+    p.tracker = tf.tracker().counters();
   }
   return p;
 }
@@ -113,6 +115,24 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
   extra.push_back(JsonField::ofInteger("candidates_left",
                                        static_cast<std::int64_t>(behavior.candidates.size())));
   extra.push_back(JsonField::ofInteger("abandoned_candidates", behavior.abandoned_candidates));
+  if (behavior.has_tracker) {
+    const core::ContourTrackerCounters& k = behavior.tracker;
+    auto count = [&](const char* key, std::uint64_t v) {
+      extra.push_back(JsonField::ofInteger(key, static_cast<std::int64_t>(v)));
+    };
+    count("tracker_lines_started", k.lines_started);
+    count("tracker_aims", k.aims);
+    count("tracker_tracked_crossings", k.tracked_crossings);
+    count("tracker_aims_overrun", k.aims_overrun);
+    count("tracker_lost", k.lost);
+    count("tracker_mapped_ahead", k.mapped_ahead);
+    count("tracker_zone_edge", k.zone_edge);
+    count("tracker_jumps", k.jumps);
+    count("tracker_holes_found", k.holes_found);
+    count("tracker_holes_dropped", k.holes_dropped);
+    count("tracker_holes_visited", k.holes_visited);
+    count("tracker_holes_filled", k.holes_filled);
+  }
   extra.push_back(JsonField::ofBool("interrupted", result.interrupted));
   extra.push_back(JsonField::ofNumber("zone_exhausted_s", result.zone_exhausted_s));
   check(writeMetricsJson(dir + "metrics.json", m, extra, &error));

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/sim/procedural_world.h"
 
 namespace trench_finder::mission {
@@ -179,6 +180,29 @@ SeedMeans meansOverSeeds(const std::string& name, int seeds = 5,
 // select the paper's planner), from the same starts.
 const std::vector<std::pair<std::string, std::string>> kPredictive = {
     {"behavior.overrides.planner.tracking", "predictive"}};
+
+TEST(MissionRunner, GivenThePredictiveTrackerThenItsCountersReachTheOutputsAndThePapersDoNot) {
+  for (const bool predictive : {true, false}) {
+    const MissionLoadResult loaded = loadMission(
+        kMissions + "mission1.yaml",
+        {{"duration_s", "3600"},
+         {"behavior.overrides.planner.tracking", predictive ? "predictive" : "paper"}});
+    ASSERT_TRUE(loaded.ok());
+    sim::Bathymetry world;
+    std::string error;
+    ASSERT_TRUE(loadWorld(loaded.config.world, &world, &error)) << error;
+    MissionRunner runner(loaded.config, world);
+    ASSERT_TRUE(runner.run().ok);
+    const BehaviorProducts p = productsOf(runner.stack());
+    EXPECT_EQ(p.has_tracker, predictive);
+    if (predictive) {
+      // One hour of tracking round Mission 1's trench: ~200 crossings, few lines lost.
+      EXPECT_GE(p.tracker.tracked_crossings, 100u);
+      EXPECT_LE(p.tracker.lost, p.tracker.tracked_crossings / 5);
+      EXPECT_GE(p.tracker.aims, p.tracker.tracked_crossings);
+    }
+  }
+}
 
 TEST(MissionFloors, GivenMission1WithThePredictiveTrackerThenThreeTimesThePaperInTheFirstHour) {
   const SeedMeans m = meansOverSeeds("mission1", 5, kPredictive);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "trench_finder/core/behavior_stack.h"
+#include "trench_finder/core/contour_tracker.h"
 #include "trench_finder/core/grid_map.h"
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_recorder.h"
@@ -30,6 +31,10 @@ struct BehaviorProducts {
   std::int64_t features_lost = 0;                   ///< baselines: follows that lost the feature
   std::int64_t turns = 0;                           ///< baselines: course reversals
   std::int64_t state_transitions = 0;
+  /// trench_finder with planner.tracking predictive: the tracker's counters (metrics.json
+  /// "tracker", docs/METRICS.md); false elsewhere (the keys are then not written).
+  bool has_tracker = false;
+  core::ContourTrackerCounters tracker;
 };
 
 /// The products of an in-process stack.
