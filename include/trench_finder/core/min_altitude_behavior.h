@@ -44,15 +44,17 @@
 //    operating depth, which the last-resort rise below does not inflate), or
 //    the vehicle's own filtered altitude below the critical altitude (below).
 //    The target is the most recent crumb whose bottom was safely deep (judged
-//    altitude >= min_altitude_release_m there; none: the oldest crumb);
+//    altitude >= min_altitude_release_m there; none: the deepest crumb);
 //  - steering: pure pursuit back along the crumbs, newest to the target: the
 //    heading is the bearing to the first crumb (walking back from the
 //    newest) that is at least 2 x breadcrumb_spacing_m away and not passed
 //    (the next older crumb is not nearer), so the vehicle
 //    follows its own track, water it has already crossed, instead of cutting
 //    a corner. Within that distance of the target, the next older safely
-//    deep crumb becomes the target; none left: the heading is held. No crumb
-//    at all: the reciprocal heading, held;
+//    deep crumb becomes the target, else an older crumb deeper than it by
+//    kShallowerMarginM; none: the heading is held with the reciprocal
+//    escape's checks (a)-(b) above (a further 90 degrees while the bottom
+//    keeps shoaling). No crumb at all: the reciprocal heading, so checked;
 //  - speed: safety.escape_speed_fraction x cruise while the judged altitude is
 //    below min_altitude_m or the heading is more than kEscapeTurningRad off
 //    the commanded one (the simulated vehicle's turning radius is speed / max
@@ -64,7 +66,9 @@
 //    vehicle that waited for the altitude to come back could wait for ever
 //    over a flat shoal); from the first stop to the release the depth is
 //    min(safety.min_vehicle_depth_m, mission.vehicle_depth_m). A new stop
-//    needs the altitude to fall below the critical one again;
+//    needs the altitude kCriticalRearmM above the critical one first, or
+//    kCriticalRearmM below the last stop's (noise about the threshold must
+//    not re-stop the vehicle for ever);
 //  - release: as above (judged >= min_altitude_release_m and held
 //    turn_away_hold_s).
 #pragma once
