@@ -128,8 +128,12 @@ TEST(MissionRunner, GivenMerimbulaThenRealContourIsFoundAndTrackedWithoutGroundi
 // largest unmapped region, far to the west, and the branch stays unmapped. Going back past
 // each open end of the feature map first re-acquires it.
 TEST(MissionRunner, GivenMerimbulaSeed1FrontDeathWhenSeekEndsFirstThenTheBranchIsReacquired) {
+  // The reflex of that time (safety.escape reciprocal): with the retrace escape the seed-1 run
+  // searches differently and no front dies (0.854 with the paper's rule alone).
   const std::vector<std::pair<std::string, std::string>> base = {
-      {"seed", "1"}, {"behavior.overrides.sensor.filter_window_samples", "5"}};
+      {"seed", "1"},
+      {"behavior.overrides.sensor.filter_window_samples", "5"},
+      {"behavior.overrides.safety.escape", "reciprocal"}};
   const MissionResult paper = runMission("merimbula", base);
   std::vector<std::pair<std::string, std::string>> ends = base;
   ends.emplace_back("behavior.overrides.search.seek", "ends_first");
