@@ -110,9 +110,10 @@ safety:
   min_vehicle_depth_m: 0.5       # [m] shallowest depth the envelope commands, >= 0,
                                  # <= mission.vehicle_depth_m; the turn-away acts only where the
                                  # bottom is shallower than this + min_altitude_m
-  escape: retrace                # min-altitude escape: retrace (steer back along the breadcrumbs
-                                 # to the last safely deep point) | reciprocal (latch the
-                                 # reciprocal heading, +90 deg while shoaling; the paper's missions)
+  escape: reciprocal             # min-altitude escape: reciprocal (latch the reciprocal heading,
+                                 # +90 deg while shoaling) | retrace (steer back along the
+                                 # breadcrumbs to the last safely deep point; perfect navigation
+                                 # only: under drift it grounds, docs/CONFIG.md)
   escape_speed_fraction: 0.5     # retrace: x cruise while below min_altitude_m or turning, (0, 1]
   critical_altitude_fraction: 0.5  # retrace: own altitude below this x min_altitude_m: stop 10 s,
                                  # rise to min_vehicle_depth_m, creep back (last resort), [0, 1)

@@ -104,7 +104,7 @@ TEST(BreadcrumbsRealtime, GivenTheRetraceEscapeWhenTickingThenNoAllocationAndThe
   c.mission.vehicle_depth_m = 1.0;
   c.safety.depth_envelope = false;
   c.safety.mission_time_limit_s = 3000.0;
-  ASSERT_EQ(c.safety.escape, EscapeMode::kRetrace);
+  c.safety.escape = EscapeMode::kRetrace;
   const Banked bottom;
   test::ClosedLoop<Banked> loop(c, bottom, Pose2{Point2(90.0, 500.0), kPi}, 3);
   double lowest_m = 1e9;

@@ -210,8 +210,9 @@ Blackboard at(double t_s, Point2 p, double heading_rad, double bottom_m, double 
   return b;
 }
 
-TEST(MinAltitudeBehaviorRetrace, GivenDefaultConfigThenRetraceIsTheEscape) {
-  EXPECT_EQ(SafetyConfig{}.escape, EscapeMode::kRetrace);
+TEST(MinAltitudeBehaviorRetrace, GivenDefaultConfigThenReciprocalIsTheEscape) {
+  // Retrace steers at breadcrumbs in the navigation frame; under drift it grounds (CONFIG.md).
+  EXPECT_EQ(SafetyConfig{}.escape, EscapeMode::kReciprocal);
 }
 
 TEST(MinAltitudeBehaviorRetrace, GivenAnLShapedTrackThenSteersBackAlongItNotStraightAtTheTarget) {

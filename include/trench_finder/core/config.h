@@ -157,8 +157,10 @@ struct SafetyConfig {
   /// constant depth.
   bool depth_envelope = true;
   double min_vehicle_depth_m = 0.5;  ///< [m] shallowest depth the envelope commands
-  /// The minimum-altitude reflex's escape (min_altitude_behavior.h).
-  EscapeMode escape = EscapeMode::kRetrace;
+  /// The minimum-altitude reflex's escape (min_altitude_behavior.h). Default reciprocal:
+  /// retrace steers at breadcrumbs in the navigation frame, and under an unsensed current
+  /// (Mission 3 as printed, 0.11 m/s) it grounded in 30 of 30 Merimbula starts (reciprocal: 4).
+  EscapeMode escape = EscapeMode::kReciprocal;
   double escape_speed_fraction = 0.5;       ///< retrace: x cruise speed below the release, (0, 1]
   double critical_altitude_fraction = 0.5;  ///< retrace: stop and rise below this x min_altitude_m, [0, 1)
   double breadcrumb_spacing_m = 5.0;        ///< [m] retrace: one breadcrumb per this much track, > 0
