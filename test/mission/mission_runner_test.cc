@@ -218,7 +218,7 @@ TEST(MissionFloors, GivenMission1WithThePredictiveTrackerThenThreeTimesThePaperI
 TEST(MissionFloors, GivenMerimbulaWithThePredictiveTrackerThenTwiceThePaperAtFiveHours) {
   const SeedMeans m = meansOverSeeds("merimbula", 5, kPredictive);
   EXPECT_GE(m.coverage_at_5h, 0.78) << "measured 0.828 (the paper's planner: 0.433)";
-  EXPECT_GE(m.coverage_end, 0.84) << "at 10 h, measured 0.866 (0.854, 0.870, 0.868, 0.854, 0.885)";
+  EXPECT_GE(m.coverage_end, 0.84) << "at 10 h, measured 0.869 (0.839, 0.896, 0.876, 0.873, 0.859)";
   EXPECT_GE(m.min_precision, 0.95);
   EXPECT_EQ(m.grounded, 0);
 }
