@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -16,6 +17,15 @@ namespace trench_finder::sim {
 namespace {
 
 constexpr core::Box2 kZone{200.0, 200.0, 2000.0, 1600.0};  // the core's default search zone
+
+// How many seeds a many-seed test draws: all of them in optimised builds; a tenth (at least 5)
+// in sanitizer builds, where one generated world takes seconds (200 seeds took over 10 min of
+// CI). Every property is still asserted on every world drawn.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr std::uint64_t seeds(std::uint64_t n) { return n / 10 < 5 ? (n < 5 ? n : 5) : n / 10; }
+#else
+constexpr std::uint64_t seeds(std::uint64_t n) { return n; }
+#endif
 
 bool identical(const Bathymetry& a, const Bathymetry& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && a.data().size() == b.data().size() &&
@@ -121,7 +131,8 @@ TEST(ProceduralWorld, GivenSameParamsAndSeedThenGridIsBitIdentical) {
 
 TEST(ProceduralWorld, GivenDifferentSeedsThenWorldsDiffer) {
   std::vector<ProceduralWorld> worlds;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) worlds.push_back(makeProceduralWorld({}, seed));
+  for (std::uint64_t seed = 1; seed <= seeds(8); ++seed)
+    worlds.push_back(makeProceduralWorld({}, seed));
   for (std::size_t i = 0; i < worlds.size(); ++i) {
     for (std::size_t j = i + 1; j < worlds.size(); ++j) {
       EXPECT_FALSE(identical(worlds[i].bathymetry, worlds[j].bathymetry)) << i + 1 << " " << j + 1;
@@ -131,7 +142,7 @@ TEST(ProceduralWorld, GivenDifferentSeedsThenWorldsDiffer) {
 
 TEST(ProceduralWorld, GivenManySeedsThenSlopesStayWithinTheCap) {
   double worst = 0.0;
-  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds(60); ++seed) {
     const ProceduralWorld w = makeProceduralWorld({}, seed);
     const double s = maxGridSlope(w.bathymetry);
     EXPECT_LE(s, 0.1 + 1e-3) << "seed " << seed;
@@ -141,7 +152,7 @@ TEST(ProceduralWorld, GivenManySeedsThenSlopesStayWithinTheCap) {
   EXPECT_GT(worst, 0.06);
   ProceduralWorldParams steep;
   steep.max_slope_m_per_m = 0.05;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds(10); ++seed) {
     EXPECT_LE(maxGridSlope(makeProceduralWorld(steep, seed).bathymetry), 0.05 + 1e-3);
   }
 }
@@ -151,7 +162,7 @@ TEST(ProceduralWorld, GivenManySeedsThenFloorIsDrawnInRangeAndStaysShallowOfTheL
   double hi = -1e9;
   const ProceduralWorldParams p;
   const double cap = p.level_m - p.floor_clearance_m - p.roughness_m;
-  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds(200); ++seed) {
     const ProceduralWorld w = makeProceduralWorld(p, seed);
     const double f = w.layout.floor_depth_m;
     ASSERT_GE(f, 2.0) << seed;
@@ -186,7 +197,7 @@ TEST(ProceduralWorld, GivenManySeedsThenTrenchWidthsAtTheLevelAreInRange) {
   int samples = 0;
   double narrowest = 1e9;
   double widest = 0.0;
-  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds(60); ++seed) {
     const ProceduralWorld w = makeProceduralWorld({}, seed);
     ASSERT_GE(w.layout.trenches.size(), 1u);
     ASSERT_LE(w.layout.trenches.size(), 3u);
@@ -207,7 +218,7 @@ TEST(ProceduralWorld, GivenManySeedsThenTrenchWidthsAtTheLevelAreInRange) {
 
 TEST(ProceduralWorld, GivenTwoHundredSeedsThenTheLevelHasAContourInsideTheMostlyWetZone) {
   const core::GridGeometry zone_grid(kZone, 10.0);
-  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds(200); ++seed) {
     const ProceduralWorld w = makeProceduralWorld({}, seed);
     const double inside = lengthInZone(contourLines(w.bathymetry, 7.0));
     EXPECT_GT(inside, 300.0) << "seed " << seed;
@@ -290,7 +301,7 @@ TEST(ProceduralWorld, GivenCoastsAndIslandsThenLandWhereAskedAndNoneOtherwise) {
   ProceduralWorldParams bare;
   bare.coasts = false;
   bare.islands = false;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds(10); ++seed) {
     const ProceduralWorld w = makeProceduralWorld(bare, seed);
     EXPECT_TRUE(w.layout.islands.empty());
     EXPECT_EQ(std::count_if(w.bathymetry.data().begin(), w.bathymetry.data().end(),
@@ -307,7 +318,7 @@ TEST(ProceduralWorld, GivenOtherLevelsThenEverythingFollowsTheLevel) {
   for (const double level : {3.0, 20.0}) {
     ProceduralWorldParams p;
     p.level_m = level;
-    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    for (std::uint64_t seed = 1; seed <= seeds(30); ++seed) {
       const ProceduralWorld w = makeProceduralWorld(p, seed);
       ASSERT_GT(w.bathymetry.rows(), 0) << level;
       EXPECT_LE(w.layout.floor_depth_m, level - p.floor_clearance_m - p.roughness_m + 1e-9);
@@ -331,7 +342,7 @@ TEST(ProceduralWorld, GivenNarrowRangesThenDrawsStayInThem) {
   p.floor_depth_max_m = 4.5;
   p.islands = false;
   int three = 0;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds(20); ++seed) {
     const ProceduralWorld w = makeProceduralWorld(p, seed);
     EXPECT_GE(w.layout.floor_depth_m, 4.0);
     EXPECT_LE(w.layout.floor_depth_m, 4.5);
