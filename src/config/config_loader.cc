@@ -481,16 +481,16 @@ Handler lookupRanks(std::vector<int>* out) {
 Schema makeSchema(core::TrenchFinderConfig* c) {
   using core::BehaviorKind;
   using core::DetectionType;
+  using core::EscapeMode;
   using core::FeatureMode;
   using core::LookupFrame;
   using core::RankingMethod;
-  using core::TrackingMode;
   using core::RegionSide;
   using core::SearchMode;
   using core::SeekMode;
   using core::SurveyPattern;
+  using core::TrackingMode;
   using core::ZoneExhaustedAction;
-  using core::EscapeMode;
   return {
       {"arbiter", section({{"tick_rate_hz", number(&c->arbiter.tick_rate_hz)}})},
       {"sensor", section({
@@ -516,8 +516,9 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
        })},
       {"planner",
        section({
-           {"tracking", enumeration(&c->planner.tracking, {{"paper", TrackingMode::kPaper},
-                                                           {"predictive", TrackingMode::kPredictive}})},
+           {"tracking",
+            enumeration(&c->planner.tracking, {{"paper", TrackingMode::kPaper},
+                                               {"predictive", TrackingMode::kPredictive}})},
            {"predictive",
             section({
                 {"history", integer(&c->planner.predictive.history)},
@@ -583,26 +584,25 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
                       {"follow_pass_distance_m", number(&c->mission.follow_pass_distance_m)},
                       {"arrival_radius_m", number(&c->mission.arrival_radius_m)},
                   })},
-      {"safety", section({
-                     {"min_altitude_m", number(&c->safety.min_altitude_m)},
-                     {"min_altitude_release_m", number(&c->safety.min_altitude_release_m)},
-                     {"turn_away_hold_s", number(&c->safety.turn_away_hold_s)},
-                     {"region_margin_m", number(&c->safety.region_margin_m)},
-                     {"mission_time_limit_s", number(&c->safety.mission_time_limit_s)},
-                     {"depth_envelope", boolean(&c->safety.depth_envelope)},
-                     {"min_vehicle_depth_m", number(&c->safety.min_vehicle_depth_m)},
-                     {"escape", enumeration(&c->safety.escape,
-                                            {{"retrace", EscapeMode::kRetrace},
-                                             {"reciprocal", EscapeMode::kReciprocal}})},
-                     {"escape_speed_fraction", number(&c->safety.escape_speed_fraction)},
-                     {"critical_altitude_fraction",
-                      number(&c->safety.critical_altitude_fraction)},
-                     {"breadcrumb_spacing_m", number(&c->safety.breadcrumb_spacing_m)},
-                     {"breadcrumb_count", integer(&c->safety.breadcrumb_count)},
-                     {"on_zone_exhausted", enumeration(&c->safety.on_zone_exhausted,
-                                                       {{"hold", ZoneExhaustedAction::kHold},
-                                                        {"end", ZoneExhaustedAction::kEnd}})},
-                 })},
+      {"safety",
+       section({
+           {"min_altitude_m", number(&c->safety.min_altitude_m)},
+           {"min_altitude_release_m", number(&c->safety.min_altitude_release_m)},
+           {"turn_away_hold_s", number(&c->safety.turn_away_hold_s)},
+           {"region_margin_m", number(&c->safety.region_margin_m)},
+           {"mission_time_limit_s", number(&c->safety.mission_time_limit_s)},
+           {"depth_envelope", boolean(&c->safety.depth_envelope)},
+           {"min_vehicle_depth_m", number(&c->safety.min_vehicle_depth_m)},
+           {"escape", enumeration(&c->safety.escape, {{"retrace", EscapeMode::kRetrace},
+                                                      {"reciprocal", EscapeMode::kReciprocal}})},
+           {"escape_speed_fraction", number(&c->safety.escape_speed_fraction)},
+           {"critical_altitude_fraction", number(&c->safety.critical_altitude_fraction)},
+           {"breadcrumb_spacing_m", number(&c->safety.breadcrumb_spacing_m)},
+           {"breadcrumb_count", integer(&c->safety.breadcrumb_count)},
+           {"on_zone_exhausted",
+            enumeration(&c->safety.on_zone_exhausted, {{"hold", ZoneExhaustedAction::kHold},
+                                                       {"end", ZoneExhaustedAction::kEnd}})},
+       })},
       {"adaptive",
        section({
            {"kind", enumeration(&c->adaptive.kind, {{"trench_finder", BehaviorKind::kTrenchFinder},

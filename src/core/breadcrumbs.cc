@@ -16,7 +16,8 @@ bool Breadcrumbs::record(const Point2& position_m, double bottom_depth_m) noexce
     return false;
   }
   if (count_ > 0 && (position_m - at(newestSeq()).position_m).norm() < spacing_m_) return false;
-  ring_[static_cast<std::size_t>(next_seq_ % ring_.size())] = Breadcrumb{position_m, bottom_depth_m};
+  ring_[static_cast<std::size_t>(next_seq_ % ring_.size())] =
+      Breadcrumb{position_m, bottom_depth_m};
   ++next_seq_;
   count_ = std::min(count_ + 1, capacity());
   return true;

@@ -29,8 +29,7 @@ std::optional<Command> MinAltitudeBehavior::tickReciprocal(const Blackboard& boa
     heading_rad_ = wrapAngle(board.pose.heading_rad + kPi);
     latch(board);
   } else {
-    const bool recovered =
-        board.altitude_valid && judged_m >= safety_.min_altitude_release_m;
+    const bool recovered = board.altitude_valid && judged_m >= safety_.min_altitude_release_m;
     const bool held = (board.now - engaged_at_).seconds() >= safety_.turn_away_hold_s;
     if (recovered && held) {
       engaged_ = false;

@@ -177,13 +177,12 @@ void checkPlanner(const PlannerConfig& c, Checker* k) {
   const PredictiveTrackingConfig& p = c.predictive;
   k->intRange("planner.predictive.history", "tracker history", "detections", p.history, 2,
               kMaxTrackHistory);
-  k->positive("planner.predictive.min_spacing_m", "tracker crossing spacing", "m",
-              p.min_spacing_m);
+  k->positive("planner.predictive.min_spacing_m", "tracker crossing spacing", "m", p.min_spacing_m);
   if (k->positive("planner.predictive.horizon_m", "tracker horizon", "m", p.horizon_m) &&
       p.horizon_m < p.min_spacing_m) {
-    k->fail("planner.predictive.horizon_m",
-            "tracker horizon " + num(p.horizon_m) + " m is shorter than min_spacing_m " +
-                num(p.min_spacing_m) + " m");
+    k->fail("planner.predictive.horizon_m", "tracker horizon " + num(p.horizon_m) +
+                                                " m is shorter than min_spacing_m " +
+                                                num(p.min_spacing_m) + " m");
   }
   if (p.horizon_m > kMaxTrackHorizonM) {
     k->fail("planner.predictive.horizon_m", "tracker horizon " + num(p.horizon_m) +
@@ -195,9 +194,9 @@ void checkPlanner(const PlannerConfig& c, Checker* k) {
   if (k->positive("planner.predictive.overshoot_max_m", "tracker maximum overshoot", "m",
                   p.overshoot_max_m) &&
       lo_ok && p.overshoot_max_m < p.overshoot_min_m) {
-    k->fail("planner.predictive.overshoot_max_m",
-            "overshoot_max_m " + num(p.overshoot_max_m) + " m is below overshoot_min_m " +
-                num(p.overshoot_min_m) + " m");
+    k->fail("planner.predictive.overshoot_max_m", "overshoot_max_m " + num(p.overshoot_max_m) +
+                                                      " m is below overshoot_min_m " +
+                                                      num(p.overshoot_min_m) + " m");
   }
   k->positive("planner.predictive.lost_distance_m", "tracker lost distance", "m",
               p.lost_distance_m);

@@ -443,8 +443,8 @@ TEST(ConfigLoader, GivenDepthEnvelopeKeysWhenLoadedThenOnByDefaultOffOrErrorsNam
   ASSERT_TRUE(d.ok()) << dump(d);
   EXPECT_TRUE(d.config.safety.depth_envelope);
   EXPECT_EQ(d.config.safety.min_vehicle_depth_m, 0.5);
-  const LoadResult off = loadConfigString(
-      "safety:\n  depth_envelope: false\n  min_vehicle_depth_m: 1.25\n", "e.yaml");
+  const LoadResult off =
+      loadConfigString("safety:\n  depth_envelope: false\n  min_vehicle_depth_m: 1.25\n", "e.yaml");
   ASSERT_TRUE(off.ok()) << dump(off);
   EXPECT_FALSE(off.config.safety.depth_envelope);
   EXPECT_EQ(off.config.safety.min_vehicle_depth_m, 1.25);
@@ -458,8 +458,7 @@ TEST(ConfigLoader, GivenDepthEnvelopeKeysWhenLoadedThenOnByDefaultOffOrErrorsNam
   EXPECT_TRUE(hasError(deep, {"e.yaml:2:3: safety.min_vehicle_depth_m: minimum vehicle depth 2.5 m",
                               "mission.vehicle_depth_m"}))
       << dump(deep);
-  const LoadResult negative =
-      loadConfigString("safety:\n  min_vehicle_depth_m: -0.5\n", "e.yaml");
+  const LoadResult negative = loadConfigString("safety:\n  min_vehicle_depth_m: -0.5\n", "e.yaml");
   EXPECT_TRUE(hasError(negative, {"e.yaml:2:3", "safety.min_vehicle_depth_m", "must be >= 0"}))
       << dump(negative);
   // The contour must be reachable at the minimum depth: 1.2 m is 0.7 m below 0.5 m.

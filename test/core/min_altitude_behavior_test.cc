@@ -439,7 +439,8 @@ BayRun runBay(EscapeMode escape, double start_x_m) {
     pose.heading_rad = wrapAngle(pose.heading_rad + std::clamp(err, -0.2 * dt, 0.2 * dt));
     speed_mps = c.speed_mps;
     depth_m += std::clamp(c.depth_m - depth_m, -0.3 * dt, 0.3 * dt);
-    pose.position_m += speed_mps * dt * Point2(std::cos(pose.heading_rad), std::sin(pose.heading_rad));
+    pose.position_m +=
+        speed_mps * dt * Point2(std::cos(pose.heading_rad), std::sin(pose.heading_rad));
   }
   r.triggers = reflex.triggerCount();
   return r;

@@ -44,8 +44,8 @@ TrenchFinderConfig baseConfig() {
   c.mission.zone = Box2{0.0, 0.0, 600.0, 1000.0};
   c.mission.search_origin_m = Point2(150.0, 500.0);
   c.mission.vehicle_depth_m = 1.0;
-  c.safety.mission_time_limit_s = 3000.0;  // the timer fires inside the run
-  c.planner.waypoint_timeout_s = 120.0;    // abandonment happens too
+  c.safety.mission_time_limit_s = 3000.0;     // the timer fires inside the run
+  c.planner.waypoint_timeout_s = 120.0;       // abandonment happens too
   c.planner.tracking = TrackingMode::kPaper;  // the paper's planner; predictive: its own test
   return c;
 }

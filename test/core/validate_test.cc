@@ -259,7 +259,8 @@ TEST(Validate, GivenDepthEnvelopeOffThenMinimumVehicleDepthDeeperThanOperatingIs
 }
 
 TEST(Validate, GivenMinimumVehicleDepthEqualToOperatingDepthThenAccepted) {
-  const auto errors = validateWith([](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = 2.0; });
+  const auto errors =
+      validateWith([](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = 2.0; });
   EXPECT_TRUE(errors.empty()) << dump(errors);
 }
 

@@ -187,10 +187,10 @@ const std::vector<std::pair<std::string, std::string>> kPredictive = {
 
 TEST(MissionRunner, GivenThePredictiveTrackerThenItsCountersReachTheOutputsAndThePapersDoNot) {
   for (const bool predictive : {true, false}) {
-    const MissionLoadResult loaded = loadMission(
-        kMissions + "mission1.yaml",
-        {{"duration_s", "3600"},
-         {"behavior.overrides.planner.tracking", predictive ? "predictive" : "paper"}});
+    const MissionLoadResult loaded =
+        loadMission(kMissions + "mission1.yaml",
+                    {{"duration_s", "3600"},
+                     {"behavior.overrides.planner.tracking", predictive ? "predictive" : "paper"}});
     ASSERT_TRUE(loaded.ok());
     sim::Bathymetry world;
     std::string error;

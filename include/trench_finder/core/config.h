@@ -86,13 +86,13 @@ struct LookupTableConfig {
 
 /// planner.predictive: the predictive tracker (contour_tracker.h).
 struct PredictiveTrackingConfig {
-  int history = 6;               ///< detections in the line fit, 2..kMaxTrackHistory
-  double min_spacing_m = 6.0;    ///< [m] shortest along-contour step between aimed crossings
-  double horizon_m = 40.0;       ///< [m] how far ahead unmapped contour cells are sought
-  double overshoot_min_m = 3.0;  ///< [m] aim at least this far past the predicted line
-  double overshoot_max_m = 20.0;   ///< [m] ... and at most this far
-  double lost_distance_m = 30.0;   ///< [m] past the aim point without a crossing: lost
-  double max_jump_m = 25.0;  ///< [m] a detection farther from the predicted line restarts it
+  int history = 6;                ///< detections in the line fit, 2..kMaxTrackHistory
+  double min_spacing_m = 6.0;     ///< [m] shortest along-contour step between aimed crossings
+  double horizon_m = 40.0;        ///< [m] how far ahead unmapped contour cells are sought
+  double overshoot_min_m = 3.0;   ///< [m] aim at least this far past the predicted line
+  double overshoot_max_m = 20.0;  ///< [m] ... and at most this far
+  double lost_distance_m = 30.0;  ///< [m] past the aim point without a crossing: lost
+  double max_jump_m = 25.0;       ///< [m] a detection farther from the predicted line restarts it
   /// Tracked crossings clear the waypoint candidates around the previous one (they
   /// would send the paper's fallback back over a stretch already mapped).
   bool prune_candidates = true;
@@ -161,10 +161,11 @@ struct SafetyConfig {
   /// retrace steers at breadcrumbs in the navigation frame, and under an unsensed current
   /// (Mission 3 as printed, 0.11 m/s) it grounded in 30 of 30 Merimbula starts (reciprocal: 4).
   EscapeMode escape = EscapeMode::kReciprocal;
-  double escape_speed_fraction = 0.5;       ///< retrace: x cruise speed below the release, (0, 1]
-  double critical_altitude_fraction = 0.5;  ///< retrace: stop and rise below this x min_altitude_m, [0, 1)
-  double breadcrumb_spacing_m = 5.0;        ///< [m] retrace: one breadcrumb per this much track, > 0
-  int breadcrumb_count = 256;               ///< retrace: breadcrumbs kept, [2, kMaxBreadcrumbs]
+  double escape_speed_fraction = 0.5;  ///< retrace: x cruise speed below the release, (0, 1]
+  double critical_altitude_fraction =
+      0.5;  ///< retrace: stop and rise below this x min_altitude_m, [0, 1)
+  double breadcrumb_spacing_m = 5.0;  ///< [m] retrace: one breadcrumb per this much track, > 0
+  int breadcrumb_count = 256;         ///< retrace: breadcrumbs kept, [2, kMaxBreadcrumbs]
 };
 
 struct ArbiterConfig {

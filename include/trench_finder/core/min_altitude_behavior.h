@@ -120,7 +120,8 @@ class MinAltitudeBehavior final : public Behavior {
   /// [m] The altitude the reflex judges on `board` (see above); meaningful when altitude_valid.
   [[nodiscard]] double judgedAltitude_m(const Blackboard& board) const noexcept {
     if (safety_.escape == EscapeMode::kRetrace) {
-      return board.bottom_depth_m - (safety_.depth_envelope ? safety_.min_vehicle_depth_m : depth_m_);
+      return board.bottom_depth_m -
+             (safety_.depth_envelope ? safety_.min_vehicle_depth_m : depth_m_);
     }
     return safety_.depth_envelope ? board.bottom_depth_m - safety_.min_vehicle_depth_m
                                   : board.filtered_altitude_m;
@@ -143,11 +144,11 @@ class MinAltitudeBehavior final : public Behavior {
   // Retrace.
   Breadcrumbs crumbs_;
   bool has_target_ = false;
-  std::uint64_t cursor_ = 0;  ///< crumb steered at
-  std::uint64_t target_ = 0;  ///< safely deep crumb to get back to
-  bool critical_ = false;     ///< last-resort stop
-  bool rising_ = false;       ///< at the shallowest depth until released
-  bool critical_armed_ = true;  ///< a new stop may start on the critical altitude
+  std::uint64_t cursor_ = 0;      ///< crumb steered at
+  std::uint64_t target_ = 0;      ///< safely deep crumb to get back to
+  bool critical_ = false;         ///< last-resort stop
+  bool rising_ = false;           ///< at the shallowest depth until released
+  bool critical_armed_ = true;    ///< a new stop may start on the critical altitude
   double stop_altitude_m_ = 0.0;  ///< filtered altitude at the last stop
   Time critical_at_;
   std::uint64_t critical_stops_ = 0;
