@@ -63,7 +63,9 @@ status=0
 run_suite "default" "$root/build/default" -DCMAKE_BUILD_TYPE=RelWithDebInfo || status=1
 run_suite "firmware (-fno-exceptions -fno-rtti)" "$root/build/firmware" \
   -DCMAKE_BUILD_TYPE=Release -DTRENCH_FINDER_NO_EXCEPTIONS=ON -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF || status=1
-run_suite "asan+ubsan" "$root/build/asan" -DCMAKE_BUILD_TYPE=Debug \
+# Debug (assertions on) at -O1, as AddressSanitizer's documentation advises: at -O0 Eigen-heavy
+# tests ran 10-50x slower (the generated-world tests: > 1000 s at -O0, 76 s at -O1).
+run_suite "asan+ubsan" "$root/build/asan" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" \
   "-DTRENCH_FINDER_SANITIZE=address;undefined" -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF || status=1
 
 run_ros_suite || status=1

@@ -211,7 +211,9 @@ TEST(ProceduralWorld, GivenManySeedsThenTrenchWidthsAtTheLevelAreInRange) {
       widest = std::max(widest, s.measured_m);
     }
   }
-  EXPECT_GT(samples, 500);
+  // About ten width samples per world (measured: 134 over 6 worlds, > 500 over 60); the floor
+  // scales with the worlds drawn so a sanitizer build, which draws a tenth, checks the same rate.
+  EXPECT_GT(samples, 8 * static_cast<int>(seeds(60)));
   EXPECT_LT(narrowest, 80.0);
   EXPECT_GT(widest, 180.0);
 }
@@ -342,7 +344,7 @@ TEST(ProceduralWorld, GivenNarrowRangesThenDrawsStayInThem) {
   p.floor_depth_max_m = 4.5;
   p.islands = false;
   int three = 0;
-  for (std::uint64_t seed = 1; seed <= seeds(20); ++seed) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const ProceduralWorld w = makeProceduralWorld(p, seed);
     EXPECT_GE(w.layout.floor_depth_m, 4.0);
     EXPECT_LE(w.layout.floor_depth_m, 4.5);
@@ -354,7 +356,7 @@ TEST(ProceduralWorld, GivenNarrowRangesThenDrawsStayInThem) {
     }
     for (const WidthSample& s : measureWidths(w, 7.0)) EXPECT_NEAR(s.measured_m, s.design_m, 5.0);
   }
-  EXPECT_GE(three, 15);  // three trenches fit in most worlds
+  EXPECT_GE(three, 15);  // three trenches fit in most worlds (every seed: a count over 20)
 }
 
 TEST(ProceduralWorld, GivenInvalidParamsThenTheFieldIsNamedAndTheGridIsEmpty) {
