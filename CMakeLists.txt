@@ -217,27 +217,45 @@ if(TRENCH_FINDER_BUILD_TESTS)
 endif()
 
 # ---------------------------------------------------------------------------
-# ROS 1 layer (catkin workspace only): the behavior node and the simulator node.
+# ROS 1 layer (catkin workspace only): the behavior node and the simulator node, in two
+# libraries (trench_finder_ros: behavior side, trench_finder_ros_sim: simulator side).
 # ---------------------------------------------------------------------------
-if(TF_WITH_CATKIN AND TARGET trench_finder_mission)
+if(TF_WITH_CATKIN AND TARGET trench_finder_config)
+  # Behavior side: the ROS edge (conversions, parameters, the behavior's files) and the
+  # behavior node. The core, the config layer, catkin's libraries and yaml-cpp only: no
+  # simulator, no mission layer, no OpenCV (checked by the test ros_behavior_links_core_only).
+  set(TF_ROS_SIM_SOURCES ${PROJECT_SOURCE_DIR}/src/ros/sim_node.cc)
   file(GLOB TF_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cc)
+  list(REMOVE_ITEM TF_ROS_SOURCES ${TF_ROS_SIM_SOURCES})
   add_library(trench_finder_ros ${TF_ROS_SOURCES})
   target_include_directories(trench_finder_ros PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> ${catkin_INCLUDE_DIRS})
-  target_include_directories(trench_finder_ros SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
-  target_link_libraries(trench_finder_ros PUBLIC trench_finder_mission ${catkin_LIBRARIES} yaml-cpp)
+  target_link_libraries(trench_finder_ros PUBLIC trench_finder_core trench_finder_config
+    ${catkin_LIBRARIES} yaml-cpp)
   target_compile_options(trench_finder_ros PRIVATE ${TF_WARNINGS})
   add_dependencies(trench_finder_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
   # Executables trench_finder_behavior and trench_finder_sim (the targets carry a _node
   # suffix: the simulator library is already the target trench_finder_sim).
-  foreach(node behavior sim)
-    add_executable(trench_finder_${node}_node nodes/${node}_node_main.cc)
-    set_target_properties(trench_finder_${node}_node PROPERTIES OUTPUT_NAME trench_finder_${node})
-    target_link_libraries(trench_finder_${node}_node PRIVATE trench_finder_ros)
-    target_compile_options(trench_finder_${node}_node PRIVATE ${TF_WARNINGS})
-  endforeach()
-  install(TARGETS trench_finder_ros trench_finder_behavior_node trench_finder_sim_node
-    trench_finder_mission_runner trench_finder_batch trench_finder_results
+  add_executable(trench_finder_behavior_node nodes/behavior_node_main.cc)
+  set_target_properties(trench_finder_behavior_node PROPERTIES OUTPUT_NAME trench_finder_behavior)
+  target_link_libraries(trench_finder_behavior_node PRIVATE trench_finder_ros)
+  target_compile_options(trench_finder_behavior_node PRIVATE ${TF_WARNINGS})
+  set(TF_ROS_INSTALL trench_finder_ros trench_finder_behavior_node)
+
+  # Sim side: the simulator node, on the headless runner's plant, recorder and outputs.
+  if(TARGET trench_finder_mission)
+    add_library(trench_finder_ros_sim ${TF_ROS_SIM_SOURCES})
+    target_include_directories(trench_finder_ros_sim SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
+    target_link_libraries(trench_finder_ros_sim PUBLIC trench_finder_ros trench_finder_mission)
+    target_compile_options(trench_finder_ros_sim PRIVATE ${TF_WARNINGS})
+    add_executable(trench_finder_sim_node nodes/sim_node_main.cc)
+    set_target_properties(trench_finder_sim_node PROPERTIES OUTPUT_NAME trench_finder_sim)
+    target_link_libraries(trench_finder_sim_node PRIVATE trench_finder_ros_sim)
+    target_compile_options(trench_finder_sim_node PRIVATE ${TF_WARNINGS})
+    list(APPEND TF_ROS_INSTALL trench_finder_ros_sim trench_finder_sim_node
+      trench_finder_mission_runner trench_finder_batch trench_finder_results)
+  endif()
+  install(TARGETS ${TF_ROS_INSTALL}
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -245,14 +263,29 @@ if(TF_WITH_CATKIN AND TARGET trench_finder_mission)
   if(TF_PY_SCRIPTS)
     catkin_install_python(PROGRAMS ${TF_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   endif()
-  if(TF_ROS_TESTING)
+  if(TF_ROS_TESTING AND TARGET trench_finder_mission)
+    # The node gtests link the behavior side; those that check it against the mission
+    # layer (the same files, the same configuration, a real mission's tracker) also the
+    # mission layer, as a reference only.
+    set(TF_ROS_GTESTS_WITH_MISSION behavior_files_test conversions_test)
     file(GLOB TF_ROS_GTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*_test.cc)
     foreach(src ${TF_ROS_GTESTS})
       get_filename_component(n ${src} NAME_WE)
-      if(NOT n STREQUAL "input_gate_test")
-        tf_add_gtest(ros_${n} ${src} trench_finder_ros)
+      if(n STREQUAL "input_gate_test")
+        continue()
+      endif()
+      tf_add_gtest(ros_${n} ${src} trench_finder_ros)
+      if(n IN_LIST TF_ROS_GTESTS_WITH_MISSION)
+        target_link_libraries(ros_${n} PRIVATE trench_finder_mission)
       endif()
     endforeach()
+    # The behavior node links no simulator, mission or OpenCV code: its ELF dependencies
+    # (ldd) and symbols (nm), against the simulator node's as a control.
+    add_test(NAME ros_behavior_links_core_only COMMAND ${CMAKE_COMMAND}
+      -DBEHAVIOR=$<TARGET_FILE:trench_finder_behavior_node>
+      -DBEHAVIOR_LIB=$<TARGET_FILE:trench_finder_ros>
+      -DSIM=$<TARGET_FILE:trench_finder_sim_node>
+      -P ${PROJECT_SOURCE_DIR}/test/ros/behavior_links_core_only.cmake)
     find_package(rostest REQUIRED)
     file(GLOB TF_ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
     foreach(t ${TF_ROSTESTS})

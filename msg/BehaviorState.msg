@@ -26,3 +26,23 @@ uint64 rejected_not_finite   # NaN or infinite field
 uint64 rejected_wrong_frame  # frame_id is not the configured one
 uint64 rejected_by_core      # refused by sensor processing (out of range, dropout, ...)
 uint64 accepted_samples
+# Predictive contour tracking (planner.tracking: predictive; core/contour_tracker.h). All false,
+# "" or 0 when the adaptive behavior is not trench_finder or the planner is the paper's.
+bool tracker_enabled         # trench_finder with planner.tracking predictive
+bool tracking                # the tracker steers at this tick (follow and waypoint states)
+bool tracker_filling_hole    # ... and its aim is a skipped cell being crossed again
+string tracker_last_end      # why tracking last ended: none, lost, mapped_ahead, zone_edge, jump, shallow
+uint32 tracker_holes         # skipped contour cells remembered for hole filling
+# The tracker's counters since start (metrics.json tracker_*, docs/METRICS.md).
+uint64 tracker_lines_started
+uint64 tracker_aims
+uint64 tracker_tracked_crossings
+uint64 tracker_aims_overrun
+uint64 tracker_lost
+uint64 tracker_mapped_ahead
+uint64 tracker_zone_edge
+uint64 tracker_jumps
+uint64 tracker_holes_found
+uint64 tracker_holes_dropped
+uint64 tracker_holes_visited
+uint64 tracker_holes_filled

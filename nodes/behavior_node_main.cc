@@ -2,7 +2,7 @@
 //
 // trench_finder_behavior: the behavior node (include/trench_finder/ros/behavior_node.h).
 // A bad parameter stops it at start, naming the parameter, with exit code 1. On shutdown
-// (SIGINT) it writes its maps into ~output_dir.
+// (SIGINT) it writes its maps (feature_map.csv, visitation_map.csv) into ~output_dir.
 #include <ros/ros.h>
 
 #include <cstdio>

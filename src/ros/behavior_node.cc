@@ -8,17 +8,11 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <set>
-#include <system_error>
 
 #include "trench_finder/BehaviorCommand.h"
 #include "trench_finder/config/config_yaml.h"
-#include "trench_finder/core/trench_finder_state.h"
-#include "trench_finder/mission/figures.h"
-#include "trench_finder/mission/mission_config.h"
-#include "trench_finder/mission/mission_outputs.h"
-#include "trench_finder/mission/output_writers.h"
+#include "trench_finder/ros/behavior_files.h"
 #include "trench_finder/ros/conversions.h"
 #include "trench_finder/ros/param_yaml.h"
 
@@ -30,22 +24,6 @@ const std::set<std::string> kNodeKeys = {
     "lockstep",         "odom_frame",           "altimeter_frame",
     "max_sample_age_s", "map_publish_period_s", "track_publish_period_s",
     "track_spacing_s",  "candidate_markers",    "output_dir"};
-
-const char* searchModeName(core::SearchMode m) {
-  switch (m) {
-    case core::SearchMode::kSpiral:
-      return "spiral";
-    case core::SearchMode::kLawnmower:
-      return "lawnmower";
-    case core::SearchMode::kBox:
-      return "box";
-    case core::SearchMode::kWagonWheel:
-      return "wagon_wheel";
-    case core::SearchMode::kReactive:
-      return "reactive";
-  }
-  return "?";
-}
 
 std::string defaultOutputDir() {
   const char* home = std::getenv("ROS_HOME");
@@ -109,12 +87,10 @@ bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
     // The behavior section of a mission file, exactly as the headless runner reads it.
     std::vector<std::pair<std::string, std::string>> ov = overrides;
     for (auto& kv : flattenYaml(config_keys, "behavior.overrides")) ov.push_back(kv);
-    const mission::MissionLoadResult loaded = mission::loadMission(mission_file, ov);
-    for (const std::string& e : loaded.errors) errors->push_back(e);
-    if (loaded.ok()) {
-      out->config = loaded.config.behavior;
-      // As the headless runner: the mission duration is the battery budget.
-      out->config.safety.mission_time_limit_s = loaded.config.duration_s;
+    // (loadMissionBehavior sets the mission timer to duration_s, as the headless runner.)
+    MissionBehavior loaded;
+    if (loadMissionBehavior(mission_file, ov, &loaded, errors)) {
+      out->config = loaded.config;
       out->config_source = "mission file " + mission_file;
     }
     return errors->size() == before;
@@ -169,7 +145,6 @@ BehaviorNode::BehaviorNode(ros::NodeHandle nh, ros::NodeHandle pnh,
   }
   ranked_.resize(static_cast<std::size_t>(params_.candidate_markers));
   track_.header.frame_id = params_.odom_frame;
-  state_msg_.search_mode = searchModeName(params_.config.search.mode);
   ROS_INFO("trench_finder_behavior: %s mode, %.1f Hz, config from %s, maps to %s",
            params_.lockstep ? "lockstep" : "free-running", 1.0 / stack_->period().seconds(),
            params_.config_source.c_str(), params_.output_dir.c_str());
@@ -303,16 +278,7 @@ void BehaviorNode::tick(core::Time now) {
   const core::Blackboard& board = stack_->blackboard();
   if (board.navigation_valid &&
       (!has_track_pose_ || (now - last_track_pose_).seconds() >= params_.track_spacing_s)) {
-    geometry_msgs::PoseStamped p;
-    p.header.stamp = stamp;
-    p.header.frame_id = params_.odom_frame;
-    p.pose.position.x = board.pose.position_m.x();
-    p.pose.position.y = board.pose.position_m.y();
-    p.pose.position.z = -board.vehicle_depth_m;
-    const core::YawQuaternion q = core::quaternionFromYaw(board.pose.heading_rad);
-    p.pose.orientation.w = q.w;
-    p.pose.orientation.z = q.z;
-    track_.poses.push_back(p);
+    track_.poses.push_back(trackPose(board, params_.odom_frame, stamp));
     has_track_pose_ = true;
     last_track_pose_ = now;
   }
@@ -324,76 +290,13 @@ void BehaviorNode::tick(core::Time now) {
 
 void BehaviorNode::publishTick(const core::ArbiterResult& r, ros::Time stamp) {
   if (r.has_command) last_command_ = r.command;
-  trench_finder::BehaviorCommand cmd;
-  cmd.header.stamp = stamp;
-  cmd.header.frame_id = params_.odom_frame;
-  cmd.heading_rad = last_command_.heading_rad;
-  cmd.speed_mps = last_command_.speed_mps;
-  cmd.depth_m = last_command_.depth_m;
-  cmd.behavior = r.has_command ? r.winner_name : "";
-  cmd.priority = r.has_command ? r.winner_priority : 0;
-  command_pub_.publish(cmd);
-
-  const core::AdaptiveBehavior& adaptive = stack_->adaptive();
-  const core::AdaptiveStatus as = adaptive.adaptiveStatus();
-  const bool is_tf = stack_->kind() == core::BehaviorKind::kTrenchFinder;
-  const core::TrenchFinderStatus& st = stack_->trenchFinder().status();
-  const core::Blackboard& board = stack_->blackboard();
+  command_pub_.publish(commandMessage(last_command_, r, params_.odom_frame, stamp));
   trench_finder::BehaviorState& s = state_msg_;
-  s.header.stamp = stamp;
-  s.header.frame_id = params_.odom_frame;
-  s.state = as.state;
-  s.search_phase =
-      is_tf && st.state == core::TrenchFinderState::kSearch ? core::toString(st.search_phase) : "";
-  s.has_waypoint = as.has_target;
-  s.waypoint.x = as.target_m.x();
-  s.waypoint.y = as.target_m.y();
-  s.waypoint.z = 0.0;
-  s.candidate_count = is_tf ? static_cast<std::uint32_t>(st.candidate_count) : 0U;
-  s.feature_cells = static_cast<std::uint32_t>(adaptive.adaptiveMaps().featureCount());
-  s.visited_cells = static_cast<std::uint32_t>(adaptive.adaptiveMaps().visitedCount());
-  s.abandoned_candidates = is_tf ? st.abandoned_candidates : 0U;
-  s.adaptive_behavior = adaptive.name();
-  s.winner = r.winner_name;
-  s.winner_priority = r.winner_priority;
-  s.transitions.clear();
-  if (adaptive.adaptiveTransitioned()) {
-    const core::AdaptiveTransition tr = adaptive.adaptiveTransition();
-    s.transitions.push_back(std::string(tr.from) + " -> " + tr.to + ": " + tr.reason);
-  }
-  s.filter_ready = board.filter_ready;
-  s.bottom_depth_m = board.bottom_depth_m;
-  s.mission_complete = stack_->missionTimer().expired();
-  s.detections.resize(static_cast<std::size_t>(board.detection_count));
-  for (int i = 0; i < board.detection_count; ++i) {
-    const core::Detection& d = board.detections[static_cast<std::size_t>(i)];
-    auto& m = s.detections[static_cast<std::size_t>(i)];
-    m.stamp = toRosTime(d.stamp);
-    m.position.x = d.position_m.x();
-    m.position.y = d.position_m.y();
-    m.position.z = 0.0;
-    m.signal = d.signal;
-  }
-  s.sensed.resize(static_cast<std::size_t>(board.sensed_count));
-  for (int i = 0; i < board.sensed_count; ++i) {
-    const core::SensedPoint& p = board.sensed[static_cast<std::size_t>(i)];
-    auto& m = s.sensed[static_cast<std::size_t>(i)];
-    m.stamp = toRosTime(p.stamp);
-    m.position.x = p.position_m.x();
-    m.position.y = p.position_m.y();
-    m.position.z = 0.0;
-    m.bottom_depth_m = p.bottom_depth_m;
-  }
-  const InputCounters c = counters();
-  s.rejected_stale = c.stale;
-  s.rejected_out_of_order = c.out_of_order;
-  s.rejected_not_finite = c.not_finite;
-  s.rejected_wrong_frame = c.wrong_frame;
-  s.rejected_by_core = rejected_by_core_;
-  s.accepted_samples = c.accepted;
+  fillBehaviorState(*stack_, r, InputStatus{counters(), rejected_by_core_}, params_.odom_frame,
+                    stamp, &s);
   state_pub_.publish(s);
 
-  if (as.has_target && waypoint_pub_.getNumSubscribers() > 0) {
+  if (s.has_waypoint && waypoint_pub_.getNumSubscribers() > 0) {
     geometry_msgs::PointStamped w;
     w.header = s.header;
     w.point = s.waypoint;
@@ -429,43 +332,12 @@ void BehaviorNode::publishCandidates(ros::Time stamp) {
 
 bool BehaviorNode::onGetMaps(trench_finder::GetBehaviorMaps::Request& /*req*/,
                              trench_finder::GetBehaviorMaps::Response& res) {
-  // The same products as the headless runner's (mission::productsOf).
-  const mission::BehaviorProducts p = mission::productsOf(*stack_);
-  res.feature_map = featureGrid(p.maps, params_.odom_frame, toRosTime(stack_->blackboard().now));
-  res.visit_counts = visitCounts(p.maps);
-  res.candidates.assign(p.candidates.begin(), p.candidates.end());
-  res.state = p.final_state;
-  res.adaptive_behavior = p.adaptive_behavior;
-  res.abandoned_candidates = static_cast<std::uint64_t>(p.abandoned_candidates);
-  res.features_lost = static_cast<std::uint64_t>(p.features_lost);
-  res.turns = static_cast<std::uint64_t>(p.turns);
-  res.state_transitions = static_cast<std::uint64_t>(p.state_transitions);
+  fillBehaviorMaps(*stack_, params_.odom_frame, &res);
   return true;
 }
 
 bool BehaviorNode::writeMaps(std::string* error) const {
-  std::error_code ec;
-  std::filesystem::create_directories(params_.output_dir, ec);
-  if (ec) {
-    *error = "cannot create " + params_.output_dir + ": " + ec.message();
-    return false;
-  }
-  const mission::BehaviorProducts p = mission::productsOf(*stack_);
-  const core::FeatureMaps& maps = p.maps;
-  const std::vector<int>& candidates = p.candidates;
-  const std::string dir = params_.output_dir + "/";
-  const core::Box2& zone = params_.config.mission.zone;
-  bool ok =
-      mission::writeMapCsv(dir + "feature_map.csv", maps, mission::MapLayer::kFeatures, error);
-  ok = mission::writeMapCsv(dir + "visitation_map.csv", maps, mission::MapLayer::kVisits, error) &&
-       ok;
-  ok = mission::drawMapFigure(dir + "feature_map.png", maps, mission::MapFigureKind::kFeature, zone,
-                              "trench_finder_behavior: feature map", candidates, error) &&
-       ok;
-  ok = mission::drawMapFigure(dir + "visitation_map.png", maps, mission::MapFigureKind::kVisitation,
-                              zone, "trench_finder_behavior: visitation map", candidates, error) &&
-       ok;
-  return ok;
+  return writeBehaviorMaps(params_.output_dir, stack_->adaptive().adaptiveMaps(), error);
 }
 
 }  // namespace trench_finder::ros1

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "trench_finder/core/contour_tracker.h"
 #include "trench_finder/core/frames.h"
+#include "trench_finder/core/trench_finder_state.h"
 
 namespace trench_finder::ros1 {
 namespace {
@@ -192,6 +194,205 @@ visualization_msgs::MarkerArray candidateMarkers(const core::RankedCandidate* ra
     array.markers.push_back(m);
   }
   return array;
+}
+
+geometry_msgs::Transform poseTransform(const core::Pose2& pose, double depth_m) {
+  geometry_msgs::Transform t;
+  t.translation.x = pose.position_m.x();
+  t.translation.y = pose.position_m.y();
+  t.translation.z = -depth_m;
+  const core::YawQuaternion q = core::quaternionFromYaw(pose.heading_rad);
+  t.rotation.w = q.w;
+  t.rotation.z = q.z;
+  return t;
+}
+
+geometry_msgs::Transform mapToOdom(const core::Pose2& truth, double truth_depth_m,
+                                   const core::Pose2& estimate, double estimate_depth_m) {
+  // T_map_odom * T_odom_base = T_map_base, all yaw-only: the rotation is the heading error,
+  // the translation what is left of the true position after rotating the estimate.
+  const core::Pose2& e = estimate;
+  const core::Pose2& t = truth;
+  core::Pose2 error;
+  error.heading_rad = core::wrapAngle(t.heading_rad - e.heading_rad);
+  const double c = std::cos(error.heading_rad);
+  const double s = std::sin(error.heading_rad);
+  error.position_m = core::Point2(t.position_m.x() - (c * e.position_m.x() - s * e.position_m.y()),
+                                  t.position_m.y() - (s * e.position_m.x() + c * e.position_m.y()));
+  // z: -truth_depth = z_map_odom + (-estimate_depth).
+  return poseTransform(error, truth_depth_m - estimate_depth_m);
+}
+
+geometry_msgs::Transform altimeterMount() {
+  geometry_msgs::Transform t;
+  t.rotation.y = std::sqrt(0.5);
+  t.rotation.w = std::sqrt(0.5);
+  return t;
+}
+
+geometry_msgs::TransformStamped stampedTransform(const geometry_msgs::Transform& transform,
+                                                 const std::string& parent,
+                                                 const std::string& child, ros::Time stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform = transform;
+  return t;
+}
+
+const char* searchModeName(core::SearchMode mode) {
+  switch (mode) {
+    case core::SearchMode::kSpiral:
+      return "spiral";
+    case core::SearchMode::kLawnmower:
+      return "lawnmower";
+    case core::SearchMode::kBox:
+      return "box";
+    case core::SearchMode::kWagonWheel:
+      return "wagon_wheel";
+    case core::SearchMode::kReactive:
+      return "reactive";
+  }
+  return "?";
+}
+
+trench_finder::BehaviorCommand commandMessage(const core::Command& command,
+                                              const core::ArbiterResult& result,
+                                              const std::string& frame_id, ros::Time stamp) {
+  trench_finder::BehaviorCommand cmd;
+  cmd.header.stamp = stamp;
+  cmd.header.frame_id = frame_id;
+  cmd.heading_rad = command.heading_rad;
+  cmd.speed_mps = command.speed_mps;
+  cmd.depth_m = command.depth_m;
+  cmd.behavior = result.has_command ? result.winner_name : "";
+  cmd.priority = result.has_command ? result.winner_priority : 0;
+  return cmd;
+}
+
+geometry_msgs::PoseStamped trackPose(const core::Blackboard& board, const std::string& frame_id,
+                                     ros::Time stamp) {
+  geometry_msgs::PoseStamped p;
+  p.header.stamp = stamp;
+  p.header.frame_id = frame_id;
+  const geometry_msgs::Transform t = poseTransform(board.pose, board.vehicle_depth_m);
+  p.pose.position.x = t.translation.x;
+  p.pose.position.y = t.translation.y;
+  p.pose.position.z = t.translation.z;
+  p.pose.orientation = t.rotation;
+  return p;
+}
+
+void fillBehaviorState(const core::BehaviorStack& stack, const core::ArbiterResult& result,
+                       const InputStatus& inputs, const std::string& frame_id, ros::Time stamp,
+                       trench_finder::BehaviorState* out) {
+  const core::AdaptiveBehavior& adaptive = stack.adaptive();
+  const core::AdaptiveStatus as = adaptive.adaptiveStatus();
+  const bool is_tf = stack.kind() == core::BehaviorKind::kTrenchFinder;
+  const core::TrenchFinderBehavior& tf = stack.trenchFinder();
+  const core::TrenchFinderStatus& st = tf.status();
+  const core::Blackboard& board = stack.blackboard();
+  trench_finder::BehaviorState& s = *out;
+  s.header.stamp = stamp;
+  s.header.frame_id = frame_id;
+  s.state = as.state;
+  s.search_mode = searchModeName(tf.config().search.mode);
+  s.search_phase =
+      is_tf && st.state == core::TrenchFinderState::kSearch ? core::toString(st.search_phase) : "";
+  s.has_waypoint = as.has_target;
+  s.waypoint.x = as.target_m.x();
+  s.waypoint.y = as.target_m.y();
+  s.waypoint.z = 0.0;
+  s.candidate_count = is_tf ? static_cast<std::uint32_t>(st.candidate_count) : 0U;
+  s.feature_cells = static_cast<std::uint32_t>(adaptive.adaptiveMaps().featureCount());
+  s.visited_cells = static_cast<std::uint32_t>(adaptive.adaptiveMaps().visitedCount());
+  s.abandoned_candidates = is_tf ? st.abandoned_candidates : 0U;
+  s.adaptive_behavior = adaptive.name();
+  s.winner = result.winner_name;
+  s.winner_priority = result.winner_priority;
+  s.transitions.clear();
+  if (adaptive.adaptiveTransitioned()) {
+    const core::AdaptiveTransition tr = adaptive.adaptiveTransition();
+    s.transitions.push_back(std::string(tr.from) + " -> " + tr.to + ": " + tr.reason);
+  }
+  s.filter_ready = board.filter_ready;
+  s.bottom_depth_m = board.bottom_depth_m;
+  s.mission_complete = stack.missionTimer().expired();
+  s.detections.resize(static_cast<std::size_t>(board.detection_count));
+  for (int i = 0; i < board.detection_count; ++i) {
+    const core::Detection& d = board.detections[static_cast<std::size_t>(i)];
+    auto& m = s.detections[static_cast<std::size_t>(i)];
+    m.stamp = toRosTime(d.stamp);
+    m.position.x = d.position_m.x();
+    m.position.y = d.position_m.y();
+    m.position.z = 0.0;
+    m.signal = d.signal;
+  }
+  s.sensed.resize(static_cast<std::size_t>(board.sensed_count));
+  for (int i = 0; i < board.sensed_count; ++i) {
+    const core::SensedPoint& p = board.sensed[static_cast<std::size_t>(i)];
+    auto& m = s.sensed[static_cast<std::size_t>(i)];
+    m.stamp = toRosTime(p.stamp);
+    m.position.x = p.position_m.x();
+    m.position.y = p.position_m.y();
+    m.position.z = 0.0;
+    m.bottom_depth_m = p.bottom_depth_m;
+  }
+  s.rejected_stale = inputs.gate.stale;
+  s.rejected_out_of_order = inputs.gate.out_of_order;
+  s.rejected_not_finite = inputs.gate.not_finite;
+  s.rejected_wrong_frame = inputs.gate.wrong_frame;
+  s.rejected_by_core = inputs.rejected_by_core;
+  s.accepted_samples = inputs.gate.accepted;
+
+  // The predictive tracker: as metrics.json reports it (mission_outputs.cc, tracker_*).
+  const bool predictive = is_tf && tf.config().planner.tracking == core::TrackingMode::kPredictive;
+  const core::ContourTracker& tracker = tf.tracker();
+  const core::ContourTrackerCounters k =
+      predictive ? tracker.counters() : core::ContourTrackerCounters{};
+  s.tracker_enabled = predictive;
+  s.tracking = predictive && st.tracking;
+  s.tracker_filling_hole = predictive && tracker.fillingHole();
+  s.tracker_last_end = predictive ? core::toString(tracker.lastEnd()) : "";
+  s.tracker_holes = predictive ? static_cast<std::uint32_t>(tracker.holeCount()) : 0U;
+  s.tracker_lines_started = k.lines_started;
+  s.tracker_aims = k.aims;
+  s.tracker_tracked_crossings = k.tracked_crossings;
+  s.tracker_aims_overrun = k.aims_overrun;
+  s.tracker_lost = k.lost;
+  s.tracker_mapped_ahead = k.mapped_ahead;
+  s.tracker_zone_edge = k.zone_edge;
+  s.tracker_jumps = k.jumps;
+  s.tracker_holes_found = k.holes_found;
+  s.tracker_holes_dropped = k.holes_dropped;
+  s.tracker_holes_visited = k.holes_visited;
+  s.tracker_holes_filled = k.holes_filled;
+}
+
+void fillBehaviorMaps(const core::BehaviorStack& stack, const std::string& frame_id,
+                      trench_finder::GetBehaviorMaps::Response* out) {
+  const core::AdaptiveBehavior& adaptive = stack.adaptive();
+  const core::AdaptiveStatus status = adaptive.adaptiveStatus();
+  const core::FeatureMaps& maps = adaptive.adaptiveMaps();
+  out->feature_map = featureGrid(maps, frame_id, toRosTime(stack.blackboard().now));
+  out->visit_counts = visitCounts(maps);
+  out->candidates.clear();
+  out->abandoned_candidates = 0;
+  if (stack.kind() == core::BehaviorKind::kTrenchFinder) {
+    // The candidate list exists only for trench_finder.
+    const core::TrenchFinderBehavior& tf = stack.trenchFinder();
+    out->candidates.reserve(static_cast<std::size_t>(tf.candidates().size()));
+    for (int i = 0; i < tf.candidates().size(); ++i) {
+      out->candidates.push_back(tf.candidates().indexAt(i));
+    }
+    out->abandoned_candidates = tf.status().abandoned_candidates;
+  }
+  out->state = status.state;
+  out->adaptive_behavior = adaptive.name();
+  out->features_lost = status.features_lost;
+  out->turns = status.turns;
+  out->state_transitions = status.transitions;
 }
 
 }  // namespace trench_finder::ros1

@@ -14,7 +14,6 @@
 
 #include "trench_finder/GetBehaviorMaps.h"
 #include "trench_finder/SimStatus.h"
-#include "trench_finder/core/frames.h"
 #include "trench_finder/core/grid_geometry.h"
 #include "trench_finder/core/trench_finder_state.h"
 #include "trench_finder/mission/mission_outputs.h"
@@ -28,22 +27,6 @@ const std::set<std::string> kSimKeys = {
     "mission_file", "seed",       "overrides",      "output_dir",
     "mode",         "speedup",    "step_timeout_s", "startup_timeout_s",
     "map_frame",    "odom_frame", "base_frame",     "altimeter_frame"};
-
-geometry_msgs::TransformStamped transform(ros::Time stamp, const std::string& parent,
-                                          const std::string& child, double x, double y, double z,
-                                          double yaw_rad) {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = parent;
-  t.child_frame_id = child;
-  t.transform.translation.x = x;
-  t.transform.translation.y = y;
-  t.transform.translation.z = z;
-  const core::YawQuaternion q = core::quaternionFromYaw(yaw_rad);
-  t.transform.rotation.w = q.w;
-  t.transform.rotation.z = q.z;
-  return t;
-}
 
 }  // namespace
 
@@ -122,13 +105,8 @@ SimNode::SimNode(ros::NodeHandle nh, const SimNodeParams& params, const sim::Bat
   state_sub_ = nh_.subscribe("behavior_state", 100, &SimNode::onState, this, hints);
   tf_ = std::make_unique<Broadcasters>();
   // The altimeter looks down: its +x axis (the Range axis) along the body's -z.
-  geometry_msgs::TransformStamped a;
-  a.header.stamp = ros::Time(0);
-  a.header.frame_id = params_.base_frame;
-  a.child_frame_id = params_.altimeter_frame;
-  a.transform.rotation.y = std::sqrt(0.5);
-  a.transform.rotation.w = std::sqrt(0.5);
-  tf_->fixed.sendTransform(a);
+  tf_->fixed.sendTransform(stampedTransform(altimeterMount(), params_.base_frame,
+                                            params_.altimeter_frame, ros::Time(0)));
   command_ = plant_.initialCommand();
 }
 
@@ -201,18 +179,12 @@ void SimNode::publishStep(const mission::PlantStep& step, bool finished) {
     truth_pub_.publish(odometryFromNavigation(truth, params_.map_frame, params_.base_frame));
 
     // map -> odom is the navigation error: T_map_odom * T_odom_base = T_map_base.
-    const core::Pose2& e = step.nav.pose;
-    const core::Pose2& t = step.truth.pose;
-    const double yaw = core::wrapAngle(t.heading_rad - e.heading_rad);
-    const double c = std::cos(yaw);
-    const double s = std::sin(yaw);
-    const double ox = t.position_m.x() - (c * e.position_m.x() - s * e.position_m.y());
-    const double oy = t.position_m.y() - (s * e.position_m.x() + c * e.position_m.y());
     std::vector<geometry_msgs::TransformStamped> tfs;
-    tfs.push_back(transform(stamp, params_.map_frame, params_.odom_frame, ox, oy,
-                            step.nav.vehicle_depth_m - step.truth.depth_m, yaw));
-    tfs.push_back(transform(stamp, params_.odom_frame, params_.base_frame, e.position_m.x(),
-                            e.position_m.y(), -step.nav.vehicle_depth_m, e.heading_rad));
+    tfs.push_back(stampedTransform(
+        mapToOdom(step.truth.pose, step.truth.depth_m, step.nav.pose, step.nav.vehicle_depth_m),
+        params_.map_frame, params_.odom_frame, stamp));
+    tfs.push_back(stampedTransform(poseTransform(step.nav.pose, step.nav.vehicle_depth_m),
+                                   params_.odom_frame, params_.base_frame, stamp));
     tf_->dynamic.sendTransform(tfs);
   }
   trench_finder::SimStatus st;

@@ -3,10 +3,19 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "trench_finder/core/frames.h"
+#include "trench_finder/mission/mission_config.h"
+#include "trench_finder/mission/mission_outputs.h"
+#include "trench_finder/mission/mission_runner.h"
 
 namespace trench_finder::ros1 {
 namespace {
@@ -166,6 +175,275 @@ TEST(CandidateMarkers, GivenRankedCandidatesWhenConvertedThenDeleteAllThenOneSph
     EXPECT_DOUBLE_EQ(m.pose.position.x, 10.0 * i);
   }
   EXPECT_GT(array.markers[1].color.g, array.markers[3].color.g);  // best is greenest
+}
+
+// --- Frames (REP 103 / REP 105) ---------------------------------------------------------------
+
+Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
+  const Eigen::Quaterniond q(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z);
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = q.normalized().toRotationMatrix();
+  out.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  return out;
+}
+
+TEST(FrameConversion, GivenAHeadingNorthWhenConvertedThenTheBodyXAxisPointsAlongPlusY) {
+  // REP 103: ENU, yaw counter-clockwise from East. Heading North (pi/2) is +y; East (0) +x.
+  core::Pose2 pose;
+  pose.position_m = core::fromNorthEast(30.0, 10.0);  // the paper's [N, E]: x = E, y = N
+  pose.heading_rad = core::yawFromCompass(0.0);       // compass North
+  const Eigen::Isometry3d t = toEigen(poseTransform(pose, 4.0));
+  EXPECT_NEAR(t.translation().x(), 10.0, 1e-12);
+  EXPECT_NEAR(t.translation().y(), 30.0, 1e-12);
+  EXPECT_NEAR(t.translation().z(), -4.0, 1e-12);  // 4 m deep is z = -4
+  const Eigen::Vector3d forward = t.linear() * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(forward.x(), 0.0, 1e-12);
+  EXPECT_NEAR(forward.y(), 1.0, 1e-12);
+  EXPECT_NEAR(forward.z(), 0.0, 1e-12);
+  // Compass East (90 degrees clockwise from North) is ENU yaw 0: body x along +x.
+  pose.heading_rad = core::yawFromCompass(core::kPi / 2.0);
+  const Eigen::Vector3d east =
+      toEigen(poseTransform(pose, 0.0)).linear() * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(east.x(), 1.0, 1e-12);
+  EXPECT_NEAR(east.y(), 0.0, 1e-12);
+}
+
+TEST(FrameConversion, GivenTruthAndEstimateWhenMapToOdomComposedWithTheEstimateThenTheTruth) {
+  // REP 105: map -> odom -> base_link is the true pose; odom -> base_link the estimate.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-2000.0, 2000.0);
+  std::uniform_real_distribution<double> yaw(-core::kPi, core::kPi);
+  std::uniform_real_distribution<double> depth(0.0, 20.0);
+  for (int i = 0; i < 200; ++i) {
+    core::Pose2 truth;
+    truth.position_m = core::Point2(pos(rng), pos(rng));
+    truth.heading_rad = yaw(rng);
+    core::Pose2 estimate;
+    estimate.position_m = core::Point2(pos(rng), pos(rng));
+    estimate.heading_rad = yaw(rng);
+    const double truth_depth = depth(rng);
+    const double estimate_depth = depth(rng);
+    const Eigen::Isometry3d map_odom =
+        toEigen(mapToOdom(truth, truth_depth, estimate, estimate_depth));
+    const Eigen::Isometry3d odom_base = toEigen(poseTransform(estimate, estimate_depth));
+    const Eigen::Isometry3d map_base = toEigen(poseTransform(truth, truth_depth));
+    const Eigen::Isometry3d composed = map_odom * odom_base;
+    EXPECT_LT((composed.translation() - map_base.translation()).norm(), 1e-9) << i;
+    EXPECT_LT((composed.linear() - map_base.linear()).norm(), 1e-12) << i;
+  }
+}
+
+TEST(FrameConversion, GivenPerfectNavigationWhenMapToOdomThenIdentity) {
+  core::Pose2 p;
+  p.position_m = core::Point2(712.5, -40.25);
+  p.heading_rad = 2.5;
+  const geometry_msgs::Transform t = mapToOdom(p, 3.0, p, 3.0);
+  EXPECT_NEAR(t.translation.x, 0.0, 1e-9);
+  EXPECT_NEAR(t.translation.y, 0.0, 1e-9);
+  EXPECT_EQ(t.translation.z, 0.0);
+  EXPECT_EQ(t.rotation.w, 1.0);
+  EXPECT_EQ(t.rotation.z, 0.0);
+}
+
+TEST(FrameConversion, GivenAPureHeadingErrorWhenMapToOdomThenARotationAboutTheOrigin) {
+  // Estimate at (100, 0) facing East, truth at (0, 100) facing North: odom is map turned by
+  // +90 degrees about the origin, no translation.
+  core::Pose2 estimate;
+  estimate.position_m = core::Point2(100.0, 0.0);
+  core::Pose2 truth;
+  truth.position_m = core::Point2(0.0, 100.0);
+  truth.heading_rad = core::kPi / 2.0;
+  const geometry_msgs::Transform t = mapToOdom(truth, 0.0, estimate, 0.0);
+  EXPECT_NEAR(t.translation.x, 0.0, 1e-9);
+  EXPECT_NEAR(t.translation.y, 0.0, 1e-9);
+  EXPECT_NEAR(t.rotation.w, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(t.rotation.z, std::sqrt(0.5), 1e-12);
+}
+
+TEST(FrameConversion, GivenTheAltimeterMountWhenAppliedThenTheRangeAxisPointsDown) {
+  // sensor_msgs/Range measures along the sensor's +x: it must be the body's -z.
+  const Eigen::Vector3d axis = toEigen(altimeterMount()).linear() * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(axis.x(), 0.0, 1e-12);
+  EXPECT_NEAR(axis.y(), 0.0, 1e-12);
+  EXPECT_NEAR(axis.z(), -1.0, 1e-12);
+  const geometry_msgs::TransformStamped s =
+      stampedTransform(altimeterMount(), "base_link", "altimeter", ros::Time(0));
+  EXPECT_EQ(s.header.frame_id, "base_link");
+  EXPECT_EQ(s.child_frame_id, "altimeter");
+}
+
+// --- The behavior node's messages --------------------------------------------------------------
+
+// Mission 1 (the bundled basin) for `duration_s`, with `overrides`, run by the headless runner:
+// a stack in a real mid-mission state.
+struct RanMission {
+  mission::MissionConfig config;
+  sim::Bathymetry world;
+  std::unique_ptr<mission::MissionRunner> runner;
+};
+
+std::unique_ptr<RanMission> runMission1(std::vector<std::pair<std::string, std::string>> ov) {
+  auto m = std::make_unique<RanMission>();
+  const mission::MissionLoadResult loaded = mission::loadMission(
+      std::string(TRENCH_FINDER_SOURCE_DIR) + "/config/missions/mission1.yaml", ov);
+  EXPECT_TRUE(loaded.ok()) << (loaded.errors.empty() ? "" : loaded.errors.front());
+  m->config = loaded.config;
+  std::string error;
+  EXPECT_TRUE(mission::loadWorld(m->config.world, &m->world, &error)) << error;
+  m->runner = std::make_unique<mission::MissionRunner>(m->config, m->world);
+  (void)m->runner->run();
+  return m;
+}
+
+TEST(BehaviorStateConversion,
+     GivenThePredictiveTrackerMidMissionWhenFilledThenItsStatusAndCounters) {
+  const auto m =
+      runMission1({{"duration_s", "3600"}, {"behavior.overrides.planner.tracking", "predictive"}});
+  const core::BehaviorStack& stack = m->runner->stack();
+  const core::ContourTracker& tracker = stack.trenchFinder().tracker();
+  const core::ContourTrackerCounters& k = tracker.counters();
+  ASSERT_GT(k.aims, 0U) << "the tracker never aimed in an hour of Mission 1";
+  ASSERT_GT(k.lines_started, 0U);
+
+  core::ArbiterResult r;
+  r.has_command = true;
+  r.winner_name = "trench_finder";
+  r.winner_priority = 5;
+  InputStatus inputs;
+  inputs.gate.accepted = 11;
+  inputs.gate.stale = 1;
+  inputs.gate.out_of_order = 2;
+  inputs.gate.not_finite = 3;
+  inputs.gate.wrong_frame = 4;
+  inputs.rejected_by_core = 5;
+  trench_finder::BehaviorState s;
+  fillBehaviorState(stack, r, inputs, "odom", ros::Time(3600, 0), &s);
+
+  EXPECT_TRUE(s.tracker_enabled);
+  EXPECT_EQ(s.tracking, stack.trenchFinder().status().tracking);
+  EXPECT_EQ(s.tracker_filling_hole, tracker.fillingHole());
+  EXPECT_EQ(s.tracker_last_end, core::toString(tracker.lastEnd()));
+  EXPECT_EQ(s.tracker_holes, static_cast<std::uint32_t>(tracker.holeCount()));
+  // The counters as metrics.json reports them (mission::productsOf -> tracker_*).
+  const mission::BehaviorProducts p = mission::productsOf(stack);
+  ASSERT_TRUE(p.has_tracker);
+  EXPECT_EQ(s.tracker_lines_started, p.tracker.lines_started);
+  EXPECT_EQ(s.tracker_aims, p.tracker.aims);
+  EXPECT_EQ(s.tracker_tracked_crossings, p.tracker.tracked_crossings);
+  EXPECT_EQ(s.tracker_aims_overrun, p.tracker.aims_overrun);
+  EXPECT_EQ(s.tracker_lost, p.tracker.lost);
+  EXPECT_EQ(s.tracker_mapped_ahead, p.tracker.mapped_ahead);
+  EXPECT_EQ(s.tracker_zone_edge, p.tracker.zone_edge);
+  EXPECT_EQ(s.tracker_jumps, p.tracker.jumps);
+  EXPECT_EQ(s.tracker_holes_found, p.tracker.holes_found);
+  EXPECT_EQ(s.tracker_holes_dropped, p.tracker.holes_dropped);
+  EXPECT_EQ(s.tracker_holes_visited, p.tracker.holes_visited);
+  EXPECT_EQ(s.tracker_holes_filled, p.tracker.holes_filled);
+
+  // The fields from before the tracker, unchanged.
+  EXPECT_EQ(s.header.frame_id, "odom");
+  EXPECT_EQ(s.header.stamp.sec, 3600U);
+  EXPECT_EQ(s.state, p.final_state);
+  EXPECT_EQ(s.search_mode, "spiral");
+  EXPECT_EQ(s.adaptive_behavior, "trench_finder");
+  EXPECT_EQ(s.feature_cells, static_cast<std::uint32_t>(p.maps.featureCount()));
+  EXPECT_EQ(s.visited_cells, static_cast<std::uint32_t>(p.maps.visitedCount()));
+  EXPECT_EQ(s.candidate_count, static_cast<std::uint32_t>(p.candidates.size()));
+  EXPECT_EQ(s.abandoned_candidates, static_cast<std::uint64_t>(p.abandoned_candidates));
+  EXPECT_EQ(s.winner, "trench_finder");
+  EXPECT_EQ(s.winner_priority, 5);
+  EXPECT_EQ(s.accepted_samples, 11U);
+  EXPECT_EQ(s.rejected_stale, 1U);
+  EXPECT_EQ(s.rejected_out_of_order, 2U);
+  EXPECT_EQ(s.rejected_not_finite, 3U);
+  EXPECT_EQ(s.rejected_wrong_frame, 4U);
+  EXPECT_EQ(s.rejected_by_core, 5U);
+  EXPECT_EQ(s.mission_complete, stack.missionTimer().expired());
+  EXPECT_EQ(s.detections.size(), static_cast<std::size_t>(stack.blackboard().detection_count));
+  EXPECT_EQ(s.sensed.size(), static_cast<std::size_t>(stack.blackboard().sensed_count));
+}
+
+TEST(BehaviorStateConversion, GivenThePaperPlannerOrABaselineWhenFilledThenNoTrackerStatus) {
+  for (const char* kind : {"trench_finder", "lawnmower"}) {
+    const auto m = runMission1({{"duration_s", "900"},
+                                {"behavior.overrides.planner.tracking", "paper"},
+                                {"behavior.overrides.adaptive.kind", kind}});
+    trench_finder::BehaviorState s;
+    s.tracker_aims = 99;  // reused messages are overwritten
+    fillBehaviorState(m->runner->stack(), core::ArbiterResult{}, InputStatus{}, "odom",
+                      ros::Time(900, 0), &s);
+    EXPECT_FALSE(s.tracker_enabled) << kind;
+    EXPECT_FALSE(s.tracking) << kind;
+    EXPECT_EQ(s.tracker_last_end, "") << kind;
+    EXPECT_EQ(s.tracker_aims, 0U) << kind;
+    EXPECT_EQ(s.tracker_lines_started, 0U) << kind;
+    EXPECT_EQ(s.adaptive_behavior, std::string(m->runner->stack().adaptive().name())) << kind;
+    EXPECT_EQ(s.winner, "");
+  }
+}
+
+TEST(BehaviorMapsConversion, GivenAStackWhenFilledThenTheHeadlessRunnersProducts) {
+  const auto m = runMission1({{"duration_s", "1800"}});
+  const core::BehaviorStack& stack = m->runner->stack();
+  trench_finder::GetBehaviorMaps::Response res;
+  fillBehaviorMaps(stack, "odom", &res);
+  const mission::BehaviorProducts p = mission::productsOf(stack);
+  ASSERT_GT(p.maps.featureCount(), 0);
+  EXPECT_EQ(res.visit_counts, p.maps.visitLayer());
+  EXPECT_EQ(std::vector<int>(res.candidates.begin(), res.candidates.end()), p.candidates);
+  EXPECT_EQ(res.state, p.final_state);
+  EXPECT_EQ(res.adaptive_behavior, p.adaptive_behavior);
+  EXPECT_EQ(static_cast<std::int64_t>(res.abandoned_candidates), p.abandoned_candidates);
+  EXPECT_EQ(static_cast<std::int64_t>(res.features_lost), p.features_lost);
+  EXPECT_EQ(static_cast<std::int64_t>(res.turns), p.turns);
+  EXPECT_EQ(static_cast<std::int64_t>(res.state_transitions), p.state_transitions);
+  EXPECT_EQ(res.feature_map.header.frame_id, "odom");
+  core::FeatureMaps back;
+  std::string error;
+  ASSERT_TRUE(mapsFromMessages(res.feature_map, res.visit_counts, p.maps.geometry(), &back, &error))
+      << error;
+  EXPECT_EQ(back.featureLayer(), p.maps.featureLayer());
+}
+
+TEST(CommandConversion, GivenATickWithoutACommandWhenFilledThenTheLastCommandAndNoWinner) {
+  const core::Command last{1.25, 0.75, 2.5};
+  core::ArbiterResult r;
+  r.winner_name = "min_altitude";
+  r.winner_priority = 9;
+  const trench_finder::BehaviorCommand none = commandMessage(last, r, "odom", ros::Time(4, 5));
+  EXPECT_EQ(none.heading_rad, 1.25);
+  EXPECT_EQ(none.speed_mps, 0.75);
+  EXPECT_EQ(none.depth_m, 2.5);
+  EXPECT_EQ(none.behavior, "");
+  EXPECT_EQ(none.priority, 0);
+  EXPECT_EQ(none.header.frame_id, "odom");
+  EXPECT_EQ(none.header.stamp.nsec, 5U);
+  r.has_command = true;
+  const trench_finder::BehaviorCommand some = commandMessage(last, r, "odom", ros::Time(4, 5));
+  EXPECT_EQ(some.behavior, "min_altitude");
+  EXPECT_EQ(some.priority, 9);
+}
+
+TEST(TrackConversion, GivenTheBlackboardWhenATrackPoseIsFilledThenTheEstimateInEnu) {
+  core::Blackboard board;
+  board.pose.position_m = core::Point2(5.0, -6.0);
+  board.pose.heading_rad = -core::kPi / 2.0;  // South
+  board.vehicle_depth_m = 2.0;
+  const geometry_msgs::PoseStamped p = trackPose(board, "odom", ros::Time(1, 0));
+  EXPECT_EQ(p.header.frame_id, "odom");
+  EXPECT_EQ(p.pose.position.x, 5.0);
+  EXPECT_EQ(p.pose.position.y, -6.0);
+  EXPECT_EQ(p.pose.position.z, -2.0);
+  EXPECT_NEAR(p.pose.orientation.w, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(p.pose.orientation.z, -std::sqrt(0.5), 1e-12);
+}
+
+TEST(SearchModeName, GivenEveryModeWhenNamedThenTheConfigFilesSpelling) {
+  EXPECT_STREQ(searchModeName(core::SearchMode::kSpiral), "spiral");
+  EXPECT_STREQ(searchModeName(core::SearchMode::kLawnmower), "lawnmower");
+  EXPECT_STREQ(searchModeName(core::SearchMode::kBox), "box");
+  EXPECT_STREQ(searchModeName(core::SearchMode::kWagonWheel), "wagon_wheel");
+  EXPECT_STREQ(searchModeName(core::SearchMode::kReactive), "reactive");
 }
 
 }  // namespace

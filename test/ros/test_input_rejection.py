@@ -68,8 +68,9 @@ class MapsOnShutdownMixin:
                 os.killpg(proc.pid, signal.SIGKILL)
         text = output.decode(errors="replace")
         self.assertEqual(proc.returncode, 0, text[-2000:])
-        for name in ("feature_map.csv", "visitation_map.csv", "feature_map.png",
-                     "visitation_map.png"):
+        # The map CSVs (the headless runner's format); the figures come from the simulator
+        # node's or the headless runner's outputs (the behavior links no plotting code).
+        for name in ("feature_map.csv", "visitation_map.csv"):
             self.assertTrue(os.path.isfile(os.path.join(out, name)), "%s not written: %s"
                             % (name, text[-2000:]))
         with open(os.path.join(out, "feature_map.csv")) as f:

@@ -255,6 +255,9 @@ class Interface(unittest.TestCase):
                 w = m.waypoint
                 self.assertTrue(util.finite(w.x, w.y, w.z), "non-finite waypoint")
         self.assertEqual(msgs[-1].search_mode, "spiral", "mission1 searches with a spiral")
+        # mission1 selects the paper's planner: the predictive tracker's fields stay empty.
+        self.assertFalse(any(m.tracker_enabled or m.tracking for m in msgs), "tracker status")
+        self.assertEqual(msgs[-1].tracker_last_end, "", "tracker_last_end without the tracker")
 
     def test_maps_are_odom_grids_of_the_zone(self):
         for key in ("feature_map", "visited_map"):

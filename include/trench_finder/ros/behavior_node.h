@@ -2,7 +2,8 @@
 //
 // The behavior node: the core's BehaviorStack behind ROS topics. Thin: it
 // converts messages (conversions.h), gates them (input_gate.h), ticks the
-// stack at its fixed rate and publishes what the stack decided. Interface
+// stack at its fixed rate and publishes what the stack decided. It links the
+// core and the config layer only (behavior_files.h for its files). Interface
 // (parameters, topics, frames): README.md, "ROS nodes".
 //
 // Time modes:
@@ -62,8 +63,8 @@ class BehaviorNode {
  public:
   BehaviorNode(ros::NodeHandle nh, ros::NodeHandle pnh, const BehaviorNodeParams& params);
 
-  /// Writes the maps into params.output_dir (the node calls it on shutdown).
-  /// False with `*error` when a file cannot be written.
+  /// Writes feature_map.csv and visitation_map.csv into params.output_dir (the node calls
+  /// it on shutdown; behavior_files.h). False with `*error` when a file cannot be written.
   bool writeMaps(std::string* error) const;
 
   [[nodiscard]] const core::BehaviorStack& stack() const { return *stack_; }
