@@ -370,6 +370,23 @@ void fillBehaviorState(const core::BehaviorStack& stack, const core::ArbiterResu
   s.tracker_holes_filled = k.holes_filled;
 }
 
+core::ContourTrackerCounters trackerCounters(const trench_finder::BehaviorState& s) {
+  core::ContourTrackerCounters k;
+  k.lines_started = s.tracker_lines_started;
+  k.aims = s.tracker_aims;
+  k.tracked_crossings = s.tracker_tracked_crossings;
+  k.aims_overrun = s.tracker_aims_overrun;
+  k.lost = s.tracker_lost;
+  k.mapped_ahead = s.tracker_mapped_ahead;
+  k.zone_edge = s.tracker_zone_edge;
+  k.jumps = s.tracker_jumps;
+  k.holes_found = s.tracker_holes_found;
+  k.holes_dropped = s.tracker_holes_dropped;
+  k.holes_visited = s.tracker_holes_visited;
+  k.holes_filled = s.tracker_holes_filled;
+  return k;
+}
+
 void fillBehaviorMaps(const core::BehaviorStack& stack, const std::string& frame_id,
                       trench_finder::GetBehaviorMaps::Response* out) {
   const core::AdaptiveBehavior& adaptive = stack.adaptive();

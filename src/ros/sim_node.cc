@@ -305,6 +305,10 @@ int SimNode::finish(const std::string& run_error) {
   mission::BehaviorProducts products;
   products.maps.init(geometry);
   products.final_state = last_state_.state;
+  // The predictive tracker's counters, as the headless runner's metrics.json has them: from
+  // the behavior's last state (in lockstep the state of the final step).
+  products.has_tracker = last_state_.tracker_enabled;
+  products.tracker = trackerCounters(last_state_);
   std::string maps_error;
   trench_finder::GetBehaviorMaps srv;
   if (ros::service::waitForService("get_behavior_maps", ros::Duration(5.0)) &&

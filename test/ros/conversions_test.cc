@@ -339,6 +339,20 @@ TEST(BehaviorStateConversion,
   EXPECT_EQ(s.tracker_holes_dropped, p.tracker.holes_dropped);
   EXPECT_EQ(s.tracker_holes_visited, p.tracker.holes_visited);
   EXPECT_EQ(s.tracker_holes_filled, p.tracker.holes_filled);
+  // ... and back, as the simulator node reads them for metrics.json.
+  const core::ContourTrackerCounters back = trackerCounters(s);
+  EXPECT_EQ(back.lines_started, k.lines_started);
+  EXPECT_EQ(back.aims, k.aims);
+  EXPECT_EQ(back.tracked_crossings, k.tracked_crossings);
+  EXPECT_EQ(back.aims_overrun, k.aims_overrun);
+  EXPECT_EQ(back.lost, k.lost);
+  EXPECT_EQ(back.mapped_ahead, k.mapped_ahead);
+  EXPECT_EQ(back.zone_edge, k.zone_edge);
+  EXPECT_EQ(back.jumps, k.jumps);
+  EXPECT_EQ(back.holes_found, k.holes_found);
+  EXPECT_EQ(back.holes_dropped, k.holes_dropped);
+  EXPECT_EQ(back.holes_visited, k.holes_visited);
+  EXPECT_EQ(back.holes_filled, k.holes_filled);
 
   // The fields from before the tracker, unchanged.
   EXPECT_EQ(s.header.frame_id, "odom");

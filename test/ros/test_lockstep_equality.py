@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""rostest (lockstep_equality.test): the simulator node in lockstep mode produces the same mission
-as the headless runner for the same mission file, overrides and seed: feature_map.csv, track.csv
-and events.csv byte-identical, metrics.json equal except the wall-clock numbers."""
+"""rostest (lockstep_equality.test, lockstep_equality_predictive.test): the simulator node in
+lockstep mode produces the same mission as the headless runner for the same mission file,
+overrides and seed: feature_map.csv, track.csv and events.csv byte-identical, metrics.json equal
+except the wall-clock numbers. The runner gets the simulator node's ~seed and ~overrides (the
+.test file's; SEED and OVERRIDES when it sets none)."""
 
 import difflib
 import os
@@ -17,8 +19,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tf_rostest_util as util  # noqa: E402
 from trench_finder.msg import SimStatus  # noqa: E402
 
-SEED = 3
-OVERRIDES = ["duration_s=900"]
+SEED = 3  # when the .test file gives the simulator node no ~seed
+OVERRIDES = ["duration_s=900"]  # ... and no ~overrides
 RUN_TIMEOUT_S = 300.0  # wall, for the ROS run and again for the runner
 WALL_CLOCK_KEYS = {"wall_time_s", "real_time_factor"}
 IDENTICAL = ["feature_map.csv", "track.csv", "events.csv"]
@@ -49,9 +51,10 @@ class LockstepEquality(unittest.TestCase):
         except util.NodesDown as e:
             cls.seen, cls.down = None, str(e)
         cls.runner_out = tempfile.mkdtemp(prefix="trench_finder_runner_")
+        seed = rospy.get_param("/trench_finder_sim/seed", SEED)
         cls.runner_cmd = ["rosrun", util.PKG, "trench_finder_mission_runner", "--mission",
-                          util.mission_path(), "--seed", str(SEED)]
-        for s in OVERRIDES:
+                          util.mission_path(), "--seed", str(seed)]
+        for s in rospy.get_param("/trench_finder_sim/overrides", OVERRIDES):
             cls.runner_cmd += ["--set", s]
         cls.runner_cmd += ["--out", cls.runner_out, "--quiet"]
         cls.runner_rc, cls.runner_output = (None, "not run: the ROS mission did not finish")

@@ -39,6 +39,7 @@
 #include "trench_finder/core/behavior_stack.h"
 #include "trench_finder/core/command.h"
 #include "trench_finder/core/config.h"
+#include "trench_finder/core/contour_tracker.h"
 #include "trench_finder/core/grid_map.h"
 #include "trench_finder/core/samples.h"
 #include "trench_finder/core/time.h"
@@ -153,6 +154,11 @@ struct InputStatus {
 void fillBehaviorState(const core::BehaviorStack& stack, const core::ArbiterResult& result,
                        const InputStatus& inputs, const std::string& frame_id, ros::Time stamp,
                        trench_finder::BehaviorState* out);
+
+/// The predictive tracker's counters a BehaviorState carries (fillBehaviorState), for the
+/// simulator's metrics.json (tracker_*, when `state.tracker_enabled`).
+[[nodiscard]] core::ContourTrackerCounters trackerCounters(
+    const trench_finder::BehaviorState& state);
 
 /// The get_behavior_maps answer: the maps, the candidates left (GridGeometry::index, list
 /// order; trench_finder only) and the adaptive behavior's end-of-mission summary.
