@@ -317,9 +317,10 @@ std::string jsonLine(const SweepConfig& sweep, const RunOutcome& o) {
   s += std::to_string(r.start_index);
   if (o.start) {
     key("start");
-    s += "{\"north_m\": " + jsonNumber(o.start->north_m) +
-         ", \"east_m\": " + jsonNumber(o.start->east_m) +
-         ", \"compass_heading_deg\": " + jsonNumber(o.start->compass_heading_deg) + "}";
+    // Exact: the record reproduces its run (--set start.north_m=... and the search origin).
+    s += "{\"north_m\": " + jsonNumberExact(o.start->north_m) +
+         ", \"east_m\": " + jsonNumberExact(o.start->east_m) +
+         ", \"compass_heading_deg\": " + jsonNumberExact(o.start->compass_heading_deg) + "}";
     key("start_distance_to_contour_m");
     s += jsonNumber(o.start_distance_to_contour_m);
   }
@@ -396,8 +397,9 @@ std::string csvRow(const SweepConfig& sweep, const RunOutcome& o) {
   }
   row += "," + std::to_string(r.seed) + "," + std::to_string(r.start_index);
   if (o.start) {
-    row += "," + csvNumber(o.start->north_m) + "," + csvNumber(o.start->east_m) + "," +
-           csvNumber(o.start->compass_heading_deg) + "," + csvNumber(o.start_distance_to_contour_m);
+    row += "," + jsonNumberExact(o.start->north_m) + "," + jsonNumberExact(o.start->east_m) + "," +
+           jsonNumberExact(o.start->compass_heading_deg) + "," +
+           csvNumber(o.start_distance_to_contour_m);
   } else {
     row += ",,,,";
   }

@@ -2,6 +2,7 @@
 #include "trench_finder/mission/output_writers.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -174,6 +175,14 @@ std::string jsonString(const std::string& s) {
 std::string jsonNumber(double value) {
   if (!std::isfinite(value)) return "null";
   return dropNegativeZero(format("%.6g", value));
+}
+
+std::string jsonNumberExact(double value) {
+  if (!std::isfinite(value)) return "null";
+  if (value == 0.0) return "0";
+  char buf[32];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof(buf), value);
+  return std::string(buf, r.ptr);
 }
 
 std::string jsonValue(const JsonField& field) {

@@ -509,10 +509,17 @@ TEST(BatchRunner, GivenRandomStartsThenTheMissionStartsThereWithTheSearchOriginT
   const BatchResult r = runBatch(sweep, options);
   ASSERT_TRUE(r.ok());
   const std::string line = lines(readFile(r.jsonl_path)).at(0);
-  EXPECT_NE(line.find("\"start\": {\"north_m\": " + jsonNumber(starts[0].north_m) +
-                      ", \"east_m\": " + jsonNumber(starts[0].east_m)),
-            std::string::npos)
-      << line;
+  // Exactly: the record's start reads back as the drawn doubles, so the run can be repeated
+  // from its record (with "%.6g" a start moved by up to 0.5 mm and a run diverged).
+  const std::string start_key = "\"start\": {\"north_m\": ";
+  const std::size_t at = line.find(start_key);
+  ASSERT_NE(at, std::string::npos) << line;
+  const char* north_text = line.c_str() + at + start_key.size();
+  EXPECT_EQ(std::strtod(north_text, nullptr), starts[0].north_m) << line;
+  const std::size_t east_at = line.find("\"east_m\": ", at);
+  ASSERT_NE(east_at, std::string::npos) << line;
+  EXPECT_EQ(std::strtod(line.c_str() + east_at + 10, nullptr), starts[0].east_m) << line;
+  EXPECT_NE(jsonNumber(starts[0].north_m), jsonNumberExact(starts[0].north_m));
   // With search_origin: mission the trench_finder transits to [800N, 700E] first, so its
   // 10-min path differs from the one searching at the start.
   SweepConfig transit = sweep;

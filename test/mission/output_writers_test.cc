@@ -264,6 +264,17 @@ TEST(JsonNumber, GivenValuesWhenFormattedThenSixSignificantDigitsAndNullForNaN) 
   EXPECT_TRUE(validJson(jsonNumber(1e-7)));
 }
 
+TEST(JsonNumberExact, GivenValuesWhenFormattedThenTheShortestTextThatReadsBackTheSameDouble) {
+  EXPECT_EQ(jsonNumberExact(800.0), "800");
+  EXPECT_EQ(jsonNumberExact(0.1), "0.1");
+  EXPECT_EQ(jsonNumberExact(-0.0), "0");
+  EXPECT_EQ(jsonNumberExact(kNaN), "null");
+  for (const double v : {1088.3312345678901, 940.28612345, -113.385000001, 1e-300, 6.02e23}) {
+    EXPECT_EQ(std::strtod(jsonNumberExact(v).c_str(), nullptr), v) << jsonNumberExact(v);
+    EXPECT_TRUE(validJson(jsonNumberExact(v)));
+  }
+}
+
 TEST(WriteTextFile, GivenMissingFolderWhenWritingThenFalseWithPathInError) {
   const std::string path = scratchDir() + "/no_such_folder/out.txt";
   std::string error;

@@ -53,6 +53,10 @@ using JsonFields = std::vector<JsonField>;
 [[nodiscard]] std::string jsonString(const std::string& s);
 /// A JSON number with printf "%.6g" (NaN / inf: `null`; -0: `0`).
 [[nodiscard]] std::string jsonNumber(double value);
+/// A JSON number that reads back as the same double: the shortest such decimal
+/// (std::to_chars; NaN / inf: `null`; -0: `0`). For values a run is reproduced from
+/// (a sweep record's start), where "%.6g" would move the start by up to 0.5 mm.
+[[nodiscard]] std::string jsonNumberExact(double value);
 /// The value of `field` as JSON text (no key).
 [[nodiscard]] std::string jsonValue(const JsonField& field);
 
