@@ -120,6 +120,12 @@ safety:
   breadcrumb_spacing_m: 5.0      # [m] retrace: one breadcrumb per this much track, > 0
   breadcrumb_count: 256          # retrace: breadcrumbs kept (x spacing = track remembered),
                                  # [2, 100000]
+  learned_shallow: true          # remember where the turn-away acted (the cells around it) and
+                                 # skip search-pattern stretches whose leg crosses them; false:
+                                 # the paper's skip-ahead only
+  shoaling_lookahead_s: 10.0     # [s] turn away this long before the minimum altitude at the
+                                 # bottom's present shoaling rate (last 10 s); 0: at the
+                                 # minimum altitude itself (paper), [0, 60]
   on_zone_exhausted: hold        # every unmapped region searched: hold at the zone centre until
                                  # the timer (hold) or end the mission there (end); paper: silent
 

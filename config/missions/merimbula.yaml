@@ -61,8 +61,12 @@ behavior:
       min_altitude_release_m: 2.0
       region_margin_m: 0.0
       depth_envelope: false
-      # The minimum-altitude escape (safety.escape, docs/CONFIG.md): the library's retrace, at
-      # cruise speed. Slowed to half speed (the library default) it gave, seeds 1-5, 0.357 at 5 h
+      learned_shallow: false   # the paper's skip-ahead only (docs/CONFIG.md)
+      shoaling_lookahead_s: 0  # the paper's reflex: at the minimum altitude itself
+      # The minimum-altitude escape (safety.escape, docs/CONFIG.md): the library default, the
+      # reciprocal, so the speed fraction below matters only with --set ...safety.escape=retrace.
+      # Measured while retrace was the library's default: at cruise speed (below); slowed to half
+      # speed (the default fraction) it gave, seeds 1-5, 0.357 at 5 h
       # and 0.846 at 10 h; at cruise 0.435 / 0.864 (the reciprocal before it: 0.433 / 0.859).
       # 100 random starts x paper / predictive / reactive, 10 h: no grounding either way (the
       # reciprocal: 1, the predictive tracker into a bay); mean coverage at cruise 0.853 / 0.872

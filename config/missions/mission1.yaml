@@ -15,6 +15,8 @@ behavior:
       search_origin: {north_m: 800, east_m: 700}
     safety:
       depth_envelope: false   # the paper's vehicle held one depth (docs/CONFIG.md)
+      learned_shallow: false  # the paper's skip-ahead only, no learned shallow layer
+      shoaling_lookahead_s: 0  # the paper's reflex: at the minimum altitude itself
       escape: reciprocal      # the paper-era reflex: reciprocal heading (docs/CONFIG.md)
 start: {north_m: 800, east_m: 700, compass_heading_deg: 90}
 duration_s: 18000          # 5 h; also the mission timer

@@ -16,6 +16,8 @@ behavior:
       search_origin: {north_m: 1550, east_m: 900}   # first point inside the zone south of the launch
     safety:
       depth_envelope: false   # the paper's vehicle held one depth (docs/CONFIG.md)
+      learned_shallow: false  # the paper's skip-ahead only, no learned shallow layer
+      shoaling_lookahead_s: 0  # the paper's reflex: at the minimum altitude itself
       escape: reciprocal      # the paper-era reflex: reciprocal heading (docs/CONFIG.md)
 start: {north_m: 1650, east_m: 900, compass_heading_deg: 180}
 duration_s: 18000

@@ -17,6 +17,8 @@ behavior:
       search_origin: {north_m: 700, east_m: 800}
     safety:
       depth_envelope: false   # the paper's vehicle held one depth (docs/CONFIG.md)
+      learned_shallow: false  # the paper's skip-ahead only, no learned shallow layer
+      shoaling_lookahead_s: 0  # the paper's reflex: at the minimum altitude itself
       escape: reciprocal      # the paper-era reflex: reciprocal heading (docs/CONFIG.md)
 start: {north_m: 700, east_m: 800, compass_heading_deg: 90}
 duration_s: 30000          # 8 h 20 min

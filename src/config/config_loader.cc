@@ -592,6 +592,8 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
            {"region_margin_m", number(&c->safety.region_margin_m)},
            {"mission_time_limit_s", number(&c->safety.mission_time_limit_s)},
            {"depth_envelope", boolean(&c->safety.depth_envelope)},
+           {"learned_shallow", boolean(&c->safety.learned_shallow)},
+           {"shoaling_lookahead_s", number(&c->safety.shoaling_lookahead_s)},
            {"min_vehicle_depth_m", number(&c->safety.min_vehicle_depth_m)},
            {"escape", enumeration(&c->safety.escape, {{"retrace", EscapeMode::kRetrace},
                                                       {"reciprocal", EscapeMode::kReciprocal}})},

@@ -2,6 +2,7 @@
 #include "trench_finder/core/min_altitude_behavior.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace trench_finder::core {
 
@@ -14,15 +15,48 @@ void MinAltitudeBehavior::latch(const Blackboard& board) noexcept {
   }
 }
 
+void MinAltitudeBehavior::updateShoaling(const Blackboard& board) noexcept {
+  if (!(safety_.shoaling_lookahead_s > 0.0)) return;
+  if (!board.altitude_valid || !std::isfinite(board.bottom_depth_m)) {
+    ring_size_ = 0;  // a gap: start the window again
+    shoaling_rate_mps_ = 0.0;
+    return;
+  }
+  if (ring_size_ > 0 && board.now < last_ring_sample_) ring_size_ = 0;  // time went back
+  if (ring_size_ > 0 && (board.now - last_ring_sample_).seconds() < kShoalingSampleS) return;
+  last_ring_sample_ = board.now;
+  bottom_ring_m_[static_cast<std::size_t>(ring_next_)] = board.bottom_depth_m;
+  ring_next_ = (ring_next_ + 1) % kShoalingSamples;
+  ring_size_ = std::min(ring_size_ + 1, kShoalingSamples);
+  if (ring_size_ < kShoalingSamples) {
+    shoaling_rate_mps_ = 0.0;
+    return;
+  }
+  const double oldest = bottom_ring_m_[static_cast<std::size_t>(ring_next_)];
+  const double newest = bottom_ring_m_[static_cast<std::size_t>(
+      (ring_next_ + kShoalingSamples - 1) % kShoalingSamples)];
+  shoaling_rate_mps_ = std::max(0.0, (oldest - newest) / kShoalingWindowS);
+}
+
+bool MinAltitudeBehavior::low(const Blackboard& board, double judged_m) noexcept {
+  if (!board.altitude_valid) return false;
+  if (judged_m < safety_.min_altitude_m) return true;
+  if (judged_m - shoaling_rate_mps_ * safety_.shoaling_lookahead_s < safety_.min_altitude_m) {
+    ++anticipated_;
+    return true;
+  }
+  return false;
+}
+
 std::optional<Command> MinAltitudeBehavior::tick(const Blackboard& board) noexcept {
+  updateShoaling(board);
   return safety_.escape == EscapeMode::kReciprocal ? tickReciprocal(board) : tickRetrace(board);
 }
 
 std::optional<Command> MinAltitudeBehavior::tickReciprocal(const Blackboard& board) noexcept {
   const double judged_m = judgedAltitude_m(board);
-  const bool low = board.altitude_valid && judged_m < safety_.min_altitude_m;
   if (!engaged_) {
-    if (!low) return std::nullopt;
+    if (!low(board, judged_m)) return std::nullopt;
     engaged_ = true;
     ++triggers_;
     engaged_at_ = board.now;
@@ -159,8 +193,7 @@ std::optional<Command> MinAltitudeBehavior::tickRetrace(const Blackboard& board)
   const bool too_close = board.altitude_valid && board.filtered_altitude_m < critical_m;
   const bool recovered = board.altitude_valid && judged_m >= safety_.min_altitude_release_m;
   if (!engaged_) {
-    const bool low = board.altitude_valid && judged_m < safety_.min_altitude_m;
-    if (!low && !too_close) return std::nullopt;
+    if (!too_close && !low(board, judged_m)) return std::nullopt;
     engageRetrace(board);
   } else if (recovered && (board.now - engaged_at_).seconds() >= safety_.turn_away_hold_s) {
     engaged_ = false;

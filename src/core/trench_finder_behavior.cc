@@ -15,6 +15,7 @@ double zoneDiagonal(const Box2& z) noexcept { return std::hypot(z.width_m(), z.h
 TrenchFinderBehavior::TrenchFinderBehavior(const TrenchFinderConfig& config)
     : config_(config),
       geometry_(config.mission.zone, config.mission.cell_size_m),
+      shallow_map_(geometry_),
       patterns_(config.search.random_seed) {
   maps_.init(geometry_);
   candidates_.init(geometry_, config_.planner.adjacency_radius_cells);
@@ -65,9 +66,13 @@ void TrenchFinderBehavior::updateMaps(const Blackboard& board) noexcept {
       board.altitude_valid && board.filtered_altitude_m < config_.safety.min_altitude_m;
   shallow_onset_ = shallow && !shallow_;
   shallow_ = shallow;
-  if (shallow)
+  if (shallow) {
     regions_.markCovered(board.pose.position_m,
                          kShallowCoverRadiusCells * config_.mission.cell_size_m);
+    if (config_.safety.learned_shallow && board.navigation_valid) {
+      status_.shallow_cells += shallow_map_.mark(board.pose.position_m, kShallowMarkRadiusCells);
+    }
+  }
   const int sensed = std::min(board.sensed_count, kMaxSensedPerTick);
   for (int i = 0; i < sensed; ++i) {
     Cell c;
@@ -346,6 +351,7 @@ void TrenchFinderBehavior::startPattern(SearchPattern& pattern, const PatternPar
                                         const Blackboard& board) noexcept {
   pattern_ = &pattern;
   pattern_->start(params, board.pose);
+  shallow_skipped_m_ = 0.0;
   pattern_progress_ = pattern_->progress();
   pattern_progress_time_ = board.now;
 }
@@ -372,7 +378,40 @@ PatternGoal TrenchFinderBehavior::updatePattern(const Blackboard& board) noexcep
     pattern_progress_time_ = board.now;
     goal = pattern_->update(board.pose);
   }
+  if (config_.safety.learned_shallow) {
+    // Laps clipped to the water learned reachable: a goal in shallow water, or one whose
+    // straight leg from the vehicle crosses it, is skipped along the path.
+    // At most kMaxShallowSkipPathM of path per blocked stretch: from a cove in the learned
+    // layer every leg may look blocked, and skipping the whole pattern would count its disc as
+    // searched; past the budget the path is followed (the reflex turns the vehicle away) until
+    // a leg is clear again.
+    for (int i = 0; i < kMaxShallowSkipsPerTick && goal.kind == PatternGoal::Kind::kPoint; ++i) {
+      if (!legBlocked(board.pose.position_m, goal.point_m)) {
+        shallow_skipped_m_ = 0.0;
+        break;
+      }
+      if (shallow_skipped_m_ >= kMaxShallowSkipPathM) break;
+      pattern_->skipAhead(kShallowSkipM);
+      shallow_skipped_m_ += kShallowSkipM;
+      ++status_.shallow_skips;
+      goal = pattern_->update(board.pose);
+      pattern_progress_ = pattern_->progress();
+      pattern_progress_time_ = board.now;
+    }
+  }
   return goal;
+}
+
+bool TrenchFinderBehavior::legBlocked(const Point2& from, const Point2& to) noexcept {
+  const double half_cell_m = 0.5 * config_.mission.cell_size_m;
+  if (leg_shallow_count_ != shallow_map_.count() || (from - leg_from_m_).norm() > half_cell_m ||
+      (to - leg_to_m_).norm() > half_cell_m) {
+    leg_from_m_ = from;
+    leg_to_m_ = to;
+    leg_shallow_count_ = shallow_map_.count();
+    leg_blocked_ = shallow_map_.blocked(from, to);
+  }
+  return leg_blocked_;
 }
 
 std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexcept {

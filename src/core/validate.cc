@@ -316,6 +316,8 @@ void checkSafety(const SafetyConfig& c, Checker* k) {
             "critical altitude fraction is " + num(c.critical_altitude_fraction) +
                 ", must be in [0, 1) (of safety.min_altitude_m)");
   }
+  k->range("safety.shoaling_lookahead_s", "shoaling lookahead", "s", c.shoaling_lookahead_s, 0.0,
+           false, 60.0);
   k->positive("safety.breadcrumb_spacing_m", "breadcrumb spacing", "m", c.breadcrumb_spacing_m);
   k->intRange("safety.breadcrumb_count", "breadcrumb count", "", c.breadcrumb_count, 2,
               kMaxBreadcrumbs);

@@ -33,7 +33,13 @@ BehaviorProducts productsOf(const core::BehaviorStack& stack) {
     p.abandoned_candidates = static_cast<std::int64_t>(tf.status().abandoned_candidates);
     p.has_tracker = tf.config().planner.tracking == core::TrackingMode::kPredictive;
     p.tracker = tf.tracker().counters();
+    p.has_learned_shallow = tf.config().safety.learned_shallow;
+    p.shallow_cells = tf.status().shallow_cells;
+    p.shallow_skips = static_cast<std::int64_t>(tf.status().shallow_skips);
   }
+  p.has_shoaling_anticipation = stack.trenchFinder().config().safety.shoaling_lookahead_s > 0.0;
+  p.min_altitude_triggers = static_cast<std::int64_t>(stack.minAltitude().triggerCount());
+  p.min_altitude_anticipated = static_cast<std::int64_t>(stack.minAltitude().anticipatedCount());
   return p;
 }
 
@@ -132,6 +138,15 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
     count("tracker_holes_dropped", k.holes_dropped);
     count("tracker_holes_visited", k.holes_visited);
     count("tracker_holes_filled", k.holes_filled);
+  }
+  if (behavior.has_learned_shallow) {
+    extra.push_back(JsonField::ofInteger("shallow_cells", behavior.shallow_cells));
+    extra.push_back(JsonField::ofInteger("shallow_skips", behavior.shallow_skips));
+  }
+  if (behavior.has_shoaling_anticipation) {
+    extra.push_back(JsonField::ofInteger("min_altitude_triggers", behavior.min_altitude_triggers));
+    extra.push_back(
+        JsonField::ofInteger("min_altitude_anticipated", behavior.min_altitude_anticipated));
   }
   extra.push_back(JsonField::ofBool("interrupted", result.interrupted));
   extra.push_back(JsonField::ofNumber("zone_exhausted_s", result.zone_exhausted_s));

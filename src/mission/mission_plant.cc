@@ -1,9 +1,11 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/mission/mission_plant.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/frames.h"
 
 namespace trench_finder::mission {
@@ -31,6 +33,18 @@ core::Duration controlPeriod(const MissionConfig& config) noexcept {
   return core::Duration::fromSeconds(hz > 0.0 ? 1.0 / hz : 0.1);
 }
 
+double startDepth_m(const MissionConfig& config, double bottom_depth_m) {
+  const core::MissionConfig& m = config.behavior.mission;
+  const core::SafetyConfig& f = config.behavior.safety;
+  if (!f.depth_envelope || !std::isfinite(bottom_depth_m)) return m.vehicle_depth_m;
+  // The depth the envelope would command here (depth_envelope.h): a start over shallow water
+  // begins at it, as a vehicle that dived from the surface would, not aground at the
+  // operating depth.
+  const double envelope_m = bottom_depth_m - f.min_altitude_m - core::kDepthEnvelopeMarginM;
+  return std::clamp(envelope_m, std::min(f.min_vehicle_depth_m, m.vehicle_depth_m),
+                    m.vehicle_depth_m);
+}
+
 MissionPlant::MissionPlant(const MissionConfig& config, const sim::Bathymetry& world)
     : config_(config),
       world_(world),
@@ -42,7 +56,7 @@ MissionPlant::MissionPlant(const MissionConfig& config, const sim::Bathymetry& w
   ticks_ = static_cast<std::int64_t>(std::floor(config_.duration_s / dt_s_ + 1e-9));
   truth_.pose = config_.start;
   truth_.speed_mps = 0.0;
-  truth_.depth_m = config_.behavior.mission.vehicle_depth_m;
+  truth_.depth_m = startDepth_m(config_, world_.depth(truth_.pose.position_m));
   nav_.reset(truth_, core::Time());
   last_.truth = truth_;
   last_.bottom_depth_m = world_.depth(truth_.pose.position_m);
@@ -50,7 +64,7 @@ MissionPlant::MissionPlant(const MissionConfig& config, const sim::Bathymetry& w
 }
 
 core::Command MissionPlant::initialCommand() const {
-  return core::Command{config_.start.heading_rad, 0.0, config_.behavior.mission.vehicle_depth_m};
+  return core::Command{config_.start.heading_rad, 0.0, truth_.depth_m};
 }
 
 const PlantStep& MissionPlant::step(const core::Command& command) {

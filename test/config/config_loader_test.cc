@@ -296,6 +296,8 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "safety.critical_altitude_fraction",
       "safety.breadcrumb_spacing_m",
       "safety.breadcrumb_count",
+      "safety.learned_shallow",
+      "safety.shoaling_lookahead_s",
       "safety.on_zone_exhausted",
       "adaptive.kind",
       "adaptive.reactive.lost_distance_m",

@@ -257,12 +257,17 @@ TrenchFinderConfig basinConfig(bool envelope_on) {
   return c;
 }
 
+constexpr double kShoalingLookaheadS = SafetyConfig{}.shoaling_lookahead_s;  // the default
+
 struct LoopStats {
   double hours = 0.0;
   std::uint64_t triggers = 0;
   /// Triggers where the bottom was deeper than 1.6 m: 0.1 m more than the 0.5 m minimum depth
   /// + 1 m minimum altitude, so that rising would have kept the minimum altitude.
   int needless_triggers = 0;
+  /// Triggers the shoaling anticipation brought forward, and the deepest bottom at one.
+  int anticipated_triggers = 0;
+  double deepest_anticipated_bottom_m = 0.0;
   double reflex_share = 0.0;  ///< of the ticks, those the minimum-altitude reflex won
   int grounded_ticks = 0;
   double min_altitude_m = 1e9;
@@ -282,10 +287,19 @@ LoopStats runBasin(bool envelope_on, double hours, std::uint64_t seed) {
   g_counting = true;  // every tick, as in realtime_test (the constructor was the setup)
   for (int i = 0; i < ticks; ++i) {
     const std::uint64_t triggers_before = loop.stack.minAltitude().triggerCount();
+    const std::uint64_t anticipated_before = loop.stack.minAltitude().anticipatedCount();
     const ArbiterResult r = loop.step();
-    if (loop.stack.minAltitude().triggerCount() > triggers_before &&
-        loop.trueAltitude_m() + loop.depth_m() > 1.6) {
-      ++s.needless_triggers;
+    if (loop.stack.minAltitude().triggerCount() > triggers_before) {
+      // Needless: even the bottom the shoaling anticipation foresees (the present one less
+      // the shoaling rate x the lookahead) is deeper than 1.6 m.
+      const double bottom_m = loop.trueAltitude_m() + loop.depth_m();
+      const double foreseen_m =
+          bottom_m - loop.stack.minAltitude().shoalingRate_mps() * kShoalingLookaheadS;
+      if (foreseen_m > 1.6) ++s.needless_triggers;
+      if (loop.stack.minAltitude().anticipatedCount() > anticipated_before) {
+        ++s.anticipated_triggers;
+        s.deepest_anticipated_bottom_m = std::max(s.deepest_anticipated_bottom_m, bottom_m);
+      }
     }
     if (i == ticks - 1) {
       g_counting = false;
@@ -313,13 +327,14 @@ LoopStats runBasin(bool envelope_on, double hours, std::uint64_t seed) {
 void print(const char* name, const LoopStats& s) {
   std::printf(
       "shallow basin, envelope %s, %.0f h: %llu min-altitude triggers (%.1f per hour; "
-      "%d where it could have risen instead), reflex at the helm %.1f %% of the time, grounded "
+      "%d where it could have risen instead, %d anticipated, deepest bottom %.2f m), reflex at the "
+      "helm %.1f %% of the time, grounded "
       "ticks %d, min true altitude %.2f m, "
       "command depth reversals %d, envelope-limited ticks %llu, feature cells %d\n",
       name, s.hours, static_cast<unsigned long long>(s.triggers),
-      static_cast<double>(s.triggers) / s.hours, s.needless_triggers, 100.0 * s.reflex_share,
-      s.grounded_ticks, s.min_altitude_m, s.depth_reversals,
-      static_cast<unsigned long long>(s.limited_ticks), s.feature_cells);
+      static_cast<double>(s.triggers) / s.hours, s.needless_triggers, s.anticipated_triggers,
+      s.deepest_anticipated_bottom_m, 100.0 * s.reflex_share, s.grounded_ticks, s.min_altitude_m,
+      s.depth_reversals, static_cast<unsigned long long>(s.limited_ticks), s.feature_cells);
 }
 
 TEST(DepthEnvelopeClosedLoop, GivenAShallowBasinThenTheEnvelopeReplacesTurnsAwayByRising) {
@@ -334,6 +349,9 @@ TEST(DepthEnvelopeClosedLoop, GivenAShallowBasinThenTheEnvelopeReplacesTurnsAway
     // keeps 1 m; the vehicle rises instead, and still never grounds.
     EXPECT_GE(off.needless_triggers, 5) << "seed " << seed;
     EXPECT_EQ(on.needless_triggers, 0) << "seed " << seed;
+    // Turns the anticipation brings forward happen on the bank's slope, within its lookahead
+    // of the 1.5 m limit (measured: deepest 1.96-2.01 m).
+    EXPECT_LT(on.deepest_anticipated_bottom_m, 2.5) << "seed " << seed;
     EXPECT_GT(on.triggers, 0u) << "seed " << seed << ": the bank is never reached?";
     EXPECT_GT(off.reflex_share, 3.0 * on.reflex_share) << "seed " << seed;
     EXPECT_EQ(on.grounded_ticks, 0) << "seed " << seed;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace trench_finder::core {
@@ -193,6 +194,9 @@ SafetyConfig retraceSafety() {
   s.breadcrumb_spacing_m = 5.0;
   s.breadcrumb_count = 64;
   s.min_vehicle_depth_m = 0.5;
+  // The synthetic tracks below step the bottom from one tick to the next; the shoaling
+  // anticipation has its own tests (MinAltitudeShoaling).
+  s.shoaling_lookahead_s = 0.0;
   return s;
 }
 
@@ -458,6 +462,81 @@ TEST(MinAltitudeBehaviorRetrace, GivenAShoalingBayThenTheReciprocalGroundsAndThe
                 retrace.min_altitude_m);
     EXPECT_GE(retrace.triggers, 1u);
   }
+}
+
+// Shoaling anticipation (safety.shoaling_lookahead_s): at 1 m/s up a bank of `slope` (m/m),
+// one constant depth of 1 m, from a 4 m bottom; returns the bottom depth at the trigger.
+struct TriggerAt {
+  double bottom_m = -1.0;  ///< bottom depth at the trigger (-1: none in 1500 s)
+  std::uint64_t anticipated = 0;
+  double rate_mps = 0.0;
+};
+TriggerAt bottomAtTrigger(double lookahead_s, double slope) {
+  SafetyConfig s = safety();
+  s.shoaling_lookahead_s = lookahead_s;
+  MinAltitudeBehavior b(s, MissionConfig{});
+  for (double t = 0.0; t < 1500.0; t += 0.1) {
+    const double bottom_m = std::max(0.0, 4.0 - slope * t);
+    if (b.tick(overBottom(t, bottom_m, 1.0, 0.0)).has_value()) {
+      return {bottom_m, b.anticipatedCount(), b.shoalingRate_mps()};
+    }
+  }
+  return {};
+}
+
+TEST(MinAltitudeShoaling, GivenASteepBankThenTheReflexActsALookaheadEarlier) {
+  // 0.05 m/m at 1 m/s: the bottom shoals 0.05 m/s; 10 s ahead is 0.5 m of altitude.
+  const TriggerAt paper = bottomAtTrigger(0.0, 0.05);
+  const TriggerAt early = bottomAtTrigger(10.0, 0.05);
+  EXPECT_NEAR(paper.bottom_m, 2.0, 0.01);  // altitude 1 m (the vehicle 1 m deep)
+  EXPECT_EQ(paper.anticipated, 0u);
+  EXPECT_NEAR(early.bottom_m, 2.5, 0.06);
+  EXPECT_EQ(early.anticipated, 1u);
+  EXPECT_NEAR(early.rate_mps, 0.05, 1e-6);
+}
+
+TEST(MinAltitudeShoaling, GivenAGentleBankOrAFlatThenNearlyThePapersTrigger) {
+  // 0.002 m/m: 0.02 m of anticipation; a flat bottom at 1.05 m of altitude never triggers.
+  EXPECT_NEAR(bottomAtTrigger(10.0, 0.002).bottom_m, 2.0, 0.03);
+  SafetyConfig s = safety();
+  MinAltitudeBehavior b(s, MissionConfig{});
+  for (double t = 0.0; t < 120.0; t += 0.1) {
+    EXPECT_FALSE(b.tick(overBottom(t, 2.05, 1.0, 0.0)).has_value()) << t;
+  }
+  EXPECT_EQ(b.shoalingRate_mps(), 0.0);
+}
+
+TEST(MinAltitudeShoaling, GivenADeepeningBottomOrAGapThenNoAnticipation) {
+  SafetyConfig s = safety();
+  MinAltitudeBehavior b(s, MissionConfig{});
+  // Deepening from 2.1 m: no trigger, rate 0.
+  for (double t = 0.0; t < 30.0; t += 0.1) {
+    ASSERT_FALSE(b.tick(overBottom(t, 2.1 + 0.05 * t, 1.0, 0.0)).has_value()) << t;
+  }
+  EXPECT_EQ(b.shoalingRate_mps(), 0.0);
+  // A steep drop then a gap (no valid return): the window starts again, so the first 10 s
+  // after the gap judge the altitude itself.
+  for (double t = 30.0; t < 42.0; t += 0.1) {
+    ASSERT_FALSE(b.tick(overBottom(t, 3.6 - 0.05 * (t - 30.0), 1.0, 0.0)).has_value()) << t;
+  }
+  ASSERT_GT(b.shoalingRate_mps(), 0.04);
+  Blackboard gap = overBottom(42.0, 2.4, 1.0, 0.0);
+  gap.altitude_valid = false;
+  EXPECT_FALSE(b.tick(gap).has_value());
+  EXPECT_EQ(b.shoalingRate_mps(), 0.0);
+  // 1.3 m of altitude, 0.3 m above the minimum: with the rate before the gap (0.05 m/s x 10 s)
+  // it would act; without, it does not.
+  EXPECT_FALSE(b.tick(overBottom(42.1, 2.3, 1.0, 0.0)).has_value());
+}
+
+TEST(MinAltitudeShoaling, GivenTimeGoingBackwardsThenTheWindowStartsAgain) {
+  MinAltitudeBehavior b(safety(), MissionConfig{});
+  for (double t = 100.0; t < 112.0; t += 0.1) {
+    (void)b.tick(overBottom(t, 4.0 - 0.05 * (t - 100.0), 1.0, 0.0));
+  }
+  ASSERT_GT(b.shoalingRate_mps(), 0.04);
+  (void)b.tick(overBottom(50.0, 3.4, 1.0, 0.0));  // the clock jumped back
+  EXPECT_EQ(b.shoalingRate_mps(), 0.0);
 }
 
 }  // namespace

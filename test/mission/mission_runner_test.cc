@@ -223,6 +223,59 @@ TEST(MissionFloors, GivenMerimbulaWithThePredictiveTrackerThenTwiceThePaperAtFiv
   EXPECT_EQ(m.grounded, 0);
 }
 
+// The library's defaults beyond the paper (the mission files pin the paper's): the predictive
+// tracker, the learned shallow layer and the shoaling anticipation of the reflex.
+const std::vector<std::pair<std::string, std::string>> kBeyondThePaper = {
+    {"behavior.overrides.planner.tracking", "predictive"},
+    {"behavior.overrides.safety.learned_shallow", "true"},
+    {"behavior.overrides.safety.shoaling_lookahead_s", "10"}};
+
+TEST(MissionFloors, GivenMerimbulaWithTheDefaultsBeyondThePaperThenNoGroundingOverTwentySeeds) {
+  // Seeds 1-20 (issue 11's grounding floor): with the tracker alone seed 7 grounded at 7.0 h
+  // in a bay, turned back into it by the paper's reflex.
+  const SeedMeans m = meansOverSeeds("merimbula", 20, kBeyondThePaper);
+  EXPECT_EQ(m.grounded, 0);
+  EXPECT_GE(m.coverage_at_5h, 0.78) << "measured 0.805 (tracker alone: 0.820)";
+  EXPECT_GE(m.coverage_end, 0.83) << "at 10 h, measured 0.858 (tracker alone: 0.866)";
+  EXPECT_GE(m.min_precision, 0.95);
+}
+
+TEST(MissionFloors, GivenGeneratedWorldsWhereThePapersReflexGroundsThenTheDefaultsDoNot) {
+  // Three runs of config/sweeps/procedural.yaml's kind (world seed, the drawn start, exact)
+  // that grounded: w13 on a steep bank (the reflex acted at the minimum altitude, too late
+  // to turn), w72 against an island the spiral's lap crosses (the seventh turn-away there
+  // grounded), w100 on a bank (with the shallow layer but no anticipation).
+  struct Case {
+    const char* world_seed;
+    const char* north_m;
+    const char* east_m;
+    const char* heading_deg;
+    bool grounds_without;  ///< with safety.learned_shallow false and no anticipation
+  };
+  const Case cases[] = {
+      {"13", "1088.3328772152954", "940.2860755390362", "113.38535653146323", true},
+      {"72", "1084.6449308762344", "1429.6026475634512", "312.78824676222274", true},
+      {"100", "794.0602914852122", "1745.3348086304397", "263.22529506576404", false},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::pair<std::string, std::string>> o = {
+        {"world.seed", c.world_seed},
+        {"start.north_m", c.north_m},
+        {"start.east_m", c.east_m},
+        {"start.compass_heading_deg", c.heading_deg},
+        {"behavior.overrides.mission.search_origin",
+         std::string("{north_m: ") + c.north_m + ", east_m: " + c.east_m + "}"}};
+    const MissionResult with = runMission("procedural", o);
+    EXPECT_FALSE(with.metrics.grounded) << "world " << c.world_seed;
+    EXPECT_GE(with.metrics.contour_coverage, 0.85) << "world " << c.world_seed;
+    if (c.grounds_without) {
+      o.emplace_back("behavior.overrides.safety.learned_shallow", "false");
+      o.emplace_back("behavior.overrides.safety.shoaling_lookahead_s", "0");
+      EXPECT_TRUE(runMission("procedural", o).metrics.grounded) << "world " << c.world_seed;
+    }
+  }
+}
+
 TEST(MissionFloors, GivenMission1OverFiveSeedsThenMeanCoverageAtLeastPointEightInFiveHours) {
   const SeedMeans m = meansOverSeeds("mission1");
   EXPECT_GE(m.coverage_end, 0.80) << "measured 0.876";

@@ -166,6 +166,16 @@ struct SafetyConfig {
       0.5;  ///< retrace: stop and rise below this x min_altitude_m, [0, 1)
   double breadcrumb_spacing_m = 5.0;  ///< [m] retrace: one breadcrumb per this much track, > 0
   int breadcrumb_count = 256;         ///< retrace: breadcrumbs kept, [2, kMaxBreadcrumbs]
+  /// The learned shallow layer (shallow_map.h): where the minimum-altitude reflex acts, the
+  /// cells around the vehicle are remembered as shallow, and trench_finder's search pattern
+  /// skips stretches of its path whose straight leg from the vehicle crosses them (laps
+  /// clipped to the water learned reachable). false: the paper's skip-ahead only.
+  bool learned_shallow = true;
+  /// [s] The minimum-altitude reflex anticipates shoaling: it acts when the judged altitude
+  /// minus (the bottom's shoaling rate over the last kShoalingWindowS) x this is below
+  /// min_altitude_m, i.e. this long before a bank met at the present rate would reach it.
+  /// 0: at the minimum altitude itself (the paper's reflex). [0, 60]
+  double shoaling_lookahead_s = 10.0;
 };
 
 struct ArbiterConfig {

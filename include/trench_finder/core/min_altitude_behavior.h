@@ -85,6 +85,11 @@ constexpr double kShallowerMarginM = 0.1;  ///< [m] shallower than at the latch 
 constexpr double kEscapeTurningRad = 0.25 * kPi;
 /// [s] retrace: a last-resort stop lasts this long (rise 0.5 m at 0.3 m/s, turn to the crumbs)
 constexpr double kCriticalStopS = 10.0;
+/// Shoaling anticipation: the bottom depth is sampled every kShoalingSampleS and the rate
+/// taken over the last kShoalingWindowS (kShoalingSamples samples).
+constexpr double kShoalingSampleS = 1.0;
+constexpr int kShoalingSamples = 11;
+constexpr double kShoalingWindowS = kShoalingSampleS * (kShoalingSamples - 1);
 /// [m] retrace: a new stop needs the altitude this far above the critical one first, or this
 /// far below the last stop's (more than the filtered altitude's noise)
 constexpr double kCriticalRearmM = 0.2;
@@ -117,6 +122,12 @@ class MinAltitudeBehavior final : public Behavior {
   /// Retrace: the safely deep crumb steered back to (meaningful while retracing()).
   [[nodiscard]] std::uint64_t targetSeq() const noexcept { return target_; }
   [[nodiscard]] const Breadcrumbs& breadcrumbs() const noexcept { return crumbs_; }
+  /// [m/s] How fast the bottom has been getting shallower over the last kShoalingWindowS
+  /// (0 while it deepens, or before the window has filled).
+  [[nodiscard]] double shoalingRate_mps() const noexcept { return shoaling_rate_mps_; }
+  /// Triggers that the anticipation brought forward (the judged altitude itself was still at
+  /// or above the minimum).
+  [[nodiscard]] std::uint64_t anticipatedCount() const noexcept { return anticipated_; }
   /// [m] The altitude the reflex judges on `board` (see above); meaningful when altitude_valid.
   [[nodiscard]] double judgedAltitude_m(const Blackboard& board) const noexcept {
     if (safety_.escape == EscapeMode::kRetrace) {
@@ -152,6 +163,19 @@ class MinAltitudeBehavior final : public Behavior {
   double stop_altitude_m_ = 0.0;  ///< filtered altitude at the last stop
   Time critical_at_;
   std::uint64_t critical_stops_ = 0;
+  // Shoaling anticipation (safety.shoaling_lookahead_s): the bottom depth once per
+  // kShoalingSampleS over the last kShoalingWindowS, a fixed ring.
+  std::array<double, kShoalingSamples> bottom_ring_m_{};
+  int ring_size_ = 0;
+  int ring_next_ = 0;
+  Time last_ring_sample_;
+  double shoaling_rate_mps_ = 0.0;
+  std::uint64_t anticipated_ = 0;
+
+  void updateShoaling(const Blackboard& board) noexcept;
+  /// True when the reflex should act on `judged_m` now: below the minimum, or below it within
+  /// the shoaling lookahead at the present shoaling rate.
+  bool low(const Blackboard& board, double judged_m) noexcept;
 
   void latch(const Blackboard& board) noexcept;
   std::optional<Command> tickReciprocal(const Blackboard& board) noexcept;

@@ -92,6 +92,7 @@
 #include "trench_finder/core/feature_end.h"
 #include "trench_finder/core/grid_map.h"
 #include "trench_finder/core/pattern_set.h"
+#include "trench_finder/core/shallow_map.h"
 #include "trench_finder/core/trench_finder_state.h"
 #include "trench_finder/core/unmapped_region.h"
 #include "trench_finder/core/waypoint_follower.h"
@@ -121,7 +122,11 @@ struct TrenchFinderStatus {
   std::uint64_t new_feature_elements = 0;
   std::uint64_t abandoned_candidates = 0;
   std::uint64_t regions_searched = 0;
-  std::uint64_t pattern_skips = 0;       ///< stalled or shallow pattern stretches skipped
+  std::uint64_t pattern_skips = 0;  ///< stalled or shallow pattern stretches skipped
+  /// Learned shallow layer (safety.learned_shallow): cells marked shallow, and pattern
+  /// stretches skipped because the leg to them crossed such cells.
+  int shallow_cells = 0;
+  std::uint64_t shallow_skips = 0;
   std::uint64_t regions_abandoned = 0;   ///< regions given up (shallow water on the way, timeout)
   std::uint64_t feature_ends_tried = 0;  ///< seek ends_first: open feature ends gone to
   std::uint64_t feature_ends_searched = 0;  ///< ... whose re-acquisition spiral ran to its end
@@ -138,6 +143,13 @@ constexpr double kPatternSkipMinM = 50.0;       ///< [m] shortest skip
 /// rule; meeting it on the way to a region gives that region up, and meeting
 /// it on a pattern's path skips that stretch.
 constexpr double kShallowCoverRadiusCells = 3.0;
+/// Learned shallow layer: cells marked around the vehicle while the reflex's condition holds
+/// (a (2r+1)^2 block), the skip per blocked test, and the most skips in one tick (the rest
+/// on the next ticks), which bounds the tick at kMaxShallowSkipsPerTick leg tests.
+constexpr int kShallowMarkRadiusCells = 1;
+constexpr double kShallowSkipM = 10.0;
+constexpr int kMaxShallowSkipsPerTick = 16;
+constexpr double kMaxShallowSkipPathM = 300.0;  ///< [m] most path skipped per blocked stretch
 
 class TrenchFinderBehavior final : public Behavior {
  public:
@@ -152,6 +164,7 @@ class TrenchFinderBehavior final : public Behavior {
   [[nodiscard]] const FeatureMaps& maps() const noexcept { return maps_; }
   [[nodiscard]] const CandidateSet& candidates() const noexcept { return candidates_; }
   [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
+  [[nodiscard]] const ShallowMap& shallowMap() const noexcept { return shallow_map_; }
   [[nodiscard]] const TrenchFinderConfig& config() const noexcept { return config_; }
   /// The predictive tracker (planner.tracking predictive; idle otherwise).
   [[nodiscard]] const ContourTracker& tracker() const noexcept { return tracker_; }
@@ -189,9 +202,13 @@ class TrenchFinderBehavior final : public Behavior {
   void startPattern(SearchPattern& pattern, const PatternParams& params,
                     const Blackboard& board) noexcept;
   PatternGoal updatePattern(const Blackboard& board) noexcept;
+  /// ShallowMap::blocked() for the pattern's leg, remembered while neither end moved half a
+  /// cell and the layer did not grow.
+  bool legBlocked(const Point2& from, const Point2& to) noexcept;
 
   TrenchFinderConfig config_;
   GridGeometry geometry_;
+  ShallowMap shallow_map_;
   FeatureMaps maps_;
   CandidateSet candidates_;
   WaypointRanker ranker_;
@@ -237,6 +254,13 @@ class TrenchFinderBehavior final : public Behavior {
   bool shallow_ = false;
   bool shallow_onset_ = false;
   Time pattern_progress_time_;
+  // The last pattern leg tested against the learned shallow layer (tested again when the
+  // vehicle or the goal moved half a cell, or the layer grew).
+  Point2 leg_from_m_{0.0, 0.0};
+  Point2 leg_to_m_{0.0, 0.0};
+  int leg_shallow_count_ = -1;
+  bool leg_blocked_ = false;
+  double shallow_skipped_m_ = 0.0;  ///< [m] path skipped in the current blocked stretch
 };
 
 }  // namespace trench_finder::core

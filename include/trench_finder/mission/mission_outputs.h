@@ -35,6 +35,16 @@ struct BehaviorProducts {
   /// "tracker", docs/METRICS.md); false elsewhere (the keys are then not written).
   bool has_tracker = false;
   core::ContourTrackerCounters tracker;
+  /// trench_finder with safety.learned_shallow: cells learned shallow and pattern stretches
+  /// skipped for them (metrics.json "shallow_cells", "shallow_skips"; else not written).
+  bool has_learned_shallow = false;
+  std::int64_t shallow_cells = 0;
+  std::int64_t shallow_skips = 0;
+  /// safety.shoaling_lookahead_s > 0: the reflex's triggers and those the anticipation
+  /// brought forward (metrics.json "min_altitude_triggers", "min_altitude_anticipated").
+  bool has_shoaling_anticipation = false;
+  std::int64_t min_altitude_triggers = 0;
+  std::int64_t min_altitude_anticipated = 0;
 };
 
 /// The products of an in-process stack.

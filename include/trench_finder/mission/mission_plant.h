@@ -56,13 +56,19 @@ struct PlantStep {
 /// core's Arbiter computes it.
 [[nodiscard]] core::Duration controlPeriod(const MissionConfig& config) noexcept;
 
+/// [m] The vehicle's depth at the start over a bottom `bottom_depth_m` deep: the mission's
+/// vehicle depth; with safety.depth_envelope, no deeper than the envelope would command there
+/// (bottom - min_altitude_m - kDepthEnvelopeMarginM, not above min_vehicle_depth_m), so a
+/// start over shallow water is not aground at the operating depth.
+[[nodiscard]] double startDepth_m(const MissionConfig& config, double bottom_depth_m);
+
 class MissionPlant {
  public:
   /// `world` must outlive the plant. The mission must have loaded without errors.
   MissionPlant(const MissionConfig& config, const sim::Bathymetry& world);
 
   /// The command the vehicle holds before the behavior's first command: the start
-  /// heading, zero speed, the mission's vehicle depth.
+  /// heading, zero speed, the start depth (startDepth_m).
   [[nodiscard]] core::Command initialCommand() const;
 
   /// Advances one period with `command` and returns what happened.
