@@ -46,3 +46,12 @@ uint64 tracker_holes_found
 uint64 tracker_holes_dropped
 uint64 tracker_holes_visited
 uint64 tracker_holes_filled
+# The learned shallow layer (safety.learned_shallow, trench_finder only) and the reflex's
+# shoaling anticipation (safety.shoaling_lookahead_s > 0), as metrics.json reports them
+# (docs/METRICS.md); false and 0 when off.
+bool learned_shallow
+uint32 shallow_cells             # map cells learned shallow
+uint64 shallow_skips             # 10 m search-pattern stretches skipped for them
+bool shoaling_anticipation
+uint64 min_altitude_triggers     # the minimum-altitude reflex took control
+uint64 min_altitude_anticipated  # ... of those, brought forward by the anticipation

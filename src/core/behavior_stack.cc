@@ -51,6 +51,7 @@ ArbiterResult BehaviorStack::tick(Time now) noexcept {
   ticked_ = true;
   last_tick_ = now;
   sensors_.publish(now, &board_);
+  board_.min_altitude_engaged = min_altitude_.engaged();
   ArbiterResult result = arbiter_.tick(board_);
   envelope_.update(board_);
   if (result.has_command) result.command = envelope_.apply(result.command);

@@ -64,9 +64,14 @@ void TrenchFinderBehavior::updateMaps(const Blackboard& board) noexcept {
   // keep sending the vehicle against a bank.
   const bool shallow =
       board.altitude_valid && board.filtered_altitude_m < config_.safety.min_altitude_m;
-  shallow_onset_ = shallow && !shallow_;
+  // With the shoaling anticipation the reflex can turn the vehicle away while the altitude is
+  // still above the minimum: its onset is shallow water ahead as well.
+  const bool anticipating = config_.safety.shoaling_lookahead_s > 0.0;
+  const bool reflex_onset = anticipating && board.min_altitude_engaged && !reflex_engaged_;
+  reflex_engaged_ = board.min_altitude_engaged;
+  shallow_onset_ = (shallow && !shallow_) || reflex_onset;
   shallow_ = shallow;
-  if (shallow) {
+  if (shallow || reflex_onset) {
     regions_.markCovered(board.pose.position_m,
                          kShallowCoverRadiusCells * config_.mission.cell_size_m);
     if (config_.safety.learned_shallow && board.navigation_valid) {

@@ -368,6 +368,14 @@ void fillBehaviorState(const core::BehaviorStack& stack, const core::ArbiterResu
   s.tracker_holes_dropped = k.holes_dropped;
   s.tracker_holes_visited = k.holes_visited;
   s.tracker_holes_filled = k.holes_filled;
+
+  // The learned shallow layer and the shoaling anticipation (mission_outputs.cc).
+  s.learned_shallow = is_tf && tf.config().safety.learned_shallow;
+  s.shallow_cells = s.learned_shallow ? static_cast<std::uint32_t>(st.shallow_cells) : 0U;
+  s.shallow_skips = s.learned_shallow ? st.shallow_skips : 0U;
+  s.shoaling_anticipation = tf.config().safety.shoaling_lookahead_s > 0.0;
+  s.min_altitude_triggers = stack.minAltitude().triggerCount();
+  s.min_altitude_anticipated = stack.minAltitude().anticipatedCount();
 }
 
 core::ContourTrackerCounters trackerCounters(const trench_finder::BehaviorState& s) {

@@ -309,6 +309,13 @@ int SimNode::finish(const std::string& run_error) {
   // the behavior's last state (in lockstep the state of the final step).
   products.has_tracker = last_state_.tracker_enabled;
   products.tracker = trackerCounters(last_state_);
+  products.has_learned_shallow = last_state_.learned_shallow;
+  products.shallow_cells = static_cast<std::int64_t>(last_state_.shallow_cells);
+  products.shallow_skips = static_cast<std::int64_t>(last_state_.shallow_skips);
+  products.has_shoaling_anticipation = last_state_.shoaling_anticipation;
+  products.min_altitude_triggers = static_cast<std::int64_t>(last_state_.min_altitude_triggers);
+  products.min_altitude_anticipated =
+      static_cast<std::int64_t>(last_state_.min_altitude_anticipated);
   std::string maps_error;
   trench_finder::GetBehaviorMaps srv;
   if (ros::service::waitForService("get_behavior_maps", ros::Duration(5.0)) &&

@@ -278,6 +278,25 @@ TEST(BehaviorStack, GivenABottomTooShallowEvenAtTheMinimumDepthThenTheReflexWins
   EXPECT_EQ(r.command.depth_m, cfg.safety.min_vehicle_depth_m) << "the reflex's depth, limited";
 }
 
+TEST(BehaviorStack, GivenTheReflexEngagedThenTheNextBlackboardSaysSoAndTheShallowLayerLearnsIt) {
+  TrenchFinderConfig cfg = trenchConfig();
+  cfg.mission.vehicle_depth_m = 2.0;
+  BehaviorStack stack(cfg);
+  FlatBottomFeed feed{&stack, 1.4, 0.5};  // too shallow even at the minimum depth
+  for (int i = 0; i < 300; ++i) (void)feed.step();
+  ASSERT_TRUE(stack.minAltitude().engaged());
+  EXPECT_TRUE(stack.blackboard().min_altitude_engaged);
+  EXPECT_GT(stack.trenchFinder().status().shallow_cells, 0);
+  EXPECT_GT(stack.trenchFinder().shallowMap().count(), 0);
+  EXPECT_TRUE(stack.trenchFinder().shallowMap().shallow(stack.blackboard().pose.position_m));
+  // Off: nothing is learned.
+  cfg.safety.learned_shallow = false;
+  BehaviorStack paper(cfg);
+  FlatBottomFeed paper_feed{&paper, 1.4, 0.5};
+  for (int i = 0; i < 300; ++i) (void)paper_feed.step();
+  EXPECT_EQ(paper.trenchFinder().shallowMap().count(), 0);
+}
+
 TEST(BehaviorStack, GivenDeepWaterThenEnvelopeOnAndOffGiveIdenticalCommands) {
   TrenchFinderConfig on = trenchConfig();  // 1 m deep over >= 3 m: the envelope never acts
   TrenchFinderConfig off = on;

@@ -235,8 +235,8 @@ TEST(MissionFloors, GivenMerimbulaWithTheDefaultsBeyondThePaperThenNoGroundingOv
   // in a bay, turned back into it by the paper's reflex.
   const SeedMeans m = meansOverSeeds("merimbula", 20, kBeyondThePaper);
   EXPECT_EQ(m.grounded, 0);
-  EXPECT_GE(m.coverage_at_5h, 0.78) << "measured 0.805 (tracker alone: 0.820)";
-  EXPECT_GE(m.coverage_end, 0.83) << "at 10 h, measured 0.858 (tracker alone: 0.866)";
+  EXPECT_GE(m.coverage_at_5h, 0.80) << "measured 0.832 (tracker alone: 0.820)";
+  EXPECT_GE(m.coverage_end, 0.84) << "at 10 h, measured 0.867 (tracker alone: 0.866)";
   EXPECT_GE(m.min_precision, 0.95);
 }
 

@@ -396,6 +396,39 @@ TEST(BehaviorStateConversion, GivenThePaperPlannerOrABaselineWhenFilledThenNoTra
   }
 }
 
+TEST(BehaviorStateConversion, GivenTheShallowLayerAndTheAnticipationWhenFilledThenMetricsCounts) {
+  // Two hours of Mission 1 with both on (mission1.yaml turns them off, as the paper's vehicle)
+  // and a minimum altitude of 3.2 m, so that the basin's banks (>= 5 m deep where Mission 1
+  // goes) turn the vehicle away: measured 8 triggers, all anticipated, 72 cells learned.
+  const auto on = runMission1({{"duration_s", "7200"},
+                               {"behavior.overrides.safety.learned_shallow", "true"},
+                               {"behavior.overrides.safety.shoaling_lookahead_s", "10"},
+                               {"behavior.overrides.safety.min_altitude_m", "3.2"},
+                               {"behavior.overrides.safety.min_altitude_release_m", "3.7"}});
+  trench_finder::BehaviorState s;
+  fillBehaviorState(on->runner->stack(), core::ArbiterResult{}, InputStatus{}, "odom",
+                    ros::Time(7200, 0), &s);
+  const mission::BehaviorProducts p = mission::productsOf(on->runner->stack());
+  ASSERT_TRUE(p.has_learned_shallow);
+  ASSERT_TRUE(p.has_shoaling_anticipation);
+  ASSERT_GT(p.min_altitude_triggers, 0) << "no bank met in two hours of Mission 1";
+  ASSERT_GT(p.shallow_cells, 0);
+  EXPECT_TRUE(s.learned_shallow);
+  EXPECT_EQ(static_cast<std::int64_t>(s.shallow_cells), p.shallow_cells);
+  EXPECT_EQ(static_cast<std::int64_t>(s.shallow_skips), p.shallow_skips);
+  EXPECT_TRUE(s.shoaling_anticipation);
+  EXPECT_EQ(static_cast<std::int64_t>(s.min_altitude_triggers), p.min_altitude_triggers);
+  EXPECT_EQ(static_cast<std::int64_t>(s.min_altitude_anticipated), p.min_altitude_anticipated);
+
+  const auto off = runMission1({{"duration_s", "900"}});
+  s.shallow_cells = 7;  // reused messages are overwritten
+  fillBehaviorState(off->runner->stack(), core::ArbiterResult{}, InputStatus{}, "odom",
+                    ros::Time(900, 0), &s);
+  EXPECT_FALSE(s.learned_shallow);
+  EXPECT_EQ(s.shallow_cells, 0U);
+  EXPECT_FALSE(s.shoaling_anticipation);
+}
+
 TEST(BehaviorMapsConversion, GivenAStackWhenFilledThenTheHeadlessRunnersProducts) {
   const auto m = runMission1({{"duration_s", "1800"}});
   const core::BehaviorStack& stack = m->runner->stack();

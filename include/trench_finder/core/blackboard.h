@@ -65,6 +65,10 @@ struct Blackboard {
   int detection_count = 0;
   RejectCounters rejected;
   std::uint64_t accepted_samples = 0;
+  // The stack's own state.
+  /// The minimum-altitude reflex held control after the previous tick (BehaviorStack sets it;
+  /// with safety.shoaling_lookahead_s it can act before the altitude is below the minimum).
+  bool min_altitude_engaged = false;
 };
 
 }  // namespace trench_finder::core

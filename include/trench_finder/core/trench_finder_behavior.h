@@ -253,6 +253,7 @@ class TrenchFinderBehavior final : public Behavior {
   double pattern_progress_ = 0.0;
   bool shallow_ = false;
   bool shallow_onset_ = false;
+  bool reflex_engaged_ = false;  ///< board.min_altitude_engaged on the previous tick
   Time pattern_progress_time_;
   // The last pattern leg tested against the learned shallow layer (tested again when the
   // vehicle or the goal moved half a cell, or the layer grew).
