@@ -4,13 +4,15 @@
 # 10 h. Each world's start is shared by every behavior. A behavior is one line under
 # axes.behavior (a name and its mission overrides).
 # Run: build/default/trench_finder_batch --sweep config/sweeps/procedural.yaml --jobs 2
-# (docs/SWEEPS.md). Measured at e071e43 (medians over the 100 worlds; first detection over the
-# runs that detected; tracking rate: tracking_rate_cells_per_h, docs/METRICS.md):
-#   paper planner: first detection 1.30 h (1 never), coverage 5 h 0.28, 10 h 0.59, 1 grounded,
-#                  29.8 contour cells/h, 0.9 reached in 1 world;
-#   predictive:    1.30 h (1 never), 0.79, 0.93, 2 grounded, 118.9 cells/h, 0.9 in 92;
-#   lawnmower:     3.71 h (25 never), 0.00, 0.045, 2 grounded, 4.2 cells/h, 0.9 in none.
-# 300 runs in 3m49s on 2 threads (machine shared, load ~7).
+# (docs/SWEEPS.md). Measured at 8c3fd8f, with the shallow-water defaults (learned shallow layer,
+# shoaling anticipation, starts at the envelope's depth; medians over the 100 worlds; first
+# detection over the runs that detected; tracking rate: tracking_rate_cells_per_h, docs/METRICS.md):
+#   paper planner: first detection 1.13 h (1 never), coverage 5 h 0.29, 10 h 0.61, 0 grounded,
+#                  29.1 contour cells/h;
+#   predictive:    1.13 h (1 never), 0.81, 0.93, 0 grounded, 119.9 cells/h;
+#   lawnmower:     3.47 h (28 never), 0.00, 0.04, 0 grounded, 3.8 cells/h.
+# Before them (e071e43): 1.30 h; 0.28 / 0.79 / 0.00 at 5 h; 1 / 2 / 2 grounded.
+# 300 runs in 1m11s on 2 threads.
 name: procedural
 description: >-
   The paper's planner vs the predictive tracker vs a lawnmower survey on 100 generated worlds, one random start each
