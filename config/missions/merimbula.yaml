@@ -36,6 +36,8 @@ behavior:
     planner:
       tracking: paper
       method: cost
+    search:
+      feature_size_m: 0   # the paper's Table I interval: spiral laps ~99 m apart
     # Table I's "moving window" has no length; the default is 5 pings (1 s at 5 Hz).
     # Here 3: the shortest window whose output noise (0.03 m / sqrt(3) = 0.017 m)
     # stays inside the +/-0.02 m dead band. It also reports the 7 m level where

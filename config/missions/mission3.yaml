@@ -15,6 +15,8 @@ behavior:
       tracking: paper         # the paper's planner (the library default is predictive)
     mission:
       search_origin: {north_m: 700, east_m: 800}
+    search:
+      feature_size_m: 0   # the paper's Table I interval: spiral laps ~99 m apart
     safety:
       depth_envelope: false   # the paper's vehicle held one depth (docs/CONFIG.md)
       learned_shallow: false  # the paper's skip-ahead only, no learned shallow layer

@@ -552,6 +552,7 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
                                                   {"wagon_wheel", SearchMode::kWagonWheel},
                                                   {"reactive", SearchMode::kReactive}})},
            {"interval_m", number(&c->search.interval_m)},
+           {"feature_size_m", number(&c->search.feature_size_m)},
            {"max_radius_m", number(&c->search.max_radius_m)},
            {"wagon_wheel_spokes", integer(&c->search.wagon_wheel_spokes)},
            {"lookahead_m", number(&c->search.lookahead_m)},

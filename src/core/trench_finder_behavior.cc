@@ -147,10 +147,23 @@ Point2 TrenchFinderBehavior::searchOrigin() const noexcept {
                                            : config_.mission.zone.centre();
 }
 
+double TrenchFinderBehavior::searchInterval_m() const noexcept {
+  const SearchConfig& s = config_.search;
+  if (!(s.feature_size_m > 0.0)) return s.interval_m;
+  switch (s.mode) {
+    case SearchMode::kSpiral:
+      return s.feature_size_m / (2.0 * kPi);  // laps feature_size_m apart
+    case SearchMode::kBox:
+      return s.feature_size_m;
+    default:
+      return s.interval_m;
+  }
+}
+
 double TrenchFinderBehavior::minRegionRadius() const noexcept {
-  const double half_lap = config_.search.mode == SearchMode::kSpiral
-                              ? kPi * config_.search.interval_m
-                              : 0.5 * config_.search.interval_m;
+  const double interval_m = searchInterval_m();
+  const double half_lap =
+      config_.search.mode == SearchMode::kSpiral ? kPi * interval_m : 0.5 * interval_m;
   return std::max(half_lap, config_.mission.cell_size_m);
 }
 
@@ -158,7 +171,7 @@ PatternParams TrenchFinderBehavior::patternParams(const Point2& centre,
                                                   double radius_m) const noexcept {
   PatternParams p;
   p.centre_m = centre;
-  p.interval_m = config_.search.interval_m;
+  p.interval_m = searchInterval_m();
   p.max_radius_m = radius_m;
   p.bounds = config_.mission.zone;
   p.lookahead_m = config_.search.lookahead_m;

@@ -206,6 +206,8 @@ void checkPlanner(const PlannerConfig& c, Checker* k) {
 void checkSearch(const SearchConfig& c, Checker* k) {
   k->enumerator("search.mode", "search mode", c.mode, SearchMode::kReactive);
   k->positive("search.interval_m", "search interval", "m", c.interval_m);
+  k->range("search.feature_size_m", "smallest feature size", "m", c.feature_size_m, 0.0, false,
+           1000.0);
   k->nonNegative("search.max_radius_m", "maximum search radius", "m", c.max_radius_m);
   k->intRange("search.wagon_wheel_spokes", "wagon wheel spoke count", "", c.wagon_wheel_spokes,
               kMinSpokes, kMaxSpokes);

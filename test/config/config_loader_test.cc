@@ -262,6 +262,7 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "planner.predictive.prune_candidates",
       "search.mode",
       "search.interval_m",
+      "search.feature_size_m",
       "search.max_radius_m",
       "search.wagon_wheel_spokes",
       "search.lookahead_m",

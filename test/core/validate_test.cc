@@ -184,6 +184,7 @@ constexpr RuleCase kRules[] = {
     {"MinVehicleDepthBelowOperatingDepth", [](TrenchFinderConfig& c) { c.safety.min_vehicle_depth_m = 2.5; }, "safety.min_vehicle_depth_m", "2.5 m is deeper than the operating depth 2 m"},
     {"EscapeSpeedFractionZero", [](TrenchFinderConfig& c) { c.safety.escape_speed_fraction = 0.0; }, "safety.escape_speed_fraction", "0, must be in (0, 1]"},
     {"EscapeSpeedFractionAboveOne", [](TrenchFinderConfig& c) { c.safety.escape_speed_fraction = 1.5; }, "safety.escape_speed_fraction", "1.5"},
+    {"FeatureSizeNegative", [](TrenchFinderConfig& c) { c.search.feature_size_m = -5.0; }, "search.feature_size_m", "-5 m, must be in [0, 1000]"},
     {"ShoalingLookaheadNegative", [](TrenchFinderConfig& c) { c.safety.shoaling_lookahead_s = -1.0; }, "safety.shoaling_lookahead_s", "-1 s, must be in [0, 60]"},
     {"ShoalingLookaheadAboveAMinute", [](TrenchFinderConfig& c) { c.safety.shoaling_lookahead_s = 90.0; }, "safety.shoaling_lookahead_s", "90 s"},
     {"CriticalAltitudeFractionOne", [](TrenchFinderConfig& c) { c.safety.critical_altitude_fraction = 1.0; }, "safety.critical_altitude_fraction", "1, must be in [0, 1)"},
@@ -467,6 +468,7 @@ constexpr DoubleField kDoubles[] = {
     {"safety.min_vehicle_depth_m", [](TrenchFinderConfig& c) -> double& { return c.safety.min_vehicle_depth_m; }},
     {"safety.escape_speed_fraction", [](TrenchFinderConfig& c) -> double& { return c.safety.escape_speed_fraction; }},
     {"safety.shoaling_lookahead_s", [](TrenchFinderConfig& c) -> double& { return c.safety.shoaling_lookahead_s; }},
+    {"search.feature_size_m", [](TrenchFinderConfig& c) -> double& { return c.search.feature_size_m; }},
     {"safety.critical_altitude_fraction", [](TrenchFinderConfig& c) -> double& { return c.safety.critical_altitude_fraction; }},
     {"safety.breadcrumb_spacing_m", [](TrenchFinderConfig& c) -> double& { return c.safety.breadcrumb_spacing_m; }},
 };

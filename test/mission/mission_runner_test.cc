@@ -276,6 +276,22 @@ TEST(MissionFloors, GivenGeneratedWorldsWhereThePapersReflexGroundsThenTheDefaul
   }
 }
 
+TEST(MissionRunner, GivenAFeatureSizeThenTheSpiralsLapsWidenAndMission2sPitsAreFoundSooner) {
+  // search.feature_size_m 150: laps 150 m apart instead of Table I's ~99 m; Mission 2's first
+  // detection measured 3875 s against 6454 s (seeds 1-3 alike); 5 h coverage 0.92-0.93 either way.
+  auto first = [](const char* feature_size_m) {
+    const MissionResult r = runMission(
+        "mission2",
+        {{"duration_s", "7200"}, {"behavior.overrides.search.feature_size_m", feature_size_m}});
+    return r.metrics.time_to_first_detection_s;
+  };
+  const double table_i = first("0");
+  const double wide = first("150");
+  ASSERT_GT(table_i, 0.0);
+  ASSERT_GT(wide, 0.0);
+  EXPECT_LT(wide, 0.7 * table_i) << "Table I " << table_i << " s, 150 m laps " << wide << " s";
+}
+
 TEST(MissionFloors, GivenMission1OverFiveSeedsThenMeanCoverageAtLeastPointEightInFiveHours) {
   const SeedMeans m = meansOverSeeds("mission1");
   EXPECT_GE(m.coverage_end, 0.80) << "measured 0.876";

@@ -197,6 +197,9 @@ class TrenchFinderBehavior final : public Behavior {
   bool seekFeatureEnd(const Blackboard& board) noexcept;
   [[nodiscard]] PatternParams patternParams(const Point2& centre, double radius_m) const noexcept;
   [[nodiscard]] double minRegionRadius() const noexcept;
+  /// The search patterns' interval: search.interval_m, or from search.feature_size_m for the
+  /// spiral and the box.
+  [[nodiscard]] double searchInterval_m() const noexcept;
   [[nodiscard]] Point2 searchOrigin() const noexcept;
   std::optional<Command> fromGoal(const PatternGoal& goal, const Pose2& pose) noexcept;
   void startPattern(SearchPattern& pattern, const PatternParams& params,
