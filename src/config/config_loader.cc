@@ -671,6 +671,56 @@ bool loadYamlFile(const std::string& path, YAML::Node* out, std::string* error) 
   return false;
 }
 
+bool applyYamlOverride(YAML::Node root, const std::string& dotted, const std::string& value,
+                       const std::string& prefix, std::string* error) {
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    *error = prefix + " " + dotted + "=" + value + ": value is not valid YAML: " + e.what();
+    return false;
+  }
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(dotted);
+  while (std::getline(in, part, '.')) {
+    if (part.empty()) {
+      *error = prefix + " " + dotted + ": empty key segment";
+      return false;
+    }
+    parts.push_back(part);
+  }
+  if (parts.empty()) {
+    *error = prefix + " needs key=value";
+    return false;
+  }
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
+      *error = prefix + " " + dotted + ": '" + parts[i] + "' is not a map";
+      return false;
+    }
+    if (!next.IsDefined() || next.IsNull())
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    chain.push_back(chain.back()[parts[i]]);
+  }
+  chain.back()[parts.back()] = parsed;
+  return true;
+}
+
+std::string resolvePathBeside(const std::string& written, const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path p(written);
+  if (p.is_absolute()) return p.string();
+  const fs::path beside = fs::path(file).parent_path() / p;
+  for (const fs::path& c :
+       {beside, fs::path(TRENCH_FINDER_SOURCE_DIR) / p, fs::current_path() / p}) {
+    if (fs::exists(c)) return c.lexically_normal().string();
+  }
+  return beside.lexically_normal().string();
+}
+
 bool loadYamlMapFile(const std::string& path, const std::string& what, YAML::Node* out,
                      std::string* error) {
   if (!loadYamlFile(path, out, error)) return false;

@@ -131,20 +131,6 @@ class Section {
   mutable std::set<std::string> known_;  // keys some reader accepted
 };
 
-// Resolves a path written in a mission file: absolute; else relative to the
-// mission file's folder if it exists there; else relative to the source tree.
-std::string resolvePath(const std::string& written, const std::string& mission_path) {
-  const fs::path p(written);
-  if (p.is_absolute()) return p.string();
-  const fs::path beside = fs::path(mission_path).parent_path() / p;
-  if (fs::exists(beside)) return beside.lexically_normal().string();
-  const fs::path in_tree = fs::path(TRENCH_FINDER_SOURCE_DIR) / p;
-  if (fs::exists(in_tree)) return in_tree.lexically_normal().string();
-  const fs::path cwd = fs::current_path() / p;
-  if (fs::exists(cwd)) return cwd.lexically_normal().string();
-  return beside.lexically_normal().string();  // the error will name it
-}
-
 // Deep-merges `over` into `base` (maps merge key by key, anything else replaces).
 void merge(YAML::Node base, const YAML::Node& over) {
   if (!over.IsMap() || !base.IsMap()) return;
@@ -156,45 +142,6 @@ void merge(YAML::Node base, const YAML::Node& over) {
       base[key] = kv.second;
     }
   }
-}
-
-// Applies a --set override: key.path=value.
-bool applyOverride(YAML::Node root, const std::string& dotted, const std::string& value,
-                   std::string* error) {
-  YAML::Node parsed;
-  try {
-    parsed = YAML::Load(value);
-  } catch (const YAML::Exception& e) {
-    *error = "--set " + dotted + "=" + value + ": value is not valid YAML: " + e.what();
-    return false;
-  }
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(dotted);
-  while (std::getline(in, part, '.')) {
-    if (part.empty()) {
-      *error = "--set " + dotted + ": empty key segment";
-      return false;
-    }
-    parts.push_back(part);
-  }
-  if (parts.empty()) {
-    *error = "--set needs key=value";
-    return false;
-  }
-  std::vector<YAML::Node> chain{root};
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = chain.back()[parts[i]];
-    if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
-      *error = "--set " + dotted + ": '" + parts[i] + "' is not a map";
-      return false;
-    }
-    if (!next.IsDefined() || next.IsNull())
-      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    chain.push_back(chain.back()[parts[i]]);
-  }
-  chain.back()[parts.back()] = parsed;
-  return true;
 }
 
 void readPoseNE(Section s, core::Pose2* pose) {
@@ -274,7 +221,7 @@ MissionLoadResult loadMission(const std::string& path,
   }
   for (const auto& [key, value] : overrides) {
     std::string error;
-    if (!applyOverride(root, key, value, &error)) errors.push_back(error);
+    if (!config::applyYamlOverride(root, key, value, "--set", &error)) errors.push_back(error);
   }
   if (!errors.empty()) return result;
 
@@ -314,7 +261,7 @@ MissionLoadResult loadMission(const std::string& path,
       if (file.empty()) {
         w.error(w.self(), "path", "a " + type + " world needs a path");
       } else {
-        m.world.path = resolvePath(file, path);
+        m.world.path = config::resolvePathBeside(file, path);
         if (!fs::exists(m.world.path)) w.error(w.node("path"), "path", "no such file: " + file);
       }
     } else {
@@ -335,7 +282,7 @@ MissionLoadResult loadMission(const std::string& path,
     b.string("config", &config_file);
     const YAML::Node over = b.node("overrides");
     b.checkUnknown();
-    m.behavior_source = resolvePath(config_file, path);
+    m.behavior_source = config::resolvePathBeside(config_file, path);
     YAML::Node behavior_root;
     try {
       behavior_root = YAML::LoadFile(m.behavior_source);

@@ -27,54 +27,6 @@ std::string at(const std::string& file, const YAML::Node& node, const std::strin
   return m.str();
 }
 
-// As the mission loader resolves a path written in a mission file: absolute; else beside
-// the mission file, in the source tree or in the working folder, the first that exists;
-// else beside the mission file (the error then names it).
-std::string resolvePath(const std::string& written, const std::string& mission_path) {
-  const fs::path p(written);
-  if (p.is_absolute()) return p.string();
-  const fs::path beside = fs::path(mission_path).parent_path() / p;
-  for (const fs::path& c :
-       {beside, fs::path(TRENCH_FINDER_SOURCE_DIR) / p, fs::current_path() / p}) {
-    if (fs::exists(c)) return c.lexically_normal().string();
-  }
-  return beside.lexically_normal().string();
-}
-
-// Sets `value` (YAML text) at the dotted `key` of `root`, creating maps on the way.
-bool applyOverride(YAML::Node root, const std::string& key, const std::string& value,
-                   std::string* error) {
-  const std::string what = "overrides: " + key + "=" + value + ": ";
-  YAML::Node parsed;
-  try {
-    parsed = YAML::Load(value);
-  } catch (const YAML::Exception& e) {
-    *error = what + "value is not valid YAML: " + e.what();
-    return false;
-  }
-  std::vector<std::string> parts;
-  std::istringstream in(key);
-  for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
-  if (parts.empty()) parts.emplace_back();
-  YAML::Node node = root;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (parts[i].empty()) {
-      *error = what + "empty key segment";
-      return false;
-    }
-    if (i + 1 == parts.size()) break;
-    YAML::Node next = node[parts[i]];
-    if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
-      *error = what + "'" + parts[i] + "' is not a map";
-      return false;
-    }
-    if (!next.IsDefined() || next.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    node.reset(node[parts[i]]);
-  }
-  node[parts.back()] = parsed;
-  return true;
-}
-
 // "-0" written "0", as the mission writers do.
 std::string compactNumber(double v) {
   char text[64];
@@ -126,7 +78,8 @@ bool loadMissionBehavior(const std::string& path,
     return false;
   }
   for (const auto& [key, value] : overrides) {
-    if (!applyOverride(root, key, value, &error)) errors->push_back(error);
+    if (!config::applyYamlOverride(root, key, value, "overrides:", &error))
+      errors->push_back(error);
   }
   if (errors->size() != before) return false;
 
@@ -169,7 +122,7 @@ bool loadMissionBehavior(const std::string& path,
       }
     }
   }
-  out->behavior_source = resolvePath(config_file, path);
+  out->behavior_source = config::resolvePathBeside(config_file, path);
   YAML::Node behavior_root;
   try {
     behavior_root = YAML::LoadFile(out->behavior_source);

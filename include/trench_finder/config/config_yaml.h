@@ -32,6 +32,19 @@ namespace trench_finder::config {
 [[nodiscard]] bool loadYamlMapFile(const std::string& path, const std::string& what,
                                    YAML::Node* out, std::string* error);
 
+/// Sets `value` (YAML text) at the dotted key `dotted` of `root`, creating maps on the way
+/// (a command line's --set, a node's override list). False with `*error` =
+/// "<prefix> <dotted>=<value>: value is not valid YAML: ...", "<prefix> <dotted>: empty key
+/// segment", "<prefix> <dotted>: '<segment>' is not a map" or "<prefix> needs key=value".
+[[nodiscard]] bool applyYamlOverride(YAML::Node root, const std::string& dotted,
+                                     const std::string& value, const std::string& prefix,
+                                     std::string* error);
+
+/// A path written in the file `file`: absolute as written; else beside `file`, in the
+/// source tree or in the working folder, the first that exists; else beside `file` (the
+/// error that follows then names it).
+[[nodiscard]] std::string resolvePathBeside(const std::string& written, const std::string& file);
+
 /// Reads the config from `node`; `source_name` stands for the file name in messages.
 [[nodiscard]] LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name);
 
