@@ -134,28 +134,32 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
     target_include_directories(trench_finder_mission PUBLIC
       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
     target_include_directories(trench_finder_mission SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
-    # The batch runner (batch_runner.cc) runs missions on std::threads.
+    # The batch runner (batch_runner.cc) runs missions on std::threads. nlohmann-json: every
+    # JSON read and write of the mission layer (json.h; never the core).
     find_package(Threads REQUIRED)
+    find_package(nlohmann_json 3.2 REQUIRED)
     target_link_libraries(trench_finder_mission PUBLIC trench_finder_sim trench_finder_config
-      Threads::Threads PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+      Threads::Threads nlohmann_json::nlohmann_json PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
     target_compile_options(trench_finder_mission PRIVATE ${TF_WARNINGS})
     target_compile_definitions(trench_finder_mission PRIVATE
       TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(trench_finder_mission PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    # CLI11: the arguments of the runner executables.
+    find_package(CLI11 CONFIG REQUIRED)
     if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/mission_runner_main.cc)
       add_executable(trench_finder_mission_runner nodes/mission_runner_main.cc)
-      target_link_libraries(trench_finder_mission_runner PRIVATE trench_finder_mission)
+      target_link_libraries(trench_finder_mission_runner PRIVATE trench_finder_mission CLI11::CLI11)
       target_compile_options(trench_finder_mission_runner PRIVATE ${TF_WARNINGS})
     endif()
     if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/results_main.cc)
       # docs/RESULTS.md from the batch sweeps' run records (scripts/make_results.sh).
       add_executable(trench_finder_results nodes/results_main.cc)
-      target_link_libraries(trench_finder_results PRIVATE trench_finder_mission)
+      target_link_libraries(trench_finder_results PRIVATE trench_finder_mission CLI11::CLI11)
       target_compile_options(trench_finder_results PRIVATE ${TF_WARNINGS})
     endif()
     if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/batch_runner_main.cc)
       add_executable(trench_finder_batch nodes/batch_runner_main.cc)
-      target_link_libraries(trench_finder_batch PRIVATE trench_finder_mission)
+      target_link_libraries(trench_finder_batch PRIVATE trench_finder_mission CLI11::CLI11)
       target_compile_options(trench_finder_batch PRIVATE ${TF_WARNINGS})
     endif()
   endif()
@@ -210,6 +214,16 @@ if(TRENCH_FINDER_BUILD_TESTS)
     tf_add_gtest_dir(sim OPENCV LIBS trench_finder_sim)
     if(TARGET trench_finder_mission)
       tf_add_gtest_dir(mission OPENCV LIBS trench_finder_mission)
+      # The runners' command lines (CLI11): the test runs the executables.
+      if(TARGET mission_runner_cli_test AND TARGET trench_finder_batch
+         AND TARGET trench_finder_results)
+        target_compile_definitions(mission_runner_cli_test PRIVATE
+          TF_MISSION_RUNNER="$<TARGET_FILE:trench_finder_mission_runner>"
+          TF_BATCH="$<TARGET_FILE:trench_finder_batch>"
+          TF_RESULTS="$<TARGET_FILE:trench_finder_results>")
+        add_dependencies(mission_runner_cli_test trench_finder_mission_runner trench_finder_batch
+          trench_finder_results)
+      endif()
     endif()
     # The ROS edge's ROS-free parts (the node's input gate).
     tf_add_gtest_dir(ros LIBS trench_finder_core FILES input_gate_test.cc)

@@ -20,6 +20,9 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
+  <!-- header-only: the mission layer's JSON and the runner executables' arguments -->
+  <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>cli11</build_depend>
   <depend>roscpp</depend>
   <depend>rospy</depend>
   <depend>std_msgs</depend>

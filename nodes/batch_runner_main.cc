@@ -7,9 +7,9 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
+#include "runner_cli.h"
 #include "trench_finder/mission/batch_runner.h"
 #include "trench_finder/mission/stop_signal.h"
 #include "trench_finder/mission/sweep_config.h"
@@ -18,22 +18,11 @@ namespace {
 
 using namespace trench_finder;  // NOLINT(google-build-using-namespace): a main file
 
-constexpr const char* kUsage =
-    "usage: trench_finder_batch --sweep FILE [--out DIR] [--shard k/N] [--jobs J]\n"
-    "                           [--resume] [--quiet] [--list]\n"
-    "  --sweep FILE   sweep file (config/sweeps/*.yaml; format: docs/SWEEPS.md)\n"
-    "  --out DIR      output folder (default: out/sweeps); writes <name>[.shard-k-of-N].jsonl\n"
-    "                 and .csv\n"
-    "  --shard k/N    run only the runs with run_index % N == k - 1 (1 <= k <= N)\n"
-    "  --jobs J       threads (default: the number of cores)\n"
-    "  --resume       keep the runs the output files already hold (a batch stopped by Ctrl-C or\n"
-    "                 killed) and run the rest; the files must be of this sweep and shard\n"
-    "  --quiet        no progress bar\n"
-    "  --list         print the run ids (of the shard) and exit\n"
+constexpr const char* kFooter =
     "Ctrl-C (SIGINT) or SIGTERM: no further run starts, the runs under way finish and are\n"
     "written (exit 130); a second one kills the batch at once.\n"
-    "exit status: 0 ok, 1 configuration error, 2 some runs failed (their lines carry \"error\"),\n"
-    "130 stopped by a signal (the lines written are the runs done)\n";
+    "Exit: 0 ok, 1 bad arguments or a configuration error, 2 some runs failed (their lines\n"
+    "carry \"error\"), 130 stopped by a signal (the lines written are the runs done).";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "trench_finder_batch: %s\n", message.c_str());
@@ -47,63 +36,57 @@ struct Args {
   bool list = false;
 };
 
-bool parseArgs(int argc, char** argv, Args* args, std::string* error) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string* out) {
-      if (i + 1 >= argc) {
-        *error = a + " needs a value";
-        return false;
-      }
-      *out = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else if (a == "--sweep") {
-      if (!value(&args->sweep)) return false;
-    } else if (a == "--out") {
-      if (!value(&args->options.out_dir)) return false;
-    } else if (a == "--shard") {
-      if (!value(&v)) return false;
-      if (!mission::parseShard(v, &args->options.shard_k, &args->options.shard_n, error)) {
-        return false;
-      }
-    } else if (a == "--jobs") {
-      if (!value(&v)) return false;
-      char* end = nullptr;
-      const long j = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || j < 1 || j > 1024) {
-        *error = "--jobs expects an integer in [1, 1024], got '" + v + "'";
-        return false;
-      }
-      args->options.jobs = static_cast<int>(j);
-    } else if (a == "--quiet") {
-      args->quiet = true;
-    } else if (a == "--resume") {
-      args->options.resume = true;
-    } else if (a == "--list") {
-      args->list = true;
-    } else {
-      *error = "unknown argument '" + a + "'\n" + kUsage;
-      return false;
-    }
+/// -1: run; otherwise the exit status (--help, or a bad command line).
+int parseArgs(int argc, char** argv, Args* args) {
+  CLI::App app(
+      "Runs a sweep of headless missions (or one shard of it) on several threads and writes\n"
+      "one JSON line per run and an aggregate CSV (docs/SWEEPS.md).",
+      "trench_finder_batch");
+  app.footer(kFooter);
+  cli::lastValueWins(&app);
+  mission::BatchOptions& o = args->options;
+  app.add_option("--sweep", args->sweep,
+                 "sweep file (config/sweeps/*.yaml; format: docs/SWEEPS.md)")
+      ->type_name("FILE")
+      ->required();
+  app.add_option("--out", o.out_dir, "output folder; writes <name>[.shard-k-of-N].jsonl and .csv")
+      ->type_name("DIR")
+      ->capture_default_str();
+  std::string shard;
+  app.add_option("--shard", shard, "run only the runs with run_index % N == k - 1 (1 <= k <= N)")
+      ->type_name("k/N")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            int k = 1;
+            int n = 1;
+            std::string error;  // "--shard expects ...": CLI11 names the option itself
+            if (mission::parseShard(v, &k, &n, &error)) return std::string();
+            return error.rfind("--shard ", 0) == 0 ? error.substr(8) : error;
+          },
+          ""));
+  app.add_option("--jobs", o.jobs, "threads (default: the number of cores)")
+      ->type_name("J")
+      ->check(CLI::Range(1, 1024));
+  app.add_flag("--resume", o.resume,
+               "keep the runs the output files already hold (a batch stopped\n"
+               "by Ctrl-C or killed) and run the rest; the files must be of\n"
+               "this sweep and shard");
+  app.add_flag("--quiet", args->quiet, "no progress bar");
+  app.add_flag("--list", args->list, "print the run ids (of the shard) and exit");
+  const int status = cli::parseCommandLine(&app, argc, argv);
+  if (status >= 0) return status;
+  std::string error;
+  if (!shard.empty() && !mission::parseShard(shard, &o.shard_k, &o.shard_n, &error)) {
+    return fail(error);  // not reached: the check above accepted it
   }
-  if (args->sweep.empty()) {
-    *error = std::string("--sweep is required\n") + kUsage;
-    return false;
-  }
-  return true;
+  return -1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Args args;
-  std::string error;
-  if (!parseArgs(argc, argv, &args, &error)) return fail(error);
+  if (const int status = parseArgs(argc, argv, &args); status >= 0) return status;
 
   // --list needs the run list only: the mission files' overrides are not checked.
   const mission::SweepLoadResult loaded = mission::loadSweep(args.sweep, !args.list);

@@ -5,12 +5,12 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "runner_cli.h"
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_runner.h"
@@ -21,18 +21,11 @@ namespace {
 namespace fs = std::filesystem;
 using namespace trench_finder;  // NOLINT(google-build-using-namespace): a main file
 
-constexpr const char* kUsage =
-    "usage: trench_finder_mission_runner --mission FILE [--out DIR] [--seed N]\n"
-    "                                    [--set key.path=value]... [--quiet]\n"
-    "  --mission FILE   mission file (config/missions/*.yaml; keys: docs/MISSIONS.md)\n"
-    "  --out DIR        output folder (default: out/<mission name>)\n"
-    "  --seed N         random seed (overrides the file's seed)\n"
-    "  --set K=V        override one key of the mission file, e.g.\n"
-    "                   --set duration_s=3600 --set behavior.overrides.search.mode=lawnmower\n"
-    "  --quiet          no progress bar\n"
+constexpr const char* kFooter =
     "Ctrl-C (SIGINT) or SIGTERM ends the mission after the current step and writes every\n"
     "output for the part run (exit 130); a second one kills the runner at once.\n"
-    "Exit: 0 done, 1 configuration/world error, 2 an output failed, 3 grounded, 130 stopped.\n";
+    "Exit: 0 done, 1 bad arguments or a configuration/world error, 2 an output failed,\n"
+    "3 grounded, 130 stopped.";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "trench_finder_mission_runner: %s\n", message.c_str());
@@ -42,60 +35,62 @@ int fail(const std::string& message) {
 struct Args {
   std::string mission;
   std::string out;
+  /// --seed N and --set K=V in command-line order (a later one wins).
   std::vector<std::pair<std::string, std::string>> overrides;
   bool quiet = false;
 };
 
-bool parseArgs(int argc, char** argv, Args* args, std::string* error) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string* out) {
-      if (i + 1 >= argc) {
-        *error = a + " needs a value";
-        return false;
-      }
-      *out = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else if (a == "--mission") {
-      if (!value(&args->mission)) return false;
-    } else if (a == "--out") {
-      if (!value(&args->out)) return false;
-    } else if (a == "--seed") {
-      if (!value(&v)) return false;
-      args->overrides.emplace_back("seed", v);
-    } else if (a == "--set") {
-      if (!value(&v)) return false;
+/// -1: run; otherwise the exit status (--help, or a bad command line).
+int parseArgs(int argc, char** argv, Args* args) {
+  CLI::App app("Runs one simulated mission headless and writes its outputs (docs/MISSIONS.md).",
+               "trench_finder_mission_runner");
+  app.footer(kFooter);
+  cli::lastValueWins(&app);
+  app.add_option("--mission", args->mission,
+                 "mission file (config/missions/*.yaml; keys: docs/MISSIONS.md)")
+      ->type_name("FILE")
+      ->required();
+  app.add_option("--out", args->out, "output folder (default: out/<mission name>)")
+      ->type_name("DIR");
+  std::vector<std::string> seeds;
+  CLI::Option* seed = app.add_option("--seed", seeds, "random seed (overrides the file's seed)")
+                          ->type_name("N")
+                          ->check(cli::unsignedInteger())
+                          ->allow_extra_args(false)
+                          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  std::vector<std::string> sets;
+  CLI::Option* set = app.add_option("--set", sets,
+                                    "override one key of the mission file (repeatable), e.g.\n"
+                                    "--set duration_s=3600 "
+                                    "--set behavior.overrides.search.mode=lawnmower")
+                         ->type_name("K=V")
+                         ->check(cli::keyValue())
+                         ->allow_extra_args(false)
+                         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_flag("--quiet", args->quiet, "no progress bar");
+  const int status = cli::parseCommandLine(&app, argc, argv);
+  if (status >= 0) return status;
+  // --seed and --set are applied in the order given.
+  std::size_t next_seed = 0;
+  std::size_t next_set = 0;
+  for (const CLI::Option* o : app.parse_order()) {
+    if (o == seed && next_seed < seeds.size()) {
+      args->overrides.emplace_back("seed", seeds[next_seed++]);
+    } else if (o == set && next_set < sets.size()) {
+      const std::string& v = sets[next_set++];
       const auto eq = v.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        *error = "--set expects key.path=value, got '" + v + "'";
-        return false;
-      }
       args->overrides.emplace_back(v.substr(0, eq), v.substr(eq + 1));
-    } else if (a == "--quiet") {
-      args->quiet = true;
-    } else {
-      *error = "unknown argument '" + a + "'\n" + kUsage;
-      return false;
     }
   }
-  if (args->mission.empty()) {
-    *error = std::string("--mission is required\n") + kUsage;
-    return false;
-  }
-  return true;
+  return -1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Args args;
+  if (const int status = parseArgs(argc, argv, &args); status >= 0) return status;
   std::string error;
-  if (!parseArgs(argc, argv, &args, &error)) return fail(error);
 
   const mission::MissionLoadResult loaded = mission::loadMission(args.mission, args.overrides);
   if (!loaded.ok()) {

@@ -3,29 +3,51 @@
 // trench_finder_results: turns the batch sweeps' run records (*.jsonl written
 // by trench_finder_batch) into docs/RESULTS.md and its figures. Usage: --help.
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "runner_cli.h"
 #include "trench_finder/mission/results_report.h"
 
 namespace {
 
 using namespace trench_finder;  // NOLINT(google-build-using-namespace): a main file
 
-constexpr const char* kUsage =
-    "usage: trench_finder_results [--runs DIR] [--out FILE] [--figures DIR | --no-figures]\n"
-    "  --runs DIR      folder of the sweeps' JSONL run records (default out/sweeps);\n"
-    "                  <sweep>.jsonl, or its shards <sweep>.shard-k-of-N.jsonl\n"
-    "  --out FILE      the report (default docs/RESULTS.md)\n"
-    "  --figures DIR   PNG figures (default docs/results)\n"
-    "  --no-figures    text only\n"
-    "exit status: 0 written; 1 bad arguments, unreadable folder or malformed records (the\n"
-    "errors name file:line); 2 a figure or the report could not be written\n";
+constexpr const char* kFooter =
+    "Exit: 0 written; 1 bad arguments, unreadable folder or malformed records (the errors\n"
+    "name file:line); 2 a figure or the report could not be written.";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "trench_finder_results: %s\n", message.c_str());
   return 1;
+}
+
+/// -1: go on; otherwise the exit status (--help, or a bad command line).
+int parseArgs(int argc, char** argv, mission::ResultsInput* in) {
+  CLI::App app(
+      "Turns the batch sweeps' run records (*.jsonl of trench_finder_batch) into\n"
+      "docs/RESULTS.md and its figures.",
+      "trench_finder_results");
+  app.footer(kFooter);
+  cli::lastValueWins(&app);
+  app.add_option("--runs", in->runs_dir,
+                 "folder of the sweeps' JSONL run records: <sweep>.jsonl, or its shards\n"
+                 "<sweep>.shard-k-of-N.jsonl")
+      ->type_name("DIR")
+      ->capture_default_str();
+  app.add_option("--out", in->report_path, "the report")->type_name("FILE")->capture_default_str();
+  CLI::Option* figures = app.add_option("--figures", in->figures_dir, "PNG figures")
+                             ->type_name("DIR")
+                             ->capture_default_str();
+  CLI::Option* no_figures = app.add_flag("--no-figures", "text only");
+  const int status = cli::parseCommandLine(&app, argc, argv);
+  if (status >= 0) return status;
+  // The later of --figures DIR and --no-figures wins.
+  for (const CLI::Option* o : app.parse_order()) {
+    if (o == figures) in->figures_dir = figures->as<std::string>();
+    if (o == no_figures) in->figures_dir.clear();
+  }
+  return -1;
 }
 
 }  // namespace
@@ -33,28 +55,7 @@ int fail(const std::string& message) {
 int main(int argc, char** argv) {
   mission::ResultsInput in;
   std::string command = argc > 0 ? argv[0] : "trench_finder_results";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string* out) {
-      if (i + 1 >= argc) return false;
-      *out = argv[++i];
-      return true;
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--runs") {
-      if (!value(&in.runs_dir)) return fail("--runs needs a value");
-    } else if (a == "--out") {
-      if (!value(&in.report_path)) return fail("--out needs a value");
-    } else if (a == "--figures") {
-      if (!value(&in.figures_dir)) return fail("--figures needs a value");
-    } else if (a == "--no-figures") {
-      in.figures_dir.clear();
-    } else {
-      return fail("unknown argument '" + a + "'\n" + kUsage);
-    }
-  }
+  if (const int status = parseArgs(argc, argv, &in); status >= 0) return status;
   command += " --runs " + in.runs_dir + " --out " + in.report_path;
   command += in.figures_dir.empty() ? std::string(" --no-figures") : " --figures " + in.figures_dir;
   in.command = command;

@@ -2,15 +2,16 @@
 # Installs the Debian 12 packages trench_finder needs, when they are missing.
 # Usage: scripts/install_deps.sh [core|all|ros]
 #   core: compiler, CMake, Eigen (the firmware build of the core)
-#   all:  + yaml-cpp, GoogleTest, Google Benchmark, OpenCV (default; everything but ROS)
+#   all:  + yaml-cpp, nlohmann-json, CLI11, GoogleTest, Google Benchmark, OpenCV (default;
+#         everything but ROS)
 #   ros:  + Debian's ROS 1 packages for the catkin workspace, the nodes and rostest
 set -euo pipefail
 
 set_name=${1:-all}
 pkgs=(build-essential cmake libeigen3-dev)
 if [ "$set_name" != core ]; then
-  pkgs+=(libyaml-cpp-dev libgtest-dev libbenchmark-dev libopencv-core-dev libopencv-imgproc-dev
-    libopencv-imgcodecs-dev)
+  pkgs+=(libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+    libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev)
 fi
 if [ "$set_name" = ros ]; then
   pkgs+=(catkin ros-message-generation ros-message-runtime libroscpp-dev python3-rospy

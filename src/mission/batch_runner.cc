@@ -13,7 +13,6 @@
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <string_view>
 #include <thread>
 
 #include "trench_finder/core/frames.h"
@@ -29,6 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRadToDeg = 180.0 / core::kPi;
 
 /// The coverage levels of time_to_coverage_s, with their JSON keys.
@@ -59,17 +59,11 @@ std::string csvNumber(double value) {
   return jsonNumber(value);
 }
 
-std::string csvValue(const JsonField& f) {
-  switch (f.kind) {
-    case JsonField::Kind::kString:
-      return csvField(f.text);
-    case JsonField::Kind::kNumber:
-      return csvNumber(f.number);
-    case JsonField::Kind::kInteger:
-      return std::to_string(f.integer);
-    case JsonField::Kind::kBool:
-      return f.boolean ? "true" : "false";
-  }
+std::string csvValue(const Json& v) {
+  if (v.is_string()) return csvField(v.get<std::string>());
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
+  if (v.is_number()) return csvNumber(v.get<double>());
   return "";
 }
 
@@ -274,96 +268,48 @@ double distanceToLines(const core::Point2& p, const std::vector<sim::Polyline>& 
   return best;
 }
 
-std::string jsonLine(const SweepConfig& sweep, const RunOutcome& o) {
+RunRecord runRecord(const SweepConfig& sweep, const RunOutcome& o) {
   const SweepRun& r = o.run;
-  const std::string world =
-      r.world_index >= 0 && static_cast<std::size_t>(r.world_index) < sweep.worlds.size()
-          ? sweep.worlds[static_cast<std::size_t>(r.world_index)].name
-          : "";
-  const std::string mission_file =
-      world.empty() ? "" : sweep.worlds[static_cast<std::size_t>(r.world_index)].mission_file;
-  std::string s = "{";
-  auto key = [&s](const char* k) {
-    if (s.size() > 1) s += ", ";
-    s += jsonString(k) + ": ";
-  };
-  key("run_index");
-  s += std::to_string(r.run_index);
-  key("run_id");
-  s += jsonString(r.run_id);
-  key("sweep");
-  s += jsonString(sweep.name);
-  key("world");
-  s += jsonString(world);
-  key("mission_file");
-  s += jsonString(mission_file);
-  key("axes");
-  s += "{";
+  RunRecord rec;
+  rec.run_index = r.run_index;
+  rec.run_id = r.run_id;
+  rec.sweep = sweep.name;
+  if (r.world_index >= 0 && static_cast<std::size_t>(r.world_index) < sweep.worlds.size()) {
+    const SweepWorld& w = sweep.worlds[static_cast<std::size_t>(r.world_index)];
+    rec.world = w.name;
+    rec.mission_file = w.name.empty() ? "" : w.mission_file;
+  }
   for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-    s += (a > 0 ? ", " : "") + jsonString(sweep.axes[a].name) + ": " +
-         jsonString(axisValueName(sweep, r, a));
+    rec.axes.emplace_back(sweep.axes[a].name, axisValueName(sweep, r, a));
   }
-  s += "}";
-  key("overrides");
-  s += "{";
-  for (std::size_t i = 0; i < r.overrides.size(); ++i) {
-    s += (i > 0 ? ", " : "") + jsonString(r.overrides[i].first) + ": " +
-         jsonString(r.overrides[i].second);
-  }
-  s += "}";
-  key("seed");
-  s += std::to_string(r.seed);
-  key("start_index");
-  s += std::to_string(r.start_index);
+  rec.overrides = r.overrides;
+  rec.seed = r.seed;
+  rec.start_index = r.start_index;
   if (o.start) {
-    key("start");
-    // Exact: the record reproduces its run (--set start.north_m=... and the search origin).
-    s += "{\"north_m\": " + jsonNumberExact(o.start->north_m) +
-         ", \"east_m\": " + jsonNumberExact(o.start->east_m) +
-         ", \"compass_heading_deg\": " + jsonNumberExact(o.start->compass_heading_deg) + "}";
-    key("start_distance_to_contour_m");
-    s += jsonNumber(o.start_distance_to_contour_m);
+    rec.start_north_m = o.start->north_m;
+    rec.start_east_m = o.start->east_m;
+    rec.start_compass_heading_deg = o.start->compass_heading_deg;
+    rec.start_distance_to_contour_m = o.start_distance_to_contour_m;
   }
-  key("duration_s");
-  s += jsonNumber(sweep.duration_s);
-  if (o.metrics && o.error.empty()) {
-    const Metrics& m = *o.metrics;
-    for (const MetricEntry& e : metricEntries(m)) {
-      key(e.field.key.c_str());
-      s += jsonValue(e.field);
-    }
-    key("adaptive_behavior");
-    s += jsonString(o.adaptive_behavior);
-    key("features_lost");
-    s += std::to_string(o.features_lost);
-    key("turns");
-    s += std::to_string(o.turns);
-    key("state_transitions");
-    s += std::to_string(o.state_transitions);
-    key("time_to_coverage_s");
-    s += "{";
-    bool first = true;
-    for (const CoverageLevel& level : kCoverageLevels) {
-      s += (first ? "" : ", ") + jsonString(level.key) + ": " +
-           jsonNumber(timeToCoverage(m.coverage_over_time, level.level));
-      first = false;
-    }
-    s += "}";
-    key("coverage_over_time");
-    s += "[";
-    for (std::size_t i = 0; i < m.coverage_over_time.size(); ++i) {
-      s += (i > 0 ? ", [" : "[") + jsonNumber(m.coverage_over_time[i].t_h) + ", " +
-           jsonNumber(m.coverage_over_time[i].contour_coverage) + "]";
-    }
-    s += "]";
-    key("error");
-    s += "null";
-  } else {
-    key("error");
-    s += jsonString(o.error.empty() ? "no metrics" : o.error);
+  rec.duration_s = sweep.duration_s;
+  if (!o.metrics || !o.error.empty()) {
+    rec.error = o.error.empty() ? "no metrics" : o.error;
+    return rec;
   }
-  s += "}";
-  return s;
+  rec.metrics = *o.metrics;
+  rec.adaptive_behavior = o.adaptive_behavior;
+  rec.features_lost = o.features_lost;
+  rec.turns = o.turns;
+  rec.state_transitions = o.state_transitions;
+  for (const CoverageLevel& level : kCoverageLevels) {
+    const double t_s = timeToCoverage(o.metrics->coverage_over_time, level.level);
+    rec.time_to_coverage_s.emplace_back(level.level, std::isnan(t_s) ? kInf : t_s);
+  }
+  return rec;
+}
+
+std::string jsonLine(const SweepConfig& sweep, const RunOutcome& o) {
+  return runJsonLine(runRecord(sweep, o));
 }
 
 std::string csvHeader(const SweepConfig& sweep) {
@@ -371,7 +317,7 @@ std::string csvHeader(const SweepConfig& sweep) {
   for (const SweepAxis& a : sweep.axes) h += ",axis_" + a.name;
   h += ",seed,start_index,start_north_m,start_east_m,start_compass_heading_deg,"
        "start_distance_to_contour_m,duration_s";
-  for (const MetricEntry& e : metricEntries(Metrics{})) h += "," + e.field.key;
+  for (const MetricEntry& e : metricEntries(Metrics{})) h += "," + e.key;
   h += ",adaptive_behavior,features_lost,turns,state_transitions";
   for (const CoverageLevel& level : kCoverageLevels) {
     h += std::string(",time_to_coverage_") + level.key + "_s";
@@ -406,7 +352,7 @@ std::string csvRow(const SweepConfig& sweep, const RunOutcome& o) {
   row += "," + csvNumber(sweep.duration_s);
   const bool ran = o.metrics && o.error.empty();
   const std::vector<MetricEntry> entries = metricEntries(ran ? *o.metrics : Metrics{});
-  for (const MetricEntry& e : entries) row += "," + (ran ? csvValue(e.field) : std::string());
+  for (const MetricEntry& e : entries) row += "," + (ran ? csvValue(e.value) : std::string());
   if (ran) {
     row += "," + csvField(o.adaptive_behavior) + "," + std::to_string(o.features_lost) + "," +
            std::to_string(o.turns) + "," + std::to_string(o.state_transitions);
@@ -459,13 +405,15 @@ bool readWhole(const std::string& path, std::string* out) {
 }
 
 // The runs a previous batch of this sweep and shard wrote: the longest prefix of `runs` that
-// both files hold whole, as the text to keep (CSV with its header). False with `*error` when a
-// file holds something else.
+// both files hold whole, as the text to keep (CSV with its header), and how many of those runs
+// failed or grounded. False with `*error` when a file holds something else.
 bool resumablePrefix(const SweepConfig& sweep, const std::vector<SweepRun>& runs,
                      const std::string& jsonl_path, const std::string& csv_path,
-                     std::string* keep_jsonl, std::string* keep_csv, int* count,
-                     std::string* error) {
+                     std::string* keep_jsonl, std::string* keep_csv, int* count, int* failed,
+                     int* grounded, std::string* error) {
   *count = 0;
+  *failed = 0;
+  *grounded = 0;
   keep_jsonl->clear();
   *keep_csv = csvHeader(sweep) + "\n";
   std::string jsonl;
@@ -485,15 +433,17 @@ bool resumablePrefix(const SweepConfig& sweep, const std::vector<SweepRun>& runs
     return false;
   }
   cl.erase(cl.begin());
+  std::vector<RunRecord> kept(jl.size());
   for (std::size_t k = 0; k < jl.size(); ++k) {
-    const std::string expected = k < runs.size()
-                                     ? "{\"run_index\": " + std::to_string(runs[k].run_index) +
-                                           ", \"run_id\": " + jsonString(runs[k].run_id) + ","
-                                     : std::string();
-    if (expected.empty() || jl[k].rfind(expected, 0) != 0 || jl[k].back() != '}') {
+    Json line;
+    std::string why;
+    const bool read = parseJson(jl[k], &line, &why) && runFromJson(line, &kept[k], &why);
+    if (!read || k >= runs.size() || kept[k].run_index != runs[k].run_index ||
+        kept[k].run_id != runs[k].run_id) {
       *error = "--resume: line " + std::to_string(k + 1) + " of " + jsonl_path + " is not run " +
                (k < runs.size() ? "'" + runs[k].run_id + "'" : std::string("(none)")) +
-               " of this sweep and shard; remove the files or run without --resume";
+               " of this sweep and shard" + (read ? std::string() : " (" + why + ")") +
+               "; remove the files or run without --resume";
       return false;
     }
   }
@@ -513,6 +463,10 @@ bool resumablePrefix(const SweepConfig& sweep, const std::vector<SweepRun>& runs
     *keep_csv += cl[k] + "\n";
   }
   *count = static_cast<int>(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!kept[k].ok()) ++*failed;
+    if (kept[k].ok() && kept[k].metrics.grounded) ++*grounded;
+  }
   return true;
 }
 
@@ -546,8 +500,11 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   std::string keep_jsonl;
   std::string keep_csv = csvHeader(sweep) + "\n";
   int resumed = 0;
-  if (options.resume && !resumablePrefix(sweep, runs, result.jsonl_path, result.csv_path,
-                                         &keep_jsonl, &keep_csv, &resumed, &result.error)) {
+  int failed = 0;  // the kept runs count in the summary as if they had run now
+  int grounded = 0;
+  if (options.resume &&
+      !resumablePrefix(sweep, runs, result.jsonl_path, result.csv_path, &keep_jsonl, &keep_csv,
+                       &resumed, &failed, &grounded, &result.error)) {
     return result;
   }
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> jsonl(std::fopen(result.jsonl_path.c_str(), "wb"),
@@ -581,16 +538,6 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   std::vector<std::optional<RunOutcome>> pending(runs.size());
   auto next_write = static_cast<std::size_t>(resumed);
   int done = resumed;
-  // The kept runs count in the summary as if they had run now.
-  int failed = 0;
-  int grounded = 0;
-  for (std::size_t start = 0; start < keep_jsonl.size();) {
-    const std::size_t end = keep_jsonl.find('\n', start);
-    const std::string_view line(keep_jsonl.data() + start, end - start);
-    if (line.find("\"error\": null") == std::string_view::npos) ++failed;
-    if (line.find("\"grounded\": true") != std::string_view::npos) ++grounded;
-    start = end + 1;
-  }
   bool write_failed = false;
 
   const auto stopRequested = [&]() {

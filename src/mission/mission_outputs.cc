@@ -78,10 +78,9 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
   const std::vector<sim::Polyline> estimated =
       estimatedContour(result.record, maps.geometry(), level);
   GeoJsonOptions geo;
-  geo.properties.push_back(JsonField::ofString("name", cfg.name + " estimated contour"));
-  geo.properties.push_back(JsonField::ofNumber("level_m", level));
-  geo.properties.push_back(JsonField::ofString(
-      "source", "measured depths at the navigation estimate (the paper's Fig. 27)"));
+  geo.properties["name"] = cfg.name + " estimated contour";
+  geo.properties["level_m"] = level;
+  geo.properties["source"] = "measured depths at the navigation estimate (the paper's Fig. 27)";
   if (world.nativeOffset_m().norm() > 0.0) geo.native_offset_m = -world.nativeOffset_m();
   check(writeGeoJson(dir + "estimated_contour.geojson", estimated, geo, &error));
 
@@ -104,27 +103,25 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
   check(drawContourFigure(dir + "estimated_contour.png", estimated, true_contour, zone,
                           cfg.name + ": contour estimated from the mission data", &error));
 
-  JsonFields extra;
-  extra.push_back(JsonField::ofString("mission", cfg.name));
-  extra.push_back(JsonField::ofString("world", world.name()));
-  extra.push_back(JsonField::ofInteger("seed", static_cast<std::int64_t>(cfg.seed)));
-  extra.push_back(JsonField::ofString("adaptive_behavior", behavior.adaptive_behavior));
-  extra.push_back(JsonField::ofString("final_state", behavior.final_state));
-  extra.push_back(JsonField::ofInteger("features_lost", behavior.features_lost));
-  extra.push_back(JsonField::ofInteger("turns", behavior.turns));
-  extra.push_back(JsonField::ofInteger("state_transitions", behavior.state_transitions));
-  extra.push_back(JsonField::ofNumber("contour_coverage_zone", result.zone_coverage));
-  extra.push_back(JsonField::ofNumber("contour_length_zone_m", result.zone_contour_length_m));
-  extra.push_back(JsonField::ofString("target", cfg.output.target_near_m
-                                                    ? "the contour loop nearest output.target_near"
-                                                    : "every contour in the zone"));
-  extra.push_back(JsonField::ofInteger("candidates_left",
-                                       static_cast<std::int64_t>(behavior.candidates.size())));
-  extra.push_back(JsonField::ofInteger("abandoned_candidates", behavior.abandoned_candidates));
+  Json extra = Json::object();
+  extra["mission"] = cfg.name;
+  extra["world"] = world.name();
+  extra["seed"] = static_cast<std::int64_t>(cfg.seed);
+  extra["adaptive_behavior"] = behavior.adaptive_behavior;
+  extra["final_state"] = behavior.final_state;
+  extra["features_lost"] = static_cast<std::int64_t>(behavior.features_lost);
+  extra["turns"] = static_cast<std::int64_t>(behavior.turns);
+  extra["state_transitions"] = static_cast<std::int64_t>(behavior.state_transitions);
+  extra["contour_coverage_zone"] = result.zone_coverage;
+  extra["contour_length_zone_m"] = result.zone_contour_length_m;
+  extra["target"] = cfg.output.target_near_m ? "the contour loop nearest output.target_near"
+                                             : "every contour in the zone";
+  extra["candidates_left"] = static_cast<std::int64_t>(behavior.candidates.size());
+  extra["abandoned_candidates"] = static_cast<std::int64_t>(behavior.abandoned_candidates);
   if (behavior.has_tracker) {
     const core::ContourTrackerCounters& k = behavior.tracker;
     auto count = [&](const char* key, std::uint64_t v) {
-      extra.push_back(JsonField::ofInteger(key, static_cast<std::int64_t>(v)));
+      extra[key] = static_cast<std::int64_t>(v);
     };
     count("tracker_lines_started", k.lines_started);
     count("tracker_aims", k.aims);
@@ -140,16 +137,16 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
     count("tracker_holes_filled", k.holes_filled);
   }
   if (behavior.has_learned_shallow) {
-    extra.push_back(JsonField::ofInteger("shallow_cells", behavior.shallow_cells));
-    extra.push_back(JsonField::ofInteger("shallow_skips", behavior.shallow_skips));
+    extra["shallow_cells"] = static_cast<std::int64_t>(behavior.shallow_cells);
+    extra["shallow_skips"] = static_cast<std::int64_t>(behavior.shallow_skips);
   }
   if (behavior.has_shoaling_anticipation) {
-    extra.push_back(JsonField::ofInteger("min_altitude_triggers", behavior.min_altitude_triggers));
-    extra.push_back(
-        JsonField::ofInteger("min_altitude_anticipated", behavior.min_altitude_anticipated));
+    extra["min_altitude_triggers"] = static_cast<std::int64_t>(behavior.min_altitude_triggers);
+    extra["min_altitude_anticipated"] =
+        static_cast<std::int64_t>(behavior.min_altitude_anticipated);
   }
-  extra.push_back(JsonField::ofBool("interrupted", result.interrupted));
-  extra.push_back(JsonField::ofNumber("zone_exhausted_s", result.zone_exhausted_s));
+  extra["interrupted"] = result.interrupted;
+  extra["zone_exhausted_s"] = result.zone_exhausted_s;
   check(writeMetricsJson(dir + "metrics.json", m, extra, &error));
 
   ReportInput report;

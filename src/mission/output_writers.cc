@@ -7,6 +7,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <utility>
 
@@ -16,6 +17,9 @@ namespace {
 // Decimal places of the CSV / GeoJSON outputs.
 constexpr int kMetreDecimals = 3;   // [m], [s], [m/s]: millimetre / millisecond resolution
 constexpr int kRadianDecimals = 5;  // [rad]: 1e-5 rad = 0.0006 deg
+// JSON layouts: the containers less deep than this one member a line.
+constexpr int kGeoJsonExpandedDepth = 5;  // down to "coordinates": one polyline a line
+constexpr int kMetricsExpandedDepth = 2;  // the object and coverage_over_time: one sample a line
 
 void setError(std::string* error, std::string message) {
   if (error != nullptr) *error = std::move(message);
@@ -61,22 +65,6 @@ std::string compactNumber(double value) {
 
 std::string metres(double v) { return fixedOrEmpty(v, kMetreDecimals); }
 std::string radians(double v) { return fixedOrEmpty(v, kRadianDecimals); }
-// A JSON number with fixed decimals (for coordinates and offsets, where %.6g would lose metres).
-std::string jsonNumberFixed(double v) { return std::isfinite(v) ? metres(v) : "null"; }
-
-// Minimal JSON text building: the writers lay out objects themselves, these keep the
-// quoting and number rules in one place.
-std::string jsonKeyValue(const std::string& key, const std::string& json_value) {
-  return jsonString(key) + ": " + json_value;
-}
-
-void appendPoint(const core::Point2& p, std::string* out) {
-  *out += '[';
-  *out += metres(p.x());
-  *out += ", ";
-  *out += metres(p.y());
-  *out += ']';
-}
 
 bool finitePoint(const core::Point2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
@@ -99,38 +87,6 @@ void appendFinitePieces(const sim::Polyline& line, std::vector<sim::Polyline>* o
 // ---------------------------------------------------------------------------
 // Helpers.
 // ---------------------------------------------------------------------------
-
-JsonField JsonField::ofString(std::string key, std::string value) {
-  JsonField f;
-  f.key = std::move(key);
-  f.kind = Kind::kString;
-  f.text = std::move(value);
-  return f;
-}
-
-JsonField JsonField::ofNumber(std::string key, double value) {
-  JsonField f;
-  f.key = std::move(key);
-  f.kind = Kind::kNumber;
-  f.number = value;
-  return f;
-}
-
-JsonField JsonField::ofInteger(std::string key, std::int64_t value) {
-  JsonField f;
-  f.key = std::move(key);
-  f.kind = Kind::kInteger;
-  f.integer = value;
-  return f;
-}
-
-JsonField JsonField::ofBool(std::string key, bool value) {
-  JsonField f;
-  f.key = std::move(key);
-  f.kind = Kind::kBool;
-  f.boolean = value;
-  return f;
-}
 
 std::string jsonString(const std::string& s) {
   std::string out;
@@ -183,20 +139,6 @@ std::string jsonNumberExact(double value) {
   char buf[32];
   const std::to_chars_result r = std::to_chars(buf, buf + sizeof(buf), value);
   return std::string(buf, r.ptr);
-}
-
-std::string jsonValue(const JsonField& field) {
-  switch (field.kind) {
-    case JsonField::Kind::kString:
-      return jsonString(field.text);
-    case JsonField::Kind::kNumber:
-      return jsonNumber(field.number);
-    case JsonField::Kind::kInteger:
-      return format("%lld", static_cast<long long>(field.integer));
-    case JsonField::Kind::kBool:
-      return field.boolean ? "true" : "false";
-  }
-  return "null";
 }
 
 std::string csvField(const std::string& s) {
@@ -392,133 +334,179 @@ bool writeCoverageMapCsv(const std::string& path, const core::GridGeometry& g,
 
 bool writeGeoJson(const std::string& path, const std::vector<sim::Polyline>& lines,
                   const GeoJsonOptions& options, std::string* error) {
-  std::vector<sim::Polyline> pieces;
-  for (const sim::Polyline& line : lines) appendFinitePieces(line, &pieces);
+  try {
+    std::vector<sim::Polyline> pieces;
+    for (const sim::Polyline& line : lines) appendFinitePieces(line, &pieces);
 
-  std::string note =
-      "coordinates are local metres of the mission frame: x = East, y = North (not WGS84)";
-  if (options.native_offset_m.has_value()) {
-    note +=
-        "; add native_offset_x_m / native_offset_y_m to [x, y] for the world's native "
-        "coordinates";
-  }
-  std::string props = "        " + jsonKeyValue("crs_note", jsonString(note));
-  if (options.native_offset_m.has_value()) {
-    props += ",\n        " +
-             jsonKeyValue("native_offset_x_m", jsonNumberFixed(options.native_offset_m->x()));
-    props += ",\n        " +
-             jsonKeyValue("native_offset_y_m", jsonNumberFixed(options.native_offset_m->y()));
-  }
-  for (const JsonField& f : options.properties) {
-    props += ",\n        " + jsonKeyValue(f.key, jsonValue(f));
-  }
-
-  std::string out;
-  out += "{\n";
-  out += "  \"type\": \"FeatureCollection\",\n";
-  out += "  \"features\": [\n";
-  out += "    {\n";
-  out += "      \"type\": \"Feature\",\n";
-  out += "      \"properties\": {\n" + props + "\n      },\n";
-  out += "      \"geometry\": {\n";
-  out += "        \"type\": \"MultiLineString\",\n";
-  out += "        \"coordinates\": [";
-  for (std::size_t i = 0; i < pieces.size(); ++i) {
-    out += i == 0 ? "\n          [" : ",\n          [";
-    for (std::size_t k = 0; k < pieces[i].size(); ++k) {
-      if (k > 0) out += ", ";
-      appendPoint(pieces[i][k], &out);
+    std::string note =
+        "coordinates are local metres of the mission frame: x = East, y = North (not WGS84)";
+    if (options.native_offset_m.has_value()) {
+      note +=
+          "; add native_offset_x_m / native_offset_y_m to [x, y] for the world's native "
+          "coordinates";
     }
-    out += ']';
+    Json properties = Json::object();
+    properties["crs_note"] = note;
+    if (options.native_offset_m.has_value()) {
+      properties["native_offset_x_m"] = options.native_offset_m->x();
+      properties["native_offset_y_m"] = options.native_offset_m->y();
+    }
+    if (options.properties.is_object()) {
+      for (auto it = options.properties.begin(); it != options.properties.end(); ++it) {
+        properties[it.key()] = it.value();
+      }
+    }
+    Json coordinates = Json::array();
+    for (const sim::Polyline& piece : pieces) {
+      Json line = Json::array();
+      for (const core::Point2& p : piece) line.push_back(Json::array({p.x(), p.y()}));
+      coordinates.push_back(std::move(line));
+    }
+    Json geometry = Json::object();
+    geometry["type"] = "MultiLineString";
+    geometry["coordinates"] = std::move(coordinates);
+    Json feature = Json::object();
+    feature["type"] = "Feature";
+    feature["properties"] = std::move(properties);
+    feature["geometry"] = std::move(geometry);
+    Json collection = Json::object();
+    collection["type"] = "FeatureCollection";
+    collection["features"] = Json::array({std::move(feature)});
+    // Coordinates and the native offset in millimetres (%.6g would lose metres of UTM);
+    // one polyline a line.
+    const JsonLayout layout{kGeoJsonExpandedDepth,
+                            JsonNumbers::kSignificant6,
+                            {{"coordinates", JsonNumbers::kMillimetres},
+                             {"native_offset_x_m", JsonNumbers::kMillimetres},
+                             {"native_offset_y_m", JsonNumbers::kMillimetres}}};
+    const std::string out = dumpJson(collection, layout) + "\n";
+    return writeTextFile(path, out, error);
+  } catch (const std::exception& e) {  // nlohmann::json::exception, allocation
+    setError(error, "cannot write '" + path + "': " + e.what());
+    return false;
   }
-  out += pieces.empty() ? "]\n" : "\n        ]\n";
-  out += "      }\n";
-  out += "    }\n";
-  out += "  ]\n";
-  out += "}\n";
-  return writeTextFile(path, out, error);
 }
 
 std::vector<MetricEntry> metricEntries(const Metrics& m) {
-  using F = JsonField;
   return {
-      {F::ofNumber("contour_coverage", m.contour_coverage),
+      {"contour_coverage", m.contour_coverage,
        "fraction of the true contour cells in the zone held by the true-position feature map", ""},
-      {F::ofNumber("feature_precision", m.feature_precision),
+      {"feature_precision", m.feature_precision,
        "fraction of the true-position feature cells within one cell of a true contour cell", ""},
-      {F::ofNumber("time_on_target", m.time_on_target),
+      {"time_on_target", m.time_on_target,
        "fraction of mission time truly within one cell of the contour", ""},
-      {F::ofNumber("path_length_m", m.path_length_m), "true path length over ground", "m"},
-      {F::ofNumber("revisit_ratio", m.revisit_ratio),
-       "cell entries / distinct cells entered (1 = no revisits)", ""},
-      {F::ofNumber("time_to_first_detection_s", m.time_to_first_detection_s),
+      {"path_length_m", m.path_length_m, "true path length over ground", "m"},
+      {"revisit_ratio", m.revisit_ratio, "cell entries / distinct cells entered (1 = no revisits)",
+       ""},
+      {"time_to_first_detection_s", m.time_to_first_detection_s,
        "sim time of the first detection of the target (-1 = never)", "s"},
-      {F::ofNumber("nav_error_final_m", m.nav_error_final_m),
-       "navigation error |estimate - truth| at the end", "m"},
-      {F::ofNumber("nav_error_max_m", m.nav_error_max_m),
-       "largest navigation error |estimate - truth|", "m"},
-      {F::ofBool("grounded", m.grounded),
+      {"nav_error_final_m", m.nav_error_final_m, "navigation error |estimate - truth| at the end",
+       "m"},
+      {"nav_error_max_m", m.nav_error_max_m, "largest navigation error |estimate - truth|", "m"},
+      {"grounded", m.grounded,
        "the vehicle reached land or the bottom came above it (the mission ended there)", ""},
-      {F::ofNumber("sim_time_s", m.sim_time_s), "simulated mission time", "s"},
-      {F::ofNumber("wall_time_s", m.wall_time_s),
-       "wall-clock time of the simulation loop (outputs excluded)", "s"},
-      {F::ofNumber("real_time_factor", m.real_time_factor), "sim time / wall time", ""},
-      {F::ofInteger("contour_cells", m.contour_cells),
+      {"sim_time_s", m.sim_time_s, "simulated mission time", "s"},
+      {"wall_time_s", m.wall_time_s, "wall-clock time of the simulation loop (outputs excluded)",
+       "s"},
+      {"real_time_factor", m.real_time_factor, "sim time / wall time", ""},
+      {"contour_cells", m.contour_cells,
        "true contour cells inside the zone (denominator of contour_coverage)", ""},
-      {F::ofInteger("contour_cells_mapped", m.contour_cells_mapped),
+      {"contour_cells_mapped", m.contour_cells_mapped,
        "true contour cells held by the true-position feature map (numerator)", ""},
-      {F::ofInteger("contour_cells_crossed", m.contour_cells_crossed),
+      {"contour_cells_crossed", m.contour_cells_crossed,
        "true contour cells in which the true track crossed the level (a perfect detector's most)",
        ""},
-      {F::ofNumber("contour_crossed", m.contour_crossed),
+      {"contour_crossed", m.contour_crossed,
        "contour_cells_crossed / contour_cells: the path's limit for contour_coverage", ""},
-      {F::ofInteger("feature_cells", m.feature_cells),
-       "cells in the behavior's own feature map (its frame)", ""},
-      {F::ofInteger("visited_cells", m.visited_cells),
-       "cells in the behavior's own visitation map (its frame)", ""},
-      {F::ofNumber("contour_length_m", m.contour_length_m),
-       "length of the true target contour inside the zone", "m"},
-      {F::ofNumber("time_to_90pct_s", m.time_to_90pct_s),
+      {"feature_cells", m.feature_cells, "cells in the behavior's own feature map (its frame)", ""},
+      {"visited_cells", m.visited_cells, "cells in the behavior's own visitation map (its frame)",
+       ""},
+      {"contour_length_m", m.contour_length_m, "length of the true target contour inside the zone",
+       "m"},
+      {"time_to_90pct_s", m.time_to_90pct_s,
        "sim time at which contour_coverage first reached 0.9 (-1 = never)", "s"},
-      {F::ofNumber("tracking_rate_cells_per_h", m.tracking_rate_cells_per_h),
+      {"tracking_rate_cells_per_h", m.tracking_rate_cells_per_h,
        "true contour cells mapped per hour from the first detection to 0.9 coverage (or the "
        "end; -1 = never detected)",
        "cells/h"},
   };
 }
 
-bool writeMetricsJson(const std::string& path, const Metrics& metrics, const JsonFields& extra,
+void to_json(Json& j, const Metrics& metrics) {
+  j = Json::object();
+  for (MetricEntry& e : metricEntries(metrics)) j[e.key] = std::move(e.value);
+  Json coverage = Json::array();
+  for (const CoverageAt& c : metrics.coverage_over_time) {
+    Json sample = Json::object();
+    sample["t_h"] = c.t_h;
+    sample["contour_coverage"] = c.contour_coverage;
+    coverage.push_back(std::move(sample));
+  }
+  j["coverage_over_time"] = std::move(coverage);
+}
+
+void readMetricScalars(const JsonFields& f, Metrics* m) {
+  f.number("contour_coverage", true, &m->contour_coverage);
+  f.number("feature_precision", false, &m->feature_precision);
+  f.number("time_on_target", false, &m->time_on_target);
+  f.number("path_length_m", false, &m->path_length_m);
+  f.number("revisit_ratio", false, &m->revisit_ratio);
+  f.number("time_to_first_detection_s", true, &m->time_to_first_detection_s);
+  f.number("nav_error_final_m", false, &m->nav_error_final_m);
+  f.number("nav_error_max_m", false, &m->nav_error_max_m);
+  f.boolean("grounded", false, &m->grounded);
+  f.number("sim_time_s", false, &m->sim_time_s);
+  f.number("wall_time_s", false, &m->wall_time_s);
+  f.number("real_time_factor", false, &m->real_time_factor);
+  f.count("contour_cells", false, &m->contour_cells);
+  f.count("contour_cells_mapped", false, &m->contour_cells_mapped);
+  f.count("contour_cells_crossed", false, &m->contour_cells_crossed);
+  f.number("contour_crossed", false, &m->contour_crossed);
+  f.count("feature_cells", false, &m->feature_cells);
+  f.count("visited_cells", false, &m->visited_cells);
+  f.number("contour_length_m", false, &m->contour_length_m);
+  f.number("time_to_90pct_s", false, &m->time_to_90pct_s);
+  f.number("tracking_rate_cells_per_h", false, &m->tracking_rate_cells_per_h);
+}
+
+void from_json(const Json& j, Metrics& metrics) {
+  const JsonFields f(j, "metrics must be a JSON object");
+  Metrics m;
+  readMetricScalars(f, &m);
+  if (const Json* c = f.get("coverage_over_time", false); c != nullptr) {
+    if (!c->is_array()) JsonFields::fail("coverage_over_time", "expected an array");
+    for (std::size_t i = 0; i < c->size(); ++i) {
+      const JsonFields sample(
+          (*c)[i], "key 'coverage_over_time': element " + std::to_string(i) + " is not an object");
+      CoverageAt s;
+      sample.number("t_h", true, &s.t_h);
+      sample.number("contour_coverage", true, &s.contour_coverage);
+      m.coverage_over_time.push_back(s);
+    }
+  }
+  metrics = std::move(m);
+}
+
+bool writeMetricsJson(const std::string& path, const Metrics& metrics, const Json& extra,
                       std::string* error) {
-  const std::vector<MetricEntry> entries = metricEntries(metrics);
-  std::vector<std::string> keys;
-  keys.reserve(entries.size() + 1 + extra.size());
-  for (const MetricEntry& e : entries) keys.push_back(e.field.key);
-  keys.emplace_back("coverage_over_time");
-  for (const JsonField& f : extra) {
-    for (const std::string& k : keys) {
-      if (k == f.key) {
-        setError(error, "cannot write '" + path + "': duplicate key '" + f.key + "'");
-        return false;
+  try {
+    Json j = metrics;
+    if (extra.is_object()) {
+      for (auto it = extra.begin(); it != extra.end(); ++it) {
+        if (j.contains(it.key())) {
+          setError(error, "cannot write '" + path + "': duplicate key '" + it.key() + "'");
+          return false;
+        }
+        j[it.key()] = it.value();
       }
     }
-    keys.push_back(f.key);
+    return writeTextFile(
+        path, dumpJson(j, JsonLayout{kMetricsExpandedDepth, JsonNumbers::kSignificant6, {}}) + "\n",
+        error);
+  } catch (const std::exception& e) {  // nlohmann::json::exception, allocation
+    setError(error, "cannot write '" + path + "': " + e.what());
+    return false;
   }
-
-  std::string out = "{\n";
-  for (const MetricEntry& e : entries) {
-    out += "  " + jsonKeyValue(e.field.key, jsonValue(e.field)) + ",\n";
-  }
-  out += "  \"coverage_over_time\": [";
-  const std::vector<CoverageAt>& cov = metrics.coverage_over_time;
-  for (std::size_t i = 0; i < cov.size(); ++i) {
-    out += i == 0 ? "\n" : ",\n";
-    out += "    {" + jsonKeyValue("t_h", jsonNumber(cov[i].t_h)) + ", " +
-           jsonKeyValue("contour_coverage", jsonNumber(cov[i].contour_coverage)) + "}";
-  }
-  out += cov.empty() ? "]" : "\n  ]";
-  for (const JsonField& f : extra) out += ",\n  " + jsonKeyValue(f.key, jsonValue(f));
-  out += "\n}\n";
-  return writeTextFile(path, out, error);
 }
 
 // ---------------------------------------------------------------------------

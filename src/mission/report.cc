@@ -2,9 +2,11 @@
 #include "trench_finder/mission/report.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <utility>
 
 #include "trench_finder/mission/output_writers.h"
@@ -117,26 +119,20 @@ bool isFraction(const std::string& key) {
 }
 
 std::string metricValue(const MetricEntry& e) {
-  const JsonField& f = e.field;
-  switch (f.kind) {
-    case JsonField::Kind::kBool:
-      return f.boolean ? "true" : "false";
-    case JsonField::Kind::kInteger:
-      return std::to_string(f.integer);
-    case JsonField::Kind::kString:
-      return cell(f.text);
-    case JsonField::Kind::kNumber:
-      break;
-  }
-  if ((f.key == "time_to_first_detection_s" || f.key == "time_to_90pct_s" ||
-       f.key == "tracking_rate_cells_per_h") &&
-      f.number < 0.0) {
+  const Json& v = e.value;
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
+  if (v.is_string()) return cell(v.get<std::string>());
+  const double x = v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  if ((e.key == "time_to_first_detection_s" || e.key == "time_to_90pct_s" ||
+       e.key == "tracking_rate_cells_per_h") &&
+      x < 0.0) {
     return "never (-1)";
   }
-  std::string v = number(f.number);
-  if (std::isfinite(f.number) && !e.unit.empty()) v += " " + e.unit;
-  if (isFraction(f.key) && std::isfinite(f.number)) v += " (" + percent(f.number) + ")";
-  return v;
+  std::string text = number(x);
+  if (std::isfinite(x) && !e.unit.empty()) text += " " + e.unit;
+  if (isFraction(e.key) && std::isfinite(x)) text += " (" + percent(x) + ")";
+  return text;
 }
 
 }  // namespace
@@ -166,7 +162,7 @@ std::string reportMarkdown(const std::string& report_path, const ReportInput& ru
   md += "| key | value | meaning |\n";
   md += "|---|---|---|\n";
   for (const MetricEntry& e : metricEntries(metrics)) {
-    md += "| `" + e.field.key + "` | " + metricValue(e) + " | " + cell(e.meaning) + " |\n";
+    md += "| `" + e.key + "` | " + metricValue(e) + " | " + cell(e.meaning) + " |\n";
   }
   md += "\nThe same values are in metrics.json (`coverage_over_time` below).\n\n";
 

@@ -65,128 +65,7 @@ std::vector<std::string> parseCsvLine(const std::string& line) {
   return fields;
 }
 
-// A strict JSON syntax checker (RFC 8259 grammar, no semantics): catches stray or
-// missing commas, unescaped control characters, bare NaN, etc.
-class JsonChecker {
- public:
-  explicit JsonChecker(const std::string& s) : s_(s) {}
-  bool valid() {
-    ws();
-    if (!value()) return false;
-    ws();
-    return i_ == s_.size();
-  }
-
- private:
-  void ws() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\t' || s_[i_] == '\r'))
-      ++i_;
-  }
-  bool lit(const char* w) {
-    const std::string word(w);
-    if (s_.compare(i_, word.size(), word) != 0) return false;
-    i_ += word.size();
-    return true;
-  }
-  bool value() {
-    if (i_ >= s_.size()) return false;
-    const char c = s_[i_];
-    if (c == '{') return object();
-    if (c == '[') return array();
-    if (c == '"') return string();
-    if (c == 't') return lit("true");
-    if (c == 'f') return lit("false");
-    if (c == 'n') return lit("null");
-    return number();
-  }
-  bool object() {
-    ++i_;
-    ws();
-    if (i_ < s_.size() && s_[i_] == '}') return ++i_, true;
-    while (true) {
-      ws();
-      if (!string()) return false;
-      ws();
-      if (i_ >= s_.size() || s_[i_] != ':') return false;
-      ++i_;
-      ws();
-      if (!value()) return false;
-      ws();
-      if (i_ < s_.size() && s_[i_] == ',') {
-        ++i_;
-        continue;
-      }
-      if (i_ < s_.size() && s_[i_] == '}') return ++i_, true;
-      return false;
-    }
-  }
-  bool array() {
-    ++i_;
-    ws();
-    if (i_ < s_.size() && s_[i_] == ']') return ++i_, true;
-    while (true) {
-      ws();
-      if (!value()) return false;
-      ws();
-      if (i_ < s_.size() && s_[i_] == ',') {
-        ++i_;
-        continue;
-      }
-      if (i_ < s_.size() && s_[i_] == ']') return ++i_, true;
-      return false;
-    }
-  }
-  bool string() {
-    if (i_ >= s_.size() || s_[i_] != '"') return false;
-    ++i_;
-    while (i_ < s_.size()) {
-      const auto c = static_cast<unsigned char>(s_[i_]);
-      if (c == '"') return ++i_, true;
-      if (c < 0x20) return false;
-      if (c == '\\') {
-        ++i_;
-        if (i_ >= s_.size()) return false;
-        const char e = s_[i_];
-        if (e == 'u') {
-          for (int k = 0; k < 4; ++k) {
-            ++i_;
-            if (i_ >= s_.size() || !std::isxdigit(static_cast<unsigned char>(s_[i_]))) return false;
-          }
-        } else if (std::string("\"\\/bfnrt").find(e) == std::string::npos) {
-          return false;
-        }
-      }
-      ++i_;
-    }
-    return false;
-  }
-  bool number() {
-    const std::size_t start = i_;
-    if (i_ < s_.size() && s_[i_] == '-') ++i_;
-    if (i_ >= s_.size() || !std::isdigit(static_cast<unsigned char>(s_[i_]))) return false;
-    if (s_[i_] == '0') {
-      ++i_;
-    } else {
-      while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) ++i_;
-    }
-    if (i_ < s_.size() && s_[i_] == '.') {
-      ++i_;
-      if (i_ >= s_.size() || !std::isdigit(static_cast<unsigned char>(s_[i_]))) return false;
-      while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) ++i_;
-    }
-    if (i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
-      ++i_;
-      if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
-      if (i_ >= s_.size() || !std::isdigit(static_cast<unsigned char>(s_[i_]))) return false;
-      while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) ++i_;
-    }
-    return i_ > start;
-  }
-  const std::string& s_;
-  std::size_t i_ = 0;
-};
-
-bool validJson(const std::string& s) { return JsonChecker(s).valid(); }
+bool validJson(const std::string& s) { return Json::accept(s); }
 
 std::size_t countOf(const std::string& haystack, const std::string& needle) {
   std::size_t n = 0;
@@ -489,8 +368,8 @@ TEST(WriteGeoJson, GivenTwoLinesWhenWrittenThenOneMultiLineStringFeatureInLocalM
   std::vector<sim::Polyline> lines_m = {{{0.0, 0.0}, {10.5, 20.25}, {30.0, 40.0}},
                                         {{100.0, 200.0}, {110.0, 210.0}}};
   GeoJsonOptions options;
-  options.properties = {JsonField::ofString("name", "true 7 m contour"),
-                        JsonField::ofNumber("level_m", 7.0)};
+  options.properties["name"] = "true 7 m contour";
+  options.properties["level_m"] = 7.0;
   std::string error;
   ASSERT_TRUE(writeGeoJson(path, lines_m, options, &error)) << error;
   const std::string text = readFile(path);
@@ -582,9 +461,8 @@ Metrics sampleMetrics() {
 TEST(WriteMetricsJson, GivenMetricsWhenWrittenThenEveryKeyOnceWithDeterministicValues) {
   const std::string path = scratchDir() + "/metrics.json";
   std::string error;
-  ASSERT_TRUE(writeMetricsJson(
-      path, sampleMetrics(),
-      {JsonField::ofString("mission", "mission_1"), JsonField::ofInteger("seed", 42)}, &error))
+  ASSERT_TRUE(
+      writeMetricsJson(path, sampleMetrics(), Json{{"mission", "mission_1"}, {"seed", 42}}, &error))
       << error;
   const std::string text = readFile(path);
   EXPECT_TRUE(validJson(text)) << text;
@@ -630,9 +508,8 @@ TEST(WriteMetricsJson, GivenMetricsWhenWrittenThenEveryKeyOnceWithDeterministicV
 
   // Same input, same bytes.
   const std::string path2 = scratchDir() + "/metrics2.json";
-  ASSERT_TRUE(writeMetricsJson(
-      path2, sampleMetrics(),
-      {JsonField::ofString("mission", "mission_1"), JsonField::ofInteger("seed", 42)}, &error));
+  ASSERT_TRUE(writeMetricsJson(path2, sampleMetrics(), Json{{"mission", "mission_1"}, {"seed", 42}},
+                               &error));
   EXPECT_EQ(readFile(path2), text);
 }
 
@@ -649,19 +526,16 @@ TEST(WriteMetricsJson, GivenDefaultMetricsWhenWrittenThenFalseGroundedAndEmptyCo
 TEST(WriteMetricsJson, GivenExtraKeyEqualToMetricKeyWhenWrittenThenErrorAndNoFile) {
   const std::string path = scratchDir() + "/metrics.json";
   std::string error;
-  EXPECT_FALSE(
-      writeMetricsJson(path, Metrics{}, {JsonField::ofNumber("path_length_m", 1.0)}, &error));
+  EXPECT_FALSE(writeMetricsJson(path, Metrics{}, Json{{"path_length_m", 1.0}}, &error));
   EXPECT_NE(error.find("path_length_m"), std::string::npos) << error;
   EXPECT_TRUE(readFile(path).empty());
-  EXPECT_FALSE(writeMetricsJson(
-      path, Metrics{}, {JsonField::ofBool("x", true), JsonField::ofBool("x", false)}, &error));
 }
 
 TEST(WriteMetricsJson, GivenStringExtraWithQuotesWhenWrittenThenEscaped) {
   const std::string path = scratchDir() + "/metrics.json";
   std::string error;
-  ASSERT_TRUE(writeMetricsJson(
-      path, Metrics{}, {JsonField::ofString("description", "a \"quoted\"\nline\\")}, &error));
+  ASSERT_TRUE(
+      writeMetricsJson(path, Metrics{}, Json{{"description", "a \"quoted\"\nline\\"}}, &error));
   const std::string text = readFile(path);
   EXPECT_TRUE(validJson(text)) << text;
   EXPECT_NE(text.find("\"description\": \"a \\\"quoted\\\"\\nline\\\\\""), std::string::npos)
@@ -675,21 +549,89 @@ TEST(WriteMetricsJson, GivenMissingFolderWhenWrittenThenErrorNamesPath) {
   EXPECT_NE(error.find(path), std::string::npos) << error;
 }
 
+TEST(MetricsJson, GivenMetricsWhenConvertedAndReadBackThenTheSameValues) {
+  Metrics m = sampleMetrics();
+  m.contour_cells_crossed = 150;
+  m.contour_crossed = 0.9375;
+  m.time_to_90pct_s = 7200.0;
+  m.coverage_over_time.push_back({2.0, kNaN});
+  const Json j = m;
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j.begin().key(), "contour_coverage");
+  EXPECT_EQ((--j.end()).key(), "coverage_over_time");
+  const Metrics back = j.get<Metrics>();
+  EXPECT_EQ(back.contour_coverage, m.contour_coverage);
+  EXPECT_EQ(back.path_length_m, m.path_length_m);
+  EXPECT_TRUE(back.grounded);
+  EXPECT_TRUE(std::isnan(back.wall_time_s));
+  EXPECT_EQ(back.contour_cells, 160);
+  EXPECT_EQ(back.contour_cells_crossed, 150);
+  EXPECT_EQ(back.contour_crossed, 0.9375);
+  EXPECT_EQ(back.time_to_90pct_s, 7200.0);
+  ASSERT_EQ(back.coverage_over_time.size(), 3u);
+  EXPECT_EQ(back.coverage_over_time[1].t_h, 1.0);
+  EXPECT_TRUE(std::isnan(back.coverage_over_time[2].contour_coverage));
+  EXPECT_EQ(Json(back).dump(), j.dump()) << "to_json(from_json(j)) == j (NaN as null)";
+
+  // What metrics.json holds reads back too ("%.6g" numbers, NaN written as null).
+  const std::string path = scratchDir() + "/metrics.json";
+  std::string error;
+  ASSERT_TRUE(writeMetricsJson(path, m, Json{{"mission", "m"}}, &error)) << error;
+  const Metrics from_file = Json::parse(readFile(path)).get<Metrics>();
+  EXPECT_DOUBLE_EQ(from_file.path_length_m, 24512.3);
+  EXPECT_EQ(from_file.coverage_over_time.size(), 3u);
+}
+
+TEST(MetricsJson, GivenAWrongTypeOrAMissingKeyWhenReadThenTheErrorNamesTheKey) {
+  Json j = Metrics{};
+  j["grounded"] = "yes";
+  EXPECT_THROW((void)j.get<Metrics>(), JsonRecordError);
+  try {
+    (void)j.get<Metrics>();
+  } catch (const JsonRecordError& e) {
+    EXPECT_STREQ(e.what(), "key 'grounded': expected true or false");
+  }
+  Json k = Metrics{};
+  k.erase("contour_coverage");
+  try {
+    (void)k.get<Metrics>();
+    ADD_FAILURE() << "no exception";
+  } catch (const JsonRecordError& e) {
+    EXPECT_STREQ(e.what(), "key 'contour_coverage': missing");
+  }
+}
+
+TEST(DumpJson, GivenLayoutsWhenDumpedThenSeparatorsDepthAndNumberStyles) {
+  const Json j = Json::parse(
+      R"({"a": 1, "b": [0.1234567, -0.0, 1e-07, 3600.0], "c": {"x": [1.5, 2.25]}, "d": {},)"
+      R"( "e": [], "s": "q\"", "t": true, "n": null, "u": 18446744073709551615})");
+  EXPECT_EQ(dumpJson(j, JsonLayout{}),
+            R"({"a": 1, "b": [0.123457, 0, 1e-07, 3600], "c": {"x": [1.5, 2.25]}, "d": {}, )"
+            R"("e": [], "s": "q\"", "t": true, "n": null, "u": 18446744073709551615})");
+  EXPECT_EQ(dumpJson(j["c"], JsonLayout{2, JsonNumbers::kMillimetres, {}}),
+            "{\n  \"x\": [\n    1.500,\n    2.250\n  ]\n}");
+  const JsonLayout by_key{1, JsonNumbers::kSignificant6, {{"x", JsonNumbers::kExact}}};
+  Json k = Json::object();
+  k["x"] = Json::array({0.1234567, std::nan("")});
+  k["y"] = 0.1234567;
+  EXPECT_EQ(dumpJson(k, by_key), "{\n  \"x\": [0.1234567, null],\n  \"y\": 0.123457\n}");
+}
+
 TEST(MetricEntries, GivenMetricsWhenListedThenTwentyOneKeysWithMeanings) {
   const auto entries = metricEntries(sampleMetrics());
   ASSERT_EQ(entries.size(), 21u);
   for (const auto& e : entries) {
-    EXPECT_FALSE(e.meaning.empty()) << e.field.key;
+    EXPECT_FALSE(e.meaning.empty()) << e.key;
   }
-  EXPECT_EQ(entries[8].field.key, "grounded");
-  EXPECT_EQ(entries[8].field.kind, JsonField::Kind::kBool);
-  EXPECT_EQ(entries[12].field.kind, JsonField::Kind::kInteger);
+  EXPECT_EQ(entries[8].key, "grounded");
+  EXPECT_TRUE(entries[8].value.is_boolean());
+  EXPECT_TRUE(entries[12].value.is_number_integer());
   EXPECT_EQ(entries[3].unit, "m");
-  EXPECT_EQ(entries[14].field.key, "contour_cells_crossed");
-  EXPECT_EQ(entries[15].field.key, "contour_crossed");
-  EXPECT_EQ(entries[19].field.key, "time_to_90pct_s");
+  EXPECT_EQ(entries[14].key, "contour_cells_crossed");
+  EXPECT_EQ(entries[15].key, "contour_crossed");
+  EXPECT_EQ(entries[19].key, "time_to_90pct_s");
   EXPECT_EQ(entries[19].unit, "s");
-  EXPECT_EQ(entries[20].field.key, "tracking_rate_cells_per_h");
+  EXPECT_EQ(entries[20].key, "tracking_rate_cells_per_h");
   EXPECT_EQ(entries[20].unit, "cells/h");
 }
 

@@ -69,7 +69,7 @@ ReportInput sampleRun(std::vector<ReportFigure> figures = {}) {
 TEST(ReportMarkdown, GivenMetricsWhenRenderedThenEveryMetricKeyInTheTable) {
   const std::string md = reportMarkdown("/out/report.md", sampleRun());
   for (const MetricEntry& e : metricEntries(sampleMetrics())) {
-    EXPECT_TRUE(has(md, "| `" + e.field.key + "` | ")) << e.field.key;
+    EXPECT_TRUE(has(md, "| `" + e.key + "` | ")) << e.key;
   }
   EXPECT_TRUE(has(md, "| key | value | meaning |"));
   EXPECT_TRUE(has(md, "| `path_length_m` | 24512.3 m | "));
@@ -150,7 +150,7 @@ TEST(WriteReport, GivenFolderWhenWrittenThenFileHasEveryKeyAndFigureLink) {
   const std::string md = readFile(path);
   EXPECT_EQ(md, reportMarkdown(path, sampleRun(figures)));
   for (const MetricEntry& e : metricEntries(sampleMetrics())) {
-    EXPECT_TRUE(has(md, "`" + e.field.key + "`")) << e.field.key;
+    EXPECT_TRUE(has(md, "`" + e.key + "`")) << e.key;
   }
   EXPECT_TRUE(has(md, "](track.png)")) << md;
   EXPECT_TRUE(has(md, "](overlay.png)")) << md;

@@ -49,7 +49,7 @@ std::string runLine(int index, const std::string& behavior, double first_detecti
 }
 
 RunRecord parseRun(const std::string& line) {
-  JsonValue v;
+  Json v;
   std::string e;
   EXPECT_TRUE(parseJson(line, &v, &e)) << e;
   RunRecord r;
@@ -305,50 +305,47 @@ TEST(RunRecord, GivenNoBehaviorAxisWhenBehaviorThenFromAdaptiveBehaviorName) {
 // JSON and the JSONL reader.
 // ---------------------------------------------------------------------------
 
-TEST(ParseJson, GivenNestedValuesAndEscapesWhenParsedThenValuesKept) {
-  JsonValue v;
+TEST(ParseJson, GivenNestedValuesAndEscapesWhenParsedThenValuesKeptInFileOrder) {
+  Json v;
   std::string e;
   ASSERT_TRUE(parseJson(
-      R"( {"a": [1, -2.5e1, true, null], "s": "x\"\\\n\u00e9\ud83d\ude00", "o": {}} )", &v, &e))
+      R"( {"z": 0, "a": [1, -2.5e1, true, null], "s": "x\"\\\n\u00e9\ud83d\ude00", "o": {}} )", &v,
+      &e))
       << e;
-  ASSERT_EQ(v.type, JsonValue::Type::kObject);
-  const JsonValue* a = v.find("a");
-  ASSERT_NE(a, nullptr);
-  ASSERT_EQ(a->items.size(), 4u);
-  EXPECT_DOUBLE_EQ(a->items[1].number, -25.0);
-  EXPECT_TRUE(a->items[0].integral);
-  EXPECT_FALSE(a->items[1].integral);
-  EXPECT_TRUE(a->items[2].boolean);
-  EXPECT_TRUE(a->items[3].isNull());
-  EXPECT_EQ(v.find("s")->text, "x\"\\\n\xc3\xa9\xf0\x9f\x98\x80");
-  EXPECT_EQ(v.find("missing"), nullptr);
+  ASSERT_TRUE(v.is_object());
+  EXPECT_EQ(v.begin().key(), "z") << "ordered_json keeps the file's order";
+  const Json& a = v["a"];
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_DOUBLE_EQ(a[1].get<double>(), -25.0);
+  EXPECT_TRUE(a[0].is_number_integer());
+  EXPECT_FALSE(a[1].is_number_integer());
+  EXPECT_TRUE(a[2].get<bool>());
+  EXPECT_TRUE(a[3].is_null());
+  EXPECT_EQ(v["s"].get<std::string>(), "x\"\\\n\xc3\xa9\xf0\x9f\x98\x80");
+  EXPECT_FALSE(v.contains("missing"));
 }
 
 TEST(ParseJson, GivenMalformedTextWhenParsedThenErrorNamesTheColumn) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"{\"a\": 1,}", "col 9: trailing comma"},
-      {"{\"a\": NaN}", "col 7: NaN"},
-      {"[1, 2", "unterminated array"},
-      {"{\"a\" 1}", "expected ':'"},
-      {"\"abc", "unterminated string"},
-      {"01", "unexpected text after the value"},
-      {"{\"a\": 1} x", "col 10"},
-      {"\"\\ud800\"", "unpaired surrogate"},
-      {"", "unexpected end"},
-      {"tru", "invalid literal"},
-      {"1.", "digit expected"},
+      {"{\"a\": 1,}", "col 9: "},
+      {"{\"a\": NaN}", "col 7: "},
+      {"[1, 2", "end of input"},
+      {"{\"a\" 1}", "col 6: "},
+      {"\"abc", "col 5: "},
+      {"01", "col 2: "},
+      {"{\"a\": 1} x", "col 10: "},
+      {"\"\\ud800\"", "surrogate"},
+      {"", "end of input"},
+      {"tru", "col 4: "},
+      {"1.", "col 3: "},
   };
   for (const auto& [text, expected] : cases) {
-    JsonValue v;
+    Json v;
     std::string e;
     EXPECT_FALSE(parseJson(text, &v, &e)) << text;
     EXPECT_NE(e.find(expected), std::string::npos) << text << " -> " << e;
+    EXPECT_EQ(e.find("[json.exception"), std::string::npos) << "the library's prefix is cut: " << e;
   }
-  // Nesting limit.
-  JsonValue v;
-  std::string e;
-  EXPECT_FALSE(parseJson(std::string(100, '[') + std::string(100, ']'), &v, &e));
-  EXPECT_NE(e.find("nesting"), std::string::npos) << e;
 }
 
 TEST(RunFromJson, GivenAContractLineWhenReadThenEveryFieldIsKept) {
@@ -398,7 +395,7 @@ TEST(RunFromJson, GivenWrongTypesOrMissingKeysWhenReadThenErrorNamesTheKey) {
       {"[1]", "must be a JSON object"},
   };
   for (const auto& [text, expected] : cases) {
-    JsonValue v;
+    Json v;
     std::string e;
     ASSERT_TRUE(parseJson(text, &v, &e)) << text;
     RunRecord r;
@@ -407,12 +404,151 @@ TEST(RunFromJson, GivenWrongTypesOrMissingKeysWhenReadThenErrorNamesTheKey) {
   }
   // coverage_over_time must be [t, c] pairs in time order.
   std::string bad = runLine(0, "trench_finder", 10.0, "null", "[[0, 0], [2, 0.5], [1, 0.6]]");
-  JsonValue v;
+  Json v;
   std::string e;
   ASSERT_TRUE(parseJson(bad, &v, &e));
   RunRecord r;
   EXPECT_FALSE(runFromJson(v, &r, &e));
   EXPECT_NE(e.find("times go backwards"), std::string::npos) << e;
+}
+
+// A record as the batch writes it, every kind of value set.
+RunRecord sampleRecord() {
+  RunRecord r;
+  r.run_index = 7;
+  r.run_id = "basin/sclc/start2/seed3";
+  r.sweep = "main";
+  r.world = "basin";
+  r.mission_file = "config/missions/mission1.yaml";
+  r.axes = {{"behavior", "sclc"}, {"noise", "high"}};
+  r.overrides = {{"behavior.overrides.adaptive.kind", "sclc"}, {"a.b", "1"}, {"a.b", "2"}};
+  r.seed = 3;
+  r.start_index = 2;
+  r.start_north_m = 812.3456789012345;
+  r.start_east_m = -0.1;
+  r.start_compass_heading_deg = 359.99999999;
+  r.start_distance_to_contour_m = kNaN;
+  r.duration_s = 36000.0;
+  r.metrics.contour_coverage = 0.8125;
+  r.metrics.path_length_m = 24512.345;
+  r.metrics.time_to_first_detection_s = 250.5;
+  r.metrics.nav_error_max_m = kNaN;
+  r.metrics.grounded = true;
+  r.metrics.sim_time_s = 36000.0;
+  r.metrics.contour_cells = 232;
+  r.metrics.contour_cells_crossed = 200;
+  r.metrics.contour_crossed = 200.0 / 232.0;
+  r.metrics.coverage_over_time = {{0.0, 0.0}, {0.1, kNaN}, {10.0, 0.85}};
+  r.adaptive_behavior = "sclc_baseline";
+  r.features_lost = 2;
+  r.turns = 3;
+  r.state_transitions = 40;
+  r.time_to_coverage_s = {{0.5, 7200.0}, {0.8, 14400.0}, {0.9, kInf}};
+  return r;
+}
+
+TEST(RunJsonLine, GivenARecordWhenWrittenThenTheContractBytes) {
+  RunRecord r = sampleRecord();
+  r.metrics.coverage_over_time = {{0.0, 0.0}, {10.0, 0.85}};
+  const std::string line = runJsonLine(r);
+  EXPECT_EQ(line.rfind(
+                "{\"run_index\": 7, \"run_id\": \"basin/sclc/start2/seed3\", \"sweep\": \"main\", "
+                "\"world\": \"basin\", \"mission_file\": \"config/missions/mission1.yaml\", "
+                "\"axes\": {\"behavior\": \"sclc\", \"noise\": \"high\"}, \"overrides\": "
+                "{\"behavior.overrides.adaptive.kind\": \"sclc\", \"a.b\": \"1\", \"a.b\": \"2\"}, "
+                "\"seed\": 3, \"start_index\": 2, \"start\": {\"north_m\": 812.3456789012345, "
+                "\"east_m\": -0.1, \"compass_heading_deg\": 359.99999999}, "
+                "\"start_distance_to_contour_m\": null, \"duration_s\": 36000, "
+                "\"contour_coverage\": 0.8125, ",
+                0),
+            0u)
+      << line;
+  EXPECT_NE(line.find("\"path_length_m\": 24512.3, "), std::string::npos) << line;
+  EXPECT_NE(line.find("\"nav_error_max_m\": null, \"grounded\": true, "), std::string::npos);
+  EXPECT_NE(line.find("\"contour_cells\": 232, "), std::string::npos);
+  EXPECT_NE(line.find("\"contour_crossed\": 0.862069, "), std::string::npos) << line;
+  const std::size_t tail = line.find("\"adaptive_behavior\"");
+  ASSERT_NE(tail, std::string::npos);
+  EXPECT_EQ(line.substr(tail),
+            "\"adaptive_behavior\": \"sclc_baseline\", \"features_lost\": 2, \"turns\": 3, "
+            "\"state_transitions\": 40, \"time_to_coverage_s\": {\"0.5\": 7200, \"0.8\": 14400, "
+            "\"0.9\": null}, \"coverage_over_time\": [[0, 0], [10, 0.85]], \"error\": null}");
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+}
+
+TEST(RunJsonLine, GivenAFailedRunWhenWrittenThenNoMetricsAndTheError) {
+  RunRecord r = sampleRecord();
+  r.start_north_m = kNaN;  // no start drawn
+  r.error = "world basin: no \"start\"";
+  EXPECT_EQ(runJsonLine(r),
+            "{\"run_index\": 7, \"run_id\": \"basin/sclc/start2/seed3\", \"sweep\": \"main\", "
+            "\"world\": \"basin\", \"mission_file\": \"config/missions/mission1.yaml\", "
+            "\"axes\": {\"behavior\": \"sclc\", \"noise\": \"high\"}, \"overrides\": "
+            "{\"behavior.overrides.adaptive.kind\": \"sclc\", \"a.b\": \"1\", \"a.b\": \"2\"}, "
+            "\"seed\": 3, \"start_index\": 2, \"duration_s\": 36000, "
+            "\"error\": \"world basin: no \\\"start\\\"\"}");
+}
+
+TEST(RunRecordJson, GivenARecordWhenWrittenAndReadBackThenTheSameRecordAndBytes) {
+  const RunRecord r = sampleRecord();
+  const std::string line = runJsonLine(r);
+  Json j;
+  std::string e;
+  ASSERT_TRUE(parseJson(line, &j, &e)) << e;
+  RunRecord back;
+  ASSERT_TRUE(runFromJson(j, &back, &e)) << e;
+  EXPECT_EQ(back.run_index, r.run_index);
+  EXPECT_EQ(back.run_id, r.run_id);
+  EXPECT_EQ(back.axes, r.axes);
+  EXPECT_EQ(back.overrides.back(), (std::pair<std::string, std::string>{"a.b", "2"}))
+      << "a repeated override reads as its last value";
+  EXPECT_EQ(back.seed, r.seed);
+  EXPECT_EQ(back.start_north_m, r.start_north_m) << "the start reads back exactly";
+  EXPECT_EQ(back.start_east_m, r.start_east_m);
+  EXPECT_EQ(back.start_compass_heading_deg, r.start_compass_heading_deg);
+  EXPECT_TRUE(std::isnan(back.start_distance_to_contour_m));
+  EXPECT_EQ(back.metrics.contour_cells_crossed, 200);
+  EXPECT_TRUE(back.metrics.grounded);
+  EXPECT_TRUE(std::isnan(back.metrics.nav_error_max_m));
+  ASSERT_EQ(back.metrics.coverage_over_time.size(), 3u);
+  EXPECT_TRUE(std::isnan(back.metrics.coverage_over_time[1].contour_coverage));
+  EXPECT_EQ(back.time_to_coverage_s, r.time_to_coverage_s);
+  EXPECT_EQ(back.adaptive_behavior, r.adaptive_behavior);
+  EXPECT_EQ(back.state_transitions, 40);
+  // The record read back writes the same bytes (apart from the duplicate override).
+  RunRecord once_more = back;
+  once_more.overrides = r.overrides;
+  EXPECT_EQ(runJsonLine(once_more), line);
+  // from_json through nlohmann's own get<>() as well.
+  EXPECT_EQ(j.get<RunRecord>().run_id, r.run_id);
+}
+
+TEST(RunRecordJson, GivenAnOlderRecordWithoutTheKeysAddedSinceWhenReadThenDefaults) {
+  // Before mission_file, overrides, start_index, contour_cells_crossed / contour_crossed,
+  // time_to_90pct_s and tracking_rate_cells_per_h were written.
+  const RunRecord r = parseRun(
+      "{\"run_index\": 0, \"run_id\": \"b/tf/s0/seed1\", \"sweep\": \"main\", \"world\": "
+      "\"b\", \"axes\": {\"behavior\": \"trench_finder\", \"speed\": 1.5}, \"seed\": 1, "
+      "\"contour_coverage\": 0.5, \"time_to_first_detection_s\": -1, \"coverage_over_time\": "
+      "[[0, 0], [1, 0.5]], \"error\": null}");
+  EXPECT_TRUE(r.ok());
+  EXPECT_EQ(r.axis("speed"), "1.5");
+  EXPECT_EQ(r.metrics.contour_cells_crossed, 0);
+  EXPECT_DOUBLE_EQ(r.metrics.time_to_90pct_s, -1.0);
+  EXPECT_TRUE(std::isnan(r.start_north_m));
+  EXPECT_FALSE(r.detected());
+}
+
+TEST(RunRecordJson, GivenAWrongTypeWhenReadThroughGetThenJsonRecordErrorNamesTheKey) {
+  Json j;
+  std::string e;
+  ASSERT_TRUE(parseJson("{\"run_index\": \"one\"}", &j, &e)) << e;
+  try {
+    (void)j.get<RunRecord>();
+    FAIL() << "no exception";
+  } catch (const JsonRecordError& error) {
+    EXPECT_STREQ(error.what(), "key 'run_index': expected an integer");
+  }
 }
 
 TEST(ReadRunsJsonl, GivenGoodAndMalformedLinesWhenReadThenGoodKeptAndErrorsNameTheLine) {
@@ -433,7 +569,7 @@ TEST(ReadRunsJsonl, GivenGoodAndMalformedLinesWhenReadThenGoodKeptAndErrorsNameT
   EXPECT_EQ(runs[1].source, path + ":3");
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0].rfind(path + ":4:", 0), 0u) << errors[0];
-  EXPECT_NE(errors[0].find("unterminated object"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("unexpected end of input"), std::string::npos) << errors[0];
   EXPECT_EQ(errors[1].rfind(path + ":5: key 'time_to_coverage_s'", 0), 0u) << errors[1];
 }
 

@@ -39,6 +39,7 @@
 #include "trench_finder/core/geometry.h"
 #include "trench_finder/mission/metrics.h"
 #include "trench_finder/mission/mission_config.h"
+#include "trench_finder/mission/run_table.h"
 #include "trench_finder/mission/sweep_config.h"
 #include "trench_finder/sim/bathymetry.h"
 #include "trench_finder/sim/contour.h"
@@ -81,7 +82,11 @@ struct RunOutcome {
   std::string error;  ///< empty: the run ran
 };
 
-/// The outcome as one JSON line (no newline) with the keys of docs/SWEEPS.md in order.
+/// The outcome as the run record the results read back (run_table.h; times to a coverage
+/// level from coverage_over_time, +inf: never).
+[[nodiscard]] RunRecord runRecord(const SweepConfig& sweep, const RunOutcome& outcome);
+/// runJsonLine(runRecord(...)): one JSON line (no newline) with the keys of docs/SWEEPS.md
+/// in order.
 [[nodiscard]] std::string jsonLine(const SweepConfig& sweep, const RunOutcome& outcome);
 /// The CSV header and one row (no newline) for `sweep`'s axes.
 [[nodiscard]] std::string csvHeader(const SweepConfig& sweep);

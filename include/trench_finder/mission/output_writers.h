@@ -21,6 +21,7 @@
 
 #include "trench_finder/core/grid_geometry.h"
 #include "trench_finder/core/grid_map.h"
+#include "trench_finder/mission/json.h"
 #include "trench_finder/mission/metrics.h"
 #include "trench_finder/mission/mission_record.h"
 #include "trench_finder/sim/contour.h"
@@ -31,23 +32,6 @@ namespace trench_finder::mission {
 // Small formatting helpers (public so that the other writers and tests share them).
 // ---------------------------------------------------------------------------
 
-/// A key with a string, number, integer or boolean value, for JSON outputs.
-struct JsonField {
-  enum class Kind { kString, kNumber, kInteger, kBool };
-  std::string key;
-  Kind kind = Kind::kString;
-  std::string text;          ///< kString
-  double number = 0.0;       ///< kNumber (NaN / inf are written as null)
-  std::int64_t integer = 0;  ///< kInteger
-  bool boolean = false;      ///< kBool
-
-  [[nodiscard]] static JsonField ofString(std::string key, std::string value);
-  [[nodiscard]] static JsonField ofNumber(std::string key, double value);
-  [[nodiscard]] static JsonField ofInteger(std::string key, std::int64_t value);
-  [[nodiscard]] static JsonField ofBool(std::string key, bool value);
-};
-using JsonFields = std::vector<JsonField>;
-
 /// `s` as a JSON string literal, quotes included: escapes `"`, `\`, and control
 /// characters (\b \f \n \r \t, others as \u00XX); other bytes (UTF-8) pass through.
 [[nodiscard]] std::string jsonString(const std::string& s);
@@ -57,8 +41,6 @@ using JsonFields = std::vector<JsonField>;
 /// (std::to_chars; NaN / inf: `null`; -0: `0`). For values a run is reproduced from
 /// (a sweep record's start), where "%.6g" would move the start by up to 0.5 mm.
 [[nodiscard]] std::string jsonNumberExact(double value);
-/// The value of `field` as JSON text (no key).
-[[nodiscard]] std::string jsonValue(const JsonField& field);
 
 /// One CSV field (RFC 4180): quoted, with inner quotes doubled, when it contains
 /// a comma, a quote, CR or LF, or starts/ends with a space; otherwise unchanged.
@@ -129,8 +111,9 @@ enum class CoverageCell : std::uint8_t {
                                        std::string* error);
 
 struct GeoJsonOptions {
-  /// Written into the feature's properties after the crs note (e.g. name, level_m, source).
-  JsonFields properties;
+  /// Members written into the feature's properties after the crs note (e.g. name, level_m,
+  /// source); an object or null.
+  Json properties;
   /// When set: the metres to ADD to a written [x, y] to get the world's native
   /// coordinates (e.g. UTM), i.e. -sim::Bathymetry::nativeOffset_m(). Written as the
   /// properties native_offset_x_m / native_offset_y_m and mentioned in crs_note.
@@ -147,9 +130,11 @@ struct GeoJsonOptions {
 [[nodiscard]] bool writeGeoJson(const std::string& path, const std::vector<sim::Polyline>& lines,
                                 const GeoJsonOptions& options, std::string* error);
 
-/// One metric: its JSON key/value and, for reports, its meaning and unit.
+/// One metric: its JSON key and value (a number, integer or boolean) and, for reports, its
+/// meaning and unit.
 struct MetricEntry {
-  JsonField field;
+  std::string key;
+  Json value;
   std::string meaning;
   std::string unit;  ///< "" for ratios and counts
 };
@@ -161,13 +146,23 @@ struct MetricEntry {
 /// tracking_rate_cells_per_h.
 [[nodiscard]] std::vector<MetricEntry> metricEntries(const Metrics& metrics);
 
-/// metrics.json: one JSON object with metricEntries() in order, then
-/// "coverage_over_time": [{"t_h": .., "contour_coverage": ..}, ...], then `extra`
-/// (e.g. mission name, seed, world). Numbers "%.6g", NaN as null, booleans
-/// true/false; two-space indentation, one key per line, trailing newline.
+/// The metrics as metrics.json has them: metricEntries() in order, then
+/// "coverage_over_time": [{"t_h": .., "contour_coverage": ..}, ...].
+void to_json(Json& j, const Metrics& metrics);
+/// Reads what to_json writes (and metrics.json of older versions): contour_coverage and
+/// time_to_first_detection_s are required, the other metrics optional (default values), null
+/// numbers read as NaN. Throws JsonRecordError naming the key.
+void from_json(const Json& j, Metrics& metrics);
+/// The metric keys of `fields` (every metricEntries() key, the rules of from_json) into
+/// `*metrics`; coverage_over_time is left alone. Throws JsonRecordError naming the key.
+void readMetricScalars(const JsonFields& fields, Metrics* metrics);
+
+/// metrics.json: to_json(metrics), then the members of `extra` (an object or null: e.g.
+/// mission name, seed, world). Numbers "%.6g", NaN as null, booleans true/false; two-space
+/// indentation, one key per line (the coverage samples one a line), trailing newline.
 /// An `extra` key equal to a metric key is an error (nothing is written).
 [[nodiscard]] bool writeMetricsJson(const std::string& path, const Metrics& metrics,
-                                    const JsonFields& extra, std::string* error);
+                                    const Json& extra, std::string* error);
 
 // ---------------------------------------------------------------------------
 // The contour estimated from the mission's data (paper Fig. 27).

@@ -5,10 +5,10 @@
 // listed in docs/RESULTS.md, "Inputs") and the statistics the results report
 // (results_report.h) is made of.
 //
-// JSON: a small strict reader (RFC 8259: objects, arrays, strings with every
-// escape incl. \uXXXX surrogate pairs, numbers, true/false/null; no comments,
-// no trailing commas, no NaN literals; one value per line). Numbers the schema
-// writes as null (NaN) read as NaN.
+// JSON: nlohmann-json (json.h); a record is written by to_json and read by
+// from_json (RunRecord), one object a line. Numbers the schema writes as null
+// (NaN) read as NaN; a time to a coverage level written as null reads as +inf
+// (never) and is written back as null.
 //
 // Statistics:
 //  - quantile(p): linear interpolation between order statistics, Hyndman & Fan
@@ -24,7 +24,8 @@
 //    a run that ended early by grounding keeps its final coverage; a run whose
 //    commanded duration is shorter than the time has no value (NaN, dropped).
 //
-// Nothing here throws; errors come back as text ("file:line:col: message").
+// Nothing here throws but from_json (JsonRecordError, as nlohmann's convention
+// has it); errors come back as text ("file:line[:col]: message").
 #pragma once
 
 #include <cstdint>
@@ -34,32 +35,10 @@
 #include <utility>
 #include <vector>
 
+#include "trench_finder/mission/json.h"
 #include "trench_finder/mission/metrics.h"
 
 namespace trench_finder::mission {
-
-// ---------------------------------------------------------------------------
-// JSON.
-// ---------------------------------------------------------------------------
-
-struct JsonValue {
-  enum class Type { kNull, kBool, kNumber, kString, kArray, kObject };
-  Type type = Type::kNull;
-  bool boolean = false;
-  double number = 0.0;
-  bool integral = false;  ///< the number was written without fraction / exponent
-  std::string text;
-  std::vector<std::string> keys;  ///< kObject: member names, in file order
-  std::vector<JsonValue> items;   ///< kArray: elements; kObject: member values (same order)
-
-  /// kObject member `key` (the first one), or nullptr.
-  [[nodiscard]] const JsonValue* find(const std::string& key) const;
-  [[nodiscard]] bool isNull() const { return type == Type::kNull; }
-};
-
-/// Parses one JSON text (leading / trailing white space allowed). False with `*error`
-/// ("col N: message", 1-based column of `text`) on a syntax error or nesting deeper than 64.
-[[nodiscard]] bool parseJson(const std::string& text, JsonValue* out, std::string* error);
 
 // ---------------------------------------------------------------------------
 // Run records.
@@ -67,7 +46,7 @@ struct JsonValue {
 
 /// One line of runs.jsonl.
 struct RunRecord {
-  std::string source;  ///< "file:line" it was read from
+  std::string source;  ///< "file:line" it was read from (not written)
   std::int64_t run_index = -1;
   std::string run_id;
   std::string sweep;
@@ -77,6 +56,7 @@ struct RunRecord {
   std::vector<std::pair<std::string, std::string>> overrides;  ///< --set key -> value
   std::uint64_t seed = 0;
   std::int64_t start_index = -1;
+  /// The start pose; NaN: none (the run could not draw one; no "start" written).
   double start_north_m = std::numeric_limits<double>::quiet_NaN();
   double start_east_m = std::numeric_limits<double>::quiet_NaN();
   double start_compass_heading_deg = std::numeric_limits<double>::quiet_NaN();
@@ -111,9 +91,20 @@ struct RunRecord {
   [[nodiscard]] double coverageAt(double t_h) const;
 };
 
-/// Converts one parsed line to a record. False with `*error` naming the key and what was
-/// wrong (a missing required key, a wrong type).
-[[nodiscard]] bool runFromJson(const JsonValue& value, RunRecord* out, std::string* error);
+/// The record as one JSON object with the keys of docs/SWEEPS.md in order: run_index,
+/// run_id, sweep, world, mission_file, axes, overrides, seed, start_index, [start,
+/// start_distance_to_contour_m,] duration_s, then either the metrics (metricEntries()),
+/// adaptive_behavior, features_lost, turns, state_transitions, time_to_coverage_s,
+/// coverage_over_time ([t_h, coverage] pairs) and "error": null, or "error": "<why>".
+void to_json(Json& j, const RunRecord& run);
+/// Reads what to_json writes, and the records of older versions (keys added since are
+/// optional). Throws JsonRecordError naming the key (a missing required key, a wrong type).
+void from_json(const Json& j, RunRecord& run);
+/// from_json without exceptions: false with `*error` naming the key and what was wrong.
+[[nodiscard]] bool runFromJson(const Json& value, RunRecord* out, std::string* error);
+/// The record as one line of a run record file (dumpJson: ", " and ": " separators, numbers
+/// "%.6g" but the start's, written exactly; no newline).
+[[nodiscard]] std::string runJsonLine(const RunRecord& run);
 
 /// Appends the records of one JSONL file (blank lines are skipped). Every malformed line
 /// adds "path:line[:col]: message" to `*errors` (at most 20, then one "... more" line)

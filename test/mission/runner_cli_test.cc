@@ -1,0 +1,131 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// The runner executables' command lines (CLI11, nodes/runner_cli.h): runs
+// trench_finder_mission_runner, trench_finder_batch and trench_finder_results
+// and checks exit status and messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/scratch_dir.h"
+
+namespace {
+
+const std::string kScratchRoot = trench_finder::test::scratchRoot("tf_cli_");
+[[maybe_unused]] ::testing::Environment* const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new trench_finder::test::ScratchCleanup(kScratchRoot));
+
+struct Result {
+  int status = -1;     ///< exit status
+  std::string output;  ///< stdout and stderr
+};
+
+Result run(const std::string& program, const std::string& args) {
+  Result r;
+  const std::string command = "'" + program + "' " + args + " 2>&1";
+  std::FILE* p = popen(command.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
+  const int w = pclose(p);
+  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+  return r;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+const std::string kSource = TRENCH_FINDER_SOURCE_DIR;
+
+// `program args` exits 1 and says `part` (on stderr).
+void expectBadArguments(const std::string& program, const std::string& args,
+                        const std::string& part) {
+  const Result r = run(program, args);
+  EXPECT_EQ(r.status, 1) << args << "\n" << r.output;
+  EXPECT_TRUE(has(r.output, part)) << args << ": no \"" << part << "\" in\n" << r.output;
+}
+
+// `program flag` exits 0 and its help names every one of `parts`.
+void expectHelp(const std::string& program, const std::string& flag,
+                const std::vector<std::string>& parts) {
+  const Result r = run(program, flag);
+  EXPECT_EQ(r.status, 0) << r.output;
+  for (const std::string& part : parts)
+    EXPECT_TRUE(has(r.output, part)) << part << "\n" << r.output;
+}
+
+TEST(MissionRunnerCli, GivenABadSeedWhenRunThenExit1NamingTheOptionAndTheValue) {
+  expectBadArguments(TF_MISSION_RUNNER, "--mission x.yaml --seed abc",
+                     "trench_finder_mission_runner: --seed: expects an integer in [0, 2^64), got "
+                     "'abc'\nRun 'trench_finder_mission_runner --help' for the options.");
+  expectBadArguments(TF_MISSION_RUNNER, "--mission x.yaml --seed -3", "--seed");
+  expectBadArguments(TF_MISSION_RUNNER, "--mission x.yaml --seed 99999999999999999999",
+                     "'99999999999999999999'");
+}
+
+TEST(MissionRunnerCli, GivenAnUnknownOptionOrAMissingValueWhenRunThenExit1NamingIt) {
+  expectBadArguments(TF_MISSION_RUNNER, "--mission x.yaml --bogus",
+                     "trench_finder_mission_runner: The following argument was not expected: "
+                     "--bogus");
+  expectBadArguments(TF_MISSION_RUNNER, "--quiet", "--mission is required");
+  expectBadArguments(TF_MISSION_RUNNER, "--mission x.yaml --set duration_s",
+                     "--set: expects key.path=value, got 'duration_s'");
+  expectBadArguments(TF_MISSION_RUNNER, "--mission", "--mission");
+}
+
+TEST(MissionRunnerCli, GivenHelpWhenRunThenExit0AndEveryOption) {
+  for (const char* flag : {"--help", "-h"}) {
+    expectHelp(TF_MISSION_RUNNER, flag,
+               {"--mission FILE", "--out DIR", "--seed N", "--set K=V", "--quiet", "SIGINT",
+                "Exit: 0 done"});
+  }
+}
+
+TEST(MissionRunnerCli, GivenSeedAndSetsWhenRunThenAppliedInCommandLineOrder) {
+  const std::string out = trench_finder::test::scratchDirIn(kScratchRoot) + "/m1";
+  const Result r =
+      run(TF_MISSION_RUNNER, "--mission " + kSource + "/config/missions/mission1.yaml --out " +
+                                 out + " --set duration_s=60 --seed 5 --set seed=6 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out + "/metrics.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_TRUE(has(text.str(), "\"seed\": 6,")) << "the later --set seed=6 wins";
+  EXPECT_TRUE(has(text.str(), "\"sim_time_s\": 60,")) << text.str();
+}
+
+TEST(BatchCli, GivenBadValuesWhenRunThenExit1NamingTheOption) {
+  expectBadArguments(TF_BATCH, "--sweep s.yaml --shard 3/2",
+                     "trench_finder_batch: --shard: expects k/N with 1 <= k <= N, got '3/2'");
+  expectBadArguments(TF_BATCH, "--sweep s.yaml --jobs 0", "--jobs");
+  expectBadArguments(TF_BATCH, "--sweep s.yaml --jobs many", "--jobs");
+  expectBadArguments(TF_BATCH, "--sweep s.yaml extra", "extra");
+  expectBadArguments(TF_BATCH, "--list", "--sweep is required");
+}
+
+TEST(BatchCli, GivenHelpOrListWhenRunThenExit0) {
+  expectHelp(TF_BATCH, "--help",
+             {"--sweep FILE", "--out DIR", "out/sweeps", "--shard k/N", "--jobs J", "--resume",
+              "--quiet", "--list", "130 stopped"});
+  const Result r =
+      run(TF_BATCH, "--sweep " + kSource + "/config/sweeps/lawnmower.yaml --shard 2/3 --list");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 2) << r.output;
+}
+
+TEST(ResultsCli, GivenBadArgumentsWhenRunThenExit1AndHelpExit0) {
+  expectBadArguments(TF_RESULTS, "--figures", "trench_finder_results: --figures");
+  expectBadArguments(TF_RESULTS, "--nope", "--nope");
+  expectHelp(TF_RESULTS, "--help",
+             {"--runs DIR", "--out FILE", "docs/RESULTS.md", "--figures DIR", "--no-figures",
+              "Exit: 0 written"});
+}
+
+}  // namespace
