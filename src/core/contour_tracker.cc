@@ -18,6 +18,8 @@ constexpr double kHoleRunUpM = 6.0;        // hole crossing starts this much bey
 constexpr double kHoleArrivalM = 4.0;      // [m] at the hole's approach point
 constexpr double kHoleBudgetFactor = 2.0;  // path allowed for a hole: 2 x distance + 80 m
 constexpr double kHoleBudgetM = 80.0;
+constexpr double kHoleCaptureCells = 1.5;  // a hole crossing's detection lies this near it
+constexpr double kHoleChordCells = 4.0;  // consecutive crossings this near: holes on the chord  // consecutive crossings this near: holes on the chord  // consecutive crossings this near: holes on the chord  // consecutive crossings this near: holes on the chord
 constexpr double kStaleFactor = 3.0;  // newest point farther than this x horizon: restart
 
 Point2 unit(double heading_rad) noexcept { return {std::cos(heading_rad), std::sin(heading_rad)}; }
@@ -43,6 +45,7 @@ void ContourTracker::init(const PredictiveTrackingConfig& config,
   geometry_ = geometry;
   counters_ = {};
   hole_count_ = 0;
+  hole_phase_ = false;
   flip_mean_m_ = -1.0;
   overshoot_m_ = config_.overshoot_min_m;
   reset();
@@ -137,7 +140,13 @@ bool ContourTracker::onDetection(const Point2& point_m, const Pose2& pose, int s
                                  const FeatureMaps& maps) noexcept {
   if (hole_) {
     // A hole crossing: the detection maps (or not) the hole; the line is not refitted
-    // from it, and the next hole (if any) is taken on the next update().
+    // from it, and the next hole (if any) is taken on the next update(). A detection on the
+    // way to the approach point, or elsewhere than at the hole, is some other stretch of
+    // the contour (the map keeps it): the hole is still to be crossed.
+    if (hole_approach_ ||
+        (point_m - hole_now_.point_m).norm() > kHoleCaptureCells * geometry_.cellSize_m()) {
+      return false;
+    }
     ++counters_.holes_visited;
     if (maps.feature(hole_now_.cell)) ++counters_.holes_filled;
     hole_ = false;
@@ -155,7 +164,6 @@ bool ContourTracker::onDetection(const Point2& point_m, const Pose2& pose, int s
       if (was_active) last_end_ = TrackEnd::kJump;
     } else {
       on_line = active_;
-      if (on_line) recordHoles(point_m, maps);
       // How far past the line the detector fired: the vehicle is past the crossing.
       const double past_m = std::fabs((pose.position_m - point_m).dot(line_.normalAt(0.0)));
       flip_mean_m_ =
@@ -165,6 +173,8 @@ bool ContourTracker::onDetection(const Point2& point_m, const Pose2& pose, int s
     reset();  // the lone point was elsewhere: start over from this one
   }
   if (count_ == 0) ++counters_.lines_started;
+  // Both crossings lie on the contour: so does, near enough, the chord between them.
+  if (count_ > 0) recordChordHoles(point(0), point_m, maps);
   push(point_m);
   if (!fit()) {
     active_ = false;
@@ -318,31 +328,26 @@ void ContourTracker::addHole(const TrackHole& h) noexcept {
   holes_[static_cast<std::size_t>(hole_count_++)] = h;
 }
 
-void ContourTracker::recordHoles(const Point2& point_m, const FeatureMaps& maps) noexcept {
-  // Where along the current line the new crossing lies.
-  double s_new = 0.0;
-  double best = (point_m - line_.at(0.0)).norm();
-  for (double s = kTrackStepM; s <= config_.horizon_m + 1e-9; s += kTrackStepM) {
-    const double d = (point_m - line_.at(s)).norm();
-    if (d < best) {
-      best = d;
-      s_new = s;
-    }
-  }
-  const double half_cell = 0.5 * geometry_.cellSize_m();
-  for (double s = 0.0; s < s_new - half_cell; s += kTrackStepM) {
-    const Point2 p = line_.at(s);
+void ContourTracker::recordChordHoles(const Point2& from_m, const Point2& to_m,
+                                      const FeatureMaps& maps) noexcept {
+  const Point2 chord = to_m - from_m;
+  const double len = chord.norm();
+  const double cell = geometry_.cellSize_m();
+  if (len < 1e-6 || len > kHoleChordCells * cell) return;
+  const Point2 t = chord / len;
+  const double half_cell = 0.5 * cell;
+  for (double s = 0.0; s <= len + 1e-9; s += kTrackStepM) {
     Cell c;
-    if (!geometry_.cellAt(p, &c)) continue;
+    if (!geometry_.cellAt(from_m + s * t, &c)) continue;
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         const Cell n{c.col + dc, c.row + dr};
         if (!geometry_.contains(n) || maps.feature(n)) continue;
+        // The judged strip's rule on the chord: the centre within half a cell of it.
         const Point2 centre = geometry_.cellCentre(n);
-        if ((centre - p).norm() > half_cell) continue;
-        // The line point nearest the centre: project on the local tangent.
-        const Point2 t = unit(line_.heading_rad + line_.curvature_per_m * s);
-        const Point2 q = p + (centre - p).dot(t) * t;
+        const double u = std::clamp((centre - from_m).dot(t), 0.0, len);
+        const Point2 q = from_m + u * t;
+        if ((centre - q).norm() > half_cell) continue;
         addHole(TrackHole{n, q, std::atan2(t.y(), t.x())});
       }
     }
@@ -367,7 +372,11 @@ bool ContourTracker::startHole(const Pose2& pose, const FeatureMaps& maps) noexc
     }
     ++i;
   }
-  if (best < 0) return false;
+  if (best < 0) {
+    hole_phase_ = false;
+    return false;
+  }
+  hole_phase_ = true;
   hole_now_ = holes_[static_cast<std::size_t>(best)];
   holes_[static_cast<std::size_t>(best)] = holes_[static_cast<std::size_t>(--hole_count_)];
   const Point2 n = leftOf(unit(hole_now_.heading_rad));

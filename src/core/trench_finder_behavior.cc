@@ -41,10 +41,12 @@ std::optional<Command> TrenchFinderBehavior::tick(const Blackboard& board) noexc
     if (shallow_onset_) tracker_.stop(TrackEnd::kShallow);
     tracker_.update(board.pose);
     // Hole filling: once the line is done (mapped ahead) or nothing else is left to follow,
-    // cross again where the weave skipped contour cells.
+    // cross again where the weave skipped contour cells; once begun, every hole before the
+    // paper's candidates left beside the mapped line.
     const S st = status_.state;
     if (!tracker_.active() && (st == S::kWaypoint || st == S::kFollow) &&
-        (tracker_.lastEnd() == TrackEnd::kMappedAhead || candidates_.empty())) {
+        (tracker_.lastEnd() == TrackEnd::kMappedAhead || tracker_.fillingHoles() ||
+         candidates_.empty())) {
       (void)tracker_.startHole(board.pose, maps_);
     }
   }

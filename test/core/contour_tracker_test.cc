@@ -150,9 +150,11 @@ TEST_F(ContourTrackerTest, GivenTheLineRunningOutOfTheZoneThenTrackingEndsAtTheZ
 TEST_F(ContourTrackerTest, GivenACrossingThatSkipsACellThenItIsAHoleAndHoleFillingCrossesIt) {
   detect(100.0, 0.0, true);
   detect(110.0, 0.0, false);
-  detect(145.0, 0.0, true);  // on the line, 35 m on: the cells between were skipped
-  EXPECT_GT(tracker.holeCount(), 0);
-  EXPECT_EQ(tracker.counters().holes_found, static_cast<std::uint64_t>(tracker.holeCount()));
+  detect(135.0, 0.0, true);  // on the line, 25 m on: the cells between were skipped
+  // The chord (110, 502) - (135, 502) runs 3 m from the centres of row 50 and 7 m from row
+  // 49's: the holes are row 50's cells between the two crossings, columns 12 (120-130 m).
+  ASSERT_EQ(tracker.holeCount(), 1);
+  EXPECT_EQ(tracker.counters().holes_found, 1u);
   tracker.stop(TrackEnd::kNone);
   const Pose2 pose{Point2(150.0, 480.0), 0.0};  // south of the line
   ASSERT_TRUE(tracker.startHole(pose, maps));
@@ -171,6 +173,48 @@ TEST_F(ContourTrackerTest, GivenACrossingThatSkipsACellThenItIsAHoleAndHoleFilli
   EXPECT_TRUE(crossed_north);
   EXPECT_FALSE(tracker.active());
   EXPECT_EQ(tracker.counters().holes_visited, 1u);
+}
+
+TEST_F(ContourTrackerTest, GivenCrossingsFarApartThenTheChordBetweenThemMakesNoHoles) {
+  detect(100.0, 0.0, true);
+  detect(110.0, 0.0, false);
+  detect(155.0, 0.0, true);  // 45 m on: more than four cells, the chord is no estimate
+  EXPECT_EQ(tracker.holeCount(), 0);
+  EXPECT_EQ(tracker.counters().holes_found, 0u);
+}
+
+TEST_F(ContourTrackerTest, GivenADetectionOnTheWayToAHoleThenTheHoleIsStillCrossed) {
+  detect(100.0, 0.0, true);
+  detect(110.0, 0.0, false);
+  detect(135.0, 0.0, true);
+  ASSERT_EQ(tracker.holeCount(), 1);
+  tracker.stop(TrackEnd::kNone);
+  const Pose2 far{Point2(400.0, 480.0), kPi};  // 275 m east, south of the line
+  ASSERT_TRUE(tracker.startHole(far, maps));
+  const Cell hole = tracker.targetCell();
+  // The vehicle crosses the contour elsewhere on its way (the map keeps that detection).
+  const Point2 elsewhere(300.0, kLineY);
+  Cell c;
+  ASSERT_TRUE(geometry.cellAt(elsewhere, &c));
+  maps.markFeature(c);
+  EXPECT_FALSE(tracker.onDetection(elsewhere, Pose2{elsewhere, kPi}, +1, maps));
+  EXPECT_TRUE(tracker.fillingHole());
+  EXPECT_EQ(tracker.targetCell(), hole);
+  EXPECT_EQ(tracker.counters().holes_visited, 0u);
+  // At the hole, the crossing's detection ends it, and maps it.
+  const Point2 at = tracker.crossing();
+  Point2 p = far.position_m;
+  for (int i = 0; i < 6000 && (p - at).norm() > 1.0; ++i) {
+    p += 0.1 * (tracker.aim() - p).normalized();
+    (void)tracker.update(Pose2{p, 0.0});
+    if (p.y() > kLineY - 1.0 && (p - at).norm() < 12.0) break;  // crossing the line at the hole
+  }
+  ASSERT_TRUE(tracker.fillingHole());
+  maps.markFeature(hole);
+  (void)tracker.onDetection(at, Pose2{p, kPi / 2.0}, +1, maps);
+  EXPECT_FALSE(tracker.fillingHole());
+  EXPECT_EQ(tracker.counters().holes_visited, 1u);
+  EXPECT_EQ(tracker.counters().holes_filled, 1u);
 }
 
 // ---------------------------------------------------------------------------

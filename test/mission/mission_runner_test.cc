@@ -211,14 +211,14 @@ TEST(MissionRunner, GivenThePredictiveTrackerThenItsCountersReachTheOutputsAndTh
 TEST(MissionFloors, GivenMission1WithThePredictiveTrackerThenThreeTimesThePaperInTheFirstHour) {
   const SeedMeans m = meansOverSeeds("mission1", 5, kPredictive);
   EXPECT_GE(m.coverage_at_1h, 0.70) << "measured 0.81 (the paper's planner: 0.27)";
-  EXPECT_GE(m.coverage_end, 0.92) << "at 5 h, measured 0.941 (0.940, 0.931, 0.961, 0.931, 0.940)";
+  EXPECT_GE(m.coverage_end, 0.93) << "at 5 h, measured 0.946 (0.948, 0.940, 0.944, 0.948, 0.948)";
   EXPECT_EQ(m.grounded, 0);
 }
 
 TEST(MissionFloors, GivenMerimbulaWithThePredictiveTrackerThenTwiceThePaperAtFiveHours) {
   const SeedMeans m = meansOverSeeds("merimbula", 5, kPredictive);
-  EXPECT_GE(m.coverage_at_5h, 0.78) << "measured 0.828 (the paper's planner: 0.433)";
-  EXPECT_GE(m.coverage_end, 0.84) << "at 10 h, measured 0.869 (0.839, 0.896, 0.876, 0.873, 0.859)";
+  EXPECT_GE(m.coverage_at_5h, 0.78) << "measured 0.832 (the paper's planner: 0.433)";
+  EXPECT_GE(m.coverage_end, 0.90) << "at 10 h, measured 0.927 (0.904, 0.924, 0.941, 0.927, 0.941)";
   EXPECT_GE(m.min_precision, 0.95);
   EXPECT_EQ(m.grounded, 0);
 }
@@ -235,16 +235,19 @@ TEST(MissionFloors, GivenMerimbulaWithTheDefaultsBeyondThePaperThenNoGroundingOv
   // in a bay, turned back into it by the paper's reflex.
   const SeedMeans m = meansOverSeeds("merimbula", 20, kBeyondThePaper);
   EXPECT_EQ(m.grounded, 0);
-  EXPECT_GE(m.coverage_at_5h, 0.80) << "measured 0.832 (tracker alone: 0.820)";
-  EXPECT_GE(m.coverage_end, 0.84) << "at 10 h, measured 0.867 (tracker alone: 0.866)";
+  EXPECT_GE(m.coverage_at_5h, 0.85) << "measured 0.891";
+  EXPECT_GE(m.coverage_end, 0.91) << "at 10 h, measured 0.936";
   EXPECT_GE(m.min_precision, 0.95);
 }
 
 TEST(MissionFloors, GivenGeneratedWorldsWhereThePapersReflexGroundsThenTheDefaultsDoNot) {
-  // Three runs of config/sweeps/procedural.yaml's kind (world seed, the drawn start, exact)
-  // that grounded: w13 on a steep bank (the reflex acted at the minimum altitude, too late
-  // to turn), w72 against an island the spiral's lap crosses (the seventh turn-away there
-  // grounded), w100 on a bank (with the shallow layer but no anticipation).
+  // Runs of config/sweeps/procedural.yaml's kind (world seed, the drawn start, exact). With
+  // the paper's reflex (no learned shallow layer, no anticipation) and the predictive tracker
+  // as it stands, w38 and w67 (start seed 11) ground: w38 at 7.6 h, 12 s after the reflex
+  // acted on a steep bank (too late to turn); w67 at 4.0 h, on its second turn-away in two
+  // minutes at one bank. w13, w72 (start seed 7) grounded that way before the tracker's hole
+  // filling changed their paths, w100 with the shallow layer but no anticipation: they stay
+  // as runs the defaults must not ground.
   struct Case {
     const char* world_seed;
     const char* north_m;
@@ -253,8 +256,10 @@ TEST(MissionFloors, GivenGeneratedWorldsWhereThePapersReflexGroundsThenTheDefaul
     bool grounds_without;  ///< with safety.learned_shallow false and no anticipation
   };
   const Case cases[] = {
-      {"13", "1088.3328772152954", "940.2860755390362", "113.38535653146323", true},
-      {"72", "1084.6449308762344", "1429.6026475634512", "312.78824676222274", true},
+      {"38", "214.43919953279718", "1444.9888312748908", "157.70690488660898", true},
+      {"67", "817.8318876478138", "298.5426188817493", "79.13695355492152", true},
+      {"13", "1088.3328772152954", "940.2860755390362", "113.38535653146323", false},
+      {"72", "1084.6449308762344", "1429.6026475634512", "312.78824676222274", false},
       {"100", "794.0602914852122", "1745.3348086304397", "263.22529506576404", false},
   };
   for (const Case& c : cases) {

@@ -43,6 +43,14 @@
 //    contour, a junction) or from the newest point: the line restarts from it.
 // A line needs two detections at least kMinTrackSpanM apart.
 //
+// Hole filling. Two consecutive crossings of one line (at most kHoleChordCells cells
+// apart) both lie on the contour, and so, near enough, does the chord between them: every
+// cell whose centre lies within half a cell of that chord (the judged strip's rule) and that
+// the feature map lacks is a hole, remembered with the chord point nearest its centre. When
+// the behavior has nothing else to follow (startHole()), the vehicle crosses the nearest hole
+// at right angles; only a detection near the hole ends that crossing (one elsewhere on the
+// way is another stretch of contour, which the map keeps).
+//
 // init() is setup; everything else is real-time safe (fixed arrays, no allocation).
 #pragma once
 
@@ -105,18 +113,18 @@ struct ContourTrackerCounters {
   std::uint64_t zone_edge = 0;
   std::uint64_t jumps = 0;
   std::uint64_t aims_overrun = 0;   ///< aim points reached without a crossing
-  std::uint64_t holes_found = 0;    ///< predicted contour cells a tracked crossing skipped
+  std::uint64_t holes_found = 0;    ///< contour cells two consecutive crossings skipped
   std::uint64_t holes_dropped = 0;  ///< ... not remembered: the hole list was full
   std::uint64_t holes_visited = 0;  ///< holes crossed again (hole filling)
   std::uint64_t holes_filled = 0;   ///< ... where that crossing mapped the cell
 };
 
-/// A contour cell the weave skipped: the predicted line ran through it between two
-/// tracked crossings, and neither mapped it.
+/// A contour cell the weave skipped: the chord between two consecutive crossings of one
+/// line runs within half a cell of its centre, and neither crossing mapped it.
 struct TrackHole {
   Cell cell{};
-  Point2 point_m{0.0, 0.0};  ///< the predicted contour point nearest the cell's centre
-  double heading_rad = 0.0;  ///< the predicted line's direction there
+  Point2 point_m{0.0, 0.0};  ///< the chord's point nearest the cell's centre
+  double heading_rad = 0.0;  ///< the chord's direction
 };
 
 class ContourTracker {
@@ -142,6 +150,8 @@ class ContourTracker {
   /// when no hole is left.
   bool startHole(const Pose2& pose, const FeatureMaps& maps) noexcept;
   [[nodiscard]] bool fillingHole() const noexcept { return active_ && hole_; }
+  /// Hole filling began (startHole() took a hole) and has not run out of holes yet.
+  [[nodiscard]] bool fillingHoles() const noexcept { return hole_phase_; }
   [[nodiscard]] int holeCount() const noexcept { return hole_count_; }
 
   [[nodiscard]] bool active() const noexcept { return active_; }
@@ -169,8 +179,9 @@ class ContourTracker {
   [[nodiscard]] double distanceToLine(const Point2& p) const noexcept;
   void plan(const Pose2& pose, int side, const FeatureMaps& maps) noexcept;
   void end(TrackEnd why) noexcept;
-  /// The unmapped strip cells the line ran through from the anchor to `point_m`.
-  void recordHoles(const Point2& point_m, const FeatureMaps& maps) noexcept;
+  /// The unmapped cells whose centres lie within half a cell of the chord between two
+  /// consecutive crossings of one line.
+  void recordChordHoles(const Point2& from_m, const Point2& to_m, const FeatureMaps& maps) noexcept;
   void addHole(const TrackHole& h) noexcept;
   void updateHole(const Pose2& pose) noexcept;
 
@@ -198,6 +209,7 @@ class ContourTracker {
   std::array<TrackHole, kMaxTrackHoles> holes_{};
   int hole_count_ = 0;
   bool hole_ = false;           ///< the active aim is a hole crossing
+  bool hole_phase_ = false;     ///< startHole() took a hole; the last call found one
   bool hole_approach_ = false;  ///< on the way to the approach point (else crossing)
   TrackHole hole_now_{};
   Point2 hole_from_m_{0.0, 0.0};  ///< approach point (start of the crossing)
