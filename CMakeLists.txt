@@ -224,6 +224,33 @@ if(TRENCH_FINDER_BUILD_TESTS)
         add_dependencies(mission_runner_cli_test trench_finder_mission_runner trench_finder_batch
           trench_finder_results)
       endif()
+      # Distributed sweeps (scripts/dask_sweep.py, docs/SWEEPS.md): a small sweep on a 2-worker
+      # Dask LocalCluster against the batch itself, when a python3 with dask.distributed is there
+      # (Debian's /usr/bin/python3 first: a pyenv python3 on PATH may lack Debian's packages).
+      if(TARGET trench_finder_batch)
+        find_program(TF_PYTHON3 NAMES python3 HINTS /usr/bin)
+        set(TF_DASK_OK OFF)
+        if(TF_PYTHON3)
+          execute_process(COMMAND ${TF_PYTHON3} -c "import distributed"
+            RESULT_VARIABLE _tf_dask_rc OUTPUT_QUIET ERROR_QUIET)
+          if(_tf_dask_rc EQUAL 0)
+            set(TF_DASK_OK ON)
+          endif()
+        endif()
+        if(TF_DASK_OK)
+          add_test(NAME dask_sweep_local_cluster COMMAND ${TF_PYTHON3}
+            ${PROJECT_SOURCE_DIR}/test/scripts/dask_sweep_test.py
+            --batch $<TARGET_FILE:trench_finder_batch>
+            --script ${PROJECT_SOURCE_DIR}/scripts/dask_sweep.py
+            --sweep ${PROJECT_SOURCE_DIR}/test/scripts/dask_small.yaml
+            --work ${PROJECT_BINARY_DIR}/dask_sweep_test)
+          # Two worker processes: ctest -j2 runs nothing beside it.
+          set_tests_properties(dask_sweep_local_cluster PROPERTIES TIMEOUT 300 PROCESSORS 2)
+        else()
+          message(STATUS "dask_sweep_local_cluster test skipped: no python3 with dask.distributed "
+            "(scripts/install_deps.sh installs python3-distributed)")
+        endif()
+      endif()
     endif()
     # The ROS edge's ROS-free parts (the node's input gate).
     tf_add_gtest_dir(ros LIBS trench_finder_core FILES input_gate_test.cc)
