@@ -68,10 +68,11 @@ search:
   mode: spiral                   # Table I "Search mode": spiral | lawnmower | box | wagon_wheel | reactive
   interval_m: 15.75              # Table I "Search Interval" [m]: lawnmower lap spacing; spiral:
                                  # 1/(2 pi) of the lap spacing (r = a * theta, laps ~99 m apart), > 0
-  feature_size_m: 0.0            # [m] smallest feature worth finding (beyond the paper): > 0
+  feature_size_m: 200.0          # [m] smallest feature worth finding (beyond the paper): > 0
                                  # puts the spiral's and the box's laps this far apart (spiral
-                                 # a = this / 2 pi); 0: interval_m (Table I). Lawnmower lanes:
-                                 # interval_m. [0, 1000]; 150 measured in docs/CONFIG.md
+                                 # a = this / 2 pi); 0: interval_m (Table I, the paper's
+                                 # missions). Lawnmower lanes: interval_m. [0, 1000]; a feature
+                                 # narrower than this across may be missed (docs/CONFIG.md)
   max_radius_m: 0.0              # [m] spiral/box/wagon wheel extent, 0 = until the zone is covered
   wagon_wheel_spokes: 8          # legs radiating from the centre, 3..64
   lookahead_m: 15.0              # [m] carrot distance along a pattern's path, > 0

@@ -31,6 +31,6 @@ starts:
 seeds: [1]
 axes:
   behavior:
-    trench_finder: {behavior.overrides.planner.tracking: paper}  # the paper's planner
+    trench_finder: {behavior.overrides.planner.tracking: paper, behavior.overrides.search.feature_size_m: 0}  # the paper's planner and search
     predictive: {}                           # the library default (planner.tracking: predictive)
     lawnmower: {behavior.overrides.adaptive.kind: lawnmower}

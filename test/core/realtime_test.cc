@@ -90,6 +90,8 @@ TEST(Realtime, GivenEverySearchModeAndSurveyThenNoAllocation) {
 TEST(Realtime, GivenSeekEndsFirstThenFeatureEndsAreTriedWithoutAllocation) {
   TrenchFinderConfig c = baseConfig();
   c.search.seek = SeekMode::kEndsFirst;
+  // Table I's ~99 m spiral laps: the trench's ends are reached (and tried) within the run.
+  c.search.feature_size_m = 0.0;
   const StraightTrench trench;
   ClosedLoop<StraightTrench> loop(c, trench, Pose2{Point2(150.0, 500.0), 0.0}, 11);
   g_allocations = 0;
@@ -113,6 +115,7 @@ TEST(Realtime, GivenPredictiveTrackingThenTrackingAndHoleFillingWithoutAllocatio
   EXPECT_EQ(g_allocations, 0);
   const ContourTrackerCounters& k = loop.stack.trenchFinder().tracker().counters();
   EXPECT_GT(k.tracked_crossings, 20u) << "the run must track for this test to mean anything";
+  EXPECT_GT(k.holes_found, 0u) << "... and record holes";
 }
 
 TEST(Realtime, CounterWorks) {

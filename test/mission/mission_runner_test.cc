@@ -242,12 +242,12 @@ TEST(MissionFloors, GivenMerimbulaWithTheDefaultsBeyondThePaperThenNoGroundingOv
 
 TEST(MissionFloors, GivenGeneratedWorldsWhereThePapersReflexGroundsThenTheDefaultsDoNot) {
   // Runs of config/sweeps/procedural.yaml's kind (world seed, the drawn start, exact). With
-  // the paper's reflex (no learned shallow layer, no anticipation) and the predictive tracker
-  // as it stands, w38 and w67 (start seed 11) ground: w38 at 7.6 h, 12 s after the reflex
-  // acted on a steep bank (too late to turn); w67 at 4.0 h, on its second turn-away in two
-  // minutes at one bank. w13, w72 (start seed 7) grounded that way before the tracker's hole
-  // filling changed their paths, w100 with the shallow layer but no anticipation: they stay
-  // as runs the defaults must not ground.
+  // the paper's reflex (no learned shallow layer, no anticipation) and the other defaults as
+  // they stand (the predictive tracker, 200 m search laps), 7 of 400 runs ground (start seeds 7,
+  // 11, 12, 13); the defaults ground none of those 400. Five of the seven are here: w91 at 8.0 h,
+  // w2 at 1.1 h, w21 at 0.1 h (start seed 11), w9 at 7.0 h and w44 at 0.5 h (start seed 13).
+  // w38, w67, w13, w72 and w100 grounded that way under earlier defaults (the paths changed):
+  // they stay as runs the defaults must not ground.
   struct Case {
     const char* world_seed;
     const char* north_m;
@@ -256,8 +256,13 @@ TEST(MissionFloors, GivenGeneratedWorldsWhereThePapersReflexGroundsThenTheDefaul
     bool grounds_without;  ///< with safety.learned_shallow false and no anticipation
   };
   const Case cases[] = {
-      {"38", "214.43919953279718", "1444.9888312748908", "157.70690488660898", true},
-      {"67", "817.8318876478138", "298.5426188817493", "79.13695355492152", true},
+      {"91", "1362.5161442307103", "219.34237927042707", "185.77432432486503", true},
+      {"2", "243.70960334613812", "663.0641323327711", "154.68108391805154", true},
+      {"21", "441.099744325555", "313.8993843711735", "353.7282667583835", true},
+      {"9", "847.4809643327516", "1462.8967373812925", "355.34591043857756", true},
+      {"44", "519.8410744238032", "1953.874371250935", "334.45719115313324", true},
+      {"38", "214.43919953279718", "1444.9888312748908", "157.70690488660898", false},
+      {"67", "817.8318876478138", "298.5426188817493", "79.13695355492152", false},
       {"13", "1088.3328772152954", "940.2860755390362", "113.38535653146323", false},
       {"72", "1084.6449308762344", "1429.6026475634512", "312.78824676222274", false},
       {"100", "794.0602914852122", "1745.3348086304397", "263.22529506576404", false},

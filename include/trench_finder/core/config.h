@@ -117,9 +117,9 @@ struct SearchConfig {
   /// [m] The smallest feature worth finding (beyond the paper): > 0 sets the lap spacing of the
   /// expanding patterns, the spiral's (its `a` = this / 2 pi) and the box's, so that the time to
   /// reach a feature d metres away scales as d^2 / this; 0: interval_m (Table I). The lawnmower's
-  /// lanes stay interval_m apart. [0, 1000]. Opt-in for now (docs/CONFIG.md has the measured
-  /// case for 150 m: from 500-700 m the first detection in 1.46 h instead of 2.21 h).
-  double feature_size_m = 0.0;
+  /// lanes stay interval_m apart. [0, 1000]. Default 200 m (docs/CONFIG.md: on 100 generated
+  /// worlds x 3 start sets, from 500-700 m the first detection in 1.29 h instead of 2.30 h).
+  double feature_size_m = 200.0;
   double max_radius_m = 0.0;      ///< [m] spiral/box/wheel extent; 0 = until the zone is covered
   int wagon_wheel_spokes = 8;     ///< legs radiating from the centre
   double lookahead_m = 15.0;      ///< [m] carrot distance along a pattern's path
