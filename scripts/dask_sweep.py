@@ -28,8 +28,8 @@ Usage:
 
 Exit status (as trench_finder_batch): 0 every run ran; 1 bad arguments, a configuration error, a
 shard that failed to run (its stderr is printed, naming the shard) or files that cannot be merged;
-2 some runs failed (their lines carry "error"); 130 stopped by Ctrl-C (the shard files hold every
-run done: --resume goes on).
+2 some runs failed (their lines carry "error"); 130 stopped by Ctrl-C or SIGTERM (the shard files
+hold every run done: --resume goes on).
 
 Formats and the Slurm alternative: docs/SWEEPS.md, "Distributed sweeps".
 """
@@ -49,7 +49,7 @@ import time
 import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Iterable, NoReturn
 
 ROOT = Path(__file__).resolve().parent.parent
 TASKS_PER_THREAD = 8
@@ -398,7 +398,8 @@ def run_on_dask(args: argparse.Namespace, batch: str, sweep: Path, out_dir: Path
             signal.signal(signal.SIGINT, handler)
         client = Client(cluster)
         how = f"on {workers} local worker{'s' if workers != 1 else ''}"
-    stop_file = shards_dir / f".stop-{uuid.uuid4().hex}"
+    session = uuid.uuid4().hex  # task keys and the stop file: one per invocation
+    stop_file = shards_dir / f".stop-{session}"
     try:
         threads = sum(w.get("nthreads", 1)
                       for w in client.scheduler_info().get("workers", {}).values())
@@ -414,8 +415,8 @@ def run_on_dask(args: argparse.Namespace, batch: str, sweep: Path, out_dir: Path
             sys.stderr.write(f"{PROG}: {name}: {total} runs in {m} shards {how}"
                              + (f" ({kept} complete, kept)" if kept else "") + "\n")
         futures = [client.submit(run_shard, batch, str(sweep), str(shards_dir), name, k, m,
-                                 os.getcwd(), str(stop_file), key=f"{name}-shard-{k}-of-{m}",
-                                 pure=False)
+                                 os.getcwd(), str(stop_file), pure=False,
+                                 key=f"{name}-shard-{k}-of-{m}-{session}")
                    for k in todo]
         shard_of = {f.key: k for f, k in zip(futures, todo)}
         done = m - len(todo)
@@ -494,8 +495,16 @@ def merge_only(args: argparse.Namespace, out_dir: Path, name: str, run_ids: list
     return 2 if merged.failed > 0 else 0
 
 
+class ArgumentParser(argparse.ArgumentParser):
+    """Bad arguments exit 1, as the batch's (argparse's 2 means failed runs here)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.print_usage(sys.stderr)
+        self.exit(1, f"{self.prog}: error: {message}\n")
+
+
 def parse_args(argv: Iterable[str]) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="dask_sweep.py",
         description="Runs a sweep on Dask, one trench_finder_batch shard per task, and merges "
                     "the shards into DIR/<name>.jsonl and .csv in run order (docs/SWEEPS.md).",
@@ -527,8 +536,14 @@ def parse_args(argv: Iterable[str]) -> argparse.Namespace:
     return args
 
 
+def stop_on_sigterm(signum: int, frame: Any) -> None:  # pylint: disable=unused-argument
+    """SIGTERM (a job scheduler ending the client's job, kill) stops the sweep as Ctrl-C does."""
+    raise KeyboardInterrupt
+
+
 def main(argv: Iterable[str]) -> int:
     args = parse_args(argv)
+    signal.signal(signal.SIGTERM, stop_on_sigterm)
     try:
         sweep = args.sweep.resolve()
         if not sweep.is_file():

@@ -12,7 +12,8 @@ Checks, each against `trench_finder_batch --sweep FILE --out DIR/batch --jobs 2`
      complete shards are not run again (files untouched), the result equal again;
   3. --merge-only on shards that the batch wrote itself (`--shard k/3`, the Slurm route): equal;
      and with one shard missing: exit 1, naming the shard;
-  4. the comparison itself catches a missing, a reordered and a changed record.
+  4. the comparison itself catches a missing, a reordered and a changed record;
+  5. a sweep whose runs all fail (no start that deep): exit 2 from both, the same records.
 Prints 'N passed, N failed' and exits non-zero on any failure.
 """
 
@@ -80,11 +81,11 @@ def first_difference(a: list[bytes], b: list[bytes]) -> str:
     return f"{len(a)} lines vs {len(b)}"
 
 
-def compare(expected_dir: Path, actual_dir: Path) -> str:
+def compare(expected_dir: Path, actual_dir: Path, name: str = NAME) -> str:
     """'' when the sweep's files in both folders hold the same records, else the difference."""
     problems = []
     for ext, norm in (("jsonl", normalized_jsonl), ("csv", normalized_csv)):
-        e, a = expected_dir / f"{NAME}.{ext}", actual_dir / f"{NAME}.{ext}"
+        e, a = expected_dir / f"{name}.{ext}", actual_dir / f"{name}.{ext}"
         if not a.is_file():
             problems.append(f"{a} missing")
             continue
@@ -197,6 +198,22 @@ def main() -> int:
     proc = run(dask + ["--out", str(slurm), "--merge-only"])
     checks.check(proc.returncode == 1 and "2/3" in proc.stderr,
                  "--merge-only with a missing shard exits 1 naming it", proc.stderr[-600:])
+
+    # 5. Failed runs (no start 50 m deep in these worlds): exit 2 from both, the same records.
+    failing = work / "failing.yaml"  # beside nothing: its mission paths resolve in the source tree
+    failing.write_text(Path(args.sweep).read_text(encoding="utf-8")
+                       .replace(f"name: {NAME}", "name: failing")
+                       .replace("min_depth_m: 1.5", "min_depth_m: 50"), encoding="utf-8")
+    single = run([args.batch, "--sweep", str(failing), "--out", str(work / "failing_batch"),
+                  "--quiet"])
+    proc = run([py, args.script, "--sweep", str(failing), "--batch", args.batch, "--out",
+                str(work / "failing_dask"), "--local-workers", "2", "--tasks", "3"])
+    checks.check(single.returncode == 2 and proc.returncode == 2,
+                 "failed runs: exit 2 from the batch and from dask_sweep",
+                 f"batch {single.returncode}, dask_sweep {proc.returncode}: {proc.stderr[-600:]}")
+    diff = compare(work / "failing_batch", work / "failing_dask", "failing")
+    checks.check(diff == "", "failed runs: the same records", diff)
+    checks.check("12 runs, 12 failed" in proc.stdout, "failed runs: counted", proc.stdout)
 
     print(f"dask_sweep_test: {time.monotonic() - started:.1f} s")
     print(f"{checks.passed} passed, {checks.failed} failed")
