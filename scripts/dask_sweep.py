@@ -384,7 +384,10 @@ def run_on_dask(args: argparse.Namespace, batch: str, sweep: Path, out_dir: Path
         choose_tasks(args, shards_dir, name, total, 1)  # a split that conflicts: before Dask starts
     cluster = None
     if args.scheduler:
-        client = Client(args.scheduler, timeout="30s")
+        try:
+            client = Client(args.scheduler, timeout="30s")
+        except (OSError, TimeoutError) as e:
+            raise SweepError(f"cannot reach the Dask scheduler {args.scheduler}: {e}") from e
         how = f"on {args.scheduler}"
     else:
         workers = args.local_workers or os.cpu_count() or 1
