@@ -19,7 +19,10 @@ constexpr double kHoleArrivalM = 4.0;      // [m] at the hole's approach point
 constexpr double kHoleBudgetFactor = 2.0;  // path allowed for a hole: 2 x distance + 80 m
 constexpr double kHoleBudgetM = 80.0;
 constexpr double kHoleCaptureCells = 1.5;  // a hole crossing's detection lies this near it
-constexpr double kHoleChordCells = 4.0;  // consecutive crossings this near: holes on the chord  // consecutive crossings this near: holes on the chord  // consecutive crossings this near: holes on the chord  // consecutive crossings this near: holes on the chord
+constexpr double kHoleChordCells =
+    4.0;  // consecutive crossings this near: holes on the chord  // consecutive crossings this
+          // near: holes on the chord  // consecutive crossings this near: holes on the chord  //
+          // consecutive crossings this near: holes on the chord
 constexpr double kStaleFactor = 3.0;  // newest point farther than this x horizon: restart
 
 Point2 unit(double heading_rad) noexcept { return {std::cos(heading_rad), std::sin(heading_rad)}; }
