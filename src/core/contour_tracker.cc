@@ -339,20 +339,21 @@ void ContourTracker::recordChordHoles(const Point2& from_m, const Point2& to_m,
   if (len < 1e-6 || len > kHoleChordCells * cell) return;
   const Point2 t = chord / len;
   const double half_cell = 0.5 * cell;
-  for (double s = 0.0; s <= len + 1e-9; s += kTrackStepM) {
-    Cell c;
-    if (!geometry_.cellAt(from_m + s * t, &c)) continue;
-    for (int dr = -1; dr <= 1; ++dr) {
-      for (int dc = -1; dc <= 1; ++dc) {
-        const Cell n{c.col + dc, c.row + dr};
-        if (!geometry_.contains(n) || maps.feature(n)) continue;
-        // The judged strip's rule on the chord: the centre within half a cell of it.
-        const Point2 centre = geometry_.cellCentre(n);
-        const double u = std::clamp((centre - from_m).dot(t), 0.0, len);
-        const Point2 q = from_m + u * t;
-        if ((centre - q).norm() > half_cell) continue;
-        addHole(TrackHole{n, q, std::atan2(t.y(), t.x())});
-      }
+  Cell a;
+  Cell b;
+  if (!geometry_.cellAt(from_m, &a) || !geometry_.cellAt(to_m, &b)) return;
+  // Every cell within half a cell of the chord lies in the box of its end cells, one cell
+  // wider; each is judged once.
+  for (int row = std::min(a.row, b.row) - 1; row <= std::max(a.row, b.row) + 1; ++row) {
+    for (int col = std::min(a.col, b.col) - 1; col <= std::max(a.col, b.col) + 1; ++col) {
+      const Cell n{col, row};
+      if (!geometry_.contains(n) || maps.feature(n)) continue;
+      // The judged strip's rule on the chord: the centre within half a cell of it.
+      const Point2 centre = geometry_.cellCentre(n);
+      const double u = std::clamp((centre - from_m).dot(t), 0.0, len);
+      const Point2 q = from_m + u * t;
+      if ((centre - q).norm() > half_cell) continue;
+      addHole(TrackHole{n, q, std::atan2(t.y(), t.x())});
     }
   }
 }
