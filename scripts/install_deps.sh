@@ -2,8 +2,9 @@
 # Installs the Debian 12 packages trench_finder needs, when they are missing.
 # Usage: scripts/install_deps.sh [core|all|ros]
 #   core: compiler, CMake, Eigen (the firmware build of the core)
-#   all:  + yaml-cpp, nlohmann-json, CLI11, GoogleTest, Google Benchmark, OpenCV, Dask
-#         distributed for scripts/dask_sweep.py and its test (default; everything but ROS)
+#   all:  + yaml-cpp, nlohmann-json, CLI11, GoogleTest, Google Benchmark, OpenCV, GDAL (the
+#         simulator's bathymetry input), Dask distributed for scripts/dask_sweep.py and its test
+#         (default; everything but ROS)
 #   ros:  + Debian's ROS 1 packages for the catkin workspace, the nodes and rostest
 set -euo pipefail
 
@@ -11,7 +12,8 @@ set_name=${1:-all}
 pkgs=(build-essential cmake libeigen3-dev)
 if [ "$set_name" != core ]; then
   pkgs+=(libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
-    libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev python3-distributed)
+    libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libgdal-dev
+    python3-distributed)
 fi
 if [ "$set_name" = ros ]; then
   pkgs+=(catkin ros-message-generation ros-message-runtime libroscpp-dev python3-rospy
