@@ -3,8 +3,9 @@
 # Usage: scripts/install_deps.sh [core|all|ros]
 #   core: compiler, CMake, Eigen (the firmware build of the core)
 #   all:  + yaml-cpp, nlohmann-json, CLI11, GoogleTest, Google Benchmark, OpenCV, GDAL (the
-#         simulator's bathymetry input), Dask distributed for scripts/dask_sweep.py and its test
-#         (default; everything but ROS)
+#         simulator's bathymetry input), Dask distributed for scripts/dask_sweep.py and its test,
+#         pandas, matplotlib, jinja2 and PyYAML for the sweep analysis (scripts/results/,
+#         docs/RESULTS.md) (default; everything but ROS)
 #   ros:  + Debian's ROS 1 packages for the catkin workspace, the nodes and rostest
 set -euo pipefail
 
@@ -13,7 +14,7 @@ pkgs=(build-essential cmake libeigen3-dev)
 if [ "$set_name" != core ]; then
   pkgs+=(libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
     libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libgdal-dev
-    python3-distributed)
+    python3-distributed python3-pandas python3-matplotlib python3-jinja2 python3-yaml)
 fi
 if [ "$set_name" = ros ]; then
   pkgs+=(catkin ros-message-generation ros-message-runtime libroscpp-dev python3-rospy
