@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# docs/RESULTS.md in one command: builds the batch runner and the results generator in
-# build/default, runs every committed sweep (config/sweeps/*.yaml) into out/sweeps, then writes
-# docs/RESULTS.md and its figures (docs/results/*.png) from whatever out/sweeps/*.jsonl holds.
+# docs/RESULTS.md in one command: builds the batch runner in build/default, runs every committed
+# sweep (config/sweeps/*.yaml) into out/sweeps, then writes docs/RESULTS.md and its figures
+# (docs/results/*.png) from whatever out/sweeps/*.jsonl holds, with scripts/results/make_results.py
+# (Python: pandas, matplotlib, jinja2; the claims and their thresholds in config/results/claims.yaml).
 #   scripts/make_results.sh [--skip-runs] [--jobs J] [SWEEP.yaml...]
 #   --skip-runs   only regenerate the report from the existing out/sweeps/*.jsonl
 #   --jobs J      parallel runs per sweep (default: nproc)
@@ -31,16 +32,15 @@ if [ ${#sweeps[@]} -eq 0 ]; then
 fi
 
 "$root/scripts/install_deps.sh"
-mkdir -p build
-cmake -S . -B build/default -DTRENCH_FINDER_BUILD_ROS=OFF \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo >build/default.configure.log 2>&1 ||
-  { cat build/default.configure.log; exit 1; }
-targets=(trench_finder_results)
-[ $skip_runs -eq 0 ] && targets+=(trench_finder_batch)
-for t in "${targets[@]}"; do
+if [ $skip_runs -eq 0 ]; then
+  mkdir -p build
+  cmake -S . -B build/default -DTRENCH_FINDER_BUILD_ROS=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo >build/default.configure.log 2>&1 ||
+    { cat build/default.configure.log; exit 1; }
+  t=trench_finder_batch
   cmake --build build/default -j "$jobs" --target "$t" >"build/default.$t-build.log" 2>&1 ||
     { tail -n 100 "build/default.$t-build.log"; echo "make_results: cannot build $t" >&2; exit 1; }
-done
+fi
 
 failed=()
 mkdir -p out/sweeps
@@ -55,7 +55,10 @@ if [ $skip_runs -eq 0 ]; then
   done
 fi
 
-build/default/trench_finder_results --runs out/sweeps --out docs/RESULTS.md --figures docs/results
+# Debian's python3 (install_deps.sh installs its packages; a pyenv python3 on PATH may lack them).
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+"$python" scripts/results/make_results.py --runs out/sweeps --out docs/RESULTS.md --figures docs/results
 if [ ${#failed[@]} -gt 0 ]; then
   echo "make_results: failed sweeps: ${failed[*]}" >&2
   exit 1
