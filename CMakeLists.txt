@@ -251,6 +251,25 @@ if(TRENCH_FINDER_BUILD_TESTS)
             "(scripts/install_deps.sh installs python3-distributed)")
         endif()
       endif()
+      # The sweep analysis (scripts/results/: docs/RESULTS.md, its figures, the claims of
+      # config/results/claims.yaml) on the fixture test/scripts/results_fixture/.
+      find_program(TF_PYTHON3 NAMES python3 HINTS /usr/bin)
+      set(TF_RESULTS_PY_OK OFF)
+      if(TF_PYTHON3)
+        execute_process(COMMAND ${TF_PYTHON3} -c "import pandas, matplotlib, jinja2, yaml"
+          RESULT_VARIABLE _tf_results_rc OUTPUT_QUIET ERROR_QUIET)
+        if(_tf_results_rc EQUAL 0)
+          set(TF_RESULTS_PY_OK ON)
+        endif()
+      endif()
+      if(TF_RESULTS_PY_OK)
+        add_test(NAME results_analysis COMMAND ${TF_PYTHON3}
+          ${PROJECT_SOURCE_DIR}/test/scripts/results_test.py)
+        set_tests_properties(results_analysis PROPERTIES TIMEOUT 120)
+      else()
+        message(STATUS "results_analysis test skipped: no python3 with pandas, matplotlib, jinja2 "
+          "and yaml (scripts/install_deps.sh installs them)")
+      endif()
     endif()
     # The ROS edge's ROS-free parts (the node's input gate).
     tf_add_gtest_dir(ros LIBS trench_finder_core FILES input_gate_test.cc)
