@@ -65,6 +65,8 @@ def draw_line_chart(path: str, series: list, title: str, x_label: str, y_label: 
     ax.set_ylabel(y_label)
     lo, hi = y_range
     ax.set_ylim(bottom=lo, top=hi)
+    if not any(s.markers for s in series):
+        ax.margins(x=0.0)  # lines end at the plot's edges (the data's time range)
     ax.set_xlim(left=x_min, right=x_max)
     if x_ticks:
         ax.set_xticks([t for t, _ in x_ticks], [label for _, label in x_ticks])
