@@ -102,8 +102,8 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
 endif()
 
 # ---------------------------------------------------------------------------
-# Simulator (OpenCV for the image formats, yaml-cpp for sidecars) and the
-# headless mission runner: outside the core, no ROS.
+# Simulator (GDAL for the bathymetry rasters, yaml-cpp for sidecars) and the
+# headless mission runner (OpenCV for its figures): outside the core, no ROS.
 # ---------------------------------------------------------------------------
 if(NOT TRENCH_FINDER_CORE_ONLY)
   find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
@@ -119,12 +119,13 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
     endforeach()
   endif()
 
+  find_package(GDAL REQUIRED)  # Debian: libgdal-dev (scripts/install_deps.sh)
+
   file(GLOB TF_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cc)
   add_library(trench_finder_sim ${TF_SIM_SOURCES})
   target_include_directories(trench_finder_sim PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-  target_include_directories(trench_finder_sim SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
-  target_link_libraries(trench_finder_sim PUBLIC trench_finder_core PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+  target_link_libraries(trench_finder_sim PUBLIC trench_finder_core PRIVATE GDAL::GDAL yaml-cpp)
   target_compile_options(trench_finder_sim PRIVATE ${TF_WARNINGS})
   set_target_properties(trench_finder_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -212,6 +213,7 @@ if(TRENCH_FINDER_BUILD_TESTS)
   if(NOT TRENCH_FINDER_CORE_ONLY)
     tf_add_gtest_dir(config LIBS trench_finder_config)
     tf_add_gtest_dir(sim OPENCV LIBS trench_finder_sim)
+    target_link_libraries(sim_bathymetry_raster_test PRIVATE GDAL::GDAL)  # writes rasters
     if(TARGET trench_finder_mission)
       tf_add_gtest_dir(mission OPENCV LIBS trench_finder_mission)
       # The runners' command lines (CLI11): the test runs the executables.

@@ -20,6 +20,8 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
+  <!-- the simulator's bathymetry input (GeoTIFF, ESRI ASCII, netCDF, BAG, ...) -->
+  <depend>libgdal-dev</depend>
   <!-- header-only: the mission layer's JSON and the runner executables' arguments -->
   <build_depend>nlohmann-json-dev</build_depend>
   <build_depend>cli11</build_depend>

@@ -238,10 +238,13 @@ MissionLoadResult loadMission(const std::string& path,
     std::string type = "charles_basin";
     std::string file;
     std::string origin = "lower_left";
+    std::string values = "depth";
     w.string("type", &type);
     w.string("path", &file);
     w.string("origin", &origin);
-    w.boolean("elevation", &m.world.asc_elevation);
+    w.string("values", &values);
+    w.boolean("elevation", &m.world.elevation);
+    w.string("variable", &m.world.variable);
     readProceduralKeys(&w, &m.world);
     w.checkUnknown();
     if (type != "procedural") {
@@ -249,15 +252,33 @@ MissionLoadResult loadMission(const std::string& path,
         if (w.node(key)) w.error(w.node(key), key, "only with type: procedural");
       }
     }
+    // The value convention: asc and raster files (a sidecar's values are depth).
+    if (w.node("values")) {
+      if (values != "depth" && values != "elevation") {
+        w.error(w.node("values"), "values", "'" + values + "' is not one of depth, elevation");
+      } else if (w.node("elevation") && m.world.elevation != (values == "elevation")) {
+        w.error(w.node("elevation"), "elevation", "contradicts values: " + values);
+      } else {
+        m.world.elevation = values == "elevation";
+      }
+    }
+    if (type != "asc" && type != "raster") {
+      for (const char* key : {"values", "elevation"}) {
+        if (w.node(key)) w.error(w.node(key), key, "only with type: asc or raster");
+      }
+    }
+    if (type != "raster" && w.node("variable")) {
+      w.error(w.node("variable"), "variable", "only with type: raster");
+    }
     if (type == "procedural") {
       m.world.type = WorldConfig::Type::kProcedural;
-      for (const char* key : {"path", "elevation"}) {
-        if (w.node(key)) w.error(w.node(key), key, "not used by a procedural world");
-      }
+      if (w.node("path")) w.error(w.node("path"), "path", "not used by a procedural world");
     } else if (type == "charles_basin") {
       m.world.type = WorldConfig::Type::kCharlesBasin;
-    } else if (type == "grid" || type == "asc") {
-      m.world.type = type == "grid" ? WorldConfig::Type::kGrid : WorldConfig::Type::kAsc;
+    } else if (type == "grid" || type == "asc" || type == "raster") {
+      m.world.type = type == "grid"  ? WorldConfig::Type::kGrid
+                     : type == "asc" ? WorldConfig::Type::kAsc
+                                     : WorldConfig::Type::kRaster;
       if (file.empty()) {
         w.error(w.self(), "path", "a " + type + " world needs a path");
       } else {
@@ -266,7 +287,7 @@ MissionLoadResult loadMission(const std::string& path,
       }
     } else {
       w.error(w.node("type"), "type",
-              "'" + type + "' is not one of charles_basin, grid, asc, procedural");
+              "'" + type + "' is not one of charles_basin, grid, asc, raster, procedural");
     }
     if (origin == "lower_left" || origin == "native") {
       m.world.lower_left_origin = origin == "lower_left";

@@ -21,7 +21,12 @@ bool loadWorld(const WorldConfig& world, sim::Bathymetry* out, std::string* erro
     case WorldConfig::Type::kGrid:
       return sim::Bathymetry::loadSidecar(world.path, options, out, error);
     case WorldConfig::Type::kAsc:
-      return sim::Bathymetry::loadAsc(world.path, options, world.asc_elevation, out, error);
+      return sim::Bathymetry::loadAsc(world.path, options, world.elevation, out, error);
+    case WorldConfig::Type::kRaster:
+      options.values = world.elevation ? sim::BathymetryLoadOptions::Values::kElevation
+                                       : sim::BathymetryLoadOptions::Values::kDepth;
+      options.subdataset = world.variable;
+      return sim::Bathymetry::loadRaster(world.path, options, out, error);
     case WorldConfig::Type::kProcedural: {
       const std::string problem = sim::checkProceduralWorldParams(world.procedural);
       if (!problem.empty()) {

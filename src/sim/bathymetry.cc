@@ -1,6 +1,11 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/sim/bathymetry.h"
 
+#include <cpl_conv.h>
+#include <cpl_error.h>
+#include <cpl_string.h>
+#include <gdal.h>
+#include <ogr_srs_api.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -11,8 +16,7 @@
 #include <exception>
 #include <fstream>
 #include <limits>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <mutex>
 #include <sstream>
 #include <utility>
 
@@ -23,8 +27,14 @@ constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // [cells] Largest accepted grid side (keeps rows * cols well inside an int).
 constexpr std::int64_t kMaxCellsPerSide = 46340;
+// [cells] Largest raster loadRaster accepts: 10^8 cells = 400 MB of float32 depths.
+constexpr std::int64_t kMaxRasterCells = 100000000;
+// Relative tolerance between a raster's cell width and height (square cells).
+constexpr double kSquareCellTolerance = 1e-6;
 // [m] Tolerance of the sidecar's upper-left vs lower-left origin consistency check.
 constexpr double kOriginTolerance_m = 1e-3;
+// The ESRI ASCII grid's no-data value when its header gives none.
+constexpr double kAscNoData = -9999.0;
 // Default 16-bit PNG no-data value (shared/data/bathymetry/README.md).
 constexpr int kPngNoData = 65535;
 
@@ -146,74 +156,286 @@ class SidecarReader {
   std::string message_;
 };
 
-// Reads a single-channel image of `type` and rows x cols (the sidecar's size).
-bool readImage(const std::string& path, int rows, int cols, int type, const char* what,
-               cv::Mat* image, std::string* error) {
-  try {
-    *image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const std::exception& e) {
-    setError(error, path + ": unreadable image (" + e.what() + ")");
+// ---------------------------------------------------------------------------
+// GDAL: every raster is read through it (the sidecar's TIFF / PNG too).
+// ---------------------------------------------------------------------------
+
+void registerGdalDrivers() {
+  static std::once_flag once;
+  std::call_once(once, [] { GDALAllRegister(); });
+}
+
+// Collects GDAL's error messages instead of printing them, for the current thread
+// (GDAL's handler stack is per thread), while it is alive.
+class GdalErrors {
+ public:
+  GdalErrors() { CPLPushErrorHandlerEx(&GdalErrors::handle, this); }
+  ~GdalErrors() { CPLPopErrorHandler(); }
+  GdalErrors(const GdalErrors&) = delete;
+  GdalErrors& operator=(const GdalErrors&) = delete;
+
+  /// " (GDAL: first error)" or "" when GDAL reported none.
+  [[nodiscard]] std::string suffix() const {
+    return first_.empty() ? std::string() : " (GDAL: " + first_ + ")";
+  }
+
+ private:
+  static void CPL_STDCALL handle(CPLErr level, CPLErrorNum /*number*/, const char* message) {
+    auto* self = static_cast<GdalErrors*>(CPLGetErrorHandlerUserData());
+    if (self == nullptr || level < CE_Failure || message == nullptr) return;
+    if (self->first_.empty()) self->first_ = message;
+  }
+
+  std::string first_;
+};
+
+// An open GDAL dataset, closed on destruction.
+class GdalDataset {
+ public:
+  GdalDataset() = default;
+  explicit GdalDataset(GDALDatasetH h) : h_(h) {}
+  ~GdalDataset() { reset(nullptr); }
+  GdalDataset(const GdalDataset&) = delete;
+  GdalDataset& operator=(const GdalDataset&) = delete;
+  void reset(GDALDatasetH h) {
+    if (h_ != nullptr) GDALClose(h_);
+    h_ = h;
+  }
+  [[nodiscard]] GDALDatasetH get() const { return h_; }
+
+ private:
+  GDALDatasetH h_ = nullptr;
+};
+
+std::string gdalTypeName(GDALDataType type) {
+  const char* name = GDALGetDataTypeName(type);
+  return name != nullptr ? name : "unknown";
+}
+
+// Opens `path` as a raster. False with `*error` = "path: missing file" or
+// "path: unreadable ...".
+bool openRaster(const std::string& path, const GdalErrors& gdal, GdalDataset* ds,
+                std::string* error) {
+  registerGdalDrivers();
+  ds->reset(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
+                       nullptr, nullptr, nullptr));
+  if (ds->get() != nullptr) return true;
+  // A GDAL connection string (NETCDF:"file":var) names no file of its own.
+  if (!fileExists(path) && path.find(':') == std::string::npos) {
+    setError(error, path + ": missing file (cannot open)");
+  } else {
+    setError(error, path + ": unreadable: not a raster format GDAL reads" + gdal.suffix());
+  }
+  return false;
+}
+
+// Reads band `band` row by row as doubles: visit(row, values of that row) for each row. No-data
+// cells (the band's no-data value, else `default_nodata` when given; its mask; non-finite
+// values) are passed as NaN.
+template <typename Visit>
+bool readBandRows(const std::string& path, GDALRasterBandH band, int rows, int cols,
+                  const double* default_nodata, const GdalErrors& gdal, Visit visit,
+                  std::string* error) {
+  int has_nodata = 0;
+  double nodata = GDALGetRasterNoDataValue(band, &has_nodata);
+  if (has_nodata == 0 && default_nodata != nullptr) {
+    has_nodata = 1;
+    nodata = *default_nodata;
+  }
+  const int mask_flags = GDALGetMaskFlags(band);
+  // A mask of its own (an internal mask, an alpha band); the no-data mask is the value test.
+  const bool use_mask = (mask_flags & (GMF_ALL_VALID | GMF_NODATA)) == 0;
+  GDALRasterBandH mask = use_mask ? GDALGetMaskBand(band) : nullptr;
+  std::vector<double> values(static_cast<std::size_t>(cols));
+  std::vector<std::uint8_t> valid(use_mask ? static_cast<std::size_t>(cols) : 0);
+  for (int r = 0; r < rows; ++r) {
+    if (GDALRasterIO(band, GF_Read, 0, r, cols, 1, values.data(), cols, 1, GDT_Float64, 0, 0) !=
+        CE_None) {
+      setError(error, path + ": unreadable: cannot read row " + std::to_string(r) + gdal.suffix());
+      return false;
+    }
+    if (mask != nullptr && GDALRasterIO(mask, GF_Read, 0, r, cols, 1, valid.data(), cols, 1,
+                                        GDT_Byte, 0, 0) != CE_None) {
+      setError(error, path + ": unreadable: cannot read the mask of row " + std::to_string(r) +
+                          gdal.suffix());
+      return false;
+    }
+    for (int c = 0; c < cols; ++c) {
+      double& v = values[static_cast<std::size_t>(c)];
+      const bool masked = mask != nullptr && valid[static_cast<std::size_t>(c)] == 0;
+      if (!std::isfinite(v) || masked ||
+          (has_nodata != 0 && (v == nodata || (std::isnan(nodata) && std::isnan(v))))) {
+        v = kNaN;
+      }
+    }
+    visit(r, values);
+  }
+  return true;
+}
+
+// Reads the sidecar's single-band image of `type` and rows x cols (the sidecar's size) into
+// `*out`, value(raw) per valid cell. Only non-finite values are no data here (the sidecar
+// names the PNG's no-data value itself).
+template <typename Convert>
+bool readSidecarImage(const std::string& path, int rows, int cols, GDALDataType type,
+                      const char* what, Convert convert, std::vector<float>* out,
+                      std::string* error) {
+  const GdalErrors gdal;
+  GdalDataset ds;
+  if (!openRaster(path, gdal, &ds, error)) {
+    if (fileExists(path)) setError(error, path + ": unreadable image" + gdal.suffix());
     return false;
   }
-  if (image->empty()) {
-    setError(error, path + ": unreadable image (OpenCV could not decode it)");
+  const int bands = GDALGetRasterCount(ds.get());
+  GDALRasterBandH band = bands == 1 ? GDALGetRasterBand(ds.get(), 1) : nullptr;
+  if (band == nullptr || GDALGetRasterDataType(band) != type) {
+    setError(error, path + ": expected " + what + ", got " +
+                        (band == nullptr ? std::string("no single band")
+                                         : gdalTypeName(GDALGetRasterDataType(band))) +
+                        " with " + std::to_string(bands) + " band(s)");
     return false;
   }
-  if (image->type() != type) {
-    setError(error, path + ": expected " + what + ", got OpenCV type " +
-                        std::to_string(image->type()) + " with " +
-                        std::to_string(image->channels()) + " channel(s)");
-    return false;
-  }
-  if (image->rows != rows || image->cols != cols) {
-    setError(error, path + ": wrong size " + std::to_string(image->rows) + " x " +
-                        std::to_string(image->cols) + " (rows x cols), the sidecar says " +
+  const int image_rows = GDALGetRasterYSize(ds.get());
+  const int image_cols = GDALGetRasterXSize(ds.get());
+  if (image_rows != rows || image_cols != cols) {
+    setError(error, path + ": wrong size " + std::to_string(image_rows) + " x " +
+                        std::to_string(image_cols) + " (rows x cols), the sidecar says " +
                         std::to_string(rows) + " x " + std::to_string(cols));
     return false;
   }
+  // The band's own no-data value is not the sidecar's: read the raw values.
+  out->assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), kNaNf);
+  std::vector<double> values(static_cast<std::size_t>(cols));
+  for (int r = 0; r < rows; ++r) {
+    if (GDALRasterIO(band, GF_Read, 0, r, cols, 1, values.data(), cols, 1, GDT_Float64, 0, 0) !=
+        CE_None) {
+      setError(error,
+               path + ": unreadable image: cannot read row " + std::to_string(r) + gdal.suffix());
+      return false;
+    }
+    for (int c = 0; c < cols; ++c) {
+      (*out)[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+             static_cast<std::size_t>(c)] = convert(values[static_cast<std::size_t>(c)]);
+    }
+  }
   return true;
 }
 
-// Reads the float32 TIFF: CV_32FC1 of rows x cols.
+// Reads the float32 TIFF: one Float32 band of rows x cols; non-finite = no data.
 bool readTiff(const std::string& path, int rows, int cols, std::vector<float>* out,
               std::string* error) {
-  cv::Mat image;
-  if (!readImage(path, rows, cols, CV_32FC1, "a single-band float32 image (CV_32FC1)", &image,
-                 error)) {
-    return false;
-  }
-  out->assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), kNaNf);
-  for (int r = 0; r < rows; ++r) {
-    const float* row = image.ptr<float>(r);
-    for (int c = 0; c < cols; ++c) {
-      const float v = row[c];
-      (*out)[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
-             static_cast<std::size_t>(c)] = std::isfinite(v) ? v : kNaNf;
-    }
-  }
-  return true;
+  return readSidecarImage(
+      path, rows, cols, GDT_Float32, "a single-band float32 image",
+      [](double v) { return std::isfinite(v) ? static_cast<float>(v) : kNaNf; }, out, error);
 }
 
-// Reads the 16-bit PNG: CV_16UC1 of rows x cols, depth = value * scale + offset.
+// Reads the 16-bit PNG: one UInt16 band of rows x cols, depth = value * scale + offset.
 bool readPng(const std::string& path, int rows, int cols, double scale, double offset, int nodata,
              std::vector<float>* out, std::string* error) {
-  cv::Mat image;
-  if (!readImage(path, rows, cols, CV_16UC1, "a single-channel 16-bit image (CV_16UC1)", &image,
-                 error)) {
-    return false;
+  return readSidecarImage(
+      path, rows, cols, GDT_UInt16, "a single-band 16-bit image",
+      [&](double v) {
+        return static_cast<int>(v) == nodata ? kNaNf : static_cast<float>(v * scale + offset);
+      },
+      out, error);
+}
+
+// Vertical unit of a band -> metres per unit; 0 for a unit this loader does not know.
+double verticalUnit_m(const std::string& unit) {
+  const std::string u = lowerCase(unit);
+  if (u.empty() || u == "m" || u == "metre" || u == "metres" || u == "meter" || u == "meters") {
+    return 1.0;
   }
-  out->assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), kNaNf);
-  for (int r = 0; r < rows; ++r) {
-    const std::uint16_t* row = image.ptr<std::uint16_t>(r);
-    for (int c = 0; c < cols; ++c) {
-      const int v = row[c];
-      if (v == nodata) continue;
-      (*out)[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
-             static_cast<std::size_t>(c)] =
-          static_cast<float>(static_cast<double>(v) * scale + offset);
+  if (u == "ft" || u == "foot" || u == "feet" || u == "international foot") return 0.3048;
+  if (u == "us-ft" || u == "us survey foot" || u == "ftus") return 1200.0 / 3937.0;
+  return 0.0;
+}
+
+// Picks the subdataset named `name` (the part after the last ':' of its GDAL name, or the whole
+// name) of a container file (netCDF, HDF5); lists them when `name` is empty or not found.
+bool openSubdataset(const std::string& path, const std::string& name, const GdalErrors& gdal,
+                    GdalDataset* ds, std::string* error) {
+  char** md = GDALGetMetadata(ds->get(), "SUBDATASETS");
+  std::vector<std::string> names;
+  for (int i = 1;; ++i) {
+    const char* n = CSLFetchNameValue(md, ("SUBDATASET_" + std::to_string(i) + "_NAME").c_str());
+    if (n == nullptr) break;
+    names.emplace_back(n);
+  }
+  const auto shortName = [](const std::string& full) {
+    const auto colon = full.find_last_of(':');
+    return colon == std::string::npos ? full : full.substr(colon + 1);
+  };
+  for (const std::string& full : names) {
+    if (name.empty() || !(full == name || shortName(full) == name)) continue;
+    const std::string chosen = full;
+    ds->reset(nullptr);
+    return openRaster(chosen, gdal, ds, error);
+  }
+  std::string list;
+  for (std::size_t i = 0; i < names.size() && i < 8; ++i) {
+    list += (i == 0 ? "" : ", ") + shortName(names[i]);
+  }
+  if (names.size() > 8) list += ", ...";
+  if (names.empty()) {
+    setError(error, path + ": no raster band" +
+                        (name.empty() ? std::string() : " and no subdataset '" + name + "'") +
+                        gdal.suffix());
+  } else if (name.empty()) {
+    setError(error, path + ": holds " + std::to_string(names.size()) +
+                        " rasters (subdatasets: " + list + "); name one (world.variable)");
+  } else {
+    setError(error, path + ": no subdataset '" + name + "' (it holds: " + list + ")");
+  }
+  return false;
+}
+
+// The horizontal metres per CRS unit, or 0 with `*error` set: a geographic, geocentric or
+// otherwise unusable CRS. No CRS: the coordinates are taken as metres.
+double horizontalUnit_m(const std::string& path, GDALDatasetH ds, std::string* error) {
+  OGRSpatialReferenceH srs = GDALGetSpatialRef(ds);
+  if (srs == nullptr) return 1.0;
+  const char* crs_name = OSRGetName(srs);
+  const std::string name = crs_name != nullptr ? crs_name : "unnamed";
+  if (OSRIsGeographic(srs) != 0) {
+    setError(error, path + ": geographic CRS '" + name +
+                        "' (degrees): the simulator needs a projected CRS in metres; reproject "
+                        "the grid first, e.g. gdalwarp -t_srs EPSG:<UTM zone> in out.tif");
+    return 0.0;
+  }
+  if (OSRIsProjected(srs) == 0 && OSRIsLocal(srs) == 0) {
+    setError(error, path + ": CRS '" + name + "' is neither projected nor local (only " +
+                        "projected CRSs in linear units are supported)");
+    return 0.0;
+  }
+  if (OSRIsProjected(srs) != 0) {
+    // The geotransform's axes (traditional GIS order) must be East and North.
+    int count = 0;
+    const int* mapping = OSRGetDataAxisToSRSAxisMapping(srs, &count);
+    for (int data_axis = 0; data_axis < 2 && mapping != nullptr && count >= 2; ++data_axis) {
+      OGRAxisOrientation orientation = OAO_Other;
+      if (OSRGetAxis(srs, "PROJCS", std::abs(mapping[data_axis]) - 1, &orientation) == nullptr) {
+        continue;
+      }
+      const OGRAxisOrientation want = data_axis == 0 ? OAO_East : OAO_North;
+      const bool flipped = mapping[data_axis] < 0;
+      const bool ok = flipped
+                          ? (want == OAO_East ? orientation == OAO_West : orientation == OAO_South)
+                          : orientation == want;
+      if (!ok) {
+        setError(error, path + ": CRS '" + name +
+                            "': its axes are not easting / northing (e.g. a south-oriented "
+                            "CRS); reproject the grid to one that is");
+        return 0.0;
+      }
     }
   }
-  return true;
+  const double unit = OSRGetLinearUnits(srs, nullptr);
+  if (!(std::isfinite(unit) && unit > 0.0)) {
+    setError(error, path + ": CRS '" + name + "' has no usable linear unit");
+    return 0.0;
+  }
+  return unit;
 }
 
 }  // namespace
@@ -407,7 +629,7 @@ bool Bathymetry::loadAsc(const std::string& path, const BathymetryLoadOptions& o
     bool x_centre = false;
     bool y_centre = false;
     double cell = kNaN;
-    double nodata = -9999.0;  // the ESRI default when the header omits it
+    double nodata = kAscNoData;
 
     std::string line;
     int line_no = 0;
@@ -500,6 +722,134 @@ bool Bathymetry::loadAsc(const std::string& path, const BathymetryLoadOptions& o
     return true;
   } catch (const std::exception& e) {
     setError(error, path + ": cannot read: " + e.what());
+    return false;
+  }
+}
+
+bool Bathymetry::loadRaster(const std::string& path, const BathymetryLoadOptions& options,
+                            Bathymetry* out, std::string* error) {
+  if (out == nullptr) {
+    setError(error, path + ": no output grid given");
+    return false;
+  }
+  try {
+    const GdalErrors gdal;
+    GdalDataset ds;
+    if (!openRaster(path, gdal, &ds, error)) return false;
+    const bool container = GDALGetRasterCount(ds.get()) == 0;
+    if (container || !options.subdataset.empty()) {
+      if (!container) {
+        // A single-variable file: the name must be that variable's.
+        const char* var = GDALGetMetadataItem(GDALGetRasterBand(ds.get(), 1), "NETCDF_VARNAME", "");
+        if (var == nullptr || options.subdataset != var) {
+          setError(error, path + ": no subdataset '" + options.subdataset + "' (the file holds " +
+                              "one raster" +
+                              (var != nullptr ? std::string(", '") + var + "'" : "") +
+                              "; leave world.variable out)");
+          return false;
+        }
+      } else if (!openSubdataset(path, options.subdataset, gdal, &ds, error)) {
+        return false;
+      }
+    }
+    if (GDALGetRasterCount(ds.get()) < 1) {
+      setError(error, path + ": no raster band");
+      return false;
+    }
+    const std::int64_t cols = GDALGetRasterXSize(ds.get());
+    const std::int64_t rows = GDALGetRasterYSize(ds.get());
+    if (rows < 1 || cols < 1 || rows > kMaxCellsPerSide || cols > kMaxCellsPerSide ||
+        rows * cols > kMaxRasterCells) {
+      setError(error, path + ": absurd size " + std::to_string(rows) + " x " +
+                          std::to_string(cols) + " (rows x cols): each side must be in [1, " +
+                          std::to_string(kMaxCellsPerSide) + "] and rows x cols at most " +
+                          std::to_string(kMaxRasterCells) + " cells");
+      return false;
+    }
+    // Georeferencing: north-up, square cells.
+    double gt[6] = {0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+    if (GDALGetGeoTransform(ds.get(), gt) != CE_None) {
+      setError(error, path +
+                          ": no georeferencing (geotransform): give a GeoTIFF, a world file "
+                          "beside the image, or a sidecar .yaml (world.type: grid)");
+      return false;
+    }
+    for (double g : gt) {
+      if (!std::isfinite(g)) {
+        setError(error, path + ": non-finite geotransform");
+        return false;
+      }
+    }
+    if (gt[2] != 0.0 || gt[4] != 0.0) {
+      setError(error, path + ": rotated or sheared grid (geotransform terms " +
+                          formatNumber(gt[2]) + ", " + formatNumber(gt[4]) +
+                          "): only north-up grids are supported; warp it north-up first "
+                          "(gdalwarp)");
+      return false;
+    }
+    if (!(gt[1] > 0.0) || !(gt[5] < 0.0)) {
+      setError(error, path + ": not north-up (pixel size " + formatNumber(gt[1]) + ", " +
+                          formatNumber(gt[5]) +
+                          "): columns must run west to east and rows north to south");
+      return false;
+    }
+    if (std::fabs(gt[1] + gt[5]) > kSquareCellTolerance * gt[1]) {
+      setError(error, path + ": non-square cells " + formatNumber(gt[1]) + " x " +
+                          formatNumber(-gt[5]) +
+                          " (width x height): resample to square cells first (gdalwarp -tr)");
+      return false;
+    }
+    const double unit = horizontalUnit_m(path, ds.get(), error);
+    if (!(unit > 0.0)) return false;
+
+    GDALRasterBandH band = GDALGetRasterBand(ds.get(), 1);
+    const char* unit_type = GDALGetRasterUnitType(band);
+    const double vertical = verticalUnit_m(unit_type != nullptr ? unit_type : "");
+    if (!(vertical > 0.0)) {
+      setError(error, path + ": band 1 has the unknown unit '" + std::string(unit_type) +
+                          "' (metres or feet expected)");
+      return false;
+    }
+    int has_scale = 0;
+    int has_offset = 0;
+    const double scale = GDALGetRasterScale(band, &has_scale);
+    const double offset = GDALGetRasterOffset(band, &has_offset);
+    const double sign = options.values == BathymetryLoadOptions::Values::kElevation ? -1.0 : 1.0;
+    const double factor = sign * vertical * (has_scale != 0 ? scale : 1.0);
+    const double shift = sign * vertical * (has_offset != 0 ? offset : 0.0);
+
+    std::vector<float> data(static_cast<std::size_t>(rows * cols), kNaNf);
+    std::int64_t valid = 0;
+    const auto store = [&](int r, const std::vector<double>& values) {
+      for (std::int64_t c = 0; c < cols; ++c) {
+        const double v = values[static_cast<std::size_t>(c)];
+        if (std::isnan(v)) continue;
+        const float d = static_cast<float>(v * factor + shift);
+        if (!std::isfinite(d)) continue;
+        data[static_cast<std::size_t>(r * cols + c)] = d;
+        ++valid;
+      }
+    };
+    // An ESRI ASCII grid without NODATA_value: the format's default, as loadAsc.
+    const char* driver = GDALGetDriverShortName(GDALGetDatasetDriver(ds.get()));
+    const double esri_nodata = kAscNoData;
+    const bool asc = driver != nullptr && std::string(driver) == "AAIGrid";
+    if (!readBandRows(path, band, static_cast<int>(rows), static_cast<int>(cols),
+                      asc ? &esri_nodata : nullptr, gdal, store, error)) {
+      return false;
+    }
+    if (valid == 0) {
+      setError(error, path + ": band 1 holds no data (every cell is no data or not finite)");
+      return false;
+    }
+    const double cell = gt[1] * unit;
+    const double x_ll = gt[0] * unit;
+    const double y_ll = (gt[3] + static_cast<double>(rows) * gt[5]) * unit;
+    out->assign(static_cast<int>(rows), static_cast<int>(cols), cell, x_ll, y_ll, options,
+                std::move(data), stemOf(path));
+    return true;
+  } catch (const std::exception& e) {  // std::bad_alloc
+    setError(error, path + ": cannot load: " + e.what());
     return false;
   }
 }

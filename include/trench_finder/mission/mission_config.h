@@ -28,11 +28,13 @@
 namespace trench_finder::mission {
 
 struct WorldConfig {
-  enum class Type { kCharlesBasin, kGrid, kAsc, kProcedural };
+  enum class Type { kCharlesBasin, kGrid, kAsc, kRaster, kProcedural };
   Type type = Type::kCharlesBasin;
-  std::string path;  ///< kGrid: the sidecar .yaml; kAsc: the .asc file (resolved)
+  /// kGrid: the sidecar .yaml; kAsc: the .asc file; kRaster: any file GDAL reads (resolved)
+  std::string path;
   bool lower_left_origin = true;
-  bool asc_elevation = false;
+  bool elevation = false;  ///< kAsc, kRaster: the values are elevations (depth = -value)
+  std::string variable;    ///< kRaster: the subdataset (netCDF / HDF5 variable) to load
   /// kProcedural: the generator's seed and parameters (sim/procedural_world.h); level_m is
   /// the world's `level_m` key, else output.target_level_m.
   std::uint64_t seed = 1;

@@ -30,6 +30,13 @@ namespace trench_finder::sim {
 struct BathymetryLoadOptions {
   enum class Origin { kNative, kLowerLeft };
   Origin origin = Origin::kLowerLeft;
+  /// loadRaster: what band 1 holds. kDepth: depth, positive down (the sidecar's
+  /// convention); kElevation: height, negative below the datum (depth = -value).
+  enum class Values { kDepth, kElevation };
+  Values values = Values::kDepth;
+  /// loadRaster: in a file of several rasters (netCDF or HDF5 variables: GDAL
+  /// subdatasets), the one to load, by name (e.g. "elevation"); empty: the only one.
+  std::string subdataset;
 };
 
 class Bathymetry {
@@ -68,6 +75,23 @@ class Bathymetry {
   /// `*error` = "FILE:LINE: problem"; `*out` is then unchanged.
   [[nodiscard]] static bool loadAsc(const std::string& path, const BathymetryLoadOptions& options,
                                     bool elevation, Bathymetry* out, std::string* error);
+
+  /// Loads band 1 of any raster GDAL reads (GeoTIFF, ESRI ASCII .asc, netCDF,
+  /// BAG, ...; docs/MISSIONS.md "Bathymetry files"). The geotransform gives the
+  /// cell size and the lower-left corner: it must be north-up (no rotation,
+  /// rows north to south, columns west to east) with square cells (relative
+  /// tolerance 1e-6). A projected or local CRS in any linear unit is converted
+  /// to metres (x = easting, y = northing); no CRS: the coordinates are taken
+  /// as metres; a geographic CRS (degrees) is an error. The band's no-data
+  /// value, its mask and non-finite values are no data (NaN); its scale,
+  /// offset and unit (metres or feet) apply, then options.values' sign. At
+  /// most 46340 cells a side and 10^8 cells. False with `*error` naming the
+  /// file and the problem (missing, unreadable, no georeferencing, rotated,
+  /// non-square, geographic, too large, no valid cell); `*out` is then
+  /// unchanged. Name: the file stem.
+  [[nodiscard]] static bool loadRaster(const std::string& path,
+                                       const BathymetryLoadOptions& options, Bathymetry* out,
+                                       std::string* error);
 
   [[nodiscard]] double depth(const core::Point2& p) const noexcept;
   /// True where there is no data (land) or the point is off the grid.
