@@ -104,9 +104,11 @@ class Section {
     known_.insert(key);
     return Section(present() ? node_[key] : YAML::Node(), dotted(key), file_, errors_);
   }
+  /// The key's node; undefined (false) when the key or this section is absent (a
+  /// default-constructed YAML::Node is a defined null, true).
   [[nodiscard]] YAML::Node node(const std::string& key) const {
     known_.insert(key);
-    return present() ? node_[key] : YAML::Node();
+    return present() ? node_[key] : YAML::Node(YAML::NodeType::Undefined);
   }
   [[nodiscard]] const YAML::Node& self() const { return node_; }
 

@@ -111,6 +111,49 @@ TEST(MissionConfig, GivenMissingWorldFileOrMissingMissionThenClearErrors) {
   EXPECT_EQ(m.errors.front(), "/nonexistent/mission.yaml: cannot open file");
 }
 
+TEST(MissionConfig, GivenAFileWithoutWorldOrOutputSectionsThenTheirDefaults) {
+  // An absent section's keys are absent (they were once reported as given).
+  const MissionLoadResult r = loadMission(writeTemp("bare.yaml", "duration_s: 60\n"));
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_EQ(r.config.world.type, WorldConfig::Type::kCharlesBasin);
+  EXPECT_EQ(r.config.output.coverage_times_h.size(), 4u);
+}
+
+TEST(MissionConfig, GivenRasterWorldThenValuesVariableAndTheirErrors) {
+  const std::string data = kRoot + "/data/bathymetry/merimbula_anuga_10m_crop2000x1600/";
+  const std::string tif = data + "merimbula_anuga_10m_crop2000x1600_depth_f32.tif";
+  const MissionLoadResult r = loadMission(writeTemp(
+      "raster.yaml", "world: {type: raster, path: " + tif + ", values: elevation, variable: z}\n"));
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_EQ(r.config.world.type, WorldConfig::Type::kRaster);
+  EXPECT_EQ(r.config.world.path, tif);
+  EXPECT_TRUE(r.config.world.elevation);
+  EXPECT_EQ(r.config.world.variable, "z");
+  const MissionLoadResult d =
+      loadMission(writeTemp("raster_depth.yaml", "world: {type: raster, path: " + tif + "}\n"));
+  ASSERT_TRUE(d.ok()) << d.errors.front();
+  EXPECT_FALSE(d.config.world.elevation);  // depth, as the sidecar format
+  EXPECT_TRUE(d.config.world.variable.empty());
+
+  const auto errorsOf = [&](const std::string& name, const std::string& world) {
+    return loadMission(writeTemp(name, "world: " + world + "\n")).errors;
+  };
+  EXPECT_TRUE(anyContains(errorsOf("v.yaml", "{type: raster, path: " + tif + ", values: height}"),
+                          "world.values: 'height' is not one of depth, elevation"));
+  EXPECT_TRUE(anyContains(
+      errorsOf("c.yaml", "{type: raster, path: " + tif + ", values: depth, elevation: true}"),
+      "world.elevation: contradicts values: depth"));
+  EXPECT_TRUE(
+      anyContains(errorsOf("g.yaml", "{type: grid, path: " + data +
+                                         "merimbula_anuga_10m_crop2000x1600.yaml, values: depth}"),
+                  "world.values: only with type: asc or raster"));
+  EXPECT_TRUE(anyContains(errorsOf("a.yaml", "{type: asc, path: " + tif + ", variable: z}"),
+                          "world.variable: only with type: raster"));
+  EXPECT_TRUE(anyContains(errorsOf("p.yaml", "{type: raster}"), "a raster world needs a path"));
+  EXPECT_TRUE(anyContains(errorsOf("t.yaml", "{type: geotiff, path: " + tif + "}"),
+                          "'geotiff' is not one of charles_basin, grid, asc, raster, procedural"));
+}
+
 TEST(MissionConfig, GivenSyntaxErrorThenLineIsReported) {
   const std::string path = writeTemp("syntax.yaml", "name: [unclosed\n");
   const MissionLoadResult r = loadMission(path);

@@ -450,5 +450,34 @@ TEST(MissionRunner, GivenMissingGridThenLoadWorldFailsWithThePath) {
   EXPECT_NE(error.find("/nonexistent/grid.yaml"), std::string::npos) << error;
 }
 
+TEST(MissionRunner, GivenRasterWorldThenLoadWorldEqualsTheSidecarsGridOrNamesTheProblem) {
+  const std::string data = std::string(TRENCH_FINDER_SOURCE_DIR) +
+                           "/data/bathymetry/merimbula_anuga_10m_crop2000x1600/"
+                           "merimbula_anuga_10m_crop2000x1600";
+  WorldConfig grid;
+  grid.type = WorldConfig::Type::kGrid;
+  grid.path = data + ".yaml";
+  WorldConfig raster;
+  raster.type = WorldConfig::Type::kRaster;
+  raster.path = data + "_depth_f32.tif";
+  sim::Bathymetry a;
+  sim::Bathymetry b;
+  std::string error;
+  ASSERT_TRUE(loadWorld(grid, &a, &error)) << error;
+  ASSERT_TRUE(loadWorld(raster, &b, &error)) << error;
+  ASSERT_EQ(a.data().size(), b.data().size());
+  EXPECT_EQ(std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)), 0);
+  EXPECT_EQ(a.extent().east_m, b.extent().east_m);
+  EXPECT_EQ(a.nativeOffset_m(), b.nativeOffset_m());
+  // Elevation: the same file read as heights is the negated grid.
+  raster.elevation = true;
+  ASSERT_TRUE(loadWorld(raster, &b, &error)) << error;
+  EXPECT_EQ(b.maxDepth_m(), -a.minDepth_m());
+  // A variable the GeoTIFF does not hold.
+  raster.variable = "depth";
+  EXPECT_FALSE(loadWorld(raster, &b, &error));
+  EXPECT_NE(error.find("no subdataset 'depth'"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace trench_finder::mission

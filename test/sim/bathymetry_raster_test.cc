@@ -261,6 +261,22 @@ TEST(BathymetryRaster, GivenFeetCrsAndPackedValuesWhenLoadedThenConvertedToMetre
   EXPECT_TRUE(std::isnan(grid.at(1, 2)));  // the no-data value is raw, before the scale
 }
 
+TEST(BathymetryRaster, GivenNorthingFirstCrsWhenLoadedThenEastingIsXAndSouthOrientedIsRefused) {
+  const std::string dir = scratchDir();
+  Spec sweref;  // SWEREF99 TM: the EPSG axis order is northing, easting
+  sweref.epsg = 3006;
+  ASSERT_TRUE(writeRaster("GTiff", dir + "sweref.tif", sweref));
+  Bathymetry grid;
+  std::string error;
+  ASSERT_TRUE(Bathymetry::loadRaster(dir + "sweref.tif", native(), &grid, &error)) << error;
+  expectSpecGrid(grid, 1.0);
+  Spec lo;  // Hartebeesthoek94 / Lo15: westing, southing
+  lo.epsg = 2046;
+  ASSERT_TRUE(writeRaster("GTiff", dir + "lo15.tif", lo));
+  const std::string e = loadError(dir + "lo15.tif");
+  EXPECT_NE(e.find("not easting / northing"), std::string::npos) << e;
+}
+
 TEST(BathymetryRaster, GivenEsriAsciiGridWhenLoadedThenSameGridAndDefaultNoData) {
   const std::string dir = scratchDir();
   ASSERT_TRUE(writeRaster("AAIGrid", dir + "survey.asc", Spec{}));
