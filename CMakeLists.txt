@@ -152,12 +152,6 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
       target_link_libraries(trench_finder_mission_runner PRIVATE trench_finder_mission CLI11::CLI11)
       target_compile_options(trench_finder_mission_runner PRIVATE ${TF_WARNINGS})
     endif()
-    if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/results_main.cc)
-      # docs/RESULTS.md from the batch sweeps' run records (scripts/make_results.sh).
-      add_executable(trench_finder_results nodes/results_main.cc)
-      target_link_libraries(trench_finder_results PRIVATE trench_finder_mission CLI11::CLI11)
-      target_compile_options(trench_finder_results PRIVATE ${TF_WARNINGS})
-    endif()
     if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/batch_runner_main.cc)
       add_executable(trench_finder_batch nodes/batch_runner_main.cc)
       target_link_libraries(trench_finder_batch PRIVATE trench_finder_mission CLI11::CLI11)
@@ -207,6 +201,20 @@ if(TRENCH_FINDER_BUILD_TESTS OR TF_ROS_TESTING)
     endforeach()
   endfunction()
 
+  # ${out} ON when python3 (TF_PYTHON3: Debian's /usr/bin/python3 first, a pyenv python3 on PATH
+  # may lack Debian's packages) can `import ${modules}`; the Python tests run with it.
+  function(tf_python_imports out modules)
+    find_program(TF_PYTHON3 NAMES python3 HINTS /usr/bin)
+    set(ok OFF)
+    if(TF_PYTHON3)
+      execute_process(COMMAND ${TF_PYTHON3} -c "import ${modules}" RESULT_VARIABLE rc
+        OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(ok ON)
+      endif()
+    endif()
+    set(${out} ${ok} PARENT_SCOPE)
+  endfunction()
 endif()
 if(TRENCH_FINDER_BUILD_TESTS)
   tf_add_gtest_dir(core LIBS trench_finder_core)
@@ -217,28 +225,16 @@ if(TRENCH_FINDER_BUILD_TESTS)
     if(TARGET trench_finder_mission)
       tf_add_gtest_dir(mission OPENCV LIBS trench_finder_mission)
       # The runners' command lines (CLI11): the test runs the executables.
-      if(TARGET mission_runner_cli_test AND TARGET trench_finder_batch
-         AND TARGET trench_finder_results)
+      if(TARGET mission_runner_cli_test AND TARGET trench_finder_batch)
         target_compile_definitions(mission_runner_cli_test PRIVATE
           TF_MISSION_RUNNER="$<TARGET_FILE:trench_finder_mission_runner>"
-          TF_BATCH="$<TARGET_FILE:trench_finder_batch>"
-          TF_RESULTS="$<TARGET_FILE:trench_finder_results>")
-        add_dependencies(mission_runner_cli_test trench_finder_mission_runner trench_finder_batch
-          trench_finder_results)
+          TF_BATCH="$<TARGET_FILE:trench_finder_batch>")
+        add_dependencies(mission_runner_cli_test trench_finder_mission_runner trench_finder_batch)
       endif()
       # Distributed sweeps (scripts/dask_sweep.py, docs/SWEEPS.md): a small sweep on a 2-worker
-      # Dask LocalCluster against the batch itself, when a python3 with dask.distributed is there
-      # (Debian's /usr/bin/python3 first: a pyenv python3 on PATH may lack Debian's packages).
+      # Dask LocalCluster against the batch itself, when a python3 with dask.distributed is there.
       if(TARGET trench_finder_batch)
-        find_program(TF_PYTHON3 NAMES python3 HINTS /usr/bin)
-        set(TF_DASK_OK OFF)
-        if(TF_PYTHON3)
-          execute_process(COMMAND ${TF_PYTHON3} -c "import distributed"
-            RESULT_VARIABLE _tf_dask_rc OUTPUT_QUIET ERROR_QUIET)
-          if(_tf_dask_rc EQUAL 0)
-            set(TF_DASK_OK ON)
-          endif()
-        endif()
+        tf_python_imports(TF_DASK_OK "distributed")
         if(TF_DASK_OK)
           add_test(NAME dask_sweep_local_cluster COMMAND ${TF_PYTHON3}
             ${PROJECT_SOURCE_DIR}/test/scripts/dask_sweep_test.py
@@ -255,15 +251,7 @@ if(TRENCH_FINDER_BUILD_TESTS)
       endif()
       # The sweep analysis (scripts/results/: docs/RESULTS.md, its figures, the claims of
       # config/results/claims.yaml) on the fixture test/scripts/results_fixture/.
-      find_program(TF_PYTHON3 NAMES python3 HINTS /usr/bin)
-      set(TF_RESULTS_PY_OK OFF)
-      if(TF_PYTHON3)
-        execute_process(COMMAND ${TF_PYTHON3} -c "import pandas, matplotlib, jinja2, yaml"
-          RESULT_VARIABLE _tf_results_rc OUTPUT_QUIET ERROR_QUIET)
-        if(_tf_results_rc EQUAL 0)
-          set(TF_RESULTS_PY_OK ON)
-        endif()
-      endif()
+      tf_python_imports(TF_RESULTS_PY_OK "pandas, matplotlib, jinja2, yaml")
       if(TF_RESULTS_PY_OK)
         add_test(NAME results_analysis COMMAND ${TF_PYTHON3}
           ${PROJECT_SOURCE_DIR}/test/scripts/results_test.py)
@@ -315,7 +303,7 @@ if(TF_WITH_CATKIN AND TARGET trench_finder_config)
     target_link_libraries(trench_finder_sim_node PRIVATE trench_finder_ros_sim)
     target_compile_options(trench_finder_sim_node PRIVATE ${TF_WARNINGS})
     list(APPEND TF_ROS_INSTALL trench_finder_ros_sim trench_finder_sim_node
-      trench_finder_mission_runner trench_finder_batch trench_finder_results)
+      trench_finder_mission_runner trench_finder_batch)
   endif()
   install(TARGETS ${TF_ROS_INSTALL}
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,8 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 //
-// What the runner executables (trench_finder_mission_runner, trench_finder_batch,
-// trench_finder_results) share about their command lines, which CLI11 parses:
-// how an error or --help ends the program, and the `--set key.path=value` check.
+// What the runner executables (trench_finder_mission_runner, trench_finder_batch)
+// share about their command lines, which CLI11 parses: how an error or --help
+// ends the program, and the `--set key.path=value` check.
 #pragma once
 
 #include <CLI/CLI.hpp>

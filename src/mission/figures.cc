@@ -10,8 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
+#include <vector>
 
-#include "trench_finder/mission/image_text.h"
 #include "trench_finder/mission/output_writers.h"
 
 namespace trench_finder::mission {
@@ -111,6 +111,10 @@ core::Box2 padDegenerate(core::Box2 b) {
   return b;
 }
 
+// ---------------------------------------------------------------------------
+// Text (Hershey simplex: ASCII only) and image files.
+// ---------------------------------------------------------------------------
+
 // "%.*f" / "%g" text without a "-0" after rounding.
 std::string dropNegativeZero(std::string s) {
   if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) {
@@ -123,6 +127,47 @@ std::string shortText(double v) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%g", v);
   return dropNegativeZero(buf);
+}
+
+// `v` with printf "%.*f" (`decimals` places), "-0.0" written "0.0".
+std::string fixedText(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  return dropNegativeZero(buf);
+}
+
+// `s` with every byte outside printable ASCII replaced by '?' (putText draws ASCII only).
+std::string asciiText(const std::string& s) {
+  std::string out = s;
+  for (char& c : out) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u > 0x7e) c = '?';
+  }
+  return out;
+}
+
+// Width in pixels of `s` drawn in kFont at `scale` and `thickness`.
+int textWidth(const std::string& s, double scale, int thickness) {
+  int baseline = 0;
+  return cv::getTextSize(asciiText(s), kFont, scale, thickness, &baseline).width;
+}
+
+// Encodes `image` by the extension of `path` (".png" when there is none) and writes it.
+bool saveImage(const std::string& path, const cv::Mat& image, std::string* error) {
+  std::string ext = ".png";
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
+    ext = path.substr(dot);
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  }
+  std::vector<uchar> bytes;
+  if (!cv::imencode(ext, image, bytes)) {
+    if (error != nullptr)
+      *error = "cannot write '" + path + "': OpenCV cannot encode '" + ext + "'";
+    return false;
+  }
+  return writeTextFile(path, std::string(bytes.begin(), bytes.end()), error);
 }
 
 // ---------------------------------------------------------------------------

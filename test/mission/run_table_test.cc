@@ -4,20 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include "support/scratch_dir.h"
 
 namespace trench_finder::mission {
 namespace {
-
-const std::string kScratchRoot = test::scratchRoot("tf_runtable_");
-[[maybe_unused]] ::testing::Environment* const kScratchCleanup =
-    ::testing::AddGlobalTestEnvironment(new test::ScratchCleanup(kScratchRoot));
-std::string scratchDir() { return test::scratchDirIn(kScratchRoot); }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -57,252 +50,8 @@ RunRecord parseRun(const std::string& line) {
   return r;
 }
 
-RunRecord runWithCoverage(std::vector<std::pair<double, double>> samples, double duration_s,
-                          double first_detection_s = 100.0, bool grounded = false) {
-  RunRecord r;
-  r.duration_s = duration_s;
-  r.metrics.time_to_first_detection_s = first_detection_s;
-  r.metrics.grounded = grounded;
-  for (const auto& [t, c] : samples) r.metrics.coverage_over_time.push_back({t, c});
-  return r;
-}
-
 // ---------------------------------------------------------------------------
-// Quantiles.
-// ---------------------------------------------------------------------------
-
-TEST(Quantile, GivenOddCountWhenQuartilesThenType7Values) {
-  // 1..5: h = 4p -> Q1 = x[1] = 2, median = x[2] = 3, Q3 = x[3] = 4.
-  const Quartiles q = quartiles({5.0, 1.0, 4.0, 2.0, 3.0});
-  EXPECT_EQ(q.n, 5);
-  EXPECT_DOUBLE_EQ(q.q1, 2.0);
-  EXPECT_DOUBLE_EQ(q.median, 3.0);
-  EXPECT_DOUBLE_EQ(q.q3, 4.0);
-}
-
-TEST(Quantile, GivenEvenCountWhenQuartilesThenInterpolated) {
-  // 1..4: h = 3p -> Q1 at 0.75 = 1.75, median at 1.5 = 2.5, Q3 at 2.25 = 3.25.
-  const Quartiles q = quartiles({4.0, 3.0, 2.0, 1.0});
-  EXPECT_EQ(q.n, 4);
-  EXPECT_DOUBLE_EQ(q.q1, 1.75);
-  EXPECT_DOUBLE_EQ(q.median, 2.5);
-  EXPECT_DOUBLE_EQ(q.q3, 3.25);
-}
-
-TEST(Quantile, GivenOneValueWhenQuartilesThenAllEqualIt) {
-  const Quartiles q = quartiles({7.5});
-  EXPECT_EQ(q.n, 1);
-  EXPECT_DOUBLE_EQ(q.q1, 7.5);
-  EXPECT_DOUBLE_EQ(q.median, 7.5);
-  EXPECT_DOUBLE_EQ(q.q3, 7.5);
-}
-
-TEST(Quantile, GivenEmptyOrAllNaNWhenQuartilesThenNaNAndZeroCount) {
-  const Quartiles empty = quartiles({});
-  EXPECT_EQ(empty.n, 0);
-  EXPECT_TRUE(std::isnan(empty.median));
-  const Quartiles nans = quartiles({kNaN, kNaN});
-  EXPECT_EQ(nans.n, 0);
-  EXPECT_TRUE(std::isnan(nans.q1));
-  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
-}
-
-TEST(Quantile, GivenNaNAmongValuesWhenMedianThenNaNDropped) {
-  const Quartiles q = quartiles({1.0, kNaN, 3.0});
-  EXPECT_EQ(q.n, 2);
-  EXPECT_DOUBLE_EQ(q.median, 2.0);
-}
-
-TEST(Quantile, GivenInfinityWhenInterpolationTouchesItThenInfinityElseFinite) {
-  // {1, 2, inf, inf}: median at h = 1.5 between 2 and inf -> inf; Q1 at 0.75 -> 1.75.
-  const Quartiles q = quartiles({kInf, 1.0, kInf, 2.0});
-  EXPECT_DOUBLE_EQ(q.q1, 1.75);
-  EXPECT_TRUE(std::isinf(q.median));
-  EXPECT_TRUE(std::isinf(q.q3));
-  // {1, 2, inf}: the median lands exactly on 2 (no weight on inf).
-  EXPECT_DOUBLE_EQ(quantile({1.0, 2.0, kInf}, 0.5), 2.0);
-}
-
-TEST(Quantile, GivenProbabilityOutsideUnitIntervalWhenQuantileThenNaN) {
-  EXPECT_TRUE(std::isnan(quantile({1.0, 2.0}, 1.5)));
-  EXPECT_TRUE(std::isnan(quantile({1.0, 2.0}, kNaN)));
-  EXPECT_DOUBLE_EQ(quantile({1.0, 2.0}, 1.0), 2.0);
-  EXPECT_DOUBLE_EQ(quantile({1.0, 2.0}, 0.0), 1.0);
-}
-
-// ---------------------------------------------------------------------------
-// Time to coverage, coverage at a time, success.
-// ---------------------------------------------------------------------------
-
-TEST(TimeToCoverage, GivenRunsThatNeverReachWhenStatsThenCountedAsNeverInTheMedian) {
-  std::vector<RunRecord> runs(4);
-  runs[0].time_to_coverage_s = {{0.8, 3600.0}};
-  runs[1].time_to_coverage_s = {{0.8, 7200.0}};
-  runs[2].time_to_coverage_s = {{0.8, kInf}};
-  runs[3].time_to_coverage_s = {{0.8, kInf}};
-  const TimeToStats s = timeToCoverage(allRuns(runs), 0.8);
-  EXPECT_EQ(s.runs, 4);
-  EXPECT_EQ(s.reached, 2);
-  EXPECT_TRUE(std::isinf(s.quartiles_s.median));  // half never: the median is not reached
-  EXPECT_DOUBLE_EQ(s.quartiles_s.q1, 3600.0 + 0.75 * 3600.0);
-  // Three of four reached: the median is finite.
-  runs[2].time_to_coverage_s = {{0.8, 10800.0}};
-  const TimeToStats t = timeToCoverage(allRuns(runs), 0.8);
-  EXPECT_EQ(t.reached, 3);
-  EXPECT_DOUBLE_EQ(t.quartiles_s.median, 9000.0);
-  EXPECT_TRUE(std::isinf(t.quartiles_s.q3));
-}
-
-TEST(TimeToCoverage, GivenNoRecordedLevelWhenAskedThenComputedFromTheSamples) {
-  const RunRecord r = runWithCoverage({{0.0, 0.0}, {1.0, 0.4}, {2.0, 0.85}}, 7200.0);
-  EXPECT_DOUBLE_EQ(r.timeToCoverage_s(0.8), 7200.0);
-  EXPECT_TRUE(std::isinf(r.timeToCoverage_s(0.9)));
-  EXPECT_DOUBLE_EQ(r.timeToCoverage_s(0.4), 3600.0);
-}
-
-TEST(TimeToCoverage, GivenDetectionTimesWhenAfterDetectionThenMeasuredFromEachDetection) {
-  std::vector<RunRecord> runs(4);
-  runs[0].metrics.time_to_first_detection_s = 1000.0;
-  runs[0].time_to_coverage_s = {{0.8, 4600.0}};      // 3600 s after its detection
-  runs[1].metrics.time_to_first_detection_s = -1.0;  // never detected: left out
-  runs[1].time_to_coverage_s = {{0.8, kInf}};
-  runs[2].metrics.time_to_first_detection_s = 2000.0;
-  runs[2].time_to_coverage_s = {{0.8, kInf}};
-  runs[3].metrics.time_to_first_detection_s = 500.0;
-  runs[3].time_to_coverage_s = {{0.8, 7700.0}};  // 7200 s after
-  const TimeToStats s = timeToCoverageAfterDetection(allRuns(runs), 0.8);
-  EXPECT_EQ(s.runs, 3);
-  EXPECT_EQ(s.reached, 2);
-  // {3600, 7200, inf}: Q1 = 5400, median = 7200, Q3 = inf.
-  EXPECT_DOUBLE_EQ(s.quartiles_s.q1, 5400.0);
-  EXPECT_DOUBLE_EQ(s.quartiles_s.median, 7200.0);
-  EXPECT_TRUE(std::isinf(s.quartiles_s.q3));
-}
-
-TEST(CoverageAt, GivenSamplesWhenBetweenThemThenTheLastAtOrBefore) {
-  const RunRecord r = runWithCoverage({{0.0, 0.0}, {1.0, 0.3}, {2.0, 0.5}}, 7200.0);
-  EXPECT_DOUBLE_EQ(r.coverageAt(0.5), 0.0);
-  EXPECT_DOUBLE_EQ(r.coverageAt(1.0), 0.3);
-  EXPECT_DOUBLE_EQ(r.coverageAt(1.99), 0.3);
-  EXPECT_DOUBLE_EQ(r.coverageAt(2.0), 0.5);
-}
-
-TEST(CoverageAt, GivenTimeBeyondTheDurationWhenAskedThenNaNUnlessGrounded) {
-  const RunRecord short_run = runWithCoverage({{0.0, 0.0}, {2.0, 0.5}}, 7200.0);
-  EXPECT_TRUE(std::isnan(short_run.coverageAt(5.0)));
-  // Grounded after 1 h of a 10 h mission: its coverage is final from then on.
-  const RunRecord grounded = runWithCoverage({{0.0, 0.0}, {1.0, 0.2}}, 36000.0, 100.0, true);
-  EXPECT_DOUBLE_EQ(grounded.coverageAt(5.0), 0.2);
-  RunRecord failed = runWithCoverage({{0.0, 0.0}, {1.0, 0.2}}, 36000.0);
-  failed.error = "bad start";
-  EXPECT_TRUE(std::isnan(failed.coverageAt(0.5)));
-}
-
-TEST(TrackingSuccess, GivenCoverageReachedWithinEightHoursOfDetectionThenSuccess) {
-  RunRecord r;
-  r.duration_s = 36000.0;
-  r.metrics.time_to_first_detection_s = 3600.0;
-  r.time_to_coverage_s = {{0.8, 3600.0 + 8 * 3600.0}};  // exactly 8 h later
-  EXPECT_TRUE(trackingSuccess(r));
-  r.time_to_coverage_s = {{0.8, 3600.0 + 8 * 3600.0 + 60.0}};  // a minute late
-  EXPECT_FALSE(trackingSuccess(r));
-  EXPECT_FALSE(trackingCensored(r));  // it had the full 8 h (10 h mission)
-  r.metrics.time_to_first_detection_s = -1.0;
-  r.time_to_coverage_s = {{0.8, 3600.0}};
-  EXPECT_FALSE(trackingSuccess(r));  // no detection, no tracking
-}
-
-TEST(TrackingSuccess, GivenMissionEndingTooSoonAfterDetectionThenCensoredFailure) {
-  RunRecord r;
-  r.duration_s = 18000.0;  // 5 h mission, detection at 1 h: only 4 h to track
-  r.metrics.time_to_first_detection_s = 3600.0;
-  r.time_to_coverage_s = {{0.8, kInf}};
-  EXPECT_FALSE(trackingSuccess(r));
-  EXPECT_TRUE(trackingCensored(r));
-}
-
-TEST(SuccessRate, GivenMixedRunsWhenRatesThenCountsIncludeErrors) {
-  std::vector<RunRecord> runs(4);
-  for (RunRecord& r : runs) r.duration_s = 36000.0;
-  runs[0].metrics.time_to_first_detection_s = 10.0;
-  runs[0].time_to_coverage_s = {{0.8, 3600.0}};
-  runs[1].metrics.time_to_first_detection_s = 10.0;
-  runs[1].time_to_coverage_s = {{0.8, kInf}};
-  runs[2].metrics.time_to_first_detection_s = -1.0;
-  runs[3].error = "world load failure";
-  const Rate tracking = trackingSuccessRate(allRuns(runs));
-  EXPECT_EQ(tracking.successes, 1);
-  EXPECT_EQ(tracking.total, 4);
-  EXPECT_DOUBLE_EQ(tracking.value(), 0.25);
-  const Rate search = searchSuccessRate(allRuns(runs));
-  EXPECT_EQ(search.successes, 2);
-  EXPECT_TRUE(std::isnan(Rate{}.value()));
-}
-
-TEST(CoverageCurve, GivenRunsOfDifferentLengthWhenCurveThenCountsShrinkPastTheShortOne) {
-  std::vector<RunRecord> runs;
-  runs.push_back(runWithCoverage({{0.0, 0.0}, {1.0, 0.2}, {2.0, 0.4}}, 7200.0));
-  runs.push_back(runWithCoverage({{0.0, 0.0}, {1.0, 0.4}}, 3600.0));
-  const QuantileCurve c = coverageCurve(allRuns(runs), timeGrid(2.0, 1.0));
-  ASSERT_EQ(c.t_h.size(), 3u);
-  EXPECT_EQ(c.n[1], 2);
-  EXPECT_DOUBLE_EQ(c.median[1], 0.3);
-  EXPECT_EQ(c.n[2], 1);
-  EXPECT_DOUBLE_EQ(c.median[2], 0.4);
-  // After detection (at 100 s): +1 h is 1.03 h, past the 1 h run's end (left out) and
-  // between the long run's samples (its 1 h sample).
-  const QuantileCurve a = coverageCurveAfterDetection(allRuns(runs), {0.5, 1.0});
-  EXPECT_EQ(a.n[0], 2);
-  EXPECT_EQ(a.n[1], 1);
-  EXPECT_DOUBLE_EQ(a.median[1], 0.2);
-}
-
-TEST(TimeGrid, GivenBadInputWhenGridThenEmptyAndLongGridsCapped) {
-  EXPECT_TRUE(timeGrid(-1.0, 0.1).empty());
-  EXPECT_TRUE(timeGrid(1.0, 0.0).empty());
-  EXPECT_TRUE(timeGrid(kNaN, 0.1).empty());
-  EXPECT_EQ(timeGrid(1.0, 0.1).size(), 11u);
-  EXPECT_LE(timeGrid(1.0e6, 0.1).size(), 2001u);
-}
-
-// ---------------------------------------------------------------------------
-// Grouping.
-// ---------------------------------------------------------------------------
-
-TEST(GroupBy, GivenRunsWhenGroupedThenFirstAppearanceOrderAndEmptyInputEmpty) {
-  std::vector<RunRecord> runs(5);
-  const char* behaviors[] = {"sclc", "trench_finder", "sclc", "reactive", "trench_finder"};
-  for (int i = 0; i < 5; ++i) runs[static_cast<std::size_t>(i)].axes = {{"behavior", behaviors[i]}};
-  const auto groups = groupBy(allRuns(runs), [](const RunRecord& r) { return r.behavior(); });
-  ASSERT_EQ(groups.size(), 3u);
-  EXPECT_EQ(groups[0].key, "sclc");
-  EXPECT_EQ(groups[0].runs.size(), 2u);
-  EXPECT_EQ(groups[1].key, "trench_finder");
-  EXPECT_EQ(groups[2].key, "reactive");
-  EXPECT_TRUE(groupBy({}, [](const RunRecord& r) { return r.world; }).empty());
-  // An empty group's statistics are empty, not an error.
-  const RunSet none = filterRuns(allRuns(runs), [](const RunRecord&) { return false; });
-  EXPECT_EQ(coverageQuartilesAt(none, 1.0).n, 0);
-  EXPECT_EQ(timeToCoverage(none, 0.8).runs, 0);
-  EXPECT_EQ(trackingSuccessRate(none).total, 0);
-}
-
-TEST(RunRecord, GivenNoBehaviorAxisWhenBehaviorThenFromAdaptiveBehaviorName) {
-  RunRecord r;
-  r.adaptive_behavior = "reactive_baseline";
-  EXPECT_EQ(r.behavior(), "reactive");
-  r.adaptive_behavior = "sclc_baseline";
-  EXPECT_EQ(r.behavior(), "sclc");
-  r.adaptive_behavior = "lawnmower_survey";
-  EXPECT_EQ(r.behavior(), "lawnmower");
-  r.adaptive_behavior.clear();
-  EXPECT_EQ(r.behavior(), "unknown");
-  r.axes = {{"behavior", "trench_finder"}};
-  EXPECT_EQ(r.behavior(), "trench_finder");
-}
-
-// ---------------------------------------------------------------------------
-// JSON and the JSONL reader.
+// JSON.
 // ---------------------------------------------------------------------------
 
 TEST(ParseJson, GivenNestedValuesAndEscapesWhenParsedThenValuesKeptInFileOrder) {
@@ -355,7 +104,8 @@ TEST(RunFromJson, GivenAContractLineWhenReadThenEveryFieldIsKept) {
   EXPECT_EQ(r.run_id, "basin/sclc/start3/seed1");
   EXPECT_EQ(r.sweep, "main");
   EXPECT_EQ(r.world, "basin");
-  EXPECT_EQ(r.behavior(), "sclc");
+  ASSERT_EQ(r.axes.size(), 1u);
+  EXPECT_EQ(r.axes[0], (std::pair<std::string, std::string>{"behavior", "sclc"}));
   EXPECT_EQ(r.seed, 1u);
   EXPECT_DOUBLE_EQ(r.start_north_m, 800.0);
   EXPECT_DOUBLE_EQ(r.start_distance_to_contour_m, 120.5);
@@ -363,10 +113,13 @@ TEST(RunFromJson, GivenAContractLineWhenReadThenEveryFieldIsKept) {
   EXPECT_TRUE(std::isnan(r.metrics.nav_error_max_m));  // null -> NaN
   EXPECT_EQ(r.metrics.contour_cells, 232);
   EXPECT_EQ(r.turns, 3);
-  EXPECT_DOUBLE_EQ(r.timeToCoverage_s(0.8), 14400.0);
-  EXPECT_TRUE(std::isinf(r.timeToCoverage_s(0.9)));  // null -> never
+  ASSERT_EQ(r.time_to_coverage_s.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.time_to_coverage_s[1].first, 0.8);
+  EXPECT_DOUBLE_EQ(r.time_to_coverage_s[1].second, 14400.0);
+  EXPECT_TRUE(std::isinf(r.time_to_coverage_s[2].second));  // null -> never
   ASSERT_EQ(r.metrics.coverage_over_time.size(), 4u);
-  EXPECT_DOUBLE_EQ(r.coverageAt(5.0), 0.81);
+  EXPECT_DOUBLE_EQ(r.metrics.coverage_over_time[2].t_h, 4.0);
+  EXPECT_DOUBLE_EQ(r.metrics.coverage_over_time[2].contour_coverage, 0.81);
   EXPECT_TRUE(r.ok());
 }
 
@@ -377,7 +130,7 @@ TEST(RunFromJson, GivenAnErrorRunWhenReadThenMetricsMayBeAbsent) {
       "land\"}");
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.error, "start on land");
-  EXPECT_FALSE(trackingSuccess(r));
+  EXPECT_TRUE(r.metrics.coverage_over_time.empty());
 }
 
 TEST(RunFromJson, GivenWrongTypesOrMissingKeysWhenReadThenErrorNamesTheKey) {
@@ -532,11 +285,12 @@ TEST(RunRecordJson, GivenAnOlderRecordWithoutTheKeysAddedSinceWhenReadThenDefaul
       "\"contour_coverage\": 0.5, \"time_to_first_detection_s\": -1, \"coverage_over_time\": "
       "[[0, 0], [1, 0.5]], \"error\": null}");
   EXPECT_TRUE(r.ok());
-  EXPECT_EQ(r.axis("speed"), "1.5");
+  ASSERT_EQ(r.axes.size(), 2u);
+  EXPECT_EQ(r.axes[1], (std::pair<std::string, std::string>{"speed", "1.5"}));
   EXPECT_EQ(r.metrics.contour_cells_crossed, 0);
   EXPECT_DOUBLE_EQ(r.metrics.time_to_90pct_s, -1.0);
   EXPECT_TRUE(std::isnan(r.start_north_m));
-  EXPECT_FALSE(r.detected());
+  EXPECT_DOUBLE_EQ(r.metrics.time_to_first_detection_s, -1.0);  // never detected
 }
 
 TEST(RunRecordJson, GivenAWrongTypeWhenReadThroughGetThenJsonRecordErrorNamesTheKey) {
@@ -549,51 +303,6 @@ TEST(RunRecordJson, GivenAWrongTypeWhenReadThroughGetThenJsonRecordErrorNamesThe
   } catch (const JsonRecordError& error) {
     EXPECT_STREQ(error.what(), "key 'run_index': expected an integer");
   }
-}
-
-TEST(ReadRunsJsonl, GivenGoodAndMalformedLinesWhenReadThenGoodKeptAndErrorsNameTheLine) {
-  const std::string path = scratchDir() + "/runs.jsonl";
-  {
-    std::ofstream f(path);
-    f << runLine(0, "trench_finder", 100.0, "7200", "[[0, 0], [2, 0.8]]") << "\n";
-    f << "\n";                                                                   // 2: blank
-    f << runLine(1, "reactive", 100.0, "null", "[[0, 0], [2, 0.3]]") << "\r\n";  // 3: CRLF
-    f << "{\"run_index\": 2, \"run_id\": \"x\",\n";                              // 4: truncated
-    f << runLine(3, "sclc", 100.0, "\"soon\"", "[[0, 0]]") << "\n";              // 5: bad type
-  }
-  std::vector<RunRecord> runs;
-  std::vector<std::string> errors;
-  EXPECT_FALSE(readRunsJsonl(path, &runs, &errors));
-  ASSERT_EQ(runs.size(), 2u);
-  EXPECT_EQ(runs[0].source, path + ":1");
-  EXPECT_EQ(runs[1].source, path + ":3");
-  ASSERT_EQ(errors.size(), 2u);
-  EXPECT_EQ(errors[0].rfind(path + ":4:", 0), 0u) << errors[0];
-  EXPECT_NE(errors[0].find("unexpected end of input"), std::string::npos) << errors[0];
-  EXPECT_EQ(errors[1].rfind(path + ":5: key 'time_to_coverage_s'", 0), 0u) << errors[1];
-}
-
-TEST(ReadRunsJsonl, GivenAllGoodLinesWhenReadThenTrueAndNoErrors) {
-  const std::string path = scratchDir() + "/good.jsonl";
-  {
-    std::ofstream f(path);
-    for (int i = 0; i < 3; ++i) {
-      f << runLine(i, "trench_finder", 100.0, "7200", "[[0, 0], [2, 0.8]]") << "\n";
-    }
-  }
-  std::vector<RunRecord> runs;
-  std::vector<std::string> errors;
-  EXPECT_TRUE(readRunsJsonl(path, &runs, &errors));
-  EXPECT_EQ(runs.size(), 3u);
-  EXPECT_TRUE(errors.empty());
-}
-
-TEST(ReadRunsJsonl, GivenMissingFileWhenReadThenFalseNamingIt) {
-  std::vector<RunRecord> runs;
-  std::vector<std::string> errors;
-  EXPECT_FALSE(readRunsJsonl("/nonexistent/runs.jsonl", &runs, &errors));
-  ASSERT_EQ(errors.size(), 1u);
-  EXPECT_NE(errors[0].find("/nonexistent/runs.jsonl: cannot open"), std::string::npos);
 }
 
 }  // namespace

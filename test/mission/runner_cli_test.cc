@@ -1,8 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 //
 // The runner executables' command lines (CLI11, nodes/runner_cli.h): runs
-// trench_finder_mission_runner, trench_finder_batch and trench_finder_results
-// and checks exit status and messages.
+// trench_finder_mission_runner and trench_finder_batch and checks exit status
+// and messages.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -118,14 +118,6 @@ TEST(BatchCli, GivenHelpOrListWhenRunThenExit0) {
       run(TF_BATCH, "--sweep " + kSource + "/config/sweeps/lawnmower.yaml --shard 2/3 --list");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 2) << r.output;
-}
-
-TEST(ResultsCli, GivenBadArgumentsWhenRunThenExit1AndHelpExit0) {
-  expectBadArguments(TF_RESULTS, "--figures", "trench_finder_results: --figures");
-  expectBadArguments(TF_RESULTS, "--nope", "--nope");
-  expectHelp(TF_RESULTS, "--help",
-             {"--runs DIR", "--out FILE", "docs/RESULTS.md", "--figures DIR", "--no-figures",
-              "Exit: 0 written"});
 }
 
 }  // namespace

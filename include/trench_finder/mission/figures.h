@@ -14,6 +14,10 @@
 // Every function returns false with `*error` (when not null) naming the
 // path and the problem (a missing folder, an empty view, an OpenCV error);
 // none throws (cv::Exception is caught inside). Not real-time code.
+//
+// The one C++ figure module (one set of margins, dashes and colours): the
+// mission report's figures (report.h). The sweeps' figures (docs/results/)
+// are drawn by the Python sweep analysis, scripts/results/ (matplotlib).
 #pragma once
 
 #include <limits>
