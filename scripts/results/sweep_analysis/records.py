@@ -130,15 +130,17 @@ def _scalar_map(rec: dict, key: str, required: bool) -> dict:
     if not isinstance(v, dict):
         raise RecordError(f"key '{key}': expected an object")
     out = {}
-    for k, x in v.items():
+    for k, x in v.items():  # as the batch's own reader (json.cc, scalarMap) writes them
         if isinstance(x, str):
             out[k] = x
         elif isinstance(x, bool):
             out[k] = "true" if x else "false"
         elif isinstance(x, (int, float)):
-            out[k] = json.dumps(x)
+            out[k] = "%.10g" % float(x)
+        elif x is None:
+            out[k] = "null"
         else:
-            raise RecordError(f"key '{key}': '{k}' is not a scalar")
+            raise RecordError(f"key '{key}': member '{k}' is not a string, number, bool or null")
     return out
 
 
