@@ -23,8 +23,15 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 PROG = "make_results.py"
 
 
+class Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # exit 1, as the batch's own runners do (argparse: 2)
+        self.print_usage(sys.stderr)
+        print(f"{PROG}: {message}", file=sys.stderr)
+        sys.exit(1)
+
+
 def parse_args(argv: list[str]) -> argparse.Namespace:
-    p = argparse.ArgumentParser(
+    p = Parser(
         prog=PROG,
         description="Turns the batch sweeps' run records into docs/RESULTS.md and its figures.",
         epilog="Exit: 0 written; 1 bad arguments, unreadable folder, malformed records or "

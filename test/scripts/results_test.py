@@ -269,6 +269,9 @@ class CommandLine(unittest.TestCase):
         p = self.run_script(os.path.join(self.tmp, "none"), os.path.join(self.tmp, "R.md"))
         self.assertEqual(p.returncode, 1)
         self.assertIn("is not a folder", p.stderr)
+        p = self.run_script(FIXTURE, os.path.join(self.tmp, "R.md"), "--figures")
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("--figures: expected one argument", p.stderr)
 
     def test_shards_hidden_by_the_merged_file_and_duplicates_dropped(self):
         runs = os.path.join(self.tmp, "runs")
