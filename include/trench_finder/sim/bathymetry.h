@@ -4,9 +4,10 @@
 // (land). Ground truth of the simulator only: no behavior ever sees it.
 //
 // Frame: the core frame (x = East, y = North, metres; see
-// core/geometry.h). A grid loaded from georeferenced files can keep its
-// native coordinates (e.g. UTM) or be shifted so that its lower-left corner
-// is (0, 0) (LoadOptions::origin).
+// core/geometry.h). A grid loaded from georeferenced files (a sidecar, an
+// ESRI ASCII grid, any GDAL raster) can keep its native coordinates (e.g.
+// UTM) or be shifted so that its lower-left corner is (0, 0)
+// (LoadOptions::origin).
 //
 // depth() interpolates bilinearly between cell centres; where one of the
 // four neighbours is no data it falls back to the value of the cell that
@@ -52,8 +53,8 @@ class Bathymetry {
   Bathymetry(int rows, int cols, double cell_size_m, double x0_m, double y0_m,
              std::vector<float> depth_m, std::string name = "");
 
-  /// Loads NAME.yaml and the float32 TIFF it names (else its 16-bit PNG),
-  /// in the format of shared/data/bathymetry/README.md. Keys used: rows,
+  /// Loads NAME.yaml and the float32 TIFF it names (else its 16-bit PNG; both
+  /// read through GDAL), in the format of shared/data/bathymetry/README.md. Keys used: rows,
   /// cols, cell_size_m, origin_lower_left.{x,y}, files.{float32_tiff,
   /// uint16_png} (relative to the sidecar's folder), png_encoding.{scale,
   /// offset} and nodata.uint16_png (default 65535) for the PNG, name
