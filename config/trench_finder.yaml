@@ -60,7 +60,7 @@ planner:
     horizon_m: 40.0              # [m] unmapped contour cells sought this far ahead, min_spacing_m..200
     overshoot_min_m: 3.0         # [m] aim at least this far past the predicted line, > 0
     overshoot_max_m: 20.0        # [m] ... at most this far, >= overshoot_min_m
-    lost_distance_m: 30.0        # [m] past the aim without a crossing this far: line lost, > 0
+    lost_distance_m: 15.0        # [m] past the aim without a crossing this far: line lost, > 0
     max_jump_m: 25.0             # [m] a detection farther off the line restarts it, > 0
     prune_candidates: true       # tracked crossings remove the candidates behind them
 

@@ -38,6 +38,7 @@ uint64 tracker_lines_started
 uint64 tracker_aims
 uint64 tracker_tracked_crossings
 uint64 tracker_aims_overrun
+uint64 tracker_repeat_detections
 uint64 tracker_lost
 uint64 tracker_mapped_ahead
 uint64 tracker_zone_edge

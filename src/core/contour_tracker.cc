@@ -19,10 +19,10 @@ constexpr double kHoleArrivalM = 4.0;      // [m] at the hole's approach point
 constexpr double kHoleBudgetFactor = 2.0;  // path allowed for a hole: 2 x distance + 80 m
 constexpr double kHoleBudgetM = 80.0;
 constexpr double kHoleCaptureCells = 1.5;  // a hole crossing's detection lies this near it
-constexpr double kHoleChordCells =
-    4.0;  // consecutive crossings this near: holes on the chord  // consecutive crossings this
-          // near: holes on the chord  // consecutive crossings this near: holes on the chord  //
-          // consecutive crossings this near: holes on the chord
+// Consecutive crossings this near [cells]: holes on the chord between them.
+constexpr double kHoleChordCells = 4.0;
+// A detection nearer the newest point than this fraction of min_spacing_m repeats it.
+constexpr double kRepeatFraction = 0.5;
 constexpr double kStaleFactor = 3.0;  // newest point farther than this x horizon: restart
 
 Point2 unit(double heading_rad) noexcept { return {std::cos(heading_rad), std::sin(heading_rad)}; }
@@ -155,6 +155,15 @@ bool ContourTracker::onDetection(const Point2& point_m, const Pose2& pose, int s
     hole_ = false;
     active_ = false;
     last_end_ = TrackEnd::kNone;
+    return false;
+  }
+  if (count_ > 0 && (point_m - point(0)).norm() < kRepeatFraction * config_.min_spacing_m) {
+    // The same crossing again: the detector chattering about the threshold where the track
+    // runs along the contour (noise, a shallow slope). A point a metre or two from the
+    // newest would tilt the fit's axis and curvature at random, and re-aiming from it would
+    // turn the vehicle back over the line it has just crossed; the aim set at the crossing
+    // stands.
+    ++counters_.repeat_detections;
     return false;
   }
   bool on_line = false;

@@ -127,6 +127,7 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
     count("tracker_aims", k.aims);
     count("tracker_tracked_crossings", k.tracked_crossings);
     count("tracker_aims_overrun", k.aims_overrun);
+    count("tracker_repeat_detections", k.repeat_detections);
     count("tracker_lost", k.lost);
     count("tracker_mapped_ahead", k.mapped_ahead);
     count("tracker_zone_edge", k.zone_edge);

@@ -360,6 +360,7 @@ void fillBehaviorState(const core::BehaviorStack& stack, const core::ArbiterResu
   s.tracker_aims = k.aims;
   s.tracker_tracked_crossings = k.tracked_crossings;
   s.tracker_aims_overrun = k.aims_overrun;
+  s.tracker_repeat_detections = k.repeat_detections;
   s.tracker_lost = k.lost;
   s.tracker_mapped_ahead = k.mapped_ahead;
   s.tracker_zone_edge = k.zone_edge;
@@ -384,6 +385,7 @@ core::ContourTrackerCounters trackerCounters(const trench_finder::BehaviorState&
   k.aims = s.tracker_aims;
   k.tracked_crossings = s.tracker_tracked_crossings;
   k.aims_overrun = s.tracker_aims_overrun;
+  k.repeat_detections = s.tracker_repeat_detections;
   k.lost = s.tracker_lost;
   k.mapped_ahead = s.tracker_mapped_ahead;
   k.zone_edge = s.tracker_zone_edge;

@@ -64,6 +64,28 @@ TEST_F(ContourTrackerTest, GivenAlternatingCrossingsOfAStraightLineThenLineFitsA
   EXPECT_LE((geometry.cellCentre(tracker.targetCell()) - tracker.crossing()).norm(), 5.0 + 1e-9);
 }
 
+TEST_F(ContourTrackerTest, GivenARepeatDetectionNearTheNewestThenLineAndAimStand) {
+  bool up = true;
+  for (int i = 0; i < 6; ++i, up = !up) detect(100.0 + 10.0 * i, up ? 0.4 : -0.4, up);
+  ASSERT_TRUE(tracker.active());
+  const TrackLine line = tracker.line();
+  const Point2 aim = tracker.aim();
+  const std::uint64_t aims = tracker.counters().aims;
+  // The detector chatters 1.5 m past the newest crossing (150, 501.6), off the line by 2 m:
+  // fitted, it would tilt the line by ~0.15 rad.
+  detect(151.5, -2.0, true);
+  EXPECT_EQ(tracker.counters().repeat_detections, 1U);
+  EXPECT_EQ(tracker.counters().aims, aims);
+  EXPECT_EQ(tracker.pointCount(), 6);
+  EXPECT_EQ(tracker.line().heading_rad, line.heading_rad);
+  EXPECT_EQ(tracker.aim(), aim);
+  EXPECT_TRUE(tracker.active());
+  // Half of min_spacing_m (3 m) and more away, it is a crossing: fitted and aimed from.
+  detect(150.0 + 0.5 * config.min_spacing_m + 0.5, 0.4, true);
+  EXPECT_EQ(tracker.counters().repeat_detections, 1U);
+  EXPECT_EQ(tracker.counters().aims, aims + 1);
+}
+
 TEST_F(ContourTrackerTest, GivenPointsOnACircleThenCurvatureIsEstimated) {
   const double r = 60.0;
   const Point2 centre(500.0, 400.0);
@@ -87,13 +109,14 @@ TEST_F(ContourTrackerTest, GivenCellsAheadAlreadyMappedThenTheAimSkipsThem) {
   detect(110.0, 0.0, false);
   ASSERT_TRUE(tracker.active());
   const double first_x = tracker.crossing().x();
-  // Map the strip from x = 110 to 20 m past that crossing; re-plan from a crossing at 112.
+  // Map the strip from x = 110 to 20 m past that crossing; re-plan from a crossing at 114
+  // (more than half of min_spacing_m from the newest: not a repeat of it).
   for (double x = 110.0; x < first_x + 20.0; x += 10.0) {
     Cell c;
     ASSERT_TRUE(geometry.cellAt(Point2(x, kLineY), &c));
     maps.markFeature(c);
   }
-  detect(112.0, 0.0, true);
+  detect(114.0, 0.0, true);
   ASSERT_TRUE(tracker.active()) << toString(tracker.lastEnd());
   EXPECT_GE(tracker.crossing().x(), first_x + 20.0);
 }

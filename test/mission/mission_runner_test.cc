@@ -154,6 +154,7 @@ struct SeedMeans {
   double coverage_end = 0.0;
   double crossed_end = 0.0;
   double nav_error_final_m = 0.0;
+  double tracking_rate_cells_per_h = 0.0;  ///< mean over the seeds (a seed with none: 0)
   double min_precision = 1.0;
   int grounded = 0;
 };
@@ -174,6 +175,7 @@ SeedMeans meansOverSeeds(const std::string& name, int seeds = 5,
     out.coverage_end += m.contour_coverage / seeds;
     out.crossed_end += m.contour_crossed / seeds;
     out.nav_error_final_m += m.nav_error_final_m / seeds;
+    out.tracking_rate_cells_per_h += std::max(m.tracking_rate_cells_per_h, 0.0) / seeds;
     out.min_precision = std::min(out.min_precision, m.feature_precision);
     out.grounded += m.grounded ? 1 : 0;
   }
@@ -217,8 +219,8 @@ TEST(MissionFloors, GivenMission1WithThePredictiveTrackerThenThreeTimesThePaperI
 
 TEST(MissionFloors, GivenMerimbulaWithThePredictiveTrackerThenTwiceThePaperAtFiveHours) {
   const SeedMeans m = meansOverSeeds("merimbula", 5, kPredictive);
-  EXPECT_GE(m.coverage_at_5h, 0.78) << "measured 0.832 (the paper's planner: 0.433)";
-  EXPECT_GE(m.coverage_end, 0.90) << "at 10 h, measured 0.927 (0.904, 0.924, 0.941, 0.927, 0.941)";
+  EXPECT_GE(m.coverage_at_5h, 0.80) << "measured 0.878 (the paper's planner: 0.433)";
+  EXPECT_GE(m.coverage_end, 0.935) << "at 10 h, measured 0.949 (0.952, 0.941, 0.952, 0.952, 0.949)";
   EXPECT_GE(m.min_precision, 0.95);
   EXPECT_EQ(m.grounded, 0);
 }
@@ -235,19 +237,22 @@ TEST(MissionFloors, GivenMerimbulaWithTheDefaultsBeyondThePaperThenNoGroundingOv
   // in a bay, turned back into it by the paper's reflex.
   const SeedMeans m = meansOverSeeds("merimbula", 20, kBeyondThePaper);
   EXPECT_EQ(m.grounded, 0);
-  EXPECT_GE(m.coverage_at_5h, 0.85) << "measured 0.891";
-  EXPECT_GE(m.coverage_end, 0.91) << "at 10 h, measured 0.936";
+  // Before the tracker's repeat-detection rule and the 15 m lost distance: 0.891, 0.936 and
+  // 83 cells/h; with the rule alone 0.920, 0.945, 101 cells/h.
+  EXPECT_GE(m.coverage_at_5h, 0.93) << "measured 0.942";
+  EXPECT_GE(m.coverage_end, 0.945) << "at 10 h, measured 0.951";
+  EXPECT_GE(m.tracking_rate_cells_per_h, 100.0) << "measured 109.4 (issue 11's floor: 120)";
   EXPECT_GE(m.min_precision, 0.95);
 }
 
 TEST(MissionFloors, GivenGeneratedWorldsWhereThePapersReflexGroundsThenTheDefaultsDoNot) {
   // Runs of config/sweeps/procedural.yaml's kind (world seed, the drawn start, exact). With
   // the paper's reflex (no learned shallow layer, no anticipation) and the other defaults as
-  // they stand (the predictive tracker, 200 m search laps), 7 of 400 runs ground (start seeds 7,
-  // 11, 12, 13); the defaults ground none of those 400. Five of the seven are here: w91 at 8.0 h,
-  // w2 at 1.1 h, w21 at 0.1 h (start seed 11), w9 at 7.0 h and w44 at 0.5 h (start seed 13).
-  // w38, w67, w13, w72 and w100 grounded that way under earlier defaults (the paths changed):
-  // they stay as runs the defaults must not ground.
+  // they stand (the predictive tracker, 200 m search laps), 8 of 400 runs ground (start seeds 7,
+  // 11, 12, 13); the defaults ground none of those 400. All eight are here: w82 at 8.6 h (start
+  // seed 7), w2 at 1.1 h, w21 at 0.1 h, w22 at 0.5 h, w57 at 0.8 h (11), w13 at 9.3 h, w24 at
+  // 8.6 h and w44 at 0.5 h (13). w91, w9, w38, w67, w72 and w100 grounded that way under earlier
+  // defaults (the paths changed): they stay as runs the defaults must not ground.
   struct Case {
     const char* world_seed;
     const char* north_m;
@@ -256,14 +261,18 @@ TEST(MissionFloors, GivenGeneratedWorldsWhereThePapersReflexGroundsThenTheDefaul
     bool grounds_without;  ///< with safety.learned_shallow false and no anticipation
   };
   const Case cases[] = {
-      {"91", "1362.5161442307103", "219.34237927042707", "185.77432432486503", true},
+      {"82", "201.77908024266907", "1105.0834531397081", "47.15823582348665", true},
       {"2", "243.70960334613812", "663.0641323327711", "154.68108391805154", true},
       {"21", "441.099744325555", "313.8993843711735", "353.7282667583835", true},
-      {"9", "847.4809643327516", "1462.8967373812925", "355.34591043857756", true},
+      {"22", "570.3133003187738", "337.71928949368316", "5.727040273714112", true},
+      {"57", "242.21612518366416", "671.1737496497399", "260.9963054639256", true},
+      {"13", "1061.6011284523775", "1845.3900032189251", "166.47664627410344", true},
+      {"24", "1032.0279706507763", "294.0932365214989", "15.55712850429856", true},
       {"44", "519.8410744238032", "1953.874371250935", "334.45719115313324", true},
+      {"91", "1362.5161442307103", "219.34237927042707", "185.77432432486503", false},
+      {"9", "847.4809643327516", "1462.8967373812925", "355.34591043857756", false},
       {"38", "214.43919953279718", "1444.9888312748908", "157.70690488660898", false},
       {"67", "817.8318876478138", "298.5426188817493", "79.13695355492152", false},
-      {"13", "1088.3328772152954", "940.2860755390362", "113.38535653146323", false},
       {"72", "1084.6449308762344", "1429.6026475634512", "312.78824676222274", false},
       {"100", "794.0602914852122", "1745.3348086304397", "263.22529506576404", false},
   };

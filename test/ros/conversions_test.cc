@@ -331,6 +331,7 @@ TEST(BehaviorStateConversion,
   EXPECT_EQ(s.tracker_aims, p.tracker.aims);
   EXPECT_EQ(s.tracker_tracked_crossings, p.tracker.tracked_crossings);
   EXPECT_EQ(s.tracker_aims_overrun, p.tracker.aims_overrun);
+  EXPECT_EQ(s.tracker_repeat_detections, p.tracker.repeat_detections);
   EXPECT_EQ(s.tracker_lost, p.tracker.lost);
   EXPECT_EQ(s.tracker_mapped_ahead, p.tracker.mapped_ahead);
   EXPECT_EQ(s.tracker_zone_edge, p.tracker.zone_edge);
@@ -345,6 +346,7 @@ TEST(BehaviorStateConversion,
   EXPECT_EQ(back.aims, k.aims);
   EXPECT_EQ(back.tracked_crossings, k.tracked_crossings);
   EXPECT_EQ(back.aims_overrun, k.aims_overrun);
+  EXPECT_EQ(back.repeat_detections, k.repeat_detections);
   EXPECT_EQ(back.lost, k.lost);
   EXPECT_EQ(back.mapped_ahead, k.mapped_ahead);
   EXPECT_EQ(back.zone_edge, k.zone_edge);

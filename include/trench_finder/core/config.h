@@ -91,7 +91,7 @@ struct PredictiveTrackingConfig {
   double horizon_m = 40.0;        ///< [m] how far ahead unmapped contour cells are sought
   double overshoot_min_m = 3.0;   ///< [m] aim at least this far past the predicted line
   double overshoot_max_m = 20.0;  ///< [m] ... and at most this far
-  double lost_distance_m = 30.0;  ///< [m] past the aim point without a crossing: lost
+  double lost_distance_m = 15.0;  ///< [m] past the aim point without a crossing: lost
   double max_jump_m = 25.0;       ///< [m] a detection farther from the predicted line restarts it
   /// Tracked crossings clear the waypoint candidates around the previous one (they
   /// would send the paper's fallback back over a stretch already mapped).

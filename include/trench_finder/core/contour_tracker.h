@@ -41,7 +41,9 @@
 //  - zone edge: the crossing or the aim point would lie outside the zone;
 //  - a detection farther than max_jump_m from the predicted line (another
 //    contour, a junction) or from the newest point: the line restarts from it.
-// A line needs two detections at least kMinTrackSpanM apart.
+// A line needs two detections at least kMinTrackSpanM apart. A detection within half of
+// min_spacing_m of the newest point is the same crossing again (the detector chattering
+// where the track runs along the contour): it is counted, not fitted, and the aim stands.
 //
 // Hole filling. Two consecutive crossings of one line (at most kHoleChordCells cells
 // apart) both lie on the contour, and so, near enough, does the chord between them: every
@@ -112,7 +114,10 @@ struct ContourTrackerCounters {
   std::uint64_t mapped_ahead = 0;
   std::uint64_t zone_edge = 0;
   std::uint64_t jumps = 0;
-  std::uint64_t aims_overrun = 0;   ///< aim points reached without a crossing
+  std::uint64_t aims_overrun = 0;  ///< aim points reached without a crossing
+  /// Detections within half of min_spacing_m of the newest point: the same crossing again
+  /// (the detector chattering), not fitted and not re-aimed from.
+  std::uint64_t repeat_detections = 0;
   std::uint64_t holes_found = 0;    ///< contour cells two consecutive crossings skipped
   std::uint64_t holes_dropped = 0;  ///< ... not remembered: the hole list was full
   std::uint64_t holes_visited = 0;  ///< holes crossed again (hole filling)
