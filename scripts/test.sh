@@ -4,7 +4,8 @@
 #  2. the default build (core + YAML config loader + tests + benchmarks),
 #  3. the firmware build: the core alone with -fno-exceptions -fno-rtti, and its tests,
 #  4. an AddressSanitizer + UndefinedBehaviorSanitizer build of the default set,
-#  5. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, their gtests and the rostests.
+#  5. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, their gtests and the rostests,
+#  6. the format check: every tracked C++ file as .clang-format lays it out (one test).
 # Build folders: build/default, build/firmware, build/asan, build/ros_ws. Exit code non-zero on
 # any failure.
 set -euo pipefail
@@ -58,8 +59,30 @@ run_ros_suite() {
   run_ctest "$root/build/ros_ws/build" "$root/build/ros_ws.ctest.log" 1
 }
 
+run_format_check() {  # every tracked .cc/.h as clang-format lays it out (.clang-format)
+  echo "=== format: clang-format --dry-run -Werror ==="
+  local files=()
+  if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    mapfile -t files < <(git -C "$root" ls-files '*.cc' '*.h')
+  else
+    mapfile -t files < <(cd "$root" && find include src nodes test -name '*.cc' -o -name '*.h')
+  fi
+  local out rc=0
+  out=$(cd "$root" && clang-format --dry-run -Werror "${files[@]}" 2>&1) || rc=$?
+  if [ $rc -eq 0 ]; then
+    echo "format: ${#files[@]} files clean"
+    total_pass=$((total_pass + 1))
+  else
+    echo "$out" | head -n 60
+    echo "format: files above differ from .clang-format's layout (fix: clang-format -i FILE)"
+    total_fail=$((total_fail + 1))
+    return 1
+  fi
+}
+
 mkdir -p "$root/build"
 status=0
+run_format_check || status=1
 run_suite "default" "$root/build/default" -DCMAKE_BUILD_TYPE=RelWithDebInfo || status=1
 run_suite "firmware (-fno-exceptions -fno-rtti)" "$root/build/firmware" \
   -DCMAKE_BUILD_TYPE=Release -DTRENCH_FINDER_NO_EXCEPTIONS=ON -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF || status=1
