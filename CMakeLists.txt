@@ -10,6 +10,7 @@ project(trench_finder VERSION 0.1.0 LANGUAGES CXX)
 #   TRENCH_FINDER_BUILD_TESTS      GoogleTest suites
 #   TRENCH_FINDER_BUILD_BENCHMARKS Google Benchmark programs (when found)
 #   TRENCH_FINDER_SANITIZE         "address;undefined" or "thread" etc.
+#   TRENCH_FINDER_WERROR           warnings are errors (-Werror; scripts/test.sh, CI)
 # ---------------------------------------------------------------------------
 option(TRENCH_FINDER_BUILD_ROS "Build the ROS 1 (catkin) layer" ON)
 option(TRENCH_FINDER_CORE_ONLY "Build only the ROS-free core" OFF)
@@ -17,6 +18,7 @@ option(TRENCH_FINDER_NO_EXCEPTIONS "Build with -fno-exceptions -fno-rtti (core o
 option(TRENCH_FINDER_BUILD_TESTS "Build the tests" ON)
 option(TRENCH_FINDER_BUILD_BENCHMARKS "Build the benchmarks" ON)
 set(TRENCH_FINDER_SANITIZE "" CACHE STRING "Sanitizers, e.g. address;undefined")
+option(TRENCH_FINDER_WERROR "Treat compiler warnings as errors (CI)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -36,6 +38,16 @@ endif()
 
 set(TF_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
     -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2)
+if(TRENCH_FINDER_WERROR)
+  list(APPEND TF_WARNINGS -Werror)
+  if(TRENCH_FINDER_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> (std::function in
+    # _NFA::_M_insert_*) once the sanitizers' instrumentation is on (the asan+ubsan build at
+    # -O1, test/mission/batch_runner_test.cc). A warning there, not an error; every other
+    # warning stays an error, and the default and firmware builds keep the check whole.
+    list(APPEND TF_WARNINGS -Wno-error=maybe-uninitialized)
+  endif()
+endif()
 
 if(TRENCH_FINDER_SANITIZE)
   string(REPLACE ";" "," _tf_san "${TRENCH_FINDER_SANITIZE}")
@@ -99,6 +111,12 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
   set_target_properties(trench_finder_config PROPERTIES POSITION_INDEPENDENT_CODE ON
     EXPORT_NAME config)
   add_library(trench_finder::config ALIAS trench_finder_config)
+  # docs/CONFIG.md's key tables are generated from the declarations (config_loader.cc):
+  # `trench_finder_config_doc docs/CONFIG.md` rewrites them; the test config_doc_up_to_date
+  # fails when the file differs.
+  add_executable(trench_finder_config_doc nodes/config_doc_main.cc)
+  target_link_libraries(trench_finder_config_doc PRIVATE trench_finder_config)
+  target_compile_options(trench_finder_config_doc PRIVATE ${TF_WARNINGS})
 endif()
 
 # ---------------------------------------------------------------------------
@@ -125,7 +143,9 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
   add_library(trench_finder_sim ${TF_SIM_SOURCES})
   target_include_directories(trench_finder_sim PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-  target_link_libraries(trench_finder_sim PUBLIC trench_finder_core PRIVATE GDAL::GDAL yaml-cpp)
+  # The sidecar's keys go through the schema layer of trench_finder_config (yaml_schema.h).
+  target_link_libraries(trench_finder_sim PUBLIC trench_finder_core
+    PRIVATE trench_finder_config GDAL::GDAL yaml-cpp)
   target_compile_options(trench_finder_sim PRIVATE ${TF_WARNINGS})
   set_target_properties(trench_finder_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -169,6 +189,9 @@ if(TF_WITH_CATKIN AND CATKIN_ENABLE_TESTING)
 endif()
 if(TRENCH_FINDER_BUILD_TESTS OR TF_ROS_TESTING)
   find_package(GTest REQUIRED)
+  # The gtests that exercise threads: the batch runner (runs missions on std::threads) and the
+  # stop flag its threads read (set from a signal handler).
+  set(TF_THREAD_TESTS mission_batch_runner_test mission_stop_signal_test)
   include(GoogleTest)
   enable_testing()
   function(tf_add_gtest name source)
@@ -178,8 +201,15 @@ if(TRENCH_FINDER_BUILD_TESTS OR TF_ROS_TESTING)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test)
     target_compile_definitions(${name} PRIVATE
       TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    # One ctest entry per gtest case, so counts and failures are per case.
-    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+    # One ctest entry per gtest case, so counts and failures are per case. The tests that run
+    # code on several threads carry the label "threads" (the ThreadSanitizer job of
+    # scripts/test.sh runs those: ctest -L threads) and a timeout: a race can lose the count
+    # the batch waits on (under TSan they take 54 s together, shared 2 cores).
+    set(labels "")
+    if(name IN_LIST TF_THREAD_TESTS)
+      set(labels PROPERTIES LABELS threads TIMEOUT 600)
+    endif()
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 ${labels})
   endfunction()
 
   # Every test/<dir>/*_test.cc becomes <dir>_<name>, linked with the given libraries.
@@ -220,6 +250,8 @@ if(TRENCH_FINDER_BUILD_TESTS)
   tf_add_gtest_dir(core LIBS trench_finder_core)
   if(NOT TRENCH_FINDER_CORE_ONLY)
     tf_add_gtest_dir(config LIBS trench_finder_config)
+    add_test(NAME config_doc_up_to_date
+      COMMAND trench_finder_config_doc --check ${PROJECT_SOURCE_DIR}/docs/CONFIG.md)
     tf_add_gtest_dir(sim OPENCV LIBS trench_finder_sim)
     target_link_libraries(sim_bathymetry_raster_test PRIVATE GDAL::GDAL)  # writes rasters
     if(TARGET trench_finder_mission)
@@ -248,6 +280,14 @@ if(TRENCH_FINDER_BUILD_TESTS)
           message(STATUS "dask_sweep_local_cluster test skipped: no python3 with dask.distributed "
             "(scripts/install_deps.sh installs python3-distributed)")
         endif()
+      endif()
+      # The duplicate-code check of scripts/test.sh (scripts/check_duplicates.py), on small
+      # hand-made trees.
+      tf_python_imports(TF_DUPCHECK_PY_OK "argparse")
+      if(TF_DUPCHECK_PY_OK)
+        add_test(NAME duplicate_check_script COMMAND ${TF_PYTHON3}
+          ${PROJECT_SOURCE_DIR}/test/scripts/check_duplicates_test.py)
+        set_tests_properties(duplicate_check_script PROPERTIES TIMEOUT 60)
       endif()
       # The sweep analysis (scripts/results/: docs/RESULTS.md, its figures, the claims of
       # config/results/claims.yaml) on the fixture test/scripts/results_fixture/.

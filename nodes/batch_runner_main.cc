@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -84,6 +85,9 @@ int parseArgs(int argc, char** argv, Args* args) {
 
 }  // namespace
 
+// An exception nobody handles (e.g. std::bad_alloc) ends the runner through std::terminate: a
+// message and a non-zero exit status, as wanted.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 int main(int argc, char** argv) {
   Args args;
   if (const int status = parseArgs(argc, argv, &args); status >= 0) return status;
@@ -110,20 +114,20 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     options.progress = [&sweep, start](int done, int total, int failed, double fraction) {
       const int width = 40;
-      const int filled = static_cast<int>(fraction * width + 0.5);
+      const int filled = static_cast<int>(std::lround(fraction * width));
       const double elapsed_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::string eta = fraction > 0.01 && done < total
                                   ? ", ~" +
-                                        std::to_string(static_cast<int>(
-                                            elapsed_s * (1.0 - fraction) / fraction / 60.0 + 0.5)) +
+                                        std::to_string(static_cast<int>(std::lround(
+                                            elapsed_s * (1.0 - fraction) / fraction / 60.0))) +
                                         " min left"
                                   : "";
       const std::string failures = failed > 0 ? ", " + std::to_string(failed) + " failed" : "";
       std::fprintf(stderr, "\r%s [%s%s] %3d%%  %d / %d runs%s%s   ", sweep.name.c_str(),
                    std::string(static_cast<std::size_t>(filled), '#').c_str(),
                    std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
-                   static_cast<int>(fraction * 100.0 + 0.5), done, total, failures.c_str(),
+                   static_cast<int>(std::lround(fraction * 100.0)), done, total, failures.c_str(),
                    eta.c_str());
       if (done == total) std::fputc('\n', stderr);
       std::fflush(stderr);

@@ -4,6 +4,7 @@
 // writes its outputs. Usage: --help.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -87,6 +88,9 @@ int parseArgs(int argc, char** argv, Args* args) {
 
 }  // namespace
 
+// An exception nobody handles (e.g. std::bad_alloc) ends the runner through std::terminate: a
+// message and a non-zero exit status, as wanted.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 int main(int argc, char** argv) {
   Args args;
   if (const int status = parseArgs(argc, argv, &args); status >= 0) return status;
@@ -110,11 +114,11 @@ int main(int argc, char** argv) {
   const bool bar = !args.quiet && isatty(STDERR_FILENO) != 0;
   auto progress = [&](double f) {
     const int width = 40;
-    const int filled = static_cast<int>(f * width + 0.5);
+    const int filled = static_cast<int>(std::lround(f * width));
     std::fprintf(stderr, "\r%s [%s%s] %3d%%  %.1f / %.1f h", cfg.name.c_str(),
                  std::string(static_cast<std::size_t>(filled), '#').c_str(),
                  std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
-                 static_cast<int>(f * 100.0 + 0.5), f * cfg.duration_s / 3600.0,
+                 static_cast<int>(std::lround(f * 100.0)), f * cfg.duration_s / 3600.0,
                  cfg.duration_s / 3600.0);
     if (f >= 1.0) std::fputc('\n', stderr);
   };

@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
 # Runs every test of trench_finder from a fresh clone on Debian 12:
 #  1. installs the packages it needs (scripts/install_deps.sh),
-#  2. the default build (core + YAML config loader + tests + benchmarks),
-#  3. the firmware build: the core alone with -fno-exceptions -fno-rtti, and its tests,
-#  4. an AddressSanitizer + UndefinedBehaviorSanitizer build of the default set,
-#  5. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, their gtests and the rostests,
-#  6. the format check: every tracked C++ file as .clang-format lays it out (one test).
-# Build folders: build/default, build/firmware, build/asan, build/ros_ws. Exit code non-zero on
-# any failure.
+#  2. the format check: every tracked C++ file as .clang-format lays it out (one test),
+#  3. the duplicate-code check: no block of 10 or more lines repeated in src/
+#     (scripts/check_duplicates.py; one test),
+#  4. the default build (core + YAML config loader + tests + benchmarks),
+#  5. the clang-tidy check: .clang-tidy's checks, every warning an error, over every translation
+#     unit of src/ and nodes/ in build/default's compile_commands.json (not src/ros, which only
+#     the catkin workspace compiles, nor test/ and benchmarks/: too slow for CI on 2 cores; one
+#     test; TIDY_FILES=REGEX narrows it),
+#  6. the firmware build: the core alone with -fno-exceptions -fno-rtti, and its tests,
+#  7. an AddressSanitizer + UndefinedBehaviorSanitizer build of the default set,
+#  8. a ThreadSanitizer build of the batch runner (trench_finder_batch, the mission library) and
+#     of the tests that run threads (ctest label "threads"), and those tests,
+#  9. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, their gtests and the rostests.
+# Builds 4, 6, 7 and 8 treat every compiler warning as an error (-DTRENCH_FINDER_WERROR=ON).
+# Build folders: build/default, build/firmware, build/asan, build/tsan, build/ros_ws. Exit code
+# non-zero on any failure; the last line is "test.sh: N passed, N failed".
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -29,9 +38,10 @@ run_suite() {  # name, build dir, cmake args...
   run_ctest "$dir" "$dir.ctest.log" "$jobs"
 }
 
-run_ctest() {  # build dir, log, jobs: runs ctest there and adds its counts to the totals
+run_ctest() {  # build dir, log, jobs, ctest args...: runs ctest there, adds its counts to the totals
   local dir=$1 log=$2 j=$3 rc=0
-  (cd "$dir" && ctest --output-on-failure -j "$j") >"$log" 2>&1 || rc=$?
+  shift 3
+  (cd "$dir" && ctest --output-on-failure -j "$j" "$@") >"$log" 2>&1 || rc=$?
   cat "$log"
   local line pass fail
   line=$(grep -E '[0-9]+% tests passed, [0-9]+ tests failed out of [0-9]+' "$log" | tail -n 1)
@@ -80,16 +90,82 @@ run_format_check() {  # every tracked .cc/.h as clang-format lays it out (.clang
   fi
 }
 
+run_duplicate_check() {  # no block of >= 10 significant lines twice in src/
+  echo "=== duplicates: scripts/check_duplicates.py src (blocks of >= 10 lines) ==="
+  local out rc=0
+  out=$(/usr/bin/python3 "$root/scripts/check_duplicates.py" --root "$root" src 2>&1) || rc=$?
+  echo "$out" | head -n 80
+  if [ $rc -eq 0 ]; then
+    total_pass=$((total_pass + 1))
+  else
+    echo "duplicates: the blocks above are repeated (fix: move the block into one function both" \
+      "places call; a pair that must stay goes in scripts/check_duplicates.allow with the reason)"
+    total_fail=$((total_fail + 1))
+    return 1
+  fi
+}
+
+# build dir: clang-tidy (.clang-tidy, warnings are errors) on src/ and nodes/; TIDY_FILES (a
+# regex on the paths below the root, default "(src|nodes)/") narrows it, e.g. to one file.
+run_tidy_check() {
+  local dir=$1 log=$1.clang-tidy.log rc=0 files=${TIDY_FILES:-(src|nodes)/}
+  echo "=== clang-tidy: $files ($dir/compile_commands.json) ==="
+  if [ ! -f "$dir/compile_commands.json" ]; then
+    echo "clang-tidy: no $dir/compile_commands.json (the build failed to configure)"
+    total_fail=$((total_fail + 1))
+    return 1
+  fi
+  local start=$SECONDS
+  # run-clang-tidy colours its output whatever the terminal: the colours are taken out.
+  run-clang-tidy -p "$dir" -j "$jobs" -quiet "^$root/$files" 2>&1 | sed 's/\x1b\[[0-9;]*m//g' >"$log" ||
+    rc=$?
+  local n
+  n=$(grep -c '^clang-tidy' "$log" || true)
+  if [ $rc -eq 0 ] && ! grep -qE '(warning|error): ' "$log"; then
+    echo "clang-tidy: $n translation units clean ($((SECONDS - start)) s)"
+    total_pass=$((total_pass + 1))
+  else
+    grep -E -A 3 '(warning|error): ' "$log" | head -n 120
+    echo "clang-tidy: the findings above fail the check, full log $log (fix the code; where a" \
+      "finding is wrong, NOLINT(check-name) on that line with the reason; one file:" \
+      "clang-tidy -p $dir FILE)"
+    total_fail=$((total_fail + 1))
+    return 1
+  fi
+}
+
+run_tsan_suite() {  # ThreadSanitizer: the batch runner and the tests labelled "threads" only
+  local dir=$root/build/tsan
+  echo "=== tsan: configure ==="
+  cmake -S "$root" -B "$dir" -DTRENCH_FINDER_BUILD_ROS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTRENCH_FINDER_SANITIZE=thread -DTRENCH_FINDER_WERROR=ON -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF \
+    >"$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; total_fail=$((total_fail + 1)); return 1; }
+  echo "=== tsan: build trench_finder_batch and the threads tests ==="
+  local targets
+  targets=$(sed -nE 's/^ *set\(TF_THREAD_TESTS (.*)\)$/\1/p' "$root/CMakeLists.txt")
+  # shellcheck disable=SC2086
+  cmake --build "$dir" -j "$jobs" --target trench_finder_batch $targets >"$dir.build.log" 2>&1 ||
+    { tail -n 150 "$dir.build.log"; total_fail=$((total_fail + 1)); return 1; }
+  echo "=== tsan: test (ctest -L threads) ==="
+  TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" run_ctest "$dir" "$dir.ctest.log" "$jobs" -L threads
+}
+
 mkdir -p "$root/build"
 status=0
 run_format_check || status=1
-run_suite "default" "$root/build/default" -DCMAKE_BUILD_TYPE=RelWithDebInfo || status=1
-run_suite "firmware (-fno-exceptions -fno-rtti)" "$root/build/firmware" \
-  -DCMAKE_BUILD_TYPE=Release -DTRENCH_FINDER_NO_EXCEPTIONS=ON -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF || status=1
+run_duplicate_check || status=1
+run_suite "default" "$root/build/default" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRENCH_FINDER_WERROR=ON ||
+  status=1
+run_tidy_check "$root/build/default" || status=1
+run_suite "firmware (-fno-exceptions -fno-rtti)" "$root/build/firmware" -DCMAKE_BUILD_TYPE=Release \
+  -DTRENCH_FINDER_NO_EXCEPTIONS=ON -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF -DTRENCH_FINDER_WERROR=ON ||
+  status=1
 # Debug (assertions on) at -O1, as AddressSanitizer's documentation advises: at -O0 Eigen-heavy
 # tests ran 10-50x slower (the generated-world tests: > 1000 s at -O0, 76 s at -O1).
 run_suite "asan+ubsan" "$root/build/asan" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" \
-  "-DTRENCH_FINDER_SANITIZE=address;undefined" -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF || status=1
+  "-DTRENCH_FINDER_SANITIZE=address;undefined" -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF \
+  -DTRENCH_FINDER_WERROR=ON || status=1
+run_tsan_suite || status=1
 
 run_ros_suite || status=1
 

@@ -4,15 +4,16 @@
 # 10 h. Each world's start is shared by every behavior. A behavior is one line under
 # axes.behavior (a name and its mission overrides).
 # Run: build/default/trench_finder_batch --sweep config/sweeps/procedural.yaml --jobs 2
-# (docs/SWEEPS.md). Measured at fe7b0db (medians over the 100 worlds; first detection over the
+# (docs/SWEEPS.md). Measured at the tracker's three hole-filling rules (medians over the 100 worlds; first detection over the
 # runs that detected; tracking rate: tracking_rate_cells_per_h, docs/METRICS.md), with the
 # library's defaults for the predictive tracker (hole filling, 200 m search laps, the shallow-water
 # defaults) and the paper's planner and search (Table I's ~99 m laps) for trench_finder:
 #   paper planner: first detection 1.13 h (1 never), coverage 5 h 0.29, 10 h 0.61, 0 grounded,
 #                  29.2 contour cells/h; from 500-700 m (14 runs) 2.21 h;
-#   predictive:    0.73 h (1 never), 0.95, 0.97, 0 grounded, 114.0 cells/h; 1.27 h;
+#   predictive:    0.72 h (1 never), 0.95, 0.97, 0 grounded, 117.1 cells/h; 1.27 h;
 #   lawnmower:     3.47 h (28 never), 0.00, 0.04, 0 grounded, 4.1 cells/h.
-# Before the tracker's repeat-detection rule and the 15 m lost distance (67cb284), predictive:
+# Before those rules (far candidates wait for the holes, direct hole crossing, one retry; fe7b0db):
+# 0.73 h, 0.95, 0.97, 114.0 cells/h. Before the tracker's repeat-detection rule and the 15 m lost distance (67cb284), predictive:
 # 0.72 h, 0.94, 0.96, 117.1 cells/h. Before the hole filling and the 200 m laps (ddfde64): 1.13 h, 0.81, 0.93, 119.9
 # cells/h; before the shallow-water defaults (e071e43): 1.30 h; 0.28 / 0.79 / 0.00 at 5 h;
 # 1 / 2 / 2 grounded.

@@ -1,26 +1,21 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 //
 // YAML -> TrenchFinderConfig. The YAML layout mirrors the structs of
-// core/config.h; the schema below is the one list of accepted keys. Every
-// problem is collected (not just the first) as "source:line:column: key:
-// message"; core::validate() runs on the result and its errors are placed at
-// the line of the offending key when the file has it. yaml-cpp throws; no
-// exception leaves the public functions.
+// core/config.h; makeSchema() below declares every accepted key once (type,
+// unit, range, default, doc: docs/CONFIG.md's tables are generated from it)
+// and the schema layer (yaml_schema.h) checks a file against it, collecting
+// every problem as "source:line:column: key: message"; core::validate() runs
+// on the result and its errors are placed at the line of the offending key
+// when the file has it. yaml-cpp throws; no exception leaves the public
+// functions.
 
 #include "trench_finder/config/config_loader.h"
 
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
-#include <charconv>
-#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <limits>
-#include <map>
-#include <set>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -28,422 +23,58 @@
 #include <vector>
 
 #include "trench_finder/config/config_yaml.h"
+#include "trench_finder/config/yaml_schema.h"
 #include "trench_finder/core/frames.h"
 #include "trench_finder/core/validate.h"
 
 namespace trench_finder::config {
 namespace {
 
-// ---------------------------------------------------------------------------
-// Messages
-// ---------------------------------------------------------------------------
-
-/// Optimal string alignment distance (Levenshtein plus adjacent transposition).
-int editDistance(const std::string& a, const std::string& b) {
-  const std::size_t n = a.size();
-  const std::size_t m = b.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1, 0));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
-      const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[n][m];
-}
-
-constexpr int kMaxSuggestionDistance = 2;
-
-/// The closest of `allowed` within kMaxSuggestionDistance of `word`, or "".
-std::string closest(const std::string& word, const std::vector<std::string>& allowed) {
-  std::string best;
-  int best_d = kMaxSuggestionDistance + 1;
-  for (const std::string& a : allowed) {
-    const int d = editDistance(word, a);
-    if (d < best_d) {
-      best_d = d;
-      best = a;
-    }
-  }
-  return best;
-}
-
-std::string joinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-/// "unknown <what> 'x'; did you mean 'y'?" or "...; expected one of a, b, c".
-std::string unknownMessage(const char* what, const std::string& word,
-                           const std::vector<std::string>& allowed) {
-  std::string msg = std::string("unknown ") + what + " '" + word + "'";
-  const std::string guess = closest(word, allowed);
-  if (!guess.empty()) return msg + "; did you mean '" + guess + "'?";
-  return msg + "; expected one of: " + joinNames(allowed);
-}
-
-bool isQuoted(const YAML::Node& n) { return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str"; }
-
-/// What a node is, for "expected X, got Y".
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Null:
-      return "no value (null)";
-    case YAML::NodeType::Scalar:
-      return isQuoted(n) ? "the string \"" + n.Scalar() + "\"" : "'" + n.Scalar() + "'";
-    case YAML::NodeType::Undefined:
-      break;
-  }
-  return "nothing";
-}
-
-std::string join(const std::string& prefix, const std::string& name) {
-  return prefix.empty() ? name : prefix + "." + name;
-}
-
-// ---------------------------------------------------------------------------
-// Scalars (plain YAML 1.2 core-schema numbers; locale-independent)
-// ---------------------------------------------------------------------------
-
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
-
-/// [-+]? digits, with at least one digit.
-bool isIntegerText(const std::string& s) {
-  std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
-  if (i == s.size()) return false;
-  for (; i < s.size(); ++i) {
-    if (!isDigit(s[i])) return false;
-  }
-  return true;
-}
-
-/// [-+]? ( . digits | digits ( . digits? )? ) ( [eE] [-+]? digits )?
-bool isDecimalText(const std::string& s) {
-  std::size_t i = 0;
-  const std::size_t n = s.size();
-  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-  std::size_t digits = 0;
-  while (i < n && isDigit(s[i])) ++i, ++digits;
-  if (i < n && s[i] == '.') {
-    ++i;
-    while (i < n && isDigit(s[i])) ++i, ++digits;
-  }
-  if (digits == 0) return false;
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-    std::size_t exp_digits = 0;
-    while (i < n && isDigit(s[i])) ++i, ++exp_digits;
-    if (exp_digits == 0) return false;
-  }
-  return i == n;
-}
-
-/// The text with a leading '+' removed (std::from_chars rejects it).
-std::string withoutPlus(const std::string& s) {
-  return !s.empty() && s[0] == '+' ? s.substr(1) : s;
-}
-
-enum class ParseStatus { kOk, kNotANumber, kOutOfRange };
-
-ParseStatus parseDouble(const std::string& s, double* out) {
-  if (s == ".nan" || s == ".NaN" || s == ".NAN") {
-    *out = std::numeric_limits<double>::quiet_NaN();
-    return ParseStatus::kOk;
-  }
-  for (const char* inf : {".inf", ".Inf", ".INF"}) {
-    if (s == inf || s == std::string("+") + inf) {
-      *out = std::numeric_limits<double>::infinity();
-      return ParseStatus::kOk;
-    }
-    if (s == std::string("-") + inf) {
-      *out = -std::numeric_limits<double>::infinity();
-      return ParseStatus::kOk;
-    }
-  }
-  if (!isDecimalText(s)) return ParseStatus::kNotANumber;
-  const std::string t = withoutPlus(s);
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec == std::errc::result_out_of_range) return ParseStatus::kOutOfRange;
-  if (ec != std::errc() || ptr != t.data() + t.size()) return ParseStatus::kNotANumber;
-  *out = v;
-  return ParseStatus::kOk;
-}
-
-template <typename T>
-ParseStatus parseInteger(const std::string& s, T* out) {
-  if (!isIntegerText(s)) return ParseStatus::kNotANumber;
-  const std::string t = withoutPlus(s);
-  T v{};
-  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec == std::errc::result_out_of_range) return ParseStatus::kOutOfRange;
-  if (ec != std::errc() || ptr != t.data() + t.size()) return ParseStatus::kNotANumber;
-  *out = v;
-  return ParseStatus::kOk;
-}
-
-// ---------------------------------------------------------------------------
-// The walker
-// ---------------------------------------------------------------------------
-
-class Loader;
-/// Reads one key's value. `key` is the dotted path, `mark` the key's position.
-using Handler = std::function<void(Loader&, const YAML::Node& value, const std::string& key,
-                                   const YAML::Mark&)>;
-struct Field {
-  std::string name;
-  Handler read;
-};
-using Schema = std::vector<Field>;
-
-class Loader {
- public:
-  explicit Loader(std::string source) : source_(std::move(source)) {}
-
-  [[nodiscard]] std::string where(const YAML::Mark& m) const {
-    if (m.is_null() || m.line < 0) return source_;
-    return source_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-  }
-
-  void error(const YAML::Mark& m, const std::string& key, const std::string& message) {
-    errors_.push_back(where(m) + ": " + (key.empty() ? std::string("(top level)") : key) + ": " +
-                      message);
-    if (!key.empty()) failed_keys_.insert(key);
-  }
-  void fileError(const std::string& message) { errors_.push_back(source_ + ": " + message); }
-
-  /// Walks a map against `schema`. A null node (an empty section) is accepted.
-  void readMap(const YAML::Node& node, const std::string& prefix, const YAML::Mark& mark,
-               const Schema& schema) {
-    if (node.IsNull()) return;
-    if (!node.IsMap()) {
-      error(mark, prefix, "expected a map, got " + describe(node));
-      return;
-    }
-    std::vector<std::string> allowed;
-    allowed.reserve(schema.size());
-    for (const Field& f : schema) allowed.push_back(f.name);
-    std::map<std::string, YAML::Mark> seen;
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      // Copies: the iterator yields a temporary pair of node handles.
-      const YAML::Node k = it->first;
-      const YAML::Node value = it->second;
-      if (!k.IsScalar()) {
-        error(k.Mark(), prefix, "a key must be a plain name, got " + describe(k));
-        continue;
-      }
-      const std::string& name = k.Scalar();
-      const std::string dotted = join(prefix, name);
-      const auto dup = seen.find(name);
-      if (dup != seen.end()) {
-        error(k.Mark(), dotted,
-              "duplicate key (first at line " + std::to_string(dup->second.line + 1) + ")");
-        continue;
-      }
-      seen.emplace(name, k.Mark());
-      const auto field = std::find_if(schema.begin(), schema.end(),
-                                      [&](const Field& f) { return f.name == name; });
-      if (field == schema.end()) {
-        error(k.Mark(), dotted, unknownMessage("key", name, allowed));
-        continue;
-      }
-      marks_[dotted] = k.Mark();
-      field->read(*this, value, dotted, k.Mark());
-    }
-  }
-
-  bool scalarFor(const YAML::Node& v, const std::string& key, const YAML::Mark& mark,
-                 const char* expected) {
-    if (v.IsScalar()) return true;
-    error(mark, key, std::string("expected ") + expected + ", got " + describe(v));
-    return false;
-  }
-
-  bool readDouble(const YAML::Node& v, const std::string& key, const YAML::Mark& mark,
-                  double* out) {
-    if (!scalarFor(v, key, mark, "a number")) return false;
-    if (isQuoted(v)) {
-      error(mark, key, "expected a number, got " + describe(v));
-      return false;
-    }
-    switch (parseDouble(v.Scalar(), out)) {
-      case ParseStatus::kOk:
-        return true;
-      case ParseStatus::kOutOfRange:
-        error(mark, key, "number " + v.Scalar() + " is out of range");
-        return false;
-      case ParseStatus::kNotANumber:
-        break;
-    }
-    error(mark, key, "expected a number, got " + describe(v));
-    return false;
-  }
-
-  template <typename T>
-  bool readInteger(const YAML::Node& v, const std::string& key, const YAML::Mark& mark, T* out,
-                   const char* expected) {
-    if (!scalarFor(v, key, mark, expected)) return false;
-    if (isQuoted(v)) {
-      error(mark, key, std::string("expected ") + expected + ", got " + describe(v));
-      return false;
-    }
-    switch (parseInteger(v.Scalar(), out)) {
-      case ParseStatus::kOk:
-        return true;
-      case ParseStatus::kOutOfRange:
-        error(mark, key, "integer " + v.Scalar() + " is out of range");
-        return false;
-      case ParseStatus::kNotANumber:
-        break;
-    }
-    error(mark, key, std::string("expected ") + expected + ", got " + describe(v));
-    return false;
-  }
-
-  /// Validation errors, each at the line of its key (or the nearest enclosing key).
-  void addValidationErrors(const std::vector<core::ConfigError>& errors) {
-    for (const core::ConfigError& e : errors) {
-      if (failed_keys_.count(e.key) != 0) continue;  // already reported as unreadable
-      error(markFor(e.key), e.key, e.message);
-    }
-  }
-
-  [[nodiscard]] const std::vector<std::string>& errors() const { return errors_; }
-
- private:
-  [[nodiscard]] YAML::Mark markFor(std::string key) const {
-    while (!key.empty()) {
-      const auto it = marks_.find(key);
-      if (it != marks_.end()) return it->second;
-      const std::size_t dot = key.rfind('.');
-      if (dot == std::string::npos) break;
-      key.erase(dot);
-    }
-    return YAML::Mark::null_mark();
-  }
-
-  std::string source_;
-  std::vector<std::string> errors_;
-  std::set<std::string> failed_keys_;
-  std::map<std::string, YAML::Mark> marks_;
-};
-
-// ---------------------------------------------------------------------------
-// Field readers
-// ---------------------------------------------------------------------------
-
-Handler number(double* out) {
-  return [out](Loader& l, const YAML::Node& v, const std::string& key, const YAML::Mark& m) {
-    l.readDouble(v, key, m, out);
-  };
-}
-
-Handler integer(int* out) {
-  return [out](Loader& l, const YAML::Node& v, const std::string& key, const YAML::Mark& m) {
-    l.readInteger(v, key, m, out, "an integer");
-  };
-}
-
-Handler boolean(bool* out) {
-  return [out](Loader& l, const YAML::Node& v, const std::string& key, const YAML::Mark& m) {
-    if (!l.scalarFor(v, key, m, "true or false")) return;
-    const std::string& t = v.Scalar();
-    if (!isQuoted(v) && (t == "true" || t == "false")) {
-      *out = t == "true";
-      return;
-    }
-    l.error(m, key, "expected true or false, got " + describe(v));
-  };
-}
-
-Handler unsigned64(std::uint64_t* out) {
-  return [out](Loader& l, const YAML::Node& v, const std::string& key, const YAML::Mark& m) {
-    l.readInteger(v, key, m, out, "a non-negative integer");
-  };
-}
-
-template <typename E>
-Handler enumeration(E* out, std::vector<std::pair<std::string, E>> names) {
-  return [out, names = std::move(names)](Loader& l, const YAML::Node& v, const std::string& key,
-                                         const YAML::Mark& m) {
-    std::vector<std::string> allowed;
-    for (const auto& [name, value] : names) allowed.push_back(name);
-    if (!l.scalarFor(v, key, m, ("one of " + joinNames(allowed)).c_str())) return;
-    for (const auto& [name, value] : names) {
-      if (v.Scalar() == name) {
-        *out = value;
-        return;
-      }
-    }
-    l.error(m, key, unknownMessage("value", v.Scalar(), allowed));
-  };
-}
-
-Handler section(Schema schema) {
-  return [schema = std::move(schema)](Loader& l, const YAML::Node& v, const std::string& key,
-                                      const YAML::Mark& m) { l.readMap(v, key, m, schema); };
-}
+using schema::Context;
+using schema::describe;
 
 /// `auto`, or {north_m, east_m} (the paper's notation), both required.
-Handler searchOrigin(core::MissionConfig* mission) {
-  return [mission](Loader& l, const YAML::Node& v, const std::string& key, const YAML::Mark& m) {
+schema::Key searchOrigin(std::string name, core::MissionConfig* mission) {
+  return schema::custom(std::move(name), [mission](Context& ctx, const YAML::Node& v,
+                                                   const std::string& key, const YAML::Mark& m) {
     constexpr const char* kExpected = "'auto' or {north_m: <m>, east_m: <m>}";
     if (v.IsScalar()) {
       if (v.Scalar() == "auto") {
         mission->has_search_origin = false;
-        return;
+        return true;
       }
       std::string msg = std::string("expected ") + kExpected + ", got " + describe(v);
-      if (editDistance(v.Scalar(), "auto") <= kMaxSuggestionDistance) {
-        msg += "; did you mean 'auto'?";
-      }
-      l.error(m, key, msg);
-      return;
+      if (schema::editDistance(v.Scalar(), "auto") <= 2) msg += "; did you mean 'auto'?";
+      ctx.error(m, key, msg);
+      return false;
     }
     if (!v.IsMap()) {
-      l.error(m, key, std::string("expected ") + kExpected + ", got " + describe(v));
-      return;
+      ctx.error(m, key, std::string("expected ") + kExpected + ", got " + describe(v));
+      return false;
     }
     double north = 0.0;
     double east = 0.0;
-    bool has_north = false;
-    bool has_east = false;
-    const Schema schema{
-        {"north_m", [&](Loader& ll, const YAML::Node& vv, const std::string& k,
-                        const YAML::Mark& mm) { has_north = ll.readDouble(vv, k, mm, &north); }},
-        {"east_m", [&](Loader& ll, const YAML::Node& vv, const std::string& k,
-                       const YAML::Mark& mm) { has_east = ll.readDouble(vv, k, mm, &east); }},
-    };
-    l.readMap(v, key, m, schema);
-    if (!v["north_m"]) l.error(m, key, "missing north_m (or write `auto` for the zone centre)");
-    if (!v["east_m"]) l.error(m, key, "missing east_m (or write `auto` for the zone centre)");
-    if (has_north && has_east) {
-      mission->has_search_origin = true;
-      mission->search_origin_m = core::fromNorthEast(north, east);
-    }
-  };
+    const schema::Key point =
+        schema::section("", {schema::number("north_m", &north), schema::number("east_m", &east)})
+            .requireAll({"north_m", "east_m"},
+                        "missing {key} (or write `auto` for the zone centre)");
+    if (!schema::checkAt(point, v, key, m, &ctx)) return false;
+    mission->has_search_origin = true;
+    mission->search_origin_m = core::fromNorthEast(north, east);
+    return true;
+  });
 }
 
 /// A list of rows, each a list of ints, flattened row-major; the table must be square.
-Handler lookupRanks(std::vector<int>* out) {
-  return [out](Loader& l, const YAML::Node& v, const std::string& key, const YAML::Mark& m) {
+schema::Key lookupRanks(std::string name, std::vector<int>* out) {
+  return schema::custom(std::move(name), [out](Context& ctx, const YAML::Node& v,
+                                               const std::string& key, const YAML::Mark& m) {
     out->clear();
-    if (v.IsNull()) return;
+    if (v.IsNull()) return true;
     constexpr const char* kExpected = "a list of rows, each a list of integers";
     if (!v.IsSequence()) {
-      l.error(m, key, std::string("expected ") + kExpected + ", got " + describe(v));
-      return;
+      ctx.error(m, key, std::string("expected ") + kExpected + ", got " + describe(v));
+      return false;
     }
     const std::size_t rows = v.size();
     std::vector<int> flat;
@@ -452,21 +83,21 @@ Handler lookupRanks(std::vector<int>* out) {
       const YAML::Node row = v[r];
       const std::string row_key = key + "[" + std::to_string(r) + "]";
       if (!row.IsSequence()) {
-        l.error(row.Mark(), row_key, "expected a row (a list of integers), got " + describe(row));
+        ctx.error(row.Mark(), row_key, "expected a row (a list of integers), got " + describe(row));
         ok = false;
         continue;
       }
       if (row.size() != rows) {
-        l.error(row.Mark(), row_key,
-                "row has " + std::to_string(row.size()) +
-                    (row.size() == 1 ? " entry" : " entries") + ", expected " +
-                    std::to_string(rows) + " (the table must be square: one entry per row)");
+        ctx.error(row.Mark(), row_key,
+                  "row has " + std::to_string(row.size()) +
+                      (row.size() == 1 ? " entry" : " entries") + ", expected " +
+                      std::to_string(rows) + " (the table must be square: one entry per row)");
         ok = false;
       }
       for (std::size_t c = 0; c < row.size(); ++c) {
         int rank = 0;
         const std::string cell_key = row_key + "[" + std::to_string(c) + "]";
-        if (l.readInteger(row[c], cell_key, row[c].Mark(), &rank, "an integer rank")) {
+        if (schema::readInt(ctx, row[c], cell_key, row[c].Mark(), &rank, "an integer rank")) {
           flat.push_back(rank);
         } else {
           ok = false;
@@ -474,11 +105,13 @@ Handler lookupRanks(std::vector<int>* out) {
       }
     }
     if (ok) *out = std::move(flat);
-  };
+    return ok;
+  });
 }
 
-/// The one list of accepted keys, bound to the fields of `c`.
-Schema makeSchema(core::TrenchFinderConfig* c) {
+/// The one list of accepted keys, bound to the fields of `c` (their values now are the
+/// documented defaults). Order: docs/CONFIG.md's tables.
+schema::Key makeSchema(core::TrenchFinderConfig* c) {
   using core::BehaviorKind;
   using core::DetectionType;
   using core::EscapeMode;
@@ -491,149 +124,514 @@ Schema makeSchema(core::TrenchFinderConfig* c) {
   using core::SurveyPattern;
   using core::TrackingMode;
   using core::ZoneExhaustedAction;
-  return {
-      {"arbiter", section({{"tick_rate_hz", number(&c->arbiter.tick_rate_hz)}})},
-      {"sensor", section({
-                     {"filter_window_samples", integer(&c->sensor.filter_window_samples)},
-                     {"min_valid_altitude_m", number(&c->sensor.min_valid_altitude_m)},
-                     {"max_valid_altitude_m", number(&c->sensor.max_valid_altitude_m)},
-                     {"max_sample_gap_s", number(&c->sensor.max_sample_gap_s)},
-                 })},
-      {"detection",
-       section({
-           {"type", enumeration(&c->detection.type, {{"scalar", DetectionType::kScalar},
-                                                     {"gradient", DetectionType::kGradient}})},
-           {"mode", enumeration(&c->detection.mode, {{"contour", FeatureMode::kContour},
-                                                     {"range", FeatureMode::kRange},
-                                                     {"region", FeatureMode::kRegion}})},
-           {"threshold", number(&c->detection.threshold)},
-           {"dead_band", number(&c->detection.dead_band)},
-           {"range_min", number(&c->detection.range_min)},
-           {"range_max", number(&c->detection.range_max)},
-           {"region_side", enumeration(&c->detection.region_side, {{"above", RegionSide::kAbove},
-                                                                   {"below", RegionSide::kBelow}})},
-           {"gradient_baseline_m", number(&c->detection.gradient_baseline_m)},
-       })},
-      {"planner",
-       section({
-           {"tracking",
-            enumeration(&c->planner.tracking, {{"paper", TrackingMode::kPaper},
-                                               {"predictive", TrackingMode::kPredictive}})},
-           {"predictive",
-            section({
-                {"history", integer(&c->planner.predictive.history)},
-                {"min_spacing_m", number(&c->planner.predictive.min_spacing_m)},
-                {"horizon_m", number(&c->planner.predictive.horizon_m)},
-                {"overshoot_min_m", number(&c->planner.predictive.overshoot_min_m)},
-                {"overshoot_max_m", number(&c->planner.predictive.overshoot_max_m)},
-                {"lost_distance_m", number(&c->planner.predictive.lost_distance_m)},
-                {"max_jump_m", number(&c->planner.predictive.max_jump_m)},
-                {"prune_candidates", boolean(&c->planner.predictive.prune_candidates)},
-            })},
-           {"adjacency_radius_cells", integer(&c->planner.adjacency_radius_cells)},
-           {"method", enumeration(&c->planner.method, {{"lookup", RankingMethod::kLookup},
-                                                       {"cost", RankingMethod::kCost}})},
-           {"lookup", section({
-                          {"frame", enumeration(&c->planner.lookup.frame,
-                                                {{"world", LookupFrame::kWorld},
-                                                 {"vehicle", LookupFrame::kVehicle}})},
-                          {"half_width_cells", integer(&c->planner.lookup.half_width_cells)},
-                          {"ranks", lookupRanks(&c->planner.lookup.ranks)},
-                      })},
-           {"cost_alpha_per_m", number(&c->planner.cost_alpha_per_m)},
-           {"cost_beta_per_rad", number(&c->planner.cost_beta_per_rad)},
-           {"waypoint_timeout_s", number(&c->planner.waypoint_timeout_s)},
-       })},
-      {"search",
-       section({
-           {"mode", enumeration(&c->search.mode, {{"spiral", SearchMode::kSpiral},
-                                                  {"lawnmower", SearchMode::kLawnmower},
-                                                  {"box", SearchMode::kBox},
-                                                  {"wagon_wheel", SearchMode::kWagonWheel},
-                                                  {"reactive", SearchMode::kReactive}})},
-           {"interval_m", number(&c->search.interval_m)},
-           {"feature_size_m", number(&c->search.feature_size_m)},
-           {"max_radius_m", number(&c->search.max_radius_m)},
-           {"wagon_wheel_spokes", integer(&c->search.wagon_wheel_spokes)},
-           {"lookahead_m", number(&c->search.lookahead_m)},
-           {"random_seed", unsigned64(&c->search.random_seed)},
-           {"seek", enumeration(&c->search.seek, {{"regions", SeekMode::kRegions},
-                                                  {"ends_first", SeekMode::kEndsFirst}})},
-           {"end_lead_m", number(&c->search.end_lead_m)},
-           {"end_lap_m", number(&c->search.end_lap_m)},
-           {"end_radius_m", number(&c->search.end_radius_m)},
-       })},
-      {"survey",
-       section({
-           {"pattern", enumeration(&c->survey.pattern, {{"none", SurveyPattern::kNone},
-                                                        {"spiral", SurveyPattern::kSpiral},
-                                                        {"lawnmower", SurveyPattern::kLawnmower}})},
-           {"interval_factor", number(&c->survey.interval_factor)},
-       })},
-      {"mission", section({
-                      {"zone", section({
-                                   {"west_m", number(&c->mission.zone.west_m)},
-                                   {"south_m", number(&c->mission.zone.south_m)},
-                                   {"east_m", number(&c->mission.zone.east_m)},
-                                   {"north_m", number(&c->mission.zone.north_m)},
-                               })},
-                      {"search_origin", searchOrigin(&c->mission)},
-                      {"vehicle_depth_m", number(&c->mission.vehicle_depth_m)},
-                      {"cruise_speed_mps", number(&c->mission.cruise_speed_mps)},
-                      {"delay_s", number(&c->mission.delay_s)},
-                      {"cell_size_m", number(&c->mission.cell_size_m)},
-                      {"follow_pass_distance_m", number(&c->mission.follow_pass_distance_m)},
-                      {"arrival_radius_m", number(&c->mission.arrival_radius_m)},
-                  })},
-      {"safety",
-       section({
-           {"min_altitude_m", number(&c->safety.min_altitude_m)},
-           {"min_altitude_release_m", number(&c->safety.min_altitude_release_m)},
-           {"turn_away_hold_s", number(&c->safety.turn_away_hold_s)},
-           {"region_margin_m", number(&c->safety.region_margin_m)},
-           {"mission_time_limit_s", number(&c->safety.mission_time_limit_s)},
-           {"depth_envelope", boolean(&c->safety.depth_envelope)},
-           {"learned_shallow", boolean(&c->safety.learned_shallow)},
-           {"shoaling_lookahead_s", number(&c->safety.shoaling_lookahead_s)},
-           {"min_vehicle_depth_m", number(&c->safety.min_vehicle_depth_m)},
-           {"escape", enumeration(&c->safety.escape, {{"retrace", EscapeMode::kRetrace},
-                                                      {"reciprocal", EscapeMode::kReciprocal}})},
-           {"escape_speed_fraction", number(&c->safety.escape_speed_fraction)},
-           {"critical_altitude_fraction", number(&c->safety.critical_altitude_fraction)},
-           {"breadcrumb_spacing_m", number(&c->safety.breadcrumb_spacing_m)},
-           {"breadcrumb_count", integer(&c->safety.breadcrumb_count)},
-           {"on_zone_exhausted",
-            enumeration(&c->safety.on_zone_exhausted, {{"hold", ZoneExhaustedAction::kHold},
-                                                       {"end", ZoneExhaustedAction::kEnd}})},
-       })},
-      {"adaptive",
-       section({
-           {"kind", enumeration(&c->adaptive.kind, {{"trench_finder", BehaviorKind::kTrenchFinder},
-                                                    {"reactive", BehaviorKind::kReactive},
-                                                    {"sclc", BehaviorKind::kSclc},
-                                                    {"lawnmower", BehaviorKind::kLawnmower}})},
-           {"reactive", section({
-                            {"lost_distance_m", number(&c->adaptive.reactive.lost_distance_m)},
-                            {"turn_timeout_s", number(&c->adaptive.reactive.turn_timeout_s)},
-                        })},
-           {"sclc", section({{"lost_timeout_s", number(&c->adaptive.sclc.lost_timeout_s)}})},
-       })},
-  };
+  using schema::boolean;
+  using schema::enumeration;
+  using schema::integer;
+  using schema::number;
+  using schema::section;
+  using schema::unsigned64;
+  return section(
+      "",
+      {
+          section("arbiter", {number("tick_rate_hz", &c->arbiter.tick_rate_hz)
+                                  .unit("Hz")
+                                  .range("(0, 1000]")
+                                  .doc("fixed rate at which every behavior and the arbiter run")}),
+          section("sensor",
+                  {
+                      integer("filter_window_samples", &c->sensor.filter_window_samples)
+                          .unit("samples")
+                          .range("[1, 64] (`kMaxFilterWindow`)")
+                          .doc("moving-average window over the altimeter samples")
+                          .ref("\"Data filtering: moving window\""),
+                      number("min_valid_altitude_m", &c->sensor.min_valid_altitude_m)
+                          .unit("m")
+                          .range(">= 0, < `max_valid_altitude_m`")
+                          .doc("samples below are rejected as out of range"),
+                      number("max_valid_altitude_m", &c->sensor.max_valid_altitude_m)
+                          .unit("m")
+                          .range(">= 0")
+                          .doc("samples above are rejected (ST500-class range)"),
+                      number("max_sample_gap_s", &c->sensor.max_sample_gap_s)
+                          .unit("s")
+                          .range("> 0")
+                          .doc("a longer gap between samples (a dropout) restarts the filter"),
+                  }),
+          section(
+              "detection",
+              {
+                  enumeration(
+                      "type", &c->detection.type,
+                      {{"scalar", DetectionType::kScalar}, {"gradient", DetectionType::kGradient}})
+                      .range("`scalar`, `gradient`")
+                      .doc("compare the filtered bottom depth, or its along-path slope, with the "
+                           "threshold")
+                      .ref("\"Detection type (scalar, gradient)\""),
+                  enumeration("mode", &c->detection.mode,
+                              {{"contour", FeatureMode::kContour},
+                               {"range", FeatureMode::kRange},
+                               {"region", FeatureMode::kRegion}})
+                      .range("`contour`, `range`, `region`")
+                      .doc("the feature is the threshold crossing; the signal inside [`range_min`, "
+                           "`range_max`]; or the signal on one side of the threshold")
+                      .ref("\"Contour vs. region search\""),
+                  number("threshold", &c->detection.threshold)
+                      .unit("m (scalar: bottom depth, positive down); m/m (gradient)")
+                      .range("finite")
+                      .doc("the contour value")
+                      .ref("\"Detection threshold\""),
+                  number("dead_band", &c->detection.dead_band)
+                      .unit("threshold unit")
+                      .range(">= 0")
+                      .doc("± hysteresis band around the threshold")
+                      .ref("\"Deadband\" (± 0.02 m)"),
+                  number("range_min", &c->detection.range_min)
+                      .unit("threshold unit")
+                      .range("finite; < `range_max` when `mode: range`")
+                      .doc("lower bound of a range search"),
+                  number("range_max", &c->detection.range_max)
+                      .unit("threshold unit")
+                      .range("finite")
+                      .doc("upper bound of a range search"),
+                  enumeration("region_side", &c->detection.region_side,
+                              {{"above", RegionSide::kAbove}, {"below", RegionSide::kBelow}})
+                      .range("`above`, `below`")
+                      .doc("`mode: region`: `above` = signal greater than the threshold (deeper, "
+                           "for a scalar depth); `below` = shallower"),
+                  number("gradient_baseline_m", &c->detection.gradient_baseline_m)
+                      .unit("m")
+                      .range("> 0 when `type: gradient`, else finite")
+                      .doc("path distance over which the slope is taken"),
+              }),
+          section(
+              "planner",
+              {
+                  integer("adjacency_radius_cells", &c->planner.adjacency_radius_cells)
+                      .unit("cells")
+                      .range("[1, 10]")
+                      .doc("candidates: unvisited cells within this Chebyshev radius of a feature "
+                           "cell")
+                      .ref("\"Waypoint adjacency search radius\""),
+                  enumeration("method", &c->planner.method,
+                              {{"lookup", RankingMethod::kLookup}, {"cost", RankingMethod::kCost}})
+                      .range("`lookup`, `cost`")
+                      .doc("rank candidates with the lookup table (Fig. 12) or with eq. (1)")
+                      .ref("\"Waypoint search method\""),
+                  section("lookup",
+                          {
+                              enumeration("frame", &c->planner.lookup.frame,
+                                          {{"world", LookupFrame::kWorld},
+                                           {"vehicle", LookupFrame::kVehicle}})
+                                  .range("`world`, `vehicle`")
+                                  .doc("`world`: rows run North..South, columns West..East "
+                                       "(heading-independent); `vehicle`: rows run ahead..astern, "
+                                       "columns left..right (the table turns with the vehicle)")
+                                  .ref("\"precompiled lookup tables (heading-dependent or "
+                                       "-independent)\""),
+                              integer("half_width_cells", &c->planner.lookup.half_width_cells)
+                                  .unit("cells")
+                                  .range("[1, 20]")
+                                  .doc("the table is (2h+1) x (2h+1) cells, the vehicle's cell at "
+                                       "its centre"),
+                              lookupRanks("ranks", &c->planner.lookup.ranks)
+                                  .range("list of 2h+1 rows of 2h+1 integers")
+                                  .doc("lower rank is visited first; a negative entry is \"not in "
+                                       "the table\" (ranked after every table entry, by distance). "
+                                       "Empty: generated by distance rings")
+                                  .ref("Fig. 12b")
+                                  .def("`[]` (generated)"),
+                          }),
+                  number("cost_alpha_per_m", &c->planner.cost_alpha_per_m)
+                      .unit("1/m")
+                      .range(">= 0; not both weights 0")
+                      .doc("eq. (1) alpha: weight of the distance to the candidate")
+                      .ref("eq. (1)"),
+                  number("cost_beta_per_rad", &c->planner.cost_beta_per_rad)
+                      .unit("1/rad")
+                      .range(">= 0")
+                      .doc("eq. (1) beta: weight of the heading change, folded into [0, pi]")
+                      .ref("eq. (1)"),
+                  number("waypoint_timeout_s", &c->planner.waypoint_timeout_s)
+                      .unit("s")
+                      .range("> 0")
+                      .doc("a candidate not reached by then is abandoned"),
+                  enumeration(
+                      "tracking", &c->planner.tracking,
+                      {{"predictive", TrackingMode::kPredictive}, {"paper", TrackingMode::kPaper}})
+                      .range("`predictive`, `paper`")
+                      .doc("how a found contour is followed: the predictive tracker below (beyond "
+                           "the paper; the library default), or the paper's candidate re-ranking "
+                           "(the paper's missions and `merimbula.yaml` select it)"),
+                  section(
+                      "predictive",
+                      {
+                          integer("history", &c->planner.predictive.history)
+                              .unit("detections")
+                              .range("[2, 16]")
+                              .doc("detections in the tracker's line fit (weighted 0.7 per "
+                                   "detection of age; a quadratic from 4 on)"),
+                          number("min_spacing_m", &c->planner.predictive.min_spacing_m)
+                              .unit("m")
+                              .range("> 0")
+                              .doc("shortest step along the predicted contour between two aimed "
+                                   "crossings"),
+                          number("horizon_m", &c->planner.predictive.horizon_m)
+                              .unit("m")
+                              .range("[`min_spacing_m`, 200]")
+                              .doc(
+                                  "how far ahead along the predicted contour the next unmapped "
+                                  "contour cell is sought; none: tracking ends (\"mapped ahead\")"),
+                          number("overshoot_min_m", &c->planner.predictive.overshoot_min_m)
+                              .unit("m")
+                              .range("> 0")
+                              .doc("aim at least this far past the predicted line"),
+                          number("overshoot_max_m", &c->planner.predictive.overshoot_max_m)
+                              .unit("m")
+                              .range(">= `overshoot_min_m`")
+                              .doc("... and at most this far (the overshoot adapts: 1.5 x the mean "
+                                   "distance past the line at which detections fire + 3 m; +50 % "
+                                   "when an aim is reached without a crossing)"),
+                          number("lost_distance_m", &c->planner.predictive.lost_distance_m)
+                              .unit("m")
+                              .range("> 0")
+                              .doc("an aim point reached without a crossing: the vehicle heads "
+                                   "across the line this far, then the line is lost (the paper's "
+                                   "candidates take over until the next detection). 15 against the "
+                                   "earlier 30: Merimbula seeds 1-20 0.942 / 0.951 at 5 / 10 h "
+                                   "against 0.920 / 0.945, 109 against 101 cells/h; the generated "
+                                   "worlds (3 x 100 starts) unchanged within 0.01 (10 m grounded "
+                                   "one Merimbula seed)"),
+                          number("max_jump_m", &c->planner.predictive.max_jump_m)
+                              .unit("m")
+                              .range("> 0")
+                              .doc("a detection farther than this from the predicted line (another "
+                                   "contour, a junction) restarts the line from it"),
+                          boolean("prune_candidates", &c->planner.predictive.prune_candidates)
+                              .range("`true`, `false`")
+                              .doc(
+                                  "a tracked crossing removes the waypoint candidates around the "
+                                  "previous crossing (not the latest one's: the fallback), so the "
+                                  "paper's planner does not go back over a stretch already mapped"),
+                      }),
+              }),
+          section(
+              "search",
+              {
+                  enumeration("mode", &c->search.mode,
+                              {{"spiral", SearchMode::kSpiral},
+                               {"lawnmower", SearchMode::kLawnmower},
+                               {"box", SearchMode::kBox},
+                               {"wagon_wheel", SearchMode::kWagonWheel},
+                               {"reactive", SearchMode::kReactive}})
+                      .range("`spiral`, `lawnmower`, `box`, `wagon_wheel`, `reactive`")
+                      .doc("pattern flown while no waypoint candidate exists")
+                      .ref("\"Search mode\""),
+                  number("interval_m", &c->search.interval_m)
+                      .unit("m")
+                      .range("> 0")
+                      .doc("lawnmower: lap spacing; spiral: 1/(2 pi) of the lap spacing, the `a` "
+                           "of r = a theta (laps about 99 m apart)")
+                      .ref("\"Search Interval\""),
+                  number("feature_size_m", &c->search.feature_size_m)
+                      .unit("m")
+                      .range("[0, 1000]")
+                      .doc(
+                          "beyond the paper: the smallest feature worth finding; > 0 puts the "
+                          "spiral's laps (its `a` = this / 2π) and the box's this far apart, so "
+                          "the time to reach a feature d away scales as d² / this; the lawnmower's "
+                          "lanes stay `interval_m` apart; 0: `interval_m` (Table I's ~99 m laps; "
+                          "the paper's missions set 0). A feature narrower than this across, or a "
+                          "trench shorter than this, can fall between two laps: set it to the "
+                          "smallest feature of your survey. Measured with the predictive tracker "
+                          "on the 100 worlds of `config/sweeps/procedural.yaml` x start seeds 7, "
+                          "11 and 12 (300 runs, 10 h, 200-1000 m from the contour): median first "
+                          "detection 0 / 150 / 200 / 250 m: 1.28 / 0.91 / 0.79 / 0.70 h, from "
+                          "500-700 m (52 runs) 2.30 / 1.54 / 1.29 / 1.14 h; median 5 h coverage "
+                          "0.771 / 0.923 / 0.945 / 0.943; mean 10 h coverage 0.950 / 0.953 / 0.954 "
+                          "/ 0.941; never detected 2 / 2 / 2 / 5 runs; tracking success 96 / 97 / "
+                          "98 / 96 %; none grounded (100 m is Table I's spacing: no change). "
+                          "Merimbula (seeds 1-20, first detection ~3550 s instead of ~4150 s): "
+                          "0.909 at 5 h, 0.935 at 10 h, none grounded. Mission 2 (seeds 1-3): "
+                          "first detection 2608 s against 6454 s, coverage 0.94-0.96 either way"),
+                  number("max_radius_m", &c->search.max_radius_m)
+                      .unit("m")
+                      .range(">= 0")
+                      .doc("extent of a spiral, box or wagon wheel; 0 = until the zone is covered"),
+                  integer("wagon_wheel_spokes", &c->search.wagon_wheel_spokes)
+                      .range("[3, 64]")
+                      .doc("legs radiating from the centre"),
+                  number("lookahead_m", &c->search.lookahead_m)
+                      .unit("m")
+                      .range("> 0")
+                      .doc("carrot distance along a pattern's path"),
+                  unsigned64("random_seed", &c->search.random_seed)
+                      .range("unsigned 64-bit")
+                      .doc("seed of the reactive search's headings"),
+                  enumeration("seek", &c->search.seek,
+                              {{"regions", SeekMode::kRegions},
+                               {"ends_first", SeekMode::kEndsFirst}})
+                      .range("`regions`, `ends_first`")
+                      .doc("when the candidate list is empty (\"seek new features\"): `regions` is "
+                           "the paper's rule, the centre of the largest unmapped region first; "
+                           "`ends_first` (beyond the paper) first goes past each open end of the "
+                           "feature map, nearest first, and spirals there to re-acquire a feature "
+                           "whose tracking front died, then follows the paper's rule (below)"),
+                  number("end_lead_m", &c->search.end_lead_m)
+                      .unit("m")
+                      .range(">= 0")
+                      .doc("`ends_first`: the re-acquisition spiral is centred this far past the "
+                           "end, away from the chain of feature cells"),
+                  number("end_lap_m", &c->search.end_lap_m)
+                      .unit("m")
+                      .range("> 0")
+                      .doc("`ends_first`: lap spacing of that spiral (any search `mode`)"),
+                  number("end_radius_m", &c->search.end_radius_m)
+                      .unit("m")
+                      .range("> 0")
+                      .doc("`ends_first`: its extent"),
+              }),
+          section("survey",
+                  {
+                      enumeration("pattern", &c->survey.pattern,
+                                  {{"none", SurveyPattern::kNone},
+                                   {"spiral", SurveyPattern::kSpiral},
+                                   {"lawnmower", SurveyPattern::kLawnmower}})
+                          .range("`none`, `spiral`, `lawnmower`")
+                          .doc("optional coarse survey before the search")
+                          .ref("— (Sec. V)"),
+                      number("interval_factor", &c->survey.interval_factor)
+                          .range("[10, 100] when `pattern` is not `none`, else finite")
+                          .doc("survey interval = this x `search.interval_m`")
+                          .ref("— (Sec. V: 10-100x)"),
+                  }),
+          section(
+              "mission",
+              {
+                  section("zone",
+                          {
+                              number("west_m", &c->mission.zone.west_m)
+                                  .unit("m (x, East)")
+                                  .range("finite, < `zone.east_m`")
+                                  .doc("west edge of the search zone")
+                                  .ref("\"search zone boundaries\" X_west"),
+                              number("south_m", &c->mission.zone.south_m)
+                                  .unit("m (y, North)")
+                                  .range("finite, < `zone.north_m`")
+                                  .doc("south edge")
+                                  .ref("Y_south"),
+                              number("east_m", &c->mission.zone.east_m)
+                                  .unit("m")
+                                  .range("finite")
+                                  .doc("east edge")
+                                  .ref("X_east"),
+                              number("north_m", &c->mission.zone.north_m)
+                                  .unit("m")
+                                  .range("finite")
+                                  .doc("north edge")
+                                  .ref("Y_north"),
+                          }),
+                  searchOrigin("search_origin", &c->mission)
+                      .unit("m")
+                      .range("`auto`, or both `north_m` and `east_m`, finite and inside the zone "
+                             "(edges included)")
+                      .doc("where the transit goes and the search starts; `auto` = the zone centre")
+                      .ref("\"Search origin\" [800N, 700E]")
+                      .def("`{north_m: 800, east_m: 700}`"),
+                  number("vehicle_depth_m", &c->mission.vehicle_depth_m)
+                      .unit("m")
+                      .range(">= 0")
+                      .doc("constant operating depth z"),
+                  number("cruise_speed_mps", &c->mission.cruise_speed_mps)
+                      .unit("m/s")
+                      .range("(0, 5]")
+                      .doc("commanded speed (Odyssey II)"),
+                  number("delay_s", &c->mission.delay_s)
+                      .unit("s")
+                      .range(">= 0")
+                      .doc("time in the delay state while the filters settle"),
+                  number("cell_size_m", &c->mission.cell_size_m)
+                      .unit("m")
+                      .range("> 0, <= zone width and height; at most 4,000,000 cells")
+                      .doc("side of the square map cells (visitation and feature maps)")
+                      .ref("\"Map cell size\" 10 x 10 m"),
+                  number("follow_pass_distance_m", &c->mission.follow_pass_distance_m)
+                      .unit("m")
+                      .range(">= 0")
+                      .doc("follow: the course is held this far past the detection"),
+                  number("arrival_radius_m", &c->mission.arrival_radius_m)
+                      .unit("m")
+                      .range("> 0")
+                      .doc("a point waypoint counts as reached inside this"),
+              }),
+          section(
+              "safety",
+              {
+                  number("min_altitude_m", &c->safety.min_altitude_m)
+                      .unit("m")
+                      .range(">= 0, < `min_altitude_release_m`, >= `sensor.min_valid_altitude_m`")
+                      .doc(
+                          "below this altitude the vehicle turns away (shallow water, banks); with "
+                          "`depth_envelope`, the altitude it would have at `min_vehicle_depth_m`"),
+                  number("min_altitude_release_m", &c->safety.min_altitude_release_m)
+                      .unit("m")
+                      .range("finite, < `sensor.max_valid_altitude_m`")
+                      .doc("the turn-away is released above this altitude ..."),
+                  number("turn_away_hold_s", &c->safety.turn_away_hold_s)
+                      .unit("s")
+                      .range(">= 0")
+                      .doc("... and after the new heading was held this long"),
+                  number("region_margin_m", &c->safety.region_margin_m)
+                      .unit("m")
+                      .range(">= 0")
+                      .doc("the operating box is the zone inflated by this margin"),
+                  number("mission_time_limit_s", &c->safety.mission_time_limit_s)
+                      .unit("s")
+                      .range("> 0")
+                      .doc("mission timer (5 h battery, Sec. VI)"),
+                  enumeration(
+                      "on_zone_exhausted", &c->safety.on_zone_exhausted,
+                      {{"hold", ZoneExhaustedAction::kHold}, {"end", ZoneExhaustedAction::kEnd}})
+                      .range("`hold`, `end`")
+                      .doc("once trench_finder has searched every unmapped region (the paper is "
+                           "silent on what then): `hold` at the zone centre until the mission "
+                           "timer, or `end` the mission there (the timer's surface command wins "
+                           "from the next tick; the mission runner and the ROS simulator stop)"),
+                  boolean("depth_envelope", &c->safety.depth_envelope)
+                      .range("`true`, `false`")
+                      .doc("beyond the paper: over shoaling ground the commanded depth rises to "
+                           "keep `min_altitude_m` + 0.25 m of altitude (below), so the vehicle "
+                           "rises instead of turning away; `false`: one constant depth, "
+                           "`mission.vehicle_depth_m`, as the paper's vehicle (the paper's "
+                           "missions, `config/missions/mission*.yaml`, set it)"),
+                  number("min_vehicle_depth_m", &c->safety.min_vehicle_depth_m)
+                      .unit("m")
+                      .range(">= 0; <= `mission.vehicle_depth_m` when `depth_envelope` is true")
+                      .doc("the shallowest depth the envelope commands; the turn-away then acts "
+                           "only where the bottom is shallower than this + `min_altitude_m` (and "
+                           "releases where it is deeper than this + `min_altitude_release_m`)"),
+                  enumeration(
+                      "escape", &c->safety.escape,
+                      {{"retrace", EscapeMode::kRetrace}, {"reciprocal", EscapeMode::kReciprocal}})
+                      .range("`retrace`, `reciprocal`")
+                      .doc(
+                          "how the minimum-altitude reflex leaves shallow water (below): `retrace` "
+                          "steers back along its breadcrumbs to the most recent point whose bottom "
+                          "was safely deep, slowed, with a last-resort stop; `reciprocal` latches "
+                          "the reciprocal heading and turns a further 90° while the bottom keeps "
+                          "shoaling (the reflex before the breadcrumbs; the paper's missions "
+                          "`mission*.yaml` set it). **Default `reciprocal`**: `retrace` steers at "
+                          "breadcrumbs kept in the navigation frame, and under an unsensed current "
+                          "it grounds (Merimbula, Mission 3 as printed, 0.11 m/s: 30 of 30 starts "
+                          "grounded within 0.4-0.9 h, `reciprocal` 4 of 30); with perfect "
+                          "navigation `retrace` grounded in none of 300 runs (100 generated worlds "
+                          "x 3 behaviors) where `reciprocal` grounded in 5. Against the current's "
+                          "strength (Merimbula, predictive tracker, Mission 3's heading and speed "
+                          "biases, unsensed current 0.004 m/s N and this E, seeds 1-10): 0.011 "
+                          "m/s, `retrace` 0 of 10 grounded, `reciprocal` 0; 0.03 m/s, 4 and 0; "
+                          "0.05 m/s, 10 and 0. The crumbs' navigation-frame positions drift from "
+                          "where the water was deep, and the last-resort stop (speed 0) lets the "
+                          "current carry the vehicle onto the bank"),
+                  number("escape_speed_fraction", &c->safety.escape_speed_fraction)
+                      .range("(0, 1]")
+                      .doc("`retrace`: the speed, as a fraction of `mission.cruise_speed_mps`, "
+                           "while the reflex is engaged and the altitude is below `min_altitude_m` "
+                           "or the vehicle is still turning onto the escape heading (more than 45° "
+                           "off; the turning radius scales with speed: half speed, half the turn's "
+                           "excursion)"),
+                  number("critical_altitude_fraction", &c->safety.critical_altitude_fraction)
+                      .range("[0, 1)")
+                      .doc("`retrace`, last resort: when the vehicle's own filtered altitude falls "
+                           "below this × `min_altitude_m` (or no valid altitude while the reflex "
+                           "is engaged), speed 0 for 10 s, then on along the breadcrumbs at the "
+                           "slow speed, and rise to min(`min_vehicle_depth_m`, "
+                           "`mission.vehicle_depth_m`) until released, whatever the depth "
+                           "envelope; 0: only on a lost altitude"),
+                  number("breadcrumb_spacing_m", &c->safety.breadcrumb_spacing_m)
+                      .unit("m")
+                      .range("> 0")
+                      .doc("`retrace`: a breadcrumb (position, measured bottom depth) every this "
+                           "much track; the retrace steers at a crumb at least twice this far "
+                           "ahead"),
+                  integer("breadcrumb_count", &c->safety.breadcrumb_count)
+                      .range("[2, 100000]")
+                      .doc("`retrace`: the breadcrumbs kept (a ring allocated at start-up), so "
+                           "count × spacing metres of track (1.28 km by default)"),
+                  boolean("learned_shallow", &c->safety.learned_shallow)
+                      .range("`true`, `false`")
+                      .doc("beyond the paper: the learned shallow layer (below). Where the "
+                           "reflex's condition holds, the 3 × 3 map cells around the vehicle are "
+                           "remembered as shallow, and trench_finder's search pattern skips "
+                           "stretches of its path whose straight leg from the vehicle crosses "
+                           "them; `false`: the paper's skip-ahead only (the paper's missions and "
+                           "`merimbula.yaml` set it)"),
+                  number("shoaling_lookahead_s", &c->safety.shoaling_lookahead_s)
+                      .unit("s")
+                      .range("[0, 60]")
+                      .doc("beyond the paper: the reflex acts when the judged altitude less the "
+                           "bottom's shoaling rate (over the last 10 s) × this is below "
+                           "`min_altitude_m`, i.e. this long before a bank met at the present rate "
+                           "reaches the minimum (below); 0: at the minimum itself, as the paper's "
+                           "(the paper's missions and `merimbula.yaml` set 0)"),
+              }),
+          section(
+              "adaptive",
+              {
+                  enumeration("kind", &c->adaptive.kind,
+                              {{"trench_finder", BehaviorKind::kTrenchFinder},
+                               {"reactive", BehaviorKind::kReactive},
+                               {"sclc", BehaviorKind::kSclc},
+                               {"lawnmower", BehaviorKind::kLawnmower}})
+                      .range("`trench_finder`, `reactive`, `sclc`, `lawnmower`")
+                      .doc("`trench_finder`: the adaptive behavior; `reactive`: follow + "
+                           "alternating turn, no memory (`reactive_baseline_behavior.h`); `sclc`: "
+                           "transit, spiral search, follow + turn, spiral again when lost "
+                           "(`sclc_baseline_behavior.h`); `lawnmower`: a full lawnmower survey of "
+                           "the zone at `search.interval_m`, no adaptation "
+                           "(`lawnmower_survey_behavior.h`)")
+                      .ref("Sec. V, Figs. 5, 8"),
+                  section("reactive",
+                          {
+                              number("lost_distance_m", &c->adaptive.reactive.lost_distance_m)
+                                  .unit("m")
+                                  .range("> 0")
+                                  .doc("reactive: path after a turn without a detection that "
+                                       "counts as losing the feature (the vehicle then wanders)"),
+                              number("turn_timeout_s", &c->adaptive.reactive.turn_timeout_s)
+                                  .unit("s")
+                                  .range("> 0")
+                                  .doc("reactive and SCLC: a turn not done by then (a safety "
+                                       "behavior holds the helm) is given up"),
+                          }),
+                  section("sclc",
+                          {number("lost_timeout_s", &c->adaptive.sclc.lost_timeout_s)
+                               .unit("s")
+                               .range("> 0")
+                               .doc("SCLC: no detection this long while following: the feature is "
+                                    "lost, a new spiral starts where the vehicle is")
+                               .ref("Fig. 9")}),
+              }),
+      });
 }
 
-LoadResult load(const YAML::Node& root, const std::string& source_name) {
+LoadResult load(const YAML::Node& root, const std::string& source_name,
+                const std::vector<ValueOrigin>& origins) {
   LoadResult result;
-  Loader loader(source_name);
+  Context ctx(source_name);
+  for (const ValueOrigin& o : origins) ctx.addOrigin(o.key, o.label, o.with_marks, o.mark);
   if (!root.IsDefined()) {
-    loader.fileError("no configuration: the node is undefined (section missing?)");
+    ctx.fileError("no configuration: the node is undefined (section missing?)");
   } else if (!root.IsNull() && !root.IsMap()) {
-    loader.error(root.Mark(), "", "expected a map of sections, got " + describe(root));
+    ctx.error(root.Mark(), "", "expected a map of sections, got " + describe(root));
   } else {
-    const Schema schema = makeSchema(&result.config);
-    loader.readMap(root, "", root.Mark(), schema);
-    loader.addValidationErrors(core::validate(result.config));
+    const schema::Key keys = makeSchema(&result.config);
+    (void)schema::check(keys, root, "", &ctx);
+    // Validation errors, each at the line of its key (or the nearest enclosing key).
+    for (const core::ConfigError& e : core::validate(result.config)) {
+      if (ctx.failed(e.key)) continue;  // already reported as unreadable
+      ctx.error(ctx.markFor(e.key), e.key, e.message);
+    }
   }
-  result.errors = loader.errors();
+  result.errors = ctx.errors();
   return result;
 }
 
@@ -652,6 +650,17 @@ std::string syntaxError(const std::string& source, const YAML::ParserException& 
 }
 
 }  // namespace
+
+schema::Key behaviorConfigSchema(core::TrenchFinderConfig* bind) { return makeSchema(bind); }
+
+bool behaviorConfigDocTable(const std::string& name, std::string* table) {
+  core::TrenchFinderConfig defaults;
+  const schema::Key keys = makeSchema(&defaults);
+  const schema::Key* section = keys.child(name);
+  if (section == nullptr || section->kind() != schema::Kind::kMap) return false;
+  *table = schema::docTable(*section, name == "adaptive" ? "paper" : "Table I");
+  return true;
+}
 
 bool loadYamlFile(const std::string& path, YAML::Node* out, std::string* error) {
   try {
@@ -729,9 +738,10 @@ bool loadYamlMapFile(const std::string& path, const std::string& what, YAML::Nod
   return false;
 }
 
-LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name) {
+LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name,
+                          const std::vector<ValueOrigin>& origins) {
   try {
-    return load(node, source_name);
+    return load(node, source_name, origins);
   } catch (const std::exception& e) {
     return failure(source_name + ": cannot load configuration: " + e.what());
   } catch (...) {
@@ -742,7 +752,7 @@ LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name
 LoadResult loadConfigString(const std::string& yaml, const std::string& source_name) {
   try {
     const YAML::Node root = YAML::Load(yaml);
-    return load(root, source_name);
+    return load(root, source_name, {});
   } catch (const YAML::ParserException& e) {
     return failure(syntaxError(source_name, e));
   } catch (const std::exception& e) {

@@ -14,8 +14,6 @@ constexpr double kOvershootGain = 1.5;
 constexpr double kOvershootMarginM = 3.0;
 constexpr double kOverrunRaise = 1.5;
 constexpr double kOverrunLead = 0.5;       // overrun course: across the line, this much forward
-constexpr double kHoleRunUpM = 6.0;        // hole crossing starts this much beyond the overshoot
-constexpr double kHoleArrivalM = 4.0;      // [m] at the hole's approach point
 constexpr double kHoleBudgetFactor = 2.0;  // path allowed for a hole: 2 x distance + 80 m
 constexpr double kHoleBudgetM = 80.0;
 constexpr double kHoleCaptureCells = 1.5;  // a hole crossing's detection lies this near it
@@ -152,6 +150,7 @@ bool ContourTracker::onDetection(const Point2& point_m, const Pose2& pose, int s
     }
     ++counters_.holes_visited;
     if (maps.feature(hole_now_.cell)) ++counters_.holes_filled;
+    holeDone(&maps);
     hole_ = false;
     active_ = false;
     last_end_ = TrackEnd::kNone;
@@ -367,7 +366,7 @@ void ContourTracker::recordChordHoles(const Point2& from_m, const Point2& to_m,
   }
 }
 
-bool ContourTracker::startHole(const Pose2& pose, const FeatureMaps& maps) noexcept {
+bool ContourTracker::startHole(const Pose2& pose, const FeatureMaps& maps, bool retry) noexcept {
   if (active_) return false;
   // Drop the holes mapped since; take the nearest of the rest (each is tried once).
   int best = -1;
@@ -376,6 +375,10 @@ bool ContourTracker::startHole(const Pose2& pose, const FeatureMaps& maps) noexc
     const TrackHole& h = holes_[static_cast<std::size_t>(i)];
     if (maps.feature(h.cell)) {
       holes_[static_cast<std::size_t>(i)] = holes_[static_cast<std::size_t>(--hole_count_)];
+      continue;
+    }
+    if (h.tries > 0 && !retry) {
+      ++i;
       continue;
     }
     const double d = (h.point_m - pose.position_m).norm();
@@ -395,7 +398,7 @@ bool ContourTracker::startHole(const Pose2& pose, const FeatureMaps& maps) noexc
   const Point2 n = leftOf(unit(hole_now_.heading_rad));
   const double side = (pose.position_m - hole_now_.point_m).dot(n) >= 0.0 ? 1.0 : -1.0;
   const double o = std::max(overshoot_m_, config_.overshoot_min_m);
-  hole_from_m_ = hole_now_.point_m + side * (o + kHoleRunUpM) * n;
+  hole_from_m_ = hole_now_.point_m + side * o * n;
   hole_to_m_ = hole_now_.point_m - side * o * n;
   hole_budget_m_ = kHoleBudgetFactor * best_d + kHoleBudgetM;
   last_pose_m_ = pose.position_m;
@@ -409,9 +412,19 @@ bool ContourTracker::startHole(const Pose2& pose, const FeatureMaps& maps) noexc
   return true;
 }
 
+void ContourTracker::holeDone(const FeatureMaps* maps) noexcept {
+  if (maps != nullptr && maps->feature(hole_now_.cell)) return;
+  TrackHole again = hole_now_;
+  ++again.tries;
+  if (again.tries <= kHoleRetries && hole_count_ < kMaxTrackHoles) {
+    holes_[static_cast<std::size_t>(hole_count_++)] = again;
+  }
+}
+
 void ContourTracker::updateHole(const Pose2& pose) noexcept {
   if (hole_budget_m_ <= 0.0) {  // not reached in a sensible path: give it up
     ++counters_.holes_visited;
+    holeDone(nullptr);
     hole_ = false;
     end(TrackEnd::kLost);
     return;
@@ -429,6 +442,7 @@ void ContourTracker::updateHole(const Pose2& pose) noexcept {
   const double len = leg.norm();
   if (len < 1e-6 || (pose.position_m - aim_from_m_).dot(leg) >= len * len) {
     ++counters_.holes_visited;  // crossed without a detection: no contour there
+    holeDone(nullptr);
     hole_ = false;
     end(TrackEnd::kNone);
     return;

@@ -145,11 +145,13 @@ void MinAltitudeBehavior::steerRetrace(const Blackboard& board) noexcept {
     // deeper than this; none: the crumbs know no deeper water.
     std::uint64_t next = 0;
     const bool older = target_ > crumbs_.oldestSeq();
-    if (older && crumbs_.findDeep(target_ - 1, safeBottomDepth_m(), &next)) {
-      target_ = next;
-      advance();
-    } else if (older && crumbs_.at(next = crumbs_.deepest(target_ - 1)).bottom_depth_m >
-                            crumbs_.at(target_).bottom_depth_m + kShallowerMarginM) {
+    bool deeper = older && crumbs_.findDeep(target_ - 1, safeBottomDepth_m(), &next);
+    if (older && !deeper) {
+      next = crumbs_.deepest(target_ - 1);
+      deeper =
+          crumbs_.at(next).bottom_depth_m > crumbs_.at(target_).bottom_depth_m + kShallowerMarginM;
+    }
+    if (deeper) {
       target_ = next;
       advance();
     } else {

@@ -43,11 +43,16 @@ std::optional<Command> TrenchFinderBehavior::tick(const Blackboard& board) noexc
     // Hole filling: once the line is done (mapped ahead) or nothing else is left to follow,
     // cross again where the weave skipped contour cells; once begun, every hole before the
     // paper's candidates left beside the mapped line.
+    // So too when the candidate ranked best lies far off: a trip across the map for a
+    // leftover candidate waits until the holes are crossed.
     const S st = status_.state;
+    const bool far_candidate = st == S::kWaypoint && status_.has_target_cell &&
+                               (status_.target_m - board.pose.position_m).norm() >
+                                   kFarCandidateCells * config_.mission.cell_size_m;
     if (!tracker_.active() && (st == S::kWaypoint || st == S::kFollow) &&
         (tracker_.lastEnd() == TrackEnd::kMappedAhead || tracker_.fillingHoles() ||
-         candidates_.empty())) {
-      (void)tracker_.startHole(board.pose, maps_);
+         candidates_.empty() || far_candidate)) {
+      (void)tracker_.startHole(board.pose, maps_, candidates_.empty());
     }
   }
   decide(board);

@@ -51,7 +51,9 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kTitleScale = 0.8;
 constexpr double kLabelScale = 0.45;
 
-// BGR colours.
+// BGR colours. cv::Scalar's and cv::Vec3b's constructors only store their values but are not
+// declared noexcept, hence the NOLINT.
+// NOLINTBEGIN(cert-err58-cpp)
 const cv::Scalar kBlack(0, 0, 0);
 const cv::Scalar kWhite(255, 255, 255);
 const cv::Scalar kRed(0, 0, 255);
@@ -63,6 +65,7 @@ const cv::Scalar kOverlayGrey(200, 200, 200);
 const cv::Scalar kSymbolGrey(90, 90, 90);
 const cv::Vec3b kLandGrey(170, 170, 170);
 const cv::Vec3b kOffGridWhite(255, 255, 255);
+// NOLINTEND(cert-err58-cpp)
 
 void setError(std::string* error, std::string message) {
   if (error != nullptr) *error = std::move(message);
@@ -245,7 +248,7 @@ void drawDashed(cv::Mat& plot, const std::vector<std::vector<core::Point2>>& run
   for (const auto& run : runs) {
     double phase = 0.0;
     for (std::size_t i = 1; i < run.size(); ++i) {
-      const core::Point2 a = run[i - 1];
+      const core::Point2& a = run[i - 1];
       const core::Point2 d = run[i] - a;
       const double len = d.norm();
       double t = 0.0;
@@ -283,6 +286,7 @@ void drawBox(cv::Mat& plot, const FigureLayout& l, const core::Box2& b, const cv
                                           {b.west_m, b.north_m},
                                           {b.west_m, b.south_m}};
   std::vector<cv::Point> f;
+  f.reserve(ring.size());
   for (const auto& w : ring) f.push_back(fixedPoint(plotPx(l, w)));
   cv::polylines(plot, std::vector<std::vector<cv::Point>>{f}, true, colour, thickness, cv::LINE_AA,
                 kShift);

@@ -1,6 +1,7 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/mission/report.h"
 
+#include <cinttypes>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -34,9 +35,10 @@ std::string duration(double s) {
   if (!std::isfinite(s)) return "n/a";
   std::string out = number(s) + " s";
   if (s >= kSecondsPerMinute) {
-    const long total_min = std::lround(s / kSecondsPerMinute);
+    const std::int64_t total_min = std::lround(s / kSecondsPerMinute);
     char buf[48];
-    std::snprintf(buf, sizeof(buf), " (%ld h %02ld min)", total_min / 60, total_min % 60);
+    std::snprintf(buf, sizeof(buf), " (%" PRId64 " h %02" PRId64 " min)", total_min / 60,
+                  total_min % 60);
     out += buf;
   }
   return out;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "trench_finder/config/config_yaml.h"
+#include "trench_finder/config/yaml_schema.h"
 #include "trench_finder/mission/mission_config.h"
 
 namespace trench_finder::mission {
@@ -45,76 +46,35 @@ bool validName(const std::string& s) {
   return s != "." && s != "..";
 }
 
-// The keys of a map node in file order, each with its key node; reports
-// duplicates and keys that are not scalars.
+using config::schema::Context;
+using config::schema::Key;
+
+// The keys of a map node in file order, each with its key node; reports duplicates and keys
+// that are not scalars (the schema layer's entries()).
 std::vector<std::pair<std::string, YAML::Node>> keysOf(const YAML::Node& map,
                                                        const std::string& file,
                                                        const std::string& where,
                                                        std::vector<std::string>* errors) {
-  std::vector<std::pair<std::string, YAML::Node>> out;
-  std::set<std::string> seen;
-  for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) {
-      errors->push_back(at(file, kv.first, where, "keys must be plain strings"));
-      continue;
-    }
-    const std::string key = kv.first.Scalar();
-    const std::string dotted = where.empty() ? key : where + "." + key;
-    if (!seen.insert(key).second) {
-      errors->push_back(at(file, kv.first, dotted, "duplicate key"));
-      continue;
-    }
-    out.emplace_back(key, kv.first);
-  }
+  Context ctx(file);
+  ctx.setTopLevelName("(root)");
+  auto out = config::schema::entries(map, where, &ctx);
+  errors->insert(errors->end(), ctx.errors().begin(), ctx.errors().end());
   return out;
 }
 
-// Reports every key of `map` not in `allowed`.
-void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& file,
-               const std::string& where, std::vector<std::string>* errors) {
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  for (const auto& [key, node] : keysOf(map, file, where, errors)) {
-    if (allowed.count(key) == 0) {
-      errors->push_back(at(file, node, where.empty() ? key : where + "." + key,
-                           "unknown key (allowed: " + list + ")"));
-    }
-  }
-}
-
-bool readNumber(const YAML::Node& v, const std::string& file, const std::string& key, double min,
-                double max, double* out, std::vector<std::string>* errors) {
-  double value = 0.0;
-  if (!v.IsScalar() || v.Tag() == "!" || !YAML::convert<double>::decode(v, value)) {
-    errors->push_back(at(file, v, key, "must be a number"));
-    return false;
-  }
-  if (!std::isfinite(value) || value < min || value > max) {
-    std::ostringstream m;
-    m << "value " << v.Scalar() << " is outside [" << min << ", " << max << "]";
-    errors->push_back(at(file, v, key, m.str()));
-    return false;
-  }
-  *out = value;
-  return true;
-}
-
+// A non-negative integer (the schema layer's strict parse), reported at the value.
 bool readUnsigned(const YAML::Node& v, const std::string& file, const std::string& key,
                   std::uint64_t* out, std::vector<std::string>* errors) {
-  std::uint64_t value = 0;
-  if (!v.IsScalar() || v.Tag() == "!" || v.Scalar().empty() || v.Scalar()[0] == '-' ||
-      !YAML::convert<std::uint64_t>::decode(v, value)) {
-    errors->push_back(at(file, v, key, "must be a non-negative integer"));
-    return false;
-  }
-  *out = value;
-  return true;
+  Context ctx(file);
+  const bool ok = config::schema::readUnsigned(ctx, v, key, v.Mark(), out);
+  errors->insert(errors->end(), ctx.errors().begin(), ctx.errors().end());
+  return ok;
 }
 
 bool readString(const YAML::Node& v, const std::string& file, const std::string& key,
                 std::string* out, std::vector<std::string>* errors) {
   if (!v.IsScalar()) {
-    errors->push_back(at(file, v, key, "must be a string"));
+    errors->push_back(at(file, v, key, "expected a string, got " + config::schema::describe(v)));
     return false;
   }
   *out = v.Scalar();
@@ -170,30 +130,24 @@ void readWorld(const std::string& name, const YAML::Node& key_node, const YAML::
   // (A YAML::Node is a reference: assigning one to another would overwrite `v`.)
   const YAML::Node file_node = generated ? v["mission"] : v;
   if (generated) {
-    checkKeys(v, {"mission", "world_seeds"}, path, where, errors);
-    if (!file_node) {
-      errors->push_back(at(path, v, where + ".mission", "is required (the base mission file)"));
-      return;
-    }
+    // The keys of a generated-world entry, declared once.
+    std::string mission_file;
+    Context ctx(path);
+    const Key entry = config::schema::section(
+        "",
+        {
+            config::schema::text("mission", &mission_file)
+                .required("is required (the base mission file)"),
+            config::schema::section("world_seeds", {config::schema::unsigned64("first", &first),
+                                                    config::schema::unsigned64("count", &count)})
+                .requireAll({"first", "count"}, "needs both first and count")
+                .rejectNull()
+                .required("is required in a map entry ({first: N, count: M})"),
+        });
+    const bool ok = config::schema::checkAt(entry, v, where, key_node.Mark(), &ctx);
+    errors->insert(errors->end(), ctx.errors().begin(), ctx.errors().end());
+    if (!ok) return;
     const YAML::Node seeds = v["world_seeds"];
-    if (!seeds) {
-      errors->push_back(
-          at(path, v, where + ".world_seeds", "is required in a map entry ({first: N, count: M})"));
-      return;
-    }
-    if (!seeds.IsMap()) {
-      errors->push_back(at(path, seeds, where + ".world_seeds", "must be {first: N, count: M}"));
-      return;
-    }
-    checkKeys(seeds, {"first", "count"}, path, where + ".world_seeds", errors);
-    if (!seeds["first"] || !seeds["count"]) {
-      errors->push_back(at(path, seeds, where + ".world_seeds", "needs both first and count"));
-      return;
-    }
-    if (!readUnsigned(seeds["first"], path, where + ".world_seeds.first", &first, errors) ||
-        !readUnsigned(seeds["count"], path, where + ".world_seeds.count", &count, errors)) {
-      return;
-    }
     if (count < 1 || count > kMaxWorldSeeds) {
       errors->push_back(at(path, seeds["count"], where + ".world_seeds.count",
                            "must be in [1, " + std::to_string(kMaxWorldSeeds) + "]"));
@@ -485,28 +439,67 @@ SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
       return result;
     }
   }
-  checkKeys(root,
-            {"name", "description", "missions", "duration_s", "coverage_step_h", "starts", "seeds",
-             "axes"},
-            path, "", &errors);
-
+  // Every key of a sweep file, declared once; the user-named maps (missions, axes) and the
+  // seeds list are read below.
+  Context ctx(path);
+  ctx.setTopLevelName("(root)");
   s.name = fs::path(path).stem().string();
-  if (root["name"]) {
-    if (readString(root["name"], path, "name", &s.name, &errors) && !validName(s.name)) {
-      errors.push_back(at(path, root["name"], "name", "use letters, digits, _ - . only"));
-    }
+  std::string start_mode = "mission";
+  std::uint64_t start_count = 0;
+  std::string start_origin;
+  const auto any = [](Context&, const YAML::Node&, const std::string&, const YAML::Mark&) {
+    return true;
+  };
+  using config::schema::number;
+  using config::schema::section;
+  using config::schema::text;
+  using config::schema::unsigned64;
+  const Key keys = section(
+      "",
+      {
+          text("name", &s.name).doc("the sweep's name (default: the file's stem)"),
+          text("description", &s.description),
+          config::schema::custom("missions", any)
+              .required("is required (world name -> mission file)")
+              .doc("world name -> mission file, or {mission: file, world_seeds: {first, count}}"),
+          number("duration_s", &s.duration_s)
+              .within(1.0, 30.0 * 86400.0)
+              .unit("s")
+              .required("is required (seconds, every mission)"),
+          number("coverage_step_h", &s.coverage_step_h).within(1e-6, 1e6).unit("h"),
+          section("starts",
+                  {
+                      text("mode", &start_mode).range("`mission`, `random`"),
+                      unsigned64("count", &start_count),
+                      unsigned64("seed", &s.starts.seed),
+                      number("min_depth_m", &s.starts.min_depth_m).within(-1e4, 1e4).unit("m"),
+                      text("search_origin", &start_origin).range("`start`, `mission`"),
+                      number("min_contour_distance_m", &s.starts.min_contour_distance_m)
+                          .within(0.0, 1e7)
+                          .unit("m"),
+                      number("max_contour_distance_m", &s.starts.max_contour_distance_m)
+                          .within(0.0, 1e7)
+                          .unit("m"),
+                  }),
+          config::schema::custom("seeds", any).doc("the run seeds, a non-empty list"),
+          config::schema::custom("axes", any).doc("axis name -> value name -> overrides"),
+      });
+  (void)config::schema::check(keys, root, "", &ctx);
+  errors = ctx.errors();
+  auto fail = [&](const std::string& key, const std::string& message) {
+    errors.push_back(ctx.where(ctx.markFor(key), key) + ": " + key + ": " + message);
+  };
+
+  if (ctx.has("name") && !ctx.failed("name") && !validName(s.name)) {
+    fail("name", "use letters, digits, _ - . only");
   }
-  if (root["description"])
-    (void)readString(root["description"], path, "description", &s.description, &errors);
 
   // Worlds.
   const YAML::Node missions = root["missions"];
-  if (!missions) {
-    errors.push_back(at(path, root, "missions", "is required (world name -> mission file)"));
-  } else if (!missions.IsMap() || missions.size() == 0) {
+  if (missions && (!missions.IsMap() || missions.size() == 0)) {
     errors.push_back(
         at(path, missions, "missions", "must be a non-empty map world -> mission file"));
-  } else {
+  } else if (missions) {
     for (const auto& [name, key_node] : keysOf(missions, path, "missions", &errors)) {
       readWorld(name, key_node, missions[name], path, &s, &errors);
     }
@@ -521,92 +514,49 @@ SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
     }
   }
 
-  if (!root["duration_s"]) {
-    errors.push_back(at(path, root, "duration_s", "is required (seconds, every mission)"));
-  } else {
-    (void)readNumber(root["duration_s"], path, "duration_s", 1.0, 30.0 * 86400.0, &s.duration_s,
-                     &errors);
-  }
-  if (root["coverage_step_h"]) {
-    if (readNumber(root["coverage_step_h"], path, "coverage_step_h", 1e-6, 1e6, &s.coverage_step_h,
-                   &errors) &&
-        s.coverage_step_h * static_cast<double>(kMaxCoverageSamples) < s.duration_s / 3600.0) {
-      errors.push_back(at(path, root["coverage_step_h"], "coverage_step_h",
-                          "gives more than 100000 coverage samples"));
-    }
+  if (ctx.has("coverage_step_h") && !ctx.failed("coverage_step_h") &&
+      s.coverage_step_h * static_cast<double>(kMaxCoverageSamples) < s.duration_s / 3600.0) {
+    fail("coverage_step_h", "gives more than 100000 coverage samples");
   }
 
   // Starts.
   const YAML::Node starts = root["starts"];
-  if (starts && !starts.IsNull()) {
-    if (!starts.IsMap()) {
-      errors.push_back(at(path, starts, "starts", "must be a map"));
-    } else {
-      checkKeys(starts,
-                {"mode", "count", "seed", "min_depth_m", "search_origin", "min_contour_distance_m",
-                 "max_contour_distance_m"},
-                path, "starts", &errors);
-      std::string mode = "mission";
-      if (starts["mode"]) (void)readString(starts["mode"], path, "starts.mode", &mode, &errors);
-      if (mode == "mission") {
-        s.starts.mode = SweepStarts::Mode::kMission;
-        for (const char* k : {"count", "seed", "min_depth_m", "search_origin",
-                              "min_contour_distance_m", "max_contour_distance_m"}) {
-          if (starts[k]) {
-            errors.push_back(at(path, starts[k], std::string("starts.") + k,
-                                "only with mode: random (mode mission has one start per world)"));
-          }
+  if (starts.IsMap()) {
+    if (start_mode == "mission") {
+      s.starts.mode = SweepStarts::Mode::kMission;
+      for (const char* k : {"count", "seed", "min_depth_m", "search_origin",
+                            "min_contour_distance_m", "max_contour_distance_m"}) {
+        if (ctx.has(std::string("starts.") + k)) {
+          fail(std::string("starts.") + k,
+               "only with mode: random (mode mission has one start per world)");
         }
-      } else if (mode == "random") {
-        s.starts.mode = SweepStarts::Mode::kRandom;
-        if (!starts["count"]) {
-          errors.push_back(at(path, starts, "starts.count", "is required with mode: random"));
-        } else {
-          std::uint64_t count = 0;
-          if (readUnsigned(starts["count"], path, "starts.count", &count, &errors)) {
-            if (count < 1 || count > static_cast<std::uint64_t>(kMaxStarts)) {
-              errors.push_back(at(path, starts["count"], "starts.count",
-                                  "must be in [1, " + std::to_string(kMaxStarts) + "]"));
-            } else {
-              s.starts.count = static_cast<int>(count);
-            }
-          }
-        }
-        if (starts["seed"]) {
-          (void)readUnsigned(starts["seed"], path, "starts.seed", &s.starts.seed, &errors);
-        }
-        if (starts["min_depth_m"]) {
-          (void)readNumber(starts["min_depth_m"], path, "starts.min_depth_m", -1e4, 1e4,
-                           &s.starts.min_depth_m, &errors);
-        }
-        if (starts["min_contour_distance_m"]) {
-          (void)readNumber(starts["min_contour_distance_m"], path, "starts.min_contour_distance_m",
-                           0.0, 1e7, &s.starts.min_contour_distance_m, &errors);
-        }
-        if (starts["max_contour_distance_m"]) {
-          if (readNumber(starts["max_contour_distance_m"], path, "starts.max_contour_distance_m",
-                         0.0, 1e7, &s.starts.max_contour_distance_m, &errors) &&
-              s.starts.max_contour_distance_m < s.starts.min_contour_distance_m) {
-            errors.push_back(at(path, starts["max_contour_distance_m"],
-                                "starts.max_contour_distance_m",
-                                "is below starts.min_contour_distance_m"));
-          }
-        }
-        if (starts["search_origin"]) {
-          std::string origin;
-          if (readString(starts["search_origin"], path, "starts.search_origin", &origin, &errors)) {
-            if (origin == "start" || origin == "mission") {
-              s.starts.search_origin_at_start = origin == "start";
-            } else {
-              errors.push_back(at(path, starts["search_origin"], "starts.search_origin",
-                                  "'" + origin + "' is not one of start, mission"));
-            }
-          }
-        }
-      } else if (starts["mode"]) {
-        errors.push_back(at(path, starts["mode"], "starts.mode",
-                            "'" + mode + "' is not one of mission, random"));
       }
+    } else if (start_mode == "random") {
+      s.starts.mode = SweepStarts::Mode::kRandom;
+      if (!ctx.has("starts.count")) {
+        fail("starts.count", "is required with mode: random");
+      } else if (!ctx.failed("starts.count")) {
+        if (start_count < 1 || start_count > static_cast<std::uint64_t>(kMaxStarts)) {
+          fail("starts.count", "must be in [1, " + std::to_string(kMaxStarts) + "]");
+        } else {
+          s.starts.count = static_cast<int>(start_count);
+        }
+      }
+      if (ctx.has("starts.max_contour_distance_m") &&
+          !ctx.failed("starts.max_contour_distance_m") &&
+          !ctx.failed("starts.min_contour_distance_m") &&
+          s.starts.max_contour_distance_m < s.starts.min_contour_distance_m) {
+        fail("starts.max_contour_distance_m", "is below starts.min_contour_distance_m");
+      }
+      if (ctx.has("starts.search_origin") && !ctx.failed("starts.search_origin")) {
+        if (start_origin == "start" || start_origin == "mission") {
+          s.starts.search_origin_at_start = start_origin == "start";
+        } else {
+          fail("starts.search_origin", "'" + start_origin + "' is not one of start, mission");
+        }
+      }
+    } else if (!ctx.failed("starts.mode")) {
+      fail("starts.mode", "'" + start_mode + "' is not one of mission, random");
     }
   }
 

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "trench_finder/config/yaml_schema.h"
+
 namespace trench_finder::ros1 {
 
 YAML::Node toYaml(const XmlRpc::XmlRpcValue& value) {
@@ -136,6 +138,53 @@ YAML::Node parametersUnder(const std::string& ns) {
     return toYaml(all);
   }
   return YAML::Node(YAML::NodeType::Map);
+}
+
+namespace {
+
+// One parameter through the schema layer: `key` declared as `make(name)` and checked alone,
+// its message as "<ns>/<key>: ..." (ROS names, no file to point into).
+template <typename Make>
+bool strictParam(const YAML::Node& params, const std::string& ns, const std::string& key, Make make,
+                 std::vector<std::string>* errors) {
+  const YAML::Node v = params[key];
+  if (!v) return true;
+  YAML::Node one(YAML::NodeType::Map);
+  one["p"] = v;
+  config::schema::Context ctx("x");
+  if (config::schema::check(config::schema::section("", {make("p")}), one, "", &ctx)) return true;
+  const std::string written = "x: p: ";  // the Context's "<source>: <key>: " (no mark)
+  for (const std::string& e : ctx.errors()) {
+    const bool ours = e.compare(0, written.size(), written) == 0;
+    errors->push_back(ns + "/" + key + ": " + (ours ? e.substr(written.size()) : e));
+  }
+  return false;
+}
+
+}  // namespace
+
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, double* out,
+               std::vector<std::string>* errors) {
+  return strictParam(
+      params, ns, key, [out](const char* n) { return config::schema::number(n, out); }, errors);
+}
+
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, int* out,
+               std::vector<std::string>* errors) {
+  return strictParam(
+      params, ns, key, [out](const char* n) { return config::schema::integer(n, out); }, errors);
+}
+
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, bool* out,
+               std::vector<std::string>* errors) {
+  return strictParam(
+      params, ns, key, [out](const char* n) { return config::schema::boolean(n, out); }, errors);
+}
+
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key,
+               std::string* out, std::vector<std::string>* errors) {
+  return strictParam(
+      params, ns, key, [out](const char* n) { return config::schema::text(n, out); }, errors);
 }
 
 YAML::Node withoutKeys(const YAML::Node& node, const std::set<std::string>& drop) {

@@ -11,9 +11,12 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "trench_finder/GetBehaviorMaps.h"
 #include "trench_finder/SimStatus.h"
+#include "trench_finder/config/yaml_schema.h"
 #include "trench_finder/core/grid_geometry.h"
 #include "trench_finder/core/trench_finder_state.h"
 #include "trench_finder/mission/mission_outputs.h"
@@ -42,7 +45,12 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
   const std::size_t before = errors->size();
   for (const auto& kv : params) {
     const std::string key = kv.first.as<std::string>();
-    if (kSimKeys.count(key) == 0) errors->push_back(ns + "/" + key + ": unknown parameter");
+    if (kSimKeys.count(key) == 0) {
+      errors->push_back(
+          ns + "/" + key + ": " +
+          config::schema::unknownMessage(
+              "parameter", key, std::vector<std::string>(kSimKeys.begin(), kSimKeys.end())));
+    }
   }
   std::string mission_file;
   std::string mode = "lockstep";

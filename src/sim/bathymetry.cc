@@ -20,6 +20,8 @@
 #include <sstream>
 #include <utility>
 
+#include "trench_finder/config/yaml_schema.h"
+
 namespace trench_finder::sim {
 namespace {
 
@@ -83,78 +85,74 @@ bool parseDouble(const std::string& token, double* out) {
 }
 
 // ---------------------------------------------------------------------------
-// Sidecar (YAML) helpers: every failure names the sidecar and the key.
+// Sidecar (YAML): every key declared once (shared/data/bathymetry/README.md), checked by the
+// schema layer (config/yaml_schema.h): unknown and duplicate keys, types, ranges.
 // ---------------------------------------------------------------------------
-class SidecarReader {
- public:
-  SidecarReader(const YAML::Node& root, std::string path) : root_(root), path_(std::move(path)) {}
-
-  [[nodiscard]] const std::string& message() const { return message_; }
-
-  // `dotted` is "a" or "a.b".
-  bool node(const std::string& dotted, YAML::Node* out) {
-    YAML::Node cur(root_);
-    std::string rest = dotted;
-    while (!rest.empty()) {
-      const auto dot = rest.find('.');
-      const std::string part = rest.substr(0, dot);
-      rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
-      const YAML::Node parent(cur);
-      if (!parent.IsMap() || !parent[part]) {
-        fail(dotted, "missing key");
-        return false;
-      }
-      cur.reset(parent[part]);
-    }
-    out->reset(cur);
-    return true;
-  }
-
-  bool number(const std::string& dotted, double* out) {
-    YAML::Node n;
-    if (!node(dotted, &n)) return false;
-    double v = 0.0;
-    if (!n.IsScalar() || !parseDouble(n.Scalar(), &v) || !std::isfinite(v)) {
-      fail(dotted, "expected a finite number");
-      return false;
-    }
-    *out = v;
-    return true;
-  }
-
-  bool integer(const std::string& dotted, std::int64_t min, std::int64_t max, int* out) {
-    double v = 0.0;
-    if (!number(dotted, &v)) return false;
-    if (v != std::floor(v) || v < static_cast<double>(min) || v > static_cast<double>(max)) {
-      fail(dotted, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
-                       "], got " + formatNumber(v));
-      return false;
-    }
-    *out = static_cast<int>(v);
-    return true;
-  }
-
-  // Optional string: false only when present but not a scalar.
-  bool optionalString(const std::string& key, std::string* out) {
-    if (!root_.IsMap() || !root_[key]) return true;
-    const YAML::Node n = root_[key];
-    if (!n.IsScalar()) {
-      fail(key, "expected a string");
-      return false;
-    }
-    *out = n.Scalar();
-    return true;
-  }
-
-  void fail(const std::string& key, const std::string& what) {
-    message_ = path_ + ": key '" + key + "': " + what;
-  }
-
- private:
-  YAML::Node root_;
-  std::string path_;
-  std::string message_;
+struct Sidecar {
+  int rows = 0;
+  int cols = 0;
+  double cell_size_m = 0.0;
+  double x_ll = 0.0;
+  double y_ll = 0.0;
+  double x_ul = 0.0;
+  double y_ul = 0.0;
+  std::string name;
+  std::string tiff;
+  std::string png;
+  double png_scale = 0.0;
+  double png_offset = 0.0;
+  int png_nodata = kPngNoData;
 };
+
+config::schema::Key sidecarSchema(Sidecar* s) {
+  using config::schema::custom;
+  using config::schema::integer;
+  using config::schema::Key;
+  using config::schema::number;
+  using config::schema::section;
+  using config::schema::text;
+  // Descriptive keys: any value.
+  const auto info = [](config::schema::Context&, const YAML::Node&, const std::string&,
+                       const YAML::Mark&) { return true; };
+  const auto note = [&info](const char* name) { return custom(name, info); };
+  return section(
+      "",
+      {
+          text("name", &s->name).doc("the grid's name (default: the file's stem)"),
+          section("files",
+                  {
+                      text("float32_tiff", &s->tiff).doc("depth, float32 GeoTIFF, beside the file"),
+                      text("uint16_png", &s->png).doc("depth, 16-bit PNG (png_encoding)"),
+                  })
+              .required(),
+          integer("rows", &s->rows).within(1, static_cast<double>(kMaxCellsPerSide)).required(),
+          integer("cols", &s->cols).within(1, static_cast<double>(kMaxCellsPerSide)).required(),
+          number("cell_size_m", &s->cell_size_m).finite().unit("m").required(),
+          note("row_order"),
+          section("origin_upper_left", {number("x", &s->x_ul).finite().unit("m"),
+                                        number("y", &s->y_ul).finite().unit("m")})
+              .requireAll({"x", "y"}),
+          section("origin_lower_left", {number("x", &s->x_ll).finite().unit("m"),
+                                        number("y", &s->y_ll).finite().unit("m")})
+              .requireAll({"x", "y"})
+              .required(),
+          section("extent_m", {note("width"), note("height")}),
+          note("cell_reference"),
+          note("value"),
+          section("nodata", {note("float32_tiff"),
+                             integer("uint16_png", &s->png_nodata).within(0, kPngNoData)}),
+          section("png_encoding", {note("depth_m"), number("scale", &s->png_scale).finite(),
+                                   number("offset", &s->png_offset).finite()}),
+          note("depth_min_m"),
+          note("depth_max_m"),
+          note("valid_fraction"),
+          note("source"),
+          note("what"),
+          note("processing"),
+          note("crs"),
+          note("license"),
+      });
+}
 
 // ---------------------------------------------------------------------------
 // GDAL: every raster is read through it (the sidecar's TIFF / PNG too).
@@ -500,71 +498,47 @@ bool Bathymetry::loadSidecar(const std::string& yaml_path, const BathymetryLoadO
     return false;
   }
   try {
-    SidecarReader reader(root, yaml_path);
-    int rows = 0;
-    int cols = 0;
-    double cell = 0.0;
-    double x_ll = 0.0;
-    double y_ll = 0.0;
-    std::string name = stemOf(yaml_path);
-    if (!reader.integer("rows", 1, kMaxCellsPerSide, &rows) ||
-        !reader.integer("cols", 1, kMaxCellsPerSide, &cols) ||
-        !reader.number("cell_size_m", &cell) || !reader.number("origin_lower_left.x", &x_ll) ||
-        !reader.number("origin_lower_left.y", &y_ll) || !reader.optionalString("name", &name)) {
-      setError(error, reader.message());
+    Sidecar sc;
+    sc.name = stemOf(yaml_path);
+    config::schema::Context ctx(yaml_path);
+    (void)config::schema::check(sidecarSchema(&sc), root, "", &ctx);
+    const auto fail = [&ctx](const std::string& key, const std::string& message) {
+      ctx.error(ctx.markFor(key), key, message);
+    };
+    const auto joined = [&ctx]() {
+      std::string all;
+      for (const std::string& e : ctx.errors()) all += (all.empty() ? "" : "; ") + e;
+      return all;
+    };
+    if (ctx.has("cell_size_m") && !ctx.failed("cell_size_m") && !(sc.cell_size_m > 0.0)) {
+      fail("cell_size_m", "must be > 0");
+    }
+    if (!ctx.errors().empty()) {
+      setError(error, joined());
       return false;
     }
-    if (!(cell > 0.0)) {
-      reader.fail("cell_size_m", "must be > 0");
-      setError(error, reader.message());
-      return false;
-    }
+    const int rows = sc.rows;
+    const int cols = sc.cols;
+    const double cell = sc.cell_size_m;
+    const double x_ll = sc.x_ll;
+    const double y_ll = sc.y_ll;
+    std::string name = sc.name;
     // Optional consistency check: the upper-left origin, when given, must agree.
-    if (root["origin_upper_left"]) {
-      double x_ul = 0.0;
-      double y_ul = 0.0;
-      if (!reader.number("origin_upper_left.x", &x_ul) ||
-          !reader.number("origin_upper_left.y", &y_ul)) {
-        setError(error, reader.message());
-        return false;
-      }
+    if (ctx.has("origin_upper_left")) {
       const double height = static_cast<double>(rows) * cell;
-      if (std::fabs(x_ul - x_ll) > kOriginTolerance_m ||
-          std::fabs(y_ul - y_ll - height) > kOriginTolerance_m) {
-        reader.fail("origin_upper_left",
-                    "inconsistent with origin_lower_left + rows * cell_size_m");
-        setError(error, reader.message());
+      if (std::fabs(sc.x_ul - x_ll) > kOriginTolerance_m ||
+          std::fabs(sc.y_ul - y_ll - height) > kOriginTolerance_m) {
+        fail("origin_upper_left", "inconsistent with origin_lower_left + rows * cell_size_m");
+        setError(error, joined());
         return false;
       }
-    }
-    YAML::Node files;
-    if (!reader.node("files", &files) || !files.IsMap()) {
-      if (reader.message().empty()) reader.fail("files", "expected a map");
-      setError(error, reader.message());
-      return false;
     }
     const std::string dir = directoryOf(yaml_path);
-    std::string tiff_path;
-    std::string png_path;
-    if (files["float32_tiff"]) {
-      if (!files["float32_tiff"].IsScalar()) {
-        reader.fail("files.float32_tiff", "expected a file name");
-        setError(error, reader.message());
-        return false;
-      }
-      tiff_path = dir + files["float32_tiff"].Scalar();
-    }
-    if (files["uint16_png"]) {
-      if (!files["uint16_png"].IsScalar()) {
-        reader.fail("files.uint16_png", "expected a file name");
-        setError(error, reader.message());
-        return false;
-      }
-      png_path = dir + files["uint16_png"].Scalar();
-    }
+    const std::string tiff_path = sc.tiff.empty() ? "" : dir + sc.tiff;
+    const std::string png_path = sc.png.empty() ? "" : dir + sc.png;
     if (tiff_path.empty() && png_path.empty()) {
-      reader.fail("files", "names neither float32_tiff nor uint16_png");
-      setError(error, reader.message());
+      fail("files", "names neither float32_tiff nor uint16_png");
+      setError(error, joined());
       return false;
     }
 
@@ -572,25 +546,20 @@ bool Bathymetry::loadSidecar(const std::string& yaml_path, const BathymetryLoadO
     if (!tiff_path.empty() && fileExists(tiff_path)) {
       if (!readTiff(tiff_path, rows, cols, &data, error)) return false;
     } else if (!png_path.empty() && fileExists(png_path)) {
-      double scale = 0.0;
-      double offset = 0.0;
-      if (!reader.number("png_encoding.scale", &scale) ||
-          !reader.number("png_encoding.offset", &offset)) {
-        setError(error, reader.message());
+      for (const char* key : {"png_encoding.scale", "png_encoding.offset"}) {
+        if (!ctx.has(key)) fail(key, "is required with a uint16_png");
+      }
+      if (ctx.has("png_encoding.scale") && !(sc.png_scale > 0.0)) {
+        fail("png_encoding.scale", "must be > 0");
+      }
+      if (!ctx.errors().empty()) {
+        setError(error, joined());
         return false;
       }
-      if (!(scale > 0.0)) {
-        reader.fail("png_encoding.scale", "must be > 0");
-        setError(error, reader.message());
+      if (!readPng(png_path, rows, cols, sc.png_scale, sc.png_offset, sc.png_nodata, &data,
+                   error)) {
         return false;
       }
-      int nodata = kPngNoData;
-      if (root["nodata"] && root["nodata"]["uint16_png"] &&
-          !reader.integer("nodata.uint16_png", 0, kPngNoData, &nodata)) {
-        setError(error, reader.message());
-        return false;
-      }
-      if (!readPng(png_path, rows, cols, scale, offset, nodata, &data, error)) return false;
     } else {
       std::string missing;
       if (!tiff_path.empty()) missing = tiff_path;

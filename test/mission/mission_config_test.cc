@@ -95,9 +95,61 @@ TEST(MissionConfig, GivenWrongTypeOrRangeThenErrorNamesTheKey) {
                                      "start: {north_m: 1}\n");
   const MissionLoadResult r = loadMission(path);
   ASSERT_FALSE(r.ok());
-  EXPECT_TRUE(anyContains(r.errors, "duration_s: must be a number"));
+  EXPECT_TRUE(anyContains(r.errors, path + ":1:1: duration_s: expected a number, got 'ten'"));
   EXPECT_TRUE(anyContains(r.errors, "altimeter.dropout_probability: value 1.5 is outside"));
   EXPECT_TRUE(anyContains(r.errors, "start: needs both north_m and east_m"));
+}
+
+// Every key once through the schema layer: a duplicate is an error (yaml-cpp alone keeps one
+// silently), a --set value's error names the argument, and a behavior override's error points at
+// its line in the mission file (not at the behavior config it is merged into).
+TEST(MissionConfig, GivenADuplicateKeyThenErrorAtTheSecond) {
+  const std::string path = writeTemp("dup.yaml",
+                                     "duration_s: 60\n"
+                                     "vehicle:\n"
+                                     "  max_speed_mps: 2\n"
+                                     "  max_speed_mps: 3\n"
+                                     "duration_s: 70\n");
+  const MissionLoadResult r = loadMission(path);
+  ASSERT_EQ(r.errors.size(), 2u) << r.errors.front();
+  EXPECT_EQ(r.errors[0], path + ":4:3: vehicle.max_speed_mps: duplicate key (first at line 3)");
+  EXPECT_EQ(r.errors[1], path + ":5:1: duration_s: duplicate key (first at line 1)");
+}
+
+TEST(MissionConfig, GivenBadSetValuesThenErrorsNameTheArgument) {
+  const MissionLoadResult r = loadMission(kRoot + "/config/missions/mission1.yaml",
+                                          {{"duration_s", "soon"},
+                                           {"vehicle.max_speed_mps", "99"},
+                                           {"behavior.overrides.detection.dead_band", "-1"},
+                                           {"start.east_m", "x"}});
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(anyContains(r.errors,
+                          "--set duration_s=soon: duration_s: expected a number, got "
+                          "'soon'"));
+  EXPECT_TRUE(anyContains(r.errors,
+                          "--set vehicle.max_speed_mps=99: vehicle.max_speed_mps: value 99 is "
+                          "outside [0.01, 10]"));
+  EXPECT_TRUE(anyContains(r.errors, "--set start.east_m=x: start.east_m: expected a number"));
+  EXPECT_TRUE(anyContains(r.errors,
+                          "--set behavior.overrides.detection.dead_band=-1: detection.dead_band:"));
+  for (const std::string& e : r.errors) {
+    EXPECT_EQ(e.rfind("--set ", 0), 0u) << "every error here is a --set value's: " << e;
+  }
+}
+
+TEST(MissionConfig, GivenABadBehaviorOverrideThenErrorAtItsLineInTheMissionFile) {
+  const std::string path = writeTemp("over.yaml",
+                                     "duration_s: 60\n"
+                                     "behavior:\n"
+                                     "  overrides:\n"
+                                     "    detection:\n"
+                                     "      dead_band: -1\n"
+                                     "      treshold: 7\n");
+  const MissionLoadResult r = loadMission(path);
+  ASSERT_EQ(r.errors.size(), 2u) << r.errors.front();
+  EXPECT_TRUE(anyContains(r.errors, path + ":6:7: detection.treshold: unknown key 'treshold'; "
+                                           "did you mean 'threshold'?"));
+  EXPECT_TRUE(anyContains(r.errors, path + ":5:7: detection.dead_band:"));
 }
 
 TEST(MissionConfig, GivenMissingWorldFileOrMissingMissionThenClearErrors) {
@@ -202,10 +254,13 @@ TEST(MissionConfig, GivenBadProceduralKeysThenFileLineColumnAndKey) {
                                      "  islands: maybe\n");
   const MissionLoadResult r = loadMission(path);
   ASSERT_FALSE(r.ok());
-  EXPECT_TRUE(anyContains(r.errors, path + ":3:9: world.seed: must be a non-negative integer"));
-  EXPECT_TRUE(anyContains(r.errors, path + ":4:21: world.trench_count_max: must be a whole"));
+  EXPECT_TRUE(
+      anyContains(r.errors, path + ":3:3: world.seed: expected a non-negative integer, got '-3'"));
+  EXPECT_TRUE(
+      anyContains(r.errors, path + ":4:3: world.trench_count_max: expected an integer, got '2.5'"));
   EXPECT_TRUE(anyContains(r.errors, path + ":5:3: world.trench_widht_min_m: unknown key"));
-  EXPECT_TRUE(anyContains(r.errors, path + ":6:12: world.islands: must be true or false"));
+  EXPECT_TRUE(
+      anyContains(r.errors, path + ":6:3: world.islands: expected true or false, got 'maybe'"));
 
   // The generator's own checks, at the key that breaks them.
   const std::string range = writeTemp("procedural_range.yaml",
@@ -215,7 +270,7 @@ TEST(MissionConfig, GivenBadProceduralKeysThenFileLineColumnAndKey) {
                                       "  floor_depth_max_m: 3\n");
   const MissionLoadResult q = loadMission(range);
   ASSERT_FALSE(q.ok());
-  EXPECT_TRUE(anyContains(q.errors, range + ":3:22: world.floor_depth_min_m: must be <="))
+  EXPECT_TRUE(anyContains(q.errors, range + ":3:3: world.floor_depth_min_m: must be <="))
       << q.errors.front();
   // A target level too shallow for any floor names level_m and where it came from.
   const MissionLoadResult shallow =
@@ -229,7 +284,7 @@ TEST(MissionConfig, GivenBadProceduralKeysThenFileLineColumnAndKey) {
   const std::string basin = writeTemp("basin_seed.yaml", "world: {type: charles_basin, seed: 3}\n");
   const MissionLoadResult b = loadMission(basin);
   ASSERT_FALSE(b.ok());
-  EXPECT_TRUE(anyContains(b.errors, basin + ":1:36: world.seed: only with type: procedural"))
+  EXPECT_TRUE(anyContains(b.errors, basin + ":1:30: world.seed: only with type: procedural"))
       << b.errors.front();
   const std::string with_path =
       writeTemp("procedural_path.yaml", "world: {type: procedural, path: x.yaml}\n");

@@ -183,7 +183,7 @@ TEST(SweepConfig, GivenBadValuesWhenLoadedThenEachIsReported) {
   EXPECT_TRUE(anyContains(r.errors, "coverage_step_h: value 0 is outside"));
   EXPECT_TRUE(anyContains(r.errors, "starts.mode: 'randm' is not one of mission, random"));
   EXPECT_TRUE(anyContains(r.errors, "seeds: duplicate seed 1"));
-  EXPECT_TRUE(anyContains(r.errors, "seeds: must be a non-negative integer"));
+  EXPECT_TRUE(anyContains(r.errors, "seeds: expected a non-negative integer, got '-2'"));
 }
 
 TEST(SweepConfig, GivenMissingRequiredKeysWhenLoadedThenNamed) {
@@ -262,6 +262,21 @@ TEST(SweepConfig, GivenKeysTheSweepSetsWhenOverriddenByAnAxisThenError) {
   EXPECT_EQ(r.errors.size(), 3u) << allErrors(r.errors);
   EXPECT_TRUE(anyContains(r.errors, "axes.d.long.duration_s: is set by the sweep"));
   EXPECT_TRUE(anyContains(r.errors, "axes.d.long.start.north_m: is set by the sweep"));
+}
+
+TEST(SweepConfig, GivenADuplicateTopLevelOrStartsKeyWhenLoadedThenError) {
+  const std::string path = writeTemp("dup_top.yaml", "missions: {basin: " + kMission1 +
+                                                         "}\n"
+                                                         "duration_s: 600\n"
+                                                         "starts:\n"
+                                                         "  mode: random\n"
+                                                         "  count: 2\n"
+                                                         "  count: 3\n"
+                                                         "duration_s: 700\n");
+  const SweepLoadResult r = loadSweep(path, false);
+  ASSERT_EQ(r.errors.size(), 2u) << allErrors(r.errors);
+  EXPECT_EQ(r.errors[0], path + ":6:3: starts.count: duplicate key (first at line 5)");
+  EXPECT_EQ(r.errors[1], path + ":7:1: duration_s: duplicate key (first at line 2)");
 }
 
 TEST(SweepConfig, GivenDuplicateNamesWhenLoadedThenError) {
@@ -415,11 +430,8 @@ TEST(SweepConfig, GivenTheShippedSweepsThenTheyLoadWithTheirRunCounts) {
   const struct {
     const char* name;
     std::size_t runs;
-  } sweeps[] = {{"main", 600},
-                {"lawnmower", 6},
-                {"navigation", 240},
-                {"parameters", 300},
-                {"procedural", 300}};
+  } sweeps[] = {{"main", 600},       {"lawnmower", 6},    {"navigation", 240},
+                {"parameters", 300}, {"procedural", 300}, {"beyond_paper", 120}};
   for (const auto& s : sweeps) {
     const SweepLoadResult r = loadSweep(kRoot + "/config/sweeps/" + s.name + ".yaml");
     ASSERT_TRUE(r.ok()) << s.name << ": " << allErrors(r.errors);

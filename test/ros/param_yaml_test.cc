@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "trench_finder/config/config_yaml.h"
 
 namespace trench_finder::ros1 {
@@ -23,6 +26,39 @@ TEST(ParamYaml, GivenNestedXmlRpcParametersWhenConvertedThenTheConfigLoaderReads
 TEST(ParamYaml, GivenADoubleWhenConvertedThenItReadsBackExactly) {
   XmlRpc::XmlRpcValue v = 0.1 + 0.2;
   EXPECT_EQ(toYaml(v).as<double>(), 0.1 + 0.2);
+}
+
+// The node's own parameters: the schema layer's strict types, each error naming ns/key.
+TEST(ParamYaml, GivenNodeParametersWhenReadThenStrictTypesAndErrorsNamingTheParameter) {
+  XmlRpc::XmlRpcValue root;
+  root["speedup"] = 5;  // an int where a double is expected: fine
+  root["lockstep"] = true;
+  root["candidate_markers"] = 2.5;
+  root["step_timeout_s"] = std::string("soon");
+  root["odom_frame"] = std::string("odom2");
+  const YAML::Node params = toYaml(root);
+  std::vector<std::string> errors;
+  double speedup = 0.0;
+  bool lockstep = false;
+  int markers = 1;
+  double timeout = 1.0;
+  std::string frame;
+  double absent = 3.0;
+  EXPECT_TRUE(readParam(params, "/n", "speedup", &speedup, &errors));
+  EXPECT_TRUE(readParam(params, "/n", "lockstep", &lockstep, &errors));
+  EXPECT_FALSE(readParam(params, "/n", "candidate_markers", &markers, &errors));
+  EXPECT_FALSE(readParam(params, "/n", "step_timeout_s", &timeout, &errors));
+  EXPECT_TRUE(readParam(params, "/n", "odom_frame", &frame, &errors));
+  EXPECT_TRUE(readParam(params, "/n", "absent", &absent, &errors));
+  EXPECT_DOUBLE_EQ(speedup, 5.0);
+  EXPECT_TRUE(lockstep);
+  EXPECT_EQ(markers, 1);
+  EXPECT_DOUBLE_EQ(timeout, 1.0);
+  EXPECT_EQ(frame, "odom2");
+  EXPECT_DOUBLE_EQ(absent, 3.0);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0], "/n/candidate_markers: expected an integer, got '2.5'");
+  EXPECT_EQ(errors[1], "/n/step_timeout_s: expected a number, got 'soon'");
 }
 
 TEST(ParamYaml, GivenAMisspelledParameterWhenLoadedThenTheErrorNamesTheKey) {

@@ -255,7 +255,7 @@ TEST(Bathymetry, GivenBadYamlKeysWhenLoadedThenErrorNamesFileAndKey) {
       {text_rows, "rows"},
       {frac_cols, "cols"},
       {neg_cell, "cell_size_m"},
-      {no_origin_y, "origin_lower_left.y"},
+      {no_origin_y, "origin_lower_left"},
       {"rows: 4\ncols: 5\ncell_size_m: 10\norigin_lower_left: {x: 0, y: 0}\n", "files"},
       {sidecarText(4, 5, "x.tif", "") + "origin_upper_left: {x: 1000.0, y: 2000.0}\n",
        "origin_upper_left"},
@@ -267,8 +267,23 @@ TEST(Bathymetry, GivenBadYamlKeysWhenLoadedThenErrorNamesFileAndKey) {
     std::string error;
     EXPECT_FALSE(Bathymetry::loadSidecar(path, {}, &grid, &error)) << cases[i].body;
     EXPECT_NE(error.find(path), std::string::npos) << error;
-    EXPECT_NE(error.find("'" + cases[i].key + "'"), std::string::npos) << error;
+    EXPECT_NE(error.find(": " + cases[i].key + ": "), std::string::npos) << error;
   }
+}
+
+// The sidecar's keys go through the schema layer: a duplicate or unknown key is an error at
+// its line and column (yaml-cpp alone keeps one of two duplicates silently).
+TEST(Bathymetry, GivenADuplicateOrUnknownSidecarKeyWhenLoadedThenErrorAtItsLine) {
+  const std::string dir = scratchDir();
+  const std::string path = dir + "dup.yaml";
+  writeFile(path, "rows: 4\nrows: 5\n" + sidecarText(4, 5, "x.tif", "").substr(0) + "colz: 3\n");
+  Bathymetry grid;
+  std::string error;
+  EXPECT_FALSE(Bathymetry::loadSidecar(path, {}, &grid, &error));
+  EXPECT_NE(error.find(path + ":2:1: rows: duplicate key (first at line 1)"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find(": colz: unknown key 'colz'; did you mean 'cols'?"), std::string::npos)
+      << error;
 }
 
 TEST(Bathymetry, GivenMalformedYamlWhenLoadedThenErrorNamesFile) {

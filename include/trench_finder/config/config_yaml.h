@@ -17,8 +17,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "trench_finder/config/config_loader.h"
+#include "trench_finder/config/yaml_schema.h"
 
 namespace trench_finder::config {
 
@@ -45,7 +47,28 @@ namespace trench_finder::config {
 /// error that follows then names it).
 [[nodiscard]] std::string resolvePathBeside(const std::string& written, const std::string& file);
 
-/// Reads the config from `node`; `source_name` stands for the file name in messages.
-[[nodiscard]] LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name);
+/// Values of the node that came from elsewhere than `source_name` (schema::Context::addOrigin):
+/// the dotted key (relative to the node), the label written instead of the file name, and
+/// whether the value's marks point into that label (a file) or not (a --set argument).
+struct ValueOrigin {
+  std::string key;
+  std::string label;
+  bool with_marks = false;
+  /// Where the key was written in `label` (null: the node's own marks).
+  YAML::Mark mark = YAML::Mark::null_mark();
+};
+
+/// Reads the config from `node`; `source_name` stands for the file name in messages, except
+/// for keys at or under an `origins` key.
+[[nodiscard]] LoadResult loadConfigNode(const YAML::Node& node, const std::string& source_name,
+                                        const std::vector<ValueOrigin>& origins = {});
+
+/// The declaration of every behavior-config key (yaml_schema.h), bound to `*bind` (its values
+/// now are the documented defaults).
+[[nodiscard]] schema::Key behaviorConfigSchema(core::TrenchFinderConfig* bind);
+
+/// The Markdown key table of the section `name` ("arbiter", "planner", ...) of docs/CONFIG.md,
+/// from behaviorConfigSchema(); false for an unknown section.
+[[nodiscard]] bool behaviorConfigDocTable(const std::string& name, std::string* table);
 
 }  // namespace trench_finder::config

@@ -49,9 +49,14 @@
 // apart) both lie on the contour, and so, near enough, does the chord between them: every
 // cell whose centre lies within half a cell of that chord (the judged strip's rule) and that
 // the feature map lacks is a hole, remembered with the chord point nearest its centre. When
-// the behavior has nothing else to follow (startHole()), the vehicle crosses the nearest hole
-// at right angles; only a detection near the hole ends that crossing (one elsewhere on the
-// way is another stretch of contour, which the map keeps).
+// the behavior has nothing else to follow (startHole()), the vehicle heads for the nearest
+// hole's point `overshoot` off the chord on its own side and, within kHoleArrivalM (6 m) of
+// it, turns across to the point `overshoot` past the chord: it cuts across from where it comes
+// instead of manoeuvring onto a perpendicular run-up. Only a detection near the hole ends that
+// crossing (one elsewhere on the way is another stretch of contour, which the map keeps). A
+// hole the crossing did not map (the contour clips a corner of the cell and the detection fell
+// in the neighbour) is kept for kHoleRetries more crossings, taken only when the behavior has
+// no candidate left (the time would otherwise go to searching for new features).
 //
 // init() is setup; everything else is real-time safe (fixed arrays, no allocation).
 #pragma once
@@ -66,8 +71,12 @@
 
 namespace trench_finder::core {
 
-constexpr int kMaxTrackHistory = 16;       ///< most detections a line fit can use
-constexpr int kMaxTrackHoles = 256;        ///< skipped contour cells remembered for hole filling
+constexpr int kMaxTrackHistory = 16;  ///< most detections a line fit can use
+constexpr int kMaxTrackHoles = 256;   ///< skipped contour cells remembered for hole filling
+/// [m] near enough a hole's approach point to turn across it (see Hole filling above)
+constexpr double kHoleArrivalM = 6.0;
+/// Crossings again at a hole whose crossing did not map it, once nothing else is left.
+constexpr int kHoleRetries = 1;
 constexpr double kMinTrackRadiusM = 15.0;  ///< tightest predicted curve [m]
 constexpr double kMinTrackSpanM = 4.0;     ///< a line needs detections this far apart [m]
 constexpr double kTrackStepM = 1.0;        ///< step of the walk along the predicted line [m]
@@ -120,7 +129,7 @@ struct ContourTrackerCounters {
   std::uint64_t repeat_detections = 0;
   std::uint64_t holes_found = 0;    ///< contour cells two consecutive crossings skipped
   std::uint64_t holes_dropped = 0;  ///< ... not remembered: the hole list was full
-  std::uint64_t holes_visited = 0;  ///< holes crossed again (hole filling)
+  std::uint64_t holes_visited = 0;  ///< hole crossings made (hole filling; each try)
   std::uint64_t holes_filled = 0;   ///< ... where that crossing mapped the cell
 };
 
@@ -130,6 +139,7 @@ struct TrackHole {
   Cell cell{};
   Point2 point_m{0.0, 0.0};  ///< the chord's point nearest the cell's centre
   double heading_rad = 0.0;  ///< the chord's direction
+  int tries = 0;             ///< crossings made at it that did not map it
 };
 
 class ContourTracker {
@@ -150,10 +160,10 @@ class ContourTracker {
   /// Tracking ends now (e.g. shallow water on the way).
   void stop(TrackEnd why) noexcept;
   /// Hole filling: when not active, takes the remembered hole nearest `pose` whose cell the
-  /// feature map still lacks, and crosses the predicted line there at right angles (from the
-  /// vehicle's side, `overshoot` past it): active() again until the crossing is done. False
-  /// when no hole is left.
-  bool startHole(const Pose2& pose, const FeatureMaps& maps) noexcept;
+  /// feature map still lacks (with `retry`, holes crossed before without mapping them too),
+  /// and crosses the chord there (from the vehicle's side, `overshoot` past it): active()
+  /// again until the crossing is done. False when no such hole is left.
+  bool startHole(const Pose2& pose, const FeatureMaps& maps, bool retry = false) noexcept;
   [[nodiscard]] bool fillingHole() const noexcept { return active_ && hole_; }
   /// Hole filling began (startHole() took a hole) and has not run out of holes yet.
   [[nodiscard]] bool fillingHoles() const noexcept { return hole_phase_; }
@@ -189,6 +199,8 @@ class ContourTracker {
   void recordChordHoles(const Point2& from_m, const Point2& to_m, const FeatureMaps& maps) noexcept;
   void addHole(const TrackHole& h) noexcept;
   void updateHole(const Pose2& pose) noexcept;
+  /// The hole crossing is over: a hole it did not map is kept for one more try.
+  void holeDone(const FeatureMaps* maps) noexcept;
 
   PredictiveTrackingConfig config_;
   GridGeometry geometry_;

@@ -150,6 +150,10 @@ constexpr int kShallowMarkRadiusCells = 1;
 constexpr double kShallowSkipM = 10.0;
 constexpr int kMaxShallowSkipsPerTick = 16;
 constexpr double kMaxShallowSkipPathM = 300.0;  ///< [m] most path skipped per blocked stretch
+/// Predictive tracking, hole filling: a candidate ranked best farther than this many cells
+/// from the vehicle (a leftover beside a mapped stretch, across the map) waits until the
+/// remembered holes are crossed; nearer candidates (those where the line was lost) come first.
+constexpr double kFarCandidateCells = 5.0;
 
 class TrenchFinderBehavior final : public Behavior {
  public:

@@ -110,6 +110,9 @@ enum class CoverageCell : std::uint8_t {
                                        const std::vector<std::uint8_t>& crossed_cells,
                                        std::string* error);
 
+// clang-tidy 14 reports the implicit special members of any struct holding an nlohmann::json
+// (whose own are noexcept) as throwing; none of them throws.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct GeoJsonOptions {
   /// Members written into the feature's properties after the crs note (e.g. name, level_m,
   /// source); an object or null.

@@ -43,22 +43,18 @@ void readOverrides(const YAML::Node& params, const std::string& ns,
 /// map; an empty map when there is none.
 [[nodiscard]] YAML::Node parametersUnder(const std::string& ns);
 
-/// Reads `params[key]` into `*out` when present (absent: `*out` keeps its default). A value of
-/// the wrong type adds "<ns>/<key>: wrong type (value '...')" to `*errors` and returns false.
-template <typename T>
-bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, T* out,
-               std::vector<std::string>* errors) {
-  const YAML::Node v = params[key];
-  if (!v) return true;
-  try {
-    *out = v.as<T>();
-    return true;
-  } catch (const YAML::Exception&) {
-    errors->push_back(ns + "/" + key + ": wrong type (value '" +
-                      (v.IsScalar() ? v.Scalar() : std::string("<not a scalar>")) + "')");
-    return false;
-  }
-}
+/// Reads `params[key]` into `*out` when present (absent: `*out` keeps its default), with the
+/// strict types of the YAML schema layer (config/yaml_schema.h), as every YAML key here: a
+/// plain number, an integer, `true`/`false`, or any scalar for a string. A value of the wrong
+/// type adds "<ns>/<key>: expected a number, got 'x'" (etc.) to `*errors` and returns false.
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, double* out,
+               std::vector<std::string>* errors);
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, int* out,
+               std::vector<std::string>* errors);
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key, bool* out,
+               std::vector<std::string>* errors);
+bool readParam(const YAML::Node& params, const std::string& ns, const std::string& key,
+               std::string* out, std::vector<std::string>* errors);
 
 /// `node` without the top-level keys in `drop` (node-only parameters).
 [[nodiscard]] YAML::Node withoutKeys(const YAML::Node& node, const std::set<std::string>& drop);
