@@ -86,8 +86,22 @@ endif()
 # ---------------------------------------------------------------------------
 # Core: Eigen and the standard library only.
 # ---------------------------------------------------------------------------
+# The baselines the paper compares trench_finder with (src/core/baselines: reactive, SCLC, the
+# lawnmower survey, the follow-and-turn they share) are their own target, an object library:
+# they use the core's parts (patterns, MapRecorder, PatternDriver) and only the behavior stack
+# (behavior_stack.h, which builds the behavior config.adaptive.kind names) uses them, so the one
+# library users link, trench_finder_core, carries their objects. No other core file includes
+# them (ctest core_decision_code_excludes_baselines).
+file(GLOB TF_BASELINE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/baselines/*.cc)
+add_library(trench_finder_baselines OBJECT ${TF_BASELINE_SOURCES})
+target_include_directories(trench_finder_baselines PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(trench_finder_baselines PUBLIC Eigen3::Eigen)
+target_compile_options(trench_finder_baselines PRIVATE ${TF_WARNINGS})
+set_target_properties(trench_finder_baselines PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 file(GLOB TF_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cc)
-add_library(trench_finder_core ${TF_CORE_SOURCES})
+add_library(trench_finder_core ${TF_CORE_SOURCES} $<TARGET_OBJECTS:trench_finder_baselines>)
 target_include_directories(trench_finder_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(trench_finder_core PUBLIC Eigen3::Eigen)
@@ -223,10 +237,11 @@ if(TRENCH_FINDER_BUILD_TESTS OR TF_ROS_TESTING)
     endif()
     foreach(src ${sources})
       get_filename_component(n ${src} NAME_WE)
-      tf_add_gtest(${dir}_${n} ${src} ${ARG_LIBS})
+      string(REPLACE "/" "_" prefix ${dir})  # test/core/baselines/x_test.cc: core_baselines_x_test
+      tf_add_gtest(${prefix}_${n} ${src} ${ARG_LIBS})
       if(ARG_OPENCV)
-        target_include_directories(${dir}_${n} SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
-        target_link_libraries(${dir}_${n} PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+        target_include_directories(${prefix}_${n} SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
+        target_link_libraries(${prefix}_${n} PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
       endif()
     endforeach()
   endfunction()
@@ -248,6 +263,11 @@ if(TRENCH_FINDER_BUILD_TESTS OR TF_ROS_TESTING)
 endif()
 if(TRENCH_FINDER_BUILD_TESTS)
   tf_add_gtest_dir(core LIBS trench_finder_core)
+  tf_add_gtest_dir(core/baselines LIBS trench_finder_core)
+  # The decision code of the core does not use the baselines: only the behavior stack does.
+  add_test(NAME core_decision_code_excludes_baselines
+    COMMAND sh -c "! grep -rln 'core/baselines/' --include=*.h --include=*.cc src/core include/trench_finder/core | grep -v -e '/baselines/' -e 'behavior_stack\\.h'"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   if(NOT TRENCH_FINDER_CORE_ONLY)
     tf_add_gtest_dir(config LIBS trench_finder_config)
     add_test(NAME config_doc_up_to_date

@@ -10,13 +10,14 @@ void MapRecorder::init(const Box2& zone, double cell_size_m) {
   maps_.init(geometry_);
 }
 
-MapUpdate MapRecorder::update(const Blackboard& board) noexcept {
+MapUpdate MapRecorder::update(const Blackboard& board, MapListener* listener) noexcept {
   MapUpdate u;
   const int sensed = std::clamp(board.sensed_count, 0, kMaxSensedPerTick);
   for (int i = 0; i < sensed; ++i) {
     Cell c;
-    if (geometry_.cellAt(board.sensed[static_cast<std::size_t>(i)].position_m, &c)) {
-      (void)maps_.markVisited(c);
+    if (geometry_.cellAt(board.sensed[static_cast<std::size_t>(i)].position_m, &c) &&
+        maps_.markVisited(c) && listener != nullptr) {
+      listener->onVisited(c);
     }
   }
   const int detections = std::clamp(board.detection_count, 0, kMaxDetectionsPerTick);
@@ -27,8 +28,12 @@ MapUpdate MapRecorder::update(const Blackboard& board) noexcept {
     u.last_detection_in_zone = geometry_.zone().contains(d.position_m);
     Cell c;
     if (!geometry_.cellAt(d.position_m, &c)) continue;
-    (void)maps_.markVisited(c);
-    if (maps_.markFeature(c)) ++u.new_features;
+    if (maps_.markVisited(c) && listener != nullptr) listener->onVisited(c);
+    if (maps_.markFeature(c)) {
+      ++u.new_features;
+      if (listener != nullptr) listener->onFeature(c, d);
+    }
+    if (listener != nullptr) listener->onDetection(d, board);
   }
   return u;
 }

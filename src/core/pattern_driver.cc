@@ -3,8 +3,6 @@
 
 #include <algorithm>
 
-#include "trench_finder/core/trench_finder_behavior.h"  // kPatternStallS, kPatternSkip*
-
 namespace trench_finder::core {
 
 void PatternDriver::start(SearchPattern& pattern, const PatternParams& params,
@@ -13,6 +11,7 @@ void PatternDriver::start(SearchPattern& pattern, const PatternParams& params,
   pattern_->start(params, board.pose);
   best_progress_ = pattern_->progress();
   progress_time_ = board.now;
+  shallow_skipped_m_ = 0.0;
 }
 
 double PatternDriver::progress() const noexcept {
@@ -28,8 +27,12 @@ PatternGoal PatternDriver::update(const Blackboard& board) noexcept {
   const bool shallow = board.altitude_valid && board.filtered_altitude_m < min_altitude_m_;
   const bool onset = shallow && !shallow_;
   shallow_ = shallow;
+  return update(board, onset);
+}
+
+PatternGoal PatternDriver::update(const Blackboard& board, bool shallow_onset) noexcept {
   if (pattern_ == nullptr) return PatternGoal{};
-  if (onset) skip();
+  if (shallow_onset) skip();  // the path runs over shallow water here: move on along it
   PatternGoal goal = pattern_->update(board.pose);
   const double progress = pattern_->progress();
   if (progress > best_progress_ + 1e-12) {
@@ -42,7 +45,33 @@ PatternGoal PatternDriver::update(const Blackboard& board) noexcept {
     progress_time_ = board.now;
     goal = pattern_->update(board.pose);
   }
+  if (shallow_map_ == nullptr) return goal;
+  for (int i = 0; i < kMaxShallowSkipsPerTick && goal.kind == PatternGoal::Kind::kPoint; ++i) {
+    if (!legBlocked(board.pose.position_m, goal.point_m)) {
+      shallow_skipped_m_ = 0.0;
+      break;
+    }
+    if (shallow_skipped_m_ >= kMaxShallowSkipPathM) break;
+    pattern_->skipAhead(kShallowSkipM);
+    shallow_skipped_m_ += kShallowSkipM;
+    ++shallow_skips_;
+    goal = pattern_->update(board.pose);
+    best_progress_ = pattern_->progress();
+    progress_time_ = board.now;
+  }
   return goal;
+}
+
+bool PatternDriver::legBlocked(const Point2& from, const Point2& to) noexcept {
+  const double half_cell_m = 0.5 * shallow_map_->geometry().cellSize_m();
+  if (leg_shallow_count_ != shallow_map_->count() || (from - leg_from_m_).norm() > half_cell_m ||
+      (to - leg_to_m_).norm() > half_cell_m) {
+    leg_from_m_ = from;
+    leg_to_m_ = to;
+    leg_shallow_count_ = shallow_map_->count();
+    leg_blocked_ = shallow_map_->blocked(from, to);
+  }
+  return leg_blocked_;
 }
 
 }  // namespace trench_finder::core

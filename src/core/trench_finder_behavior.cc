@@ -8,25 +8,21 @@ namespace trench_finder::core {
 
 namespace {
 using S = TrenchFinderState;
-
-double zoneDiagonal(const Box2& z) noexcept { return std::hypot(z.width_m(), z.height_m()); }
 }  // namespace
 
 TrenchFinderBehavior::TrenchFinderBehavior(const TrenchFinderConfig& config)
     : config_(config),
-      geometry_(config.mission.zone, config.mission.cell_size_m),
-      shallow_map_(geometry_),
-      patterns_(config.search.random_seed) {
-  maps_.init(geometry_);
-  candidates_.init(geometry_, config_.planner.adjacency_radius_cells);
-  ranker_.init(config_.planner, geometry_);
-  regions_.init(geometry_);
-  ends_.init(geometry_);
+      recorder_(config.mission.zone, config.mission.cell_size_m),
+      shallow_map_(recorder_.geometry()),
+      search_(config, recorder_.geometry(),
+              config.safety.learned_shallow ? &shallow_map_ : nullptr) {
+  candidates_.init(recorder_.geometry(), config_.planner.adjacency_radius_cells);
+  ranker_.init(config_.planner, recorder_.geometry());
   follower_.speed_mps = config_.mission.cruise_speed_mps;
   follower_.depth_m = config_.mission.vehicle_depth_m;
   follower_.arrival_radius_m = config_.mission.arrival_radius_m;
   predictive_ = config_.planner.tracking == TrackingMode::kPredictive;
-  tracker_.init(config_.planner.predictive, geometry_);
+  tracker_.init(config_.planner.predictive, recorder_.geometry());
 }
 
 std::optional<Command> TrenchFinderBehavior::tick(const Blackboard& board) noexcept {
@@ -52,14 +48,23 @@ std::optional<Command> TrenchFinderBehavior::tick(const Blackboard& board) noexc
     if (!tracker_.active() && (st == S::kWaypoint || st == S::kFollow) &&
         (tracker_.lastEnd() == TrackEnd::kMappedAhead || tracker_.fillingHoles() ||
          candidates_.empty() || far_candidate)) {
-      (void)tracker_.startHole(board.pose, maps_, candidates_.empty());
+      (void)tracker_.startHole(board.pose, recorder_.maps(), candidates_.empty());
     }
   }
   decide(board);
   std::optional<Command> command = act(board);
+  const SearchStatus& search = search_.status();
+  status_.search_phase = search.phase;
+  status_.regions_searched = search.regions_searched;
+  status_.regions_abandoned = search.regions_abandoned;
+  status_.feature_ends_tried = search.feature_ends_tried;
+  status_.feature_ends_searched = search.feature_ends_searched;
+  status_.pattern_skips = search.pattern_skips;
+  status_.shallow_skips = search.shallow_skips;
+  status_.zone_exhausted = search.zone_exhausted;
   status_.candidate_count = candidates_.size();
-  status_.feature_cells = maps_.featureCount();
-  status_.visited_cells = maps_.visitedCount();
+  status_.feature_cells = recorder_.maps().featureCount();
+  status_.visited_cells = recorder_.maps().visitedCount();
   status_.tracking = tracking();
   return command;
 }
@@ -79,34 +84,26 @@ void TrenchFinderBehavior::updateMaps(const Blackboard& board) noexcept {
   shallow_onset_ = (shallow && !shallow_) || reflex_onset;
   shallow_ = shallow;
   if (shallow || reflex_onset) {
-    regions_.markCovered(board.pose.position_m,
-                         kShallowCoverRadiusCells * config_.mission.cell_size_m);
+    search_.markCovered(board.pose.position_m,
+                        kShallowCoverRadiusCells * config_.mission.cell_size_m);
     if (config_.safety.learned_shallow && board.navigation_valid) {
       status_.shallow_cells += shallow_map_.mark(board.pose.position_m, kShallowMarkRadiusCells);
     }
   }
-  const int sensed = std::min(board.sensed_count, kMaxSensedPerTick);
-  for (int i = 0; i < sensed; ++i) {
-    Cell c;
-    if (geometry_.cellAt(board.sensed[static_cast<std::size_t>(i)].position_m, &c) &&
-        maps_.markVisited(c)) {
-      candidates_.onVisited(c);
-    }
-  }
-  const int detections = std::min(board.detection_count, kMaxDetectionsPerTick);
-  for (int i = 0; i < detections; ++i) {
-    const Detection& d = board.detections[static_cast<std::size_t>(i)];
-    Cell c;
-    if (!geometry_.cellAt(d.position_m, &c)) continue;
-    if (maps_.markVisited(c)) candidates_.onVisited(c);
-    if (maps_.markFeature(c)) {
-      candidates_.onFeature(maps_, c);
-      new_feature_ = true;
-      new_feature_point_m_ = d.position_m;
-      ++status_.new_feature_elements;
-    }
-    if (predictive_) trackDetection(d, board);
-  }
+  (void)recorder_.update(board, this);
+}
+
+void TrenchFinderBehavior::onVisited(const Cell& cell) noexcept { candidates_.onVisited(cell); }
+
+void TrenchFinderBehavior::onFeature(const Cell& cell, const Detection& d) noexcept {
+  candidates_.onFeature(recorder_.maps(), cell);
+  new_feature_ = true;
+  new_feature_point_m_ = d.position_m;
+  ++status_.new_feature_elements;
+}
+
+void TrenchFinderBehavior::onDetection(const Detection& d, const Blackboard& board) noexcept {
+  if (predictive_) trackDetection(d, board);
 }
 
 void TrenchFinderBehavior::trackDetection(const Detection& d, const Blackboard& board) noexcept {
@@ -117,9 +114,10 @@ void TrenchFinderBehavior::trackDetection(const Detection& d, const Blackboard& 
   }
   if (tracker_.fillingHole()) {
     // A hole crossing: the chain is mapped on both sides; its candidates served.
-    (void)tracker_.onDetection(d.position_m, board.pose, board.side, maps_);
+    (void)tracker_.onDetection(d.position_m, board.pose, board.side, recorder_.maps());
     Cell hc;
-    if (config_.planner.predictive.prune_candidates && geometry_.cellAt(d.position_m, &hc)) {
+    if (config_.planner.predictive.prune_candidates &&
+        recorder_.geometry().cellAt(d.position_m, &hc)) {
       const int r = config_.planner.adjacency_radius_cells;
       for (int dr = -r; dr <= r; ++dr) {
         for (int dc = -r; dc <= r; ++dc) {
@@ -130,13 +128,14 @@ void TrenchFinderBehavior::trackDetection(const Detection& d, const Blackboard& 
     }
     return;
   }
-  const bool on_line = tracker_.onDetection(d.position_m, board.pose, board.side, maps_);
+  const bool on_line = tracker_.onDetection(d.position_m, board.pose, board.side, recorder_.maps());
   if (!on_line || !config_.planner.predictive.prune_candidates || tracker_.pointCount() < 2) return;
   // The line ran through the previous crossing and on to this one: the candidates around
   // the previous one (not those around this one, the fallback if the line is lost) served.
   Cell prev;
   Cell newest;
-  if (!geometry_.cellAt(tracker_.previous(), &prev) || !geometry_.cellAt(d.position_m, &newest)) {
+  if (!recorder_.geometry().cellAt(tracker_.previous(), &prev) ||
+      !recorder_.geometry().cellAt(d.position_m, &newest)) {
     return;
   }
   const int r = config_.planner.adjacency_radius_cells;
@@ -152,38 +151,6 @@ void TrenchFinderBehavior::trackDetection(const Detection& d, const Blackboard& 
 Point2 TrenchFinderBehavior::searchOrigin() const noexcept {
   return config_.mission.has_search_origin ? config_.mission.search_origin_m
                                            : config_.mission.zone.centre();
-}
-
-double TrenchFinderBehavior::searchInterval_m() const noexcept {
-  const SearchConfig& s = config_.search;
-  if (!(s.feature_size_m > 0.0)) return s.interval_m;
-  switch (s.mode) {
-    case SearchMode::kSpiral:
-      return s.feature_size_m / (2.0 * kPi);  // laps feature_size_m apart
-    case SearchMode::kBox:
-      return s.feature_size_m;
-    default:
-      return s.interval_m;
-  }
-}
-
-double TrenchFinderBehavior::minRegionRadius() const noexcept {
-  const double interval_m = searchInterval_m();
-  const double half_lap =
-      config_.search.mode == SearchMode::kSpiral ? kPi * interval_m : 0.5 * interval_m;
-  return std::max(half_lap, config_.mission.cell_size_m);
-}
-
-PatternParams TrenchFinderBehavior::patternParams(const Point2& centre,
-                                                  double radius_m) const noexcept {
-  PatternParams p;
-  p.centre_m = centre;
-  p.interval_m = searchInterval_m();
-  p.max_radius_m = radius_m;
-  p.bounds = config_.mission.zone;
-  p.lookahead_m = config_.search.lookahead_m;
-  p.spokes = config_.search.wagon_wheel_spokes;
-  return p;
 }
 
 void TrenchFinderBehavior::decide(const Blackboard& board) noexcept {
@@ -295,64 +262,16 @@ void TrenchFinderBehavior::enter(TrenchFinderState to, const Blackboard& board,
     case S::kSurvey:
       if (!survey_under_way_) {
         survey_under_way_ = true;
-        PatternParams p = patternParams(pose.position_m, 0.0);
-        p.interval_m = config_.search.interval_m * config_.survey.interval_factor;
-        startPattern(patterns_.survey(config_.survey.pattern), p, board);
+        search_.startSurvey(board);
       }
       break;
     case S::kSearch:
-      startSearch(board, from);
+      search_.enter(board, recorder_.maps(), from == S::kBoundary);
       break;
     default:
       break;
   }
   if (to != S::kWaypoint) status_.has_target_cell = false;
-}
-
-void TrenchFinderBehavior::startSearch(const Blackboard& board, TrenchFinderState from) noexcept {
-  const SearchPhase phase = status_.search_phase;
-  const bool in_progress =
-      phase == SearchPhase::kInitialPattern || phase == SearchPhase::kToRegion ||
-      phase == SearchPhase::kRegionPattern || phase == SearchPhase::kToFeatureEnd ||
-      phase == SearchPhase::kFeatureEndPattern;
-  if (from == S::kBoundary && in_progress) return;  // resume where the zone edge interrupted
-  if (!initial_search_started_) {
-    initial_search_started_ = true;
-    pattern_centre_m_ = board.pose.position_m;
-    pattern_radius_m_ = config_.search.max_radius_m > 0.0 ? config_.search.max_radius_m
-                                                          : zoneDiagonal(config_.mission.zone);
-    startPattern(patterns_.get(config_.search.mode),
-                 patternParams(pattern_centre_m_, config_.search.max_radius_m), board);
-    status_.search_phase = SearchPhase::kInitialPattern;
-    return;
-  }
-  seekNextRegion(board);
-}
-
-bool TrenchFinderBehavior::seekFeatureEnd(const Blackboard& board) noexcept {
-  if (config_.search.seek != SeekMode::kEndsFirst) return false;
-  if (!ends_.find(maps_, board.pose.position_m, config_.search.end_lead_m, &end_)) return false;
-  ends_.markTried(end_.cell);
-  ++status_.feature_ends_tried;
-  status_.search_phase = SearchPhase::kToFeatureEnd;
-  const double d = (end_.restart_m - board.pose.position_m).norm();
-  region_deadline_ = board.now + Duration::fromSeconds(2.0 * d / config_.mission.cruise_speed_mps +
-                                                       config_.planner.waypoint_timeout_s);
-  return true;
-}
-
-void TrenchFinderBehavior::seekNextRegion(const Blackboard& board) noexcept {
-  if (seekFeatureEnd(board)) return;
-  if (regions_.find(maps_, minRegionRadius(), &region_)) {
-    status_.search_phase = SearchPhase::kToRegion;
-    const double d = (region_.centre_m - board.pose.position_m).norm();
-    region_deadline_ =
-        board.now + Duration::fromSeconds(2.0 * d / config_.mission.cruise_speed_mps +
-                                          config_.planner.waypoint_timeout_s);
-  } else {
-    status_.search_phase = SearchPhase::kExhausted;
-    status_.zone_exhausted = true;
-  }
 }
 
 std::optional<Command> TrenchFinderBehavior::fromGoal(const PatternGoal& goal,
@@ -372,73 +291,6 @@ std::optional<Command> TrenchFinderBehavior::fromGoal(const PatternGoal& goal,
   return follower_.hold(pose.heading_rad);
 }
 
-void TrenchFinderBehavior::startPattern(SearchPattern& pattern, const PatternParams& params,
-                                        const Blackboard& board) noexcept {
-  pattern_ = &pattern;
-  pattern_->start(params, board.pose);
-  shallow_skipped_m_ = 0.0;
-  pattern_progress_ = pattern_->progress();
-  pattern_progress_time_ = board.now;
-}
-
-PatternGoal TrenchFinderBehavior::updatePattern(const Blackboard& board) noexcept {
-  if (shallow_onset_) {
-    // The pattern's path runs over shallow water here: move on along it.
-    pattern_->skipAhead(
-        std::max(kPatternSkipLookaheads * config_.search.lookahead_m, kPatternSkipMinM));
-    ++status_.pattern_skips;
-    shallow_onset_ = false;
-  }
-  PatternGoal goal = pattern_->update(board.pose);
-  const double progress = pattern_->progress();
-  const bool moving_target = goal.kind == PatternGoal::Kind::kHeading;  // reactive: no progress
-  if (progress > pattern_progress_ + 1e-12) {
-    pattern_progress_ = progress;
-    pattern_progress_time_ = board.now;
-  } else if (!moving_target && (board.now - pattern_progress_time_).seconds() > kPatternStallS) {
-    pattern_->skipAhead(
-        std::max(kPatternSkipLookaheads * config_.search.lookahead_m, kPatternSkipMinM));
-    ++status_.pattern_skips;
-    pattern_progress_ = pattern_->progress();
-    pattern_progress_time_ = board.now;
-    goal = pattern_->update(board.pose);
-  }
-  if (config_.safety.learned_shallow) {
-    // Laps clipped to the water learned reachable: a goal in shallow water, or one whose
-    // straight leg from the vehicle crosses it, is skipped along the path.
-    // At most kMaxShallowSkipPathM of path per blocked stretch: from a cove in the learned
-    // layer every leg may look blocked, and skipping the whole pattern would count its disc as
-    // searched; past the budget the path is followed (the reflex turns the vehicle away) until
-    // a leg is clear again.
-    for (int i = 0; i < kMaxShallowSkipsPerTick && goal.kind == PatternGoal::Kind::kPoint; ++i) {
-      if (!legBlocked(board.pose.position_m, goal.point_m)) {
-        shallow_skipped_m_ = 0.0;
-        break;
-      }
-      if (shallow_skipped_m_ >= kMaxShallowSkipPathM) break;
-      pattern_->skipAhead(kShallowSkipM);
-      shallow_skipped_m_ += kShallowSkipM;
-      ++status_.shallow_skips;
-      goal = pattern_->update(board.pose);
-      pattern_progress_ = pattern_->progress();
-      pattern_progress_time_ = board.now;
-    }
-  }
-  return goal;
-}
-
-bool TrenchFinderBehavior::legBlocked(const Point2& from, const Point2& to) noexcept {
-  const double half_cell_m = 0.5 * config_.mission.cell_size_m;
-  if (leg_shallow_count_ != shallow_map_.count() || (from - leg_from_m_).norm() > half_cell_m ||
-      (to - leg_to_m_).norm() > half_cell_m) {
-    leg_from_m_ = from;
-    leg_to_m_ = to;
-    leg_shallow_count_ = shallow_map_.count();
-    leg_blocked_ = shallow_map_.blocked(from, to);
-  }
-  return leg_blocked_;
-}
-
 std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexcept {
   const Pose2& pose = board.pose;
   switch (status_.state) {
@@ -451,7 +303,7 @@ std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexce
       status_.target_m = searchOrigin();
       return follower_.steer(pose, status_.target_m);
     case S::kSurvey: {
-      const PatternGoal goal = updatePattern(board);
+      const PatternGoal goal = search_.updateSurvey(board, &shallow_onset_);
       if (goal.kind == PatternGoal::Kind::kDone) {
         survey_under_way_ = false;
         survey_done_ = true;  // rule 8 fires on the next tick
@@ -479,15 +331,6 @@ std::optional<Command> TrenchFinderBehavior::act(const Blackboard& board) noexce
   return std::nullopt;
 }
 
-TrenchFinderBehavior::Leg TrenchFinderBehavior::legTo(const Point2& goal,
-                                                      const Blackboard& board) noexcept {
-  if (shallow_onset_ || board.now > region_deadline_) {
-    shallow_onset_ = false;
-    return Leg::kGivenUp;
-  }
-  return follower_.arrived(board.pose, goal) ? Leg::kArrived : Leg::kUnderWay;
-}
-
 std::optional<Command> TrenchFinderBehavior::steerTo(const Pose2& pose,
                                                      const Point2& goal) noexcept {
   status_.has_target = true;
@@ -496,73 +339,10 @@ std::optional<Command> TrenchFinderBehavior::steerTo(const Pose2& pose,
 }
 
 std::optional<Command> TrenchFinderBehavior::actSearch(const Blackboard& board) noexcept {
-  const Pose2& pose = board.pose;
-  // At most two phase steps per tick (a finished pattern hands over to the
-  // next region), so the loop is bounded.
-  for (int step = 0; step < 3; ++step) {
-    switch (status_.search_phase) {
-      case SearchPhase::kNone:
-        startSearch(board, status_.state);
-        continue;
-      case SearchPhase::kInitialPattern:
-      case SearchPhase::kRegionPattern:
-      case SearchPhase::kFeatureEndPattern: {
-        const PatternGoal goal = updatePattern(board);
-        if (goal.kind != PatternGoal::Kind::kDone) return fromGoal(goal, pose);
-        // The disc is searched: the region rule will not send the vehicle there again.
-        regions_.markCovered(pattern_centre_m_, pattern_radius_m_);
-        ++(status_.search_phase == SearchPhase::kFeatureEndPattern ? status_.feature_ends_searched
-                                                                   : status_.regions_searched);
-        seekNextRegion(board);
-        continue;
-      }
-      case SearchPhase::kToRegion:
-        switch (legTo(region_.centre_m, board)) {
-          case Leg::kGivenUp:
-            // Shallow water on the way, or unreachable (e.g. the safety behaviors keep
-            // turning the vehicle away): give the region up.
-            regions_.markCovered(region_.centre_m, region_.radius_m);
-            ++status_.regions_abandoned;
-            seekNextRegion(board);
-            continue;
-          case Leg::kArrived:
-            pattern_centre_m_ = region_.centre_m;
-            pattern_radius_m_ = region_.radius_m;
-            startPattern(patterns_.get(config_.search.mode),
-                         patternParams(region_.centre_m, region_.radius_m), board);
-            status_.search_phase = SearchPhase::kRegionPattern;
-            continue;
-          case Leg::kUnderWay:
-            break;
-        }
-        return steerTo(pose, region_.centre_m);
-      case SearchPhase::kToFeatureEnd:
-        switch (legTo(end_.restart_m, board)) {
-          case Leg::kGivenUp:  // the end stays tried (seekFeatureEnd marked it)
-            seekNextRegion(board);
-            continue;
-          case Leg::kArrived: {
-            pattern_centre_m_ = end_.restart_m;
-            pattern_radius_m_ = config_.search.end_radius_m;
-            PatternParams p = patternParams(end_.restart_m, config_.search.end_radius_m);
-            p.interval_m = config_.search.end_lap_m / (2.0 * kPi);  // the spiral's r = a * theta
-            startPattern(patterns_.get(SearchMode::kSpiral), p, board);
-            status_.search_phase = SearchPhase::kFeatureEndPattern;
-            continue;
-          }
-          case Leg::kUnderWay:
-            break;
-        }
-        return steerTo(pose, end_.restart_m);
-      case SearchPhase::kExhausted:
-        break;
-    }
-    break;
-  }
+  const PatternGoal goal = search_.update(board, recorder_.maps(), &shallow_onset_);
+  if (goal.kind != PatternGoal::Kind::kDone) return fromGoal(goal, board.pose);
   // Zone exhausted (or no progress possible this tick): return to the zone centre.
-  status_.has_target = true;
-  status_.target_m = config_.mission.zone.centre();
-  return follower_.steer(pose, status_.target_m);
+  return steerTo(board.pose, config_.mission.zone.centre());
 }
 
 std::optional<Command> TrenchFinderBehavior::actWaypoint(const Blackboard& board) noexcept {

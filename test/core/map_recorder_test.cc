@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
 
 namespace trench_finder::core {
 namespace {
@@ -56,6 +57,41 @@ TEST(MapRecorder, GivenOffGridOrNonFiniteOrOverfullBoardThenIgnoredSafely) {
   u = r.update(b);
   EXPECT_EQ(u.detections, 0);
   EXPECT_EQ(r.maps().visitedCount(), 1);  // the default (0, 0) points, one cell
+}
+
+// What a planner hears: each change once, in the documented order, detections off the grid
+// not at all.
+class Log final : public MapListener {
+ public:
+  void onVisited(const Cell& c) noexcept override { add('V', c); }
+  void onFeature(const Cell& c, const Detection& /*d*/) noexcept override { add('F', c); }
+  void onDetection(const Detection& d, const Blackboard& /*board*/) noexcept override {
+    events += 'D';
+    last_detection_m = d.position_m;
+  }
+  std::string events;
+  Point2 last_detection_m{0.0, 0.0};
+
+ private:
+  void add(char kind, const Cell& c) {
+    events += kind;
+    events += static_cast<char>('0' + c.col);
+  }
+};
+
+TEST(MapRecorder, GivenListenerThenEachChangeOnceInOrderAndNothingOffTheGrid) {
+  MapRecorder r(Box2{0.0, 0.0, 100.0, 50.0}, 10.0);
+  Log log;
+  // Sensed: cell 0 twice (one onVisited), cell 5. Detections: cell 1 (new visited, new
+  // feature), cell 1 again (neither new), cell 0 (visited already, new feature), off the grid.
+  (void)r.update(boardWith({{5.0, 5.0}, {6.0, 6.0}, {55.0, 5.0}},
+                           {{15.0, 5.0}, {16.0, 6.0}, {4.0, 4.0}, {500.0, 5.0}}),
+                 &log);
+  EXPECT_EQ(log.events, "V0V5V1F1DDF0D");
+  EXPECT_EQ(log.last_detection_m, Point2(4.0, 4.0));
+  log.events.clear();
+  (void)r.update(boardWith({{5.0, 5.0}}, {{15.0, 5.0}}), &log);
+  EXPECT_EQ(log.events, "D");  // nothing new: the detection only
 }
 
 }  // namespace

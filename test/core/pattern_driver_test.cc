@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "trench_finder/core/lawnmower_pattern.h"
-#include "trench_finder/core/trench_finder_behavior.h"
+#include "trench_finder/core/shallow_map.h"
 
 namespace trench_finder::core {
 namespace {
@@ -60,6 +60,56 @@ TEST(PatternDriver, GivenShallowWaterThenOneSkipPerOnsetNotPerTick) {
   (void)d.update(at(0.3, Point2(8.0, 8.0), 5.0));
   (void)d.update(at(0.4, Point2(8.0, 8.0), 0.5));
   EXPECT_EQ(d.skips(), 2u);
+}
+
+// The learned shallow layer: a leg into it is skipped along the path (counted apart from the
+// stall and onset skips); without clipTo() the same legs are followed.
+TEST(PatternDriver, GivenClipToShallowLayerWhenLegCrossesItThenGoalSkippedPastIt) {
+  const GridGeometry grid(Box2{0.0, 0.0, 1000.0, 500.0}, 10.0);
+  ShallowMap shallow(grid);
+  LawnmowerPattern clipped;
+  LawnmowerPattern plain;
+  PatternDriver d;
+  PatternDriver free;
+  d.init(15.0, 1.0);
+  free.init(15.0, 1.0);
+  d.clipTo(&shallow);
+  const Blackboard b0 = at(0.0, Point2(8.0, 8.0));
+  d.start(clipped, lanes(), b0);
+  free.start(plain, lanes(), b0);
+  const PatternGoal g0 = d.update(at(0.1, Point2(8.0, 8.0)));
+  ASSERT_EQ(g0.kind, PatternGoal::Kind::kPoint);
+  // Mark the goal's cell and its neighbours shallow: the leg to it is blocked.
+  ASSERT_GT(shallow.mark(g0.point_m, 1), 0);
+  const PatternGoal g1 = d.update(at(0.2, Point2(8.0, 8.0)));
+  const PatternGoal g_free = free.update(at(0.2, Point2(8.0, 8.0)));
+  ASSERT_EQ(g1.kind, PatternGoal::Kind::kPoint);
+  EXPECT_GT(d.shallowSkips(), 0u);
+  EXPECT_LE(d.shallowSkips(), static_cast<std::uint64_t>(kMaxShallowSkipsPerTick));
+  EXPECT_EQ(d.skips(), 0u);
+  EXPECT_GT(d.progress(), free.progress());
+  EXPECT_EQ(free.shallowSkips(), 0u);
+  EXPECT_EQ(g_free.kind, PatternGoal::Kind::kPoint);
+}
+
+// From a cove where every leg looks blocked, kMaxShallowSkipPathM of path is skipped per
+// blocked stretch (kMaxShallowSkipsPerTick a tick); then the path is followed.
+TEST(PatternDriver, GivenEveryLegBlockedThenSkipsStopAtThePathBudget) {
+  const GridGeometry grid(Box2{0.0, 0.0, 1000.0, 500.0}, 10.0);
+  ShallowMap shallow(grid);
+  for (double x = 5.0; x < 1000.0; x += 10.0) {  // all but the vehicle's cell
+    for (double y = 5.0; y < 500.0; y += 10.0) {
+      if (x > 10.0 || y > 10.0) (void)shallow.mark(Point2(x, y), 0);
+    }
+  }
+  LawnmowerPattern lm;
+  PatternDriver d;
+  d.init(15.0, 1.0);
+  d.clipTo(&shallow);
+  d.start(lm, lanes(), at(0.0, Point2(8.0, 8.0)));
+  for (int i = 1; i < 200; ++i) (void)d.update(at(0.1 * i, Point2(8.0, 8.0)));
+  const auto budget = static_cast<std::uint64_t>(kMaxShallowSkipPathM / kShallowSkipM);
+  EXPECT_EQ(d.shallowSkips(), budget);
 }
 
 }  // namespace

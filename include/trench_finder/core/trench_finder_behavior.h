@@ -54,29 +54,18 @@
 //     the paper leaves unreachable waypoints open); boundary: steer to the
 //     zone centre.
 //
-// Seek new features (paper Sec. V): when C empties, the search state goes to
-// the centre of the largest unmapped region (unmapped_region.h), runs the
-// search pattern there out to the region's radius, marks that disc covered
-// and moves to the next largest region. A region narrower than half the
-// pattern's lap spacing (pi * interval_m for the spiral, interval_m/2 for
-// the others) counts as searched: the tracks around it passed within half
-// a lap. When no region is left the zone is exhausted and the vehicle
-// returns to the zone centre.
+// Search (seek new features, paper Sec. V, and beyond it `search.seek:
+// ends_first`) and the coarse survey are a sub-machine of their own,
+// SearchPlanner (search_planner.h): the initial pattern, then the untried open
+// ends of the feature map (ends_first) and the centres of the largest
+// unmapped regions, each searched with a pattern, until the zone is exhausted
+// and the vehicle returns to the zone centre. A new feature element
+// interrupts any search (rule 5); the zone edge suspends it (rule 4 resumes).
 //
-// Beyond the paper, `search.seek: ends_first` (default `regions`, the
-// paper): when C empties, the search state first takes the untried open end
-// of the feature map nearest the vehicle (feature_end.h), goes to the point
-// `end_lead_m` past it, and runs a spiral of `end_lap_m` lap spacing out to
-// `end_radius_m` there (any search mode: it is a local re-acquisition); a
-// new feature element interrupts it as any search (rule 5). Each end is
-// tried once; with none left the paper's region rule follows. The way to an
-// end is given up like the way to a region (shallow water, or not reached
-// in time).
-//
-// Stalls: when a search or survey pattern makes no progress for
-// kPatternStallS (typically a safety behavior keeps turning the vehicle away
-// from shallow water the path runs over), the pattern skips
-// kPatternSkipLookaheads lookahead distances (at least kPatternSkipMinM) ahead.
+// Stalls and shallow water on a pattern's path: the pattern under way is run
+// by a PatternDriver (pattern_driver.h, shared with the baselines), which
+// skips ahead along the path when it stalls or the vehicle meets shallow
+// water, and clips its legs to the learned shallow layer.
 //
 // The constructor is setup (allocates the maps, given a config that passed
 // validate()). tick() and every accessor are real-time safe; the ranked
@@ -89,12 +78,11 @@
 #include "trench_finder/core/candidate_set.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/contour_tracker.h"
-#include "trench_finder/core/feature_end.h"
 #include "trench_finder/core/grid_map.h"
-#include "trench_finder/core/pattern_set.h"
+#include "trench_finder/core/map_recorder.h"
+#include "trench_finder/core/search_planner.h"
 #include "trench_finder/core/shallow_map.h"
 #include "trench_finder/core/trench_finder_state.h"
-#include "trench_finder/core/unmapped_region.h"
 #include "trench_finder/core/waypoint_follower.h"
 #include "trench_finder/core/waypoint_ranker.h"
 
@@ -135,27 +123,20 @@ struct TrenchFinderStatus {
   bool tracking = false;
 };
 
-constexpr double kPatternStallS = 90.0;         ///< [s] no pattern progress for this long: skip
-constexpr double kPatternSkipLookaheads = 4.0;  ///< skip length in lookahead distances
-constexpr double kPatternSkipMinM = 50.0;       ///< [m] shortest skip
 /// Shallow water (filtered altitude below safety.min_altitude_m) marks a disc
 /// of this many cells around the vehicle as covered for the seek-new-features
 /// rule; meeting it on the way to a region gives that region up, and meeting
-/// it on a pattern's path skips that stretch.
+/// it on a pattern's path skips that stretch (pattern_driver.h).
 constexpr double kShallowCoverRadiusCells = 3.0;
 /// Learned shallow layer: cells marked around the vehicle while the reflex's condition holds
-/// (a (2r+1)^2 block), the skip per blocked test, and the most skips in one tick (the rest
-/// on the next ticks), which bounds the tick at kMaxShallowSkipsPerTick leg tests.
+/// (a (2r+1)^2 block); the patterns' legs are clipped to it (PatternDriver::clipTo()).
 constexpr int kShallowMarkRadiusCells = 1;
-constexpr double kShallowSkipM = 10.0;
-constexpr int kMaxShallowSkipsPerTick = 16;
-constexpr double kMaxShallowSkipPathM = 300.0;  ///< [m] most path skipped per blocked stretch
 /// Predictive tracking, hole filling: a candidate ranked best farther than this many cells
 /// from the vehicle (a leftover beside a mapped stretch, across the map) waits until the
 /// remembered holes are crossed; nearer candidates (those where the line was lost) come first.
 constexpr double kFarCandidateCells = 5.0;
 
-class TrenchFinderBehavior final : public Behavior {
+class TrenchFinderBehavior final : public Behavior, private MapListener {
  public:
   /// Setup: `config` must have passed validate().
   explicit TrenchFinderBehavior(const TrenchFinderConfig& config);
@@ -165,9 +146,9 @@ class TrenchFinderBehavior final : public Behavior {
 
   [[nodiscard]] TrenchFinderState state() const noexcept { return status_.state; }
   [[nodiscard]] const TrenchFinderStatus& status() const noexcept { return status_; }
-  [[nodiscard]] const FeatureMaps& maps() const noexcept { return maps_; }
+  [[nodiscard]] const FeatureMaps& maps() const noexcept { return recorder_.maps(); }
   [[nodiscard]] const CandidateSet& candidates() const noexcept { return candidates_; }
-  [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
+  [[nodiscard]] const GridGeometry& geometry() const noexcept { return recorder_.geometry(); }
   [[nodiscard]] const ShallowMap& shallowMap() const noexcept { return shallow_map_; }
   [[nodiscard]] const TrenchFinderConfig& config() const noexcept { return config_; }
   /// The predictive tracker (planner.tracking predictive; idle otherwise).
@@ -181,47 +162,30 @@ class TrenchFinderBehavior final : public Behavior {
   }
 
  private:
+  /// Step 1: the maps (recorder_, which tells this behavior of each change: the MapListener
+  /// functions below) and the shallow-water layers.
   void updateMaps(const Blackboard& board) noexcept;
+  void onVisited(const Cell& cell) noexcept override;
+  void onFeature(const Cell& cell, const Detection& d) noexcept override;
+  void onDetection(const Detection& d, const Blackboard& board) noexcept override;
   void decide(const Blackboard& board) noexcept;
   void enter(TrenchFinderState to, const Blackboard& board, const char* reason) noexcept;
   std::optional<Command> act(const Blackboard& board) noexcept;
   std::optional<Command> actSearch(const Blackboard& board) noexcept;
-  /// The way to a region's centre or a feature end's restart point (region_deadline_):
-  /// given up on shallow water or after the deadline, else arrived or under way.
-  enum class Leg { kUnderWay, kGivenUp, kArrived };
-  Leg legTo(const Point2& goal, const Blackboard& board) noexcept;
   std::optional<Command> steerTo(const Pose2& pose, const Point2& goal) noexcept;
   std::optional<Command> actWaypoint(const Blackboard& board) noexcept;
   /// Predictive tracking: a detection for the tracker; prunes the candidates behind it.
   void trackDetection(const Detection& d, const Blackboard& board) noexcept;
   [[nodiscard]] bool tracking() const noexcept { return predictive_ && tracker_.active(); }
-  void startSearch(const Blackboard& board, TrenchFinderState from) noexcept;
-  void seekNextRegion(const Blackboard& board) noexcept;
-  /// seek ends_first: sets up the way to the nearest untried feature end; false if none.
-  bool seekFeatureEnd(const Blackboard& board) noexcept;
-  [[nodiscard]] PatternParams patternParams(const Point2& centre, double radius_m) const noexcept;
-  [[nodiscard]] double minRegionRadius() const noexcept;
-  /// The search patterns' interval: search.interval_m, or from search.feature_size_m for the
-  /// spiral and the box.
-  [[nodiscard]] double searchInterval_m() const noexcept;
   [[nodiscard]] Point2 searchOrigin() const noexcept;
   std::optional<Command> fromGoal(const PatternGoal& goal, const Pose2& pose) noexcept;
-  void startPattern(SearchPattern& pattern, const PatternParams& params,
-                    const Blackboard& board) noexcept;
-  PatternGoal updatePattern(const Blackboard& board) noexcept;
-  /// ShallowMap::blocked() for the pattern's leg, remembered while neither end moved half a
-  /// cell and the layer did not grow.
-  bool legBlocked(const Point2& from, const Point2& to) noexcept;
 
   TrenchFinderConfig config_;
-  GridGeometry geometry_;
+  MapRecorder recorder_;  ///< the visitation and feature maps and their grid
   ShallowMap shallow_map_;
-  FeatureMaps maps_;
   CandidateSet candidates_;
   WaypointRanker ranker_;
-  UnmappedRegionFinder regions_;
-  FeatureEndFinder ends_;
-  PatternSet patterns_;
+  SearchPlanner search_;  ///< the search and survey sub-machine
   WaypointFollower follower_;
   ContourTracker tracker_;
   bool predictive_ = false;
@@ -246,29 +210,13 @@ class TrenchFinderBehavior final : public Behavior {
   bool has_ranked_ = false;
   Time target_since_;
 
-  // Search and survey.
-  SearchPattern* pattern_ = nullptr;
-  Point2 pattern_centre_m_{0.0, 0.0};
-  double pattern_radius_m_ = 0.0;
-  bool initial_search_started_ = false;
+  // Transit, survey and search (the rest in search_).
   Time transit_deadline_;
-  Time region_deadline_;
   bool survey_under_way_ = false;
   bool survey_done_ = false;
-  UnmappedRegion region_{};
-  FeatureEnd end_{};
-  double pattern_progress_ = 0.0;
   bool shallow_ = false;
   bool shallow_onset_ = false;
   bool reflex_engaged_ = false;  ///< board.min_altitude_engaged on the previous tick
-  Time pattern_progress_time_;
-  // The last pattern leg tested against the learned shallow layer (tested again when the
-  // vehicle or the goal moved half a cell, or the layer grew).
-  Point2 leg_from_m_{0.0, 0.0};
-  Point2 leg_to_m_{0.0, 0.0};
-  int leg_shallow_count_ = -1;
-  bool leg_blocked_ = false;
-  double shallow_skipped_m_ = 0.0;  ///< [m] path skipped in the current blocked stretch
 };
 
 }  // namespace trench_finder::core

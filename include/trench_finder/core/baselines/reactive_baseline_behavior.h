@@ -51,8 +51,8 @@
 #pragma once
 
 #include "trench_finder/core/adaptive_behavior.h"
+#include "trench_finder/core/baselines/follow_turn.h"
 #include "trench_finder/core/config.h"
-#include "trench_finder/core/follow_turn.h"
 #include "trench_finder/core/map_recorder.h"
 #include "trench_finder/core/reactive_pattern.h"
 #include "trench_finder/core/waypoint_follower.h"

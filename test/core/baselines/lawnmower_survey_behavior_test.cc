@@ -1,5 +1,5 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
-#include "trench_finder/core/lawnmower_survey_behavior.h"
+#include "trench_finder/core/baselines/lawnmower_survey_behavior.h"
 
 #include <gtest/gtest.h>
 

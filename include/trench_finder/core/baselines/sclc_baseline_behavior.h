@@ -48,8 +48,8 @@
 #pragma once
 
 #include "trench_finder/core/adaptive_behavior.h"
+#include "trench_finder/core/baselines/follow_turn.h"
 #include "trench_finder/core/config.h"
-#include "trench_finder/core/follow_turn.h"
 #include "trench_finder/core/map_recorder.h"
 #include "trench_finder/core/pattern_driver.h"
 #include "trench_finder/core/spiral_pattern.h"

@@ -1,5 +1,5 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
-#include "trench_finder/core/follow_turn.h"
+#include "trench_finder/core/baselines/follow_turn.h"
 
 #include <gtest/gtest.h>
 
