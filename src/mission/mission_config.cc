@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "trench_finder/config/config_yaml.h"
+#include "trench_finder/config/mission_behavior.h"
 #include "trench_finder/config/yaml_schema.h"
 #include "trench_finder/core/frames.h"
 
@@ -28,37 +29,6 @@ using config::schema::number;
 using config::schema::section;
 using config::schema::text;
 using config::schema::unsigned64;
-
-// Deep-merges `over` into `base` (maps merge key by key, anything else replaces).
-void merge(YAML::Node base, const YAML::Node& over) {
-  if (!over.IsMap() || !base.IsMap()) return;
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>("");
-    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
-      merge(base[key], kv.second);
-    } else {
-      base[key] = kv.second;
-    }
-  }
-}
-
-// Where each key of `over` was written (the mission file's marks: merge() keeps the behavior
-// file's key nodes, or makes new ones without a mark).
-// A map merged into a map of `base` keeps base's other keys: only its own keys are named.
-void overrideKeys(const YAML::Node& base, const YAML::Node& over, const std::string& prefix,
-                  const std::string& file, std::vector<config::ValueOrigin>* out) {
-  if (!over.IsMap()) return;
-  for (const auto& kv : over) {
-    const std::string name = kv.first.as<std::string>("");
-    const std::string key = config::schema::joinKey(prefix, name);
-    const YAML::Node below = base.IsMap() ? base[name] : YAML::Node();
-    if (kv.second.IsMap() && below.IsDefined() && below.IsMap()) {
-      overrideKeys(below, kv.second, key, file, out);
-    } else {
-      out->push_back({key, file, true, kv.first.Mark()});
-    }
-  }
-}
 
 // A pose in the paper's notation: {north_m, east_m, compass_heading_deg}, both positions
 // required when the map is given.
@@ -102,8 +72,7 @@ struct Scratch {
   std::string world_path;
   std::string world_origin = "lower_left";
   std::string world_values = "depth";
-  std::string behavior_config = "config/trench_finder.yaml";
-  YAML::Node behavior_overrides{YAML::NodeType::Undefined};
+  config::MissionBehaviorSection behavior;
   PoseNE start;
   bool fixes_enabled = false;
   double heading_bias_deg = 0.0;
@@ -127,7 +96,7 @@ Key missionSchema(MissionConfig* m, Scratch* s) {
       {
           text("name", &m->name).doc("the mission's name (default: the file's stem)"),
           text("description", &m->description),
-          number("duration_s", &m->duration_s).within(1.0, 30.0 * 86400.0).unit("s"),
+          config::missionDurationSchema(&m->duration_s),
           unsigned64("seed", &m->seed).doc("the run's random seed"),
           section("world",
                   {
@@ -151,20 +120,7 @@ Key missionSchema(MissionConfig* m, Scratch* s) {
                       boolean("coasts", &p.coasts),
                       boolean("islands", &p.islands),
                   }),
-          section("behavior",
-                  {
-                      text("config", &s->behavior_config),
-                      custom("overrides",
-                             [s](Context& ctx, const YAML::Node& value, const std::string& key,
-                                 const YAML::Mark& mark) {
-                               if (!value.IsNull() && !value.IsMap()) {
-                                 ctx.error(mark, key, "must be a map");
-                                 return false;
-                               }
-                               s->behavior_overrides = value;
-                               return true;
-                             }),
-                  }),
+          config::missionBehaviorSchema(&s->behavior),
           poseSection("start", &s->start),
           section("vehicle",
                   {
@@ -286,16 +242,10 @@ MissionLoadResult loadMission(const std::string& path,
 
   Context ctx(path);
   ctx.setTopLevelName("(root)");
-  std::vector<config::ValueOrigin> behavior_origins;
-  for (const auto& [key, value] : overrides) {
-    const std::string label = "--set " + key + "=" + value;
-    ctx.addOrigin(key, label, false);
-    const std::string prefix = "behavior.overrides";
-    if (key == prefix) behavior_origins.push_back({"", label, false});
-    if (key.compare(0, prefix.size() + 1, prefix + ".") == 0) {
-      behavior_origins.push_back({key.substr(prefix.size() + 1), label, false});
-    }
-  }
+  for (const auto& [key, value] : overrides)
+    ctx.addOrigin(key, "--set " + key + "=" + value, false);
+  const std::vector<config::ValueOrigin> behavior_origins =
+      config::behaviorOverrideOrigins(overrides, "--set");
 
   Scratch s;
   s.start.compass_deg = core::compassFromYaw(m.start.heading_rad) / kDegToRad;
@@ -370,30 +320,10 @@ MissionLoadResult loadMission(const std::string& path,
 
   // Behavior: a trench_finder config file plus overrides.
   {
-    m.behavior_source = config::resolvePathBeside(s.behavior_config, path);
-    YAML::Node behavior_root;
-    try {
-      behavior_root = YAML::LoadFile(m.behavior_source);
-    } catch (const YAML::Exception& e) {
-      ctx.raw(m.behavior_source + ": cannot read behavior config: " + e.msg);
-    }
-    if (behavior_root.IsDefined()) {
-      if (behavior_root.IsNull()) behavior_root = YAML::Node(YAML::NodeType::Map);
-      const YAML::Node& over = s.behavior_overrides;
-      if (over.IsDefined() && over.IsMap()) {
-        // Overridden keys are reported at their line in the mission file.
-        std::vector<config::ValueOrigin> origins;
-        overrideKeys(behavior_root, over, "", path, &origins);
-        origins.insert(origins.end(), behavior_origins.begin(), behavior_origins.end());
-        behavior_origins = std::move(origins);
-        merge(behavior_root, over);
-      }
-      const config::LoadResult loaded = config::loadConfigNode(
-          behavior_root, m.behavior_source + " (with overrides from " + path + ")",
-          behavior_origins);
-      for (const auto& e : loaded.errors) ctx.raw(e);
-      m.behavior = loaded.config;
-    }
+    const config::LoadResult loaded =
+        config::loadMissionBehaviorConfig(s.behavior, path, behavior_origins, &m.behavior_source);
+    for (const auto& e : loaded.errors) ctx.raw(e);
+    m.behavior = loaded.config;
   }
 
   // Start pose.

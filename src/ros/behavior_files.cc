@@ -3,29 +3,19 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "trench_finder/config/config_yaml.h"
-#include "trench_finder/ros/param_yaml.h"
+#include "trench_finder/config/mission_behavior.h"
+#include "trench_finder/config/yaml_schema.h"
 
 namespace trench_finder::ros1 {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string at(const std::string& file, const YAML::Node& node, const std::string& key) {
-  std::ostringstream m;
-  m << file;
-  if (node && !node.Mark().is_null())
-    m << ":" << node.Mark().line + 1 << ":" << node.Mark().column + 1;
-  m << ": " << key << ": ";
-  return m.str();
-}
 
 // "-0" written "0", as the mission writers do.
 std::string compactNumber(double v) {
@@ -83,57 +73,28 @@ bool loadMissionBehavior(const std::string& path,
   }
   if (errors->size() != before) return false;
 
-  // duration_s: the mission timer, within the mission loader's range.
-  const YAML::Node duration = root["duration_s"];
-  if (duration) {
-    double v = 0.0;
-    if (!duration.IsScalar() || !YAML::convert<double>::decode(duration, v) ||
-        duration.Tag() == "!") {
-      errors->push_back(at(path, duration, "duration_s") + "must be a number");
-    } else if (!std::isfinite(v) || v < 1.0 || v > 30.0 * 86400.0) {
-      errors->push_back(at(path, duration, "duration_s") + "value " + duration.Scalar() +
-                        " is outside [1, 2.592e+06]");
-    } else {
-      out->duration_s = v;
-    }
+  // The mission loader's declarations of duration_s and behavior (config/mission_behavior.h);
+  // the other keys (world, start, vehicle, ...) are the simulator's, checked by its loader.
+  config::schema::Context ctx(path);
+  ctx.setTopLevelName("(root)");
+  for (const auto& [key, value] : overrides) {
+    ctx.addOrigin(key, "overrides: " + key + "=" + value, false);
   }
+  double duration_s = out->duration_s;
+  config::MissionBehaviorSection section;
+  const config::schema::Key keys =
+      config::schema::section(
+          "", {config::missionDurationSchema(&duration_s), config::missionBehaviorSchema(&section)})
+          .anyKey([](config::schema::Context& /*ctx*/, const YAML::Node& /*value*/,
+                     const std::string& /*key*/, const YAML::Mark& /*mark*/) { return true; });
+  (void)config::schema::check(keys, root, "", &ctx);
+  for (const std::string& e : ctx.errors()) errors->push_back(e);
+  if (errors->size() != before) return false;
+  out->duration_s = duration_s;
 
-  // behavior: {config: FILE, overrides: {...}}.
-  std::string config_file = "config/trench_finder.yaml";
-  YAML::Node over;
-  const YAML::Node b = root["behavior"];
-  if (b && !b.IsNull() && !b.IsMap()) {
-    errors->push_back(at(path, b, "behavior") + "must be a map");
-  } else if (b && b.IsMap()) {
-    for (const auto& kv : b) {
-      const std::string key = kv.first.as<std::string>("");
-      if (key == "config" && kv.second.IsScalar()) {
-        config_file = kv.second.Scalar();
-      } else if (key == "config") {
-        errors->push_back(at(path, kv.second, "behavior.config") + "must be a string");
-      } else if (key == "overrides") {
-        over = kv.second;
-        if (!over.IsNull() && !over.IsMap()) {
-          errors->push_back(at(path, over, "behavior.overrides") + "must be a map");
-        }
-      } else {
-        errors->push_back(at(path, kv.first, "behavior." + key) +
-                          "unknown key (allowed: config, overrides)");
-      }
-    }
-  }
-  out->behavior_source = config::resolvePathBeside(config_file, path);
-  YAML::Node behavior_root;
-  try {
-    behavior_root = YAML::LoadFile(out->behavior_source);
-  } catch (const YAML::Exception& e) {
-    errors->push_back(out->behavior_source + ": cannot read behavior config: " + e.msg);
-    return false;
-  }
-  if (behavior_root.IsNull()) behavior_root = YAML::Node(YAML::NodeType::Map);
-  if (over && over.IsMap()) mergeYaml(behavior_root, over);
-  const config::LoadResult loaded = config::loadConfigNode(
-      behavior_root, out->behavior_source + " (with overrides from " + path + ")");
+  const config::LoadResult loaded = config::loadMissionBehaviorConfig(
+      section, path, config::behaviorOverrideOrigins(overrides, "overrides:"),
+      &out->behavior_source);
   for (const std::string& e : loaded.errors) errors->push_back(e);
   out->config = loaded.config;
   // As the headless runner: the mission duration is the battery budget.

@@ -39,18 +39,6 @@ YAML::Node toYaml(const XmlRpc::XmlRpcValue& value) {
   }
 }
 
-void mergeYaml(YAML::Node base, const YAML::Node& overlay) {
-  if (!overlay.IsMap()) return;
-  for (const auto& kv : overlay) {
-    const std::string key = kv.first.as<std::string>();
-    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
-      mergeYaml(base[key], kv.second);
-    } else {
-      base[key] = kv.second;
-    }
-  }
-}
-
 std::vector<std::pair<std::string, std::string>> flattenYaml(const YAML::Node& node,
                                                              const std::string& prefix) {
   std::vector<std::pair<std::string, std::string>> out;

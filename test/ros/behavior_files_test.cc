@@ -145,8 +145,27 @@ TEST(LoadMissionBehavior, GivenAMissingFileWhenReadThenTheErrorNamesIt) {
 TEST(LoadMissionBehavior, GivenABadBehaviorValueWhenReadThenTheConfigLoadersMessage) {
   const std::string e = joined(
       errorsFor(missionPath("mission1.yaml"), {{"behavior.overrides.detection.dead_band", "-1"}}));
-  EXPECT_NE(e.find("dead_band"), std::string::npos) << e;
-  EXPECT_NE(e.find("mission1.yaml"), std::string::npos) << e;
+  // Named at the override it came from, as the mission loader names a --set argument.
+  EXPECT_NE(e.find("overrides: behavior.overrides.detection.dead_band=-1: detection.dead_band: "),
+            std::string::npos)
+      << e;
+}
+
+TEST(LoadMissionBehavior, GivenABadOverrideInTheFileThenItsLineInTheMissionFile) {
+  const std::string path = scratch("fileoverride") + "/m.yaml";
+  std::ofstream(path) << "duration_s: 60\nbehavior:\n  config: " << TRENCH_FINDER_SOURCE_DIR
+                      << "/config/trench_finder.yaml\n  overrides:\n    detection: "
+                         "{dead_band: -1}\n";
+  const std::string e = joined(errorsFor(path, {}));
+  EXPECT_NE(e.find(path + ":5:17: detection.dead_band"), std::string::npos) << e;
+}
+
+TEST(LoadMissionBehavior, GivenAKeyTwiceWhenReadThenAnErrorAsTheMissionLoaderGives) {
+  const std::string path = scratch("twice") + "/m.yaml";
+  std::ofstream(path) << "duration_s: 60\nduration_s: 90\n";
+  const std::string e = joined(errorsFor(path, {}));
+  EXPECT_NE(e.find(path + ":2:1: duration_s"), std::string::npos) << e;
+  EXPECT_FALSE(mission::loadMission(path).ok());
 }
 
 TEST(LoadMissionBehavior, GivenBadOverridesWhenReadThenEachNamesItsKey) {
@@ -154,7 +173,7 @@ TEST(LoadMissionBehavior, GivenBadOverridesWhenReadThenEachNamesItsKey) {
   std::string e = joined(errorsFor(m1, {{"duration_s", "0.5"}}));
   EXPECT_NE(e.find("duration_s: value 0.5 is outside"), std::string::npos) << e;
   e = joined(errorsFor(m1, {{"duration_s", "long"}}));
-  EXPECT_NE(e.find("duration_s: must be a number"), std::string::npos) << e;
+  EXPECT_NE(e.find("duration_s: expected a number, got 'long'"), std::string::npos) << e;
   e = joined(errorsFor(m1, {{"name.first", "x"}}));
   EXPECT_NE(e.find("'name' is not a map"), std::string::npos) << e;
   e = joined(errorsFor(m1, {{"behavior..config", "x"}}));

@@ -2,9 +2,10 @@
 //
 // The one strict YAML schema layer of the YAML readers here: the behavior config
 // (config_loader.h, and through it the ROS behavior node's configuration parameters), mission
-// files and sweep files (mission/), bathymetry sidecars (sim/) and the ROS nodes' own
-// parameters (ros/param_yaml.h readParam). (Not yet: the behavior node's reader of a mission
-// file's duration_s and behavior section, ros/behavior_files.cc.) Each key is declared once,
+// files and sweep files (mission/; their duration_s and behavior section in
+// config/mission_behavior.h, which the ROS behavior node's reader of mission files,
+// ros/behavior_files.cc, shares), bathymetry sidecars (sim/) and the ROS nodes' own
+// parameters (ros/param_yaml.h readParam). Each key is declared once,
 // with its type, unit, range, default and a one-line doc; check() walks a node against the
 // declarations and collects every problem (not just the first) as
 //

@@ -13,14 +13,17 @@
 #include <utility>
 #include <vector>
 
+#include "trench_finder/config/mission_behavior.h"
+
 namespace trench_finder::ros1 {
 
 /// The YAML form of an XmlRpc value (structs as maps, arrays as sequences, scalars as
 /// text; doubles with 17 significant digits so that they read back exactly).
 [[nodiscard]] YAML::Node toYaml(const XmlRpc::XmlRpcValue& value);
 
-/// Copies every key of `overlay` into `base`, recursively for maps (overlay wins).
-void mergeYaml(YAML::Node base, const YAML::Node& overlay);
+/// Copies every key of an overlay into a base, recursively for maps (the overlay wins): the
+/// config layer's (mission_behavior.h), as the mission files' overrides are merged.
+using config::mergeYaml;
 
 /// The leaves of a YAML map as ("a.b.c", "value as YAML text") pairs, in key order.
 [[nodiscard]] std::vector<std::pair<std::string, std::string>> flattenYaml(
