@@ -43,7 +43,7 @@ if(TRENCH_FINDER_WERROR)
   if(TRENCH_FINDER_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> (std::function in
     # _NFA::_M_insert_*) once the sanitizers' instrumentation is on (the asan+ubsan build at
-    # -O1, test/mission/batch_runner_test.cc). A warning there, not an error; every other
+    # -O1, test/eval/batch_runner_test.cc). A warning there, not an error; every other
     # warning stays an error, and the default and firmware builds keep the check whole.
     list(APPEND TF_WARNINGS -Wno-error=maybe-uninitialized)
   endif()
@@ -169,16 +169,29 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
     target_include_directories(trench_finder_mission PUBLIC
       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
     target_include_directories(trench_finder_mission SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
-    # The batch runner (batch_runner.cc) runs missions on std::threads. nlohmann-json: every
-    # JSON read and write of the mission layer (json.h; never the core).
-    find_package(Threads REQUIRED)
+    # nlohmann-json: every JSON read and write of the mission and evaluation layers (json.h;
+    # never the core).
     find_package(nlohmann_json 3.2 REQUIRED)
     target_link_libraries(trench_finder_mission PUBLIC trench_finder_sim trench_finder_config
-      Threads::Threads nlohmann_json::nlohmann_json PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
+      nlohmann_json::nlohmann_json PRIVATE ${TF_OPENCV_LIBS} yaml-cpp)
     target_compile_options(trench_finder_mission PRIVATE ${TF_WARNINGS})
-    target_compile_definitions(trench_finder_mission PRIVATE
-      TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(trench_finder_mission PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+    # Evaluation (src/eval, trench_finder::eval): the sweep files (yaml-cpp, config's schema
+    # layer), the batch runner (missions on std::threads) and the run records. On top of the
+    # mission layer; the mission layer never uses it (docs/ARCHITECTURE.md).
+    file(GLOB TF_EVAL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/eval/*.cc)
+    find_package(Threads REQUIRED)
+    add_library(trench_finder_eval ${TF_EVAL_SOURCES})
+    target_include_directories(trench_finder_eval PUBLIC
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+    target_link_libraries(trench_finder_eval PUBLIC trench_finder_mission Threads::Threads
+      nlohmann_json::nlohmann_json PRIVATE trench_finder_config yaml-cpp)
+    target_compile_options(trench_finder_eval PRIVATE ${TF_WARNINGS})
+    # Sweep files name their mission files relative to the source tree too (sweep_config.cc).
+    target_compile_definitions(trench_finder_eval PRIVATE
+      TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    set_target_properties(trench_finder_eval PROPERTIES POSITION_INDEPENDENT_CODE ON)
     # CLI11: the arguments of the runner executables.
     find_package(CLI11 CONFIG REQUIRED)
     if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/mission_runner_main.cc)
@@ -188,7 +201,7 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
     endif()
     if(EXISTS ${PROJECT_SOURCE_DIR}/nodes/batch_runner_main.cc)
       add_executable(trench_finder_batch nodes/batch_runner_main.cc)
-      target_link_libraries(trench_finder_batch PRIVATE trench_finder_mission CLI11::CLI11)
+      target_link_libraries(trench_finder_batch PRIVATE trench_finder_eval CLI11::CLI11)
       target_compile_options(trench_finder_batch PRIVATE ${TF_WARNINGS})
     endif()
   endif()
@@ -205,7 +218,7 @@ if(TRENCH_FINDER_BUILD_TESTS OR TF_ROS_TESTING)
   find_package(GTest REQUIRED)
   # The gtests that exercise threads: the batch runner (runs missions on std::threads) and the
   # stop flag its threads read (set from a signal handler).
-  set(TF_THREAD_TESTS mission_batch_runner_test mission_stop_signal_test)
+  set(TF_THREAD_TESTS eval_batch_runner_test mission_stop_signal_test)
   include(GoogleTest)
   enable_testing()
   function(tf_add_gtest name source)
@@ -276,6 +289,7 @@ if(TRENCH_FINDER_BUILD_TESTS)
     target_link_libraries(sim_bathymetry_raster_test PRIVATE GDAL::GDAL)  # writes rasters
     if(TARGET trench_finder_mission)
       tf_add_gtest_dir(mission OPENCV LIBS trench_finder_mission)
+      tf_add_gtest_dir(eval LIBS trench_finder_eval)
       # The runners' command lines (CLI11): the test runs the executables.
       if(TARGET mission_runner_cli_test AND TARGET trench_finder_batch)
         target_compile_definitions(mission_runner_cli_test PRIVATE

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "runner_cli.h"
-#include "trench_finder/mission/batch_runner.h"
+#include "trench_finder/eval/batch_runner.h"
+#include "trench_finder/eval/sweep_config.h"
 #include "trench_finder/mission/stop_signal.h"
-#include "trench_finder/mission/sweep_config.h"
 
 namespace {
 
@@ -32,7 +32,7 @@ int fail(const std::string& message) {
 
 struct Args {
   std::string sweep;
-  mission::BatchOptions options;
+  eval::BatchOptions options;
   bool quiet = false;
   bool list = false;
 };
@@ -45,7 +45,7 @@ int parseArgs(int argc, char** argv, Args* args) {
       "trench_finder_batch");
   app.footer(kFooter);
   cli::lastValueWins(&app);
-  mission::BatchOptions& o = args->options;
+  eval::BatchOptions& o = args->options;
   app.add_option("--sweep", args->sweep,
                  "sweep file (config/sweeps/*.yaml; format: docs/SWEEPS.md)")
       ->type_name("FILE")
@@ -61,7 +61,7 @@ int parseArgs(int argc, char** argv, Args* args) {
             int k = 1;
             int n = 1;
             std::string error;  // "--shard expects ...": CLI11 names the option itself
-            if (mission::parseShard(v, &k, &n, &error)) return std::string();
+            if (eval::parseShard(v, &k, &n, &error)) return std::string();
             return error.rfind("--shard ", 0) == 0 ? error.substr(8) : error;
           },
           ""));
@@ -77,7 +77,7 @@ int parseArgs(int argc, char** argv, Args* args) {
   const int status = cli::parseCommandLine(&app, argc, argv);
   if (status >= 0) return status;
   std::string error;
-  if (!shard.empty() && !mission::parseShard(shard, &o.shard_k, &o.shard_n, &error)) {
+  if (!shard.empty() && !eval::parseShard(shard, &o.shard_k, &o.shard_n, &error)) {
     return fail(error);  // not reached: the check above accepted it
   }
   return -1;
@@ -93,17 +93,17 @@ int main(int argc, char** argv) {
   if (const int status = parseArgs(argc, argv, &args); status >= 0) return status;
 
   // --list needs the run list only: the mission files' overrides are not checked.
-  const mission::SweepLoadResult loaded = mission::loadSweep(args.sweep, !args.list);
+  const eval::SweepLoadResult loaded = eval::loadSweep(args.sweep, !args.list);
   if (!loaded.ok()) {
     for (const auto& e : loaded.errors) std::fprintf(stderr, "%s\n", e.c_str());
     return fail(std::to_string(loaded.errors.size()) + " error(s) in the sweep configuration");
   }
-  const mission::SweepConfig& sweep = loaded.config;
-  mission::BatchOptions& options = args.options;
+  const eval::SweepConfig& sweep = loaded.config;
+  eval::BatchOptions& options = args.options;
 
   if (args.list) {
-    for (const mission::SweepRun& r :
-         mission::shardOf(mission::expandSweep(sweep), options.shard_k, options.shard_n)) {
+    for (const eval::SweepRun& r :
+         eval::shardOf(eval::expandSweep(sweep), options.shard_k, options.shard_n)) {
       std::printf("%s\n", r.run_id.c_str());
     }
     return 0;
@@ -134,11 +134,11 @@ int main(int argc, char** argv) {
     };
   }
   options.stop = mission::installStopSignals();
-  const mission::BatchResult result = mission::runBatch(sweep, options);
+  const eval::BatchResult result = eval::runBatch(sweep, options);
   mission::restoreDefaultSignals();
   if (!result.ok()) return fail(result.error);
   if (bar && result.interrupted) std::fputc('\n', stderr);
-  std::printf("%s\n", mission::batchSummary(sweep, options, result).c_str());
+  std::printf("%s\n", eval::batchSummary(sweep, options, result).c_str());
   if (result.failed > 0) return 2;
   return result.interrupted ? 130 : 0;
 }

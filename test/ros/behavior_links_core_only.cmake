@@ -3,10 +3,11 @@
 # ctest ros_behavior_links_core_only (CMakeLists.txt, ROS section): the behavior node
 # (trench_finder_behavior) and its library (trench_finder_ros) link the core and the config
 # layer only. Fails when
-#   - ldd lists a simulator, mission or OpenCV library among their shared-library
+#   - ldd lists a simulator, mission, evaluation or OpenCV library among their shared-library
 #     dependencies (direct or transitive), or
 #   - nm finds a symbol of the simulator (trench_finder::sim::), the mission layer
-#     (trench_finder::mission::) or OpenCV (cv::) in them, defined or referenced.
+#     (trench_finder::mission::), the evaluation layer (trench_finder::eval::) or OpenCV (cv::)
+#     in them, defined or referenced.
 # The simulator node (SIM) is the control: it must show both, or the check proves nothing.
 # Usage: cmake -DBEHAVIOR=<exe> -DBEHAVIOR_LIB=<lib> -DSIM=<exe> -P behavior_links_core_only.cmake
 
@@ -18,8 +19,8 @@ endforeach()
 find_program(LDD ldd REQUIRED)
 find_program(NM nm REQUIRED)
 
-set(BAD_LIBS "(libtrench_finder_sim|libtrench_finder_mission|libtrench_finder_ros_sim|libopencv_)[^ \t\n]*")
-set(BAD_SYMBOLS "(trench_finder::(sim|mission)::|[^_a-zA-Z0-9]cv::)[^ \t\n(]*")
+set(BAD_LIBS "(libtrench_finder_sim|libtrench_finder_mission|libtrench_finder_eval|libtrench_finder_ros_sim|libopencv_)[^ \t\n]*")
+set(BAD_SYMBOLS "(trench_finder::(sim|mission|eval)::|[^_a-zA-Z0-9]cv::)[^ \t\n(]*")
 
 # Sets ${out_libs} to the offending libraries ldd lists, ${out_syms} to the first offending
 # symbols nm shows (demangled, the dynamic table and, when not stripped, the full one).

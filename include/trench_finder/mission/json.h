@@ -3,7 +3,7 @@
 // JSON of the mission and evaluation layers (never the core): nlohmann-json's
 // ordered_json (members in insertion order) is the data model; each record
 // type has one to_json / from_json (metrics.json: output_writers.h, the run
-// records: run_table.h); dumpJson() writes the project's layouts.
+// records: eval/run_table.h); dumpJson() writes the project's layouts.
 //
 // Why a printer of our own on nlohmann's tree: nlohmann's dump() writes
 // "a":1 (no spaces), doubles as the shortest round-trip text ("3600.0",

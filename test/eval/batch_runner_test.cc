@@ -1,5 +1,5 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
-#include "trench_finder/mission/batch_runner.h"
+#include "trench_finder/eval/batch_runner.h"
 
 #include <gtest/gtest.h>
 
@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "trench_finder/core/frames.h"
+#include "trench_finder/eval/sweep_config.h"
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/output_writers.h"
-#include "trench_finder/mission/sweep_config.h"
 #include "trench_finder/sim/charles_basin.h"
 #include "trench_finder/sim/contour.h"
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 namespace {
 
 const std::string kRoot = TRENCH_FINDER_SOURCE_DIR;
@@ -60,7 +60,7 @@ SweepConfig loadOrDie(const std::string& path) {
 }
 
 core::Box2 mission1Zone() {
-  const MissionLoadResult m = loadMission(kMission1);
+  const mission::MissionLoadResult m = mission::loadMission(kMission1);
   EXPECT_TRUE(m.ok());
   return m.config.behavior.mission.zone;
 }
@@ -519,7 +519,7 @@ TEST(BatchRunner, GivenRandomStartsThenTheMissionStartsThereWithTheSearchOriginT
   const std::size_t east_at = line.find("\"east_m\": ", at);
   ASSERT_NE(east_at, std::string::npos) << line;
   EXPECT_EQ(std::strtod(line.c_str() + east_at + 10, nullptr), starts[0].east_m) << line;
-  EXPECT_NE(jsonNumber(starts[0].north_m), jsonNumberExact(starts[0].north_m));
+  EXPECT_NE(mission::jsonNumber(starts[0].north_m), mission::jsonNumberExact(starts[0].north_m));
   // With search_origin: mission the trench_finder transits to [800N, 700E] first, so its
   // 10-min path differs from the one searching at the start.
   SweepConfig transit = sweep;
@@ -536,4 +536,4 @@ TEST(BatchRunner, GivenRandomStartsThenTheMissionStartsThereWithTheSearchOriginT
 }
 
 }  // namespace
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval

@@ -1,5 +1,5 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
-#include "trench_finder/mission/run_table.h"
+#include "trench_finder/eval/run_table.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -42,59 +42,12 @@ std::string runLine(int index, const std::string& behavior, double first_detecti
 }
 
 RunRecord parseRun(const std::string& line) {
-  Json v;
+  mission::Json v;
   std::string e;
-  EXPECT_TRUE(parseJson(line, &v, &e)) << e;
+  EXPECT_TRUE(mission::parseJson(line, &v, &e)) << e;
   RunRecord r;
   EXPECT_TRUE(runFromJson(v, &r, &e)) << e;
   return r;
-}
-
-// ---------------------------------------------------------------------------
-// JSON.
-// ---------------------------------------------------------------------------
-
-TEST(ParseJson, GivenNestedValuesAndEscapesWhenParsedThenValuesKeptInFileOrder) {
-  Json v;
-  std::string e;
-  ASSERT_TRUE(parseJson(
-      R"( {"z": 0, "a": [1, -2.5e1, true, null], "s": "x\"\\\n\u00e9\ud83d\ude00", "o": {}} )", &v,
-      &e))
-      << e;
-  ASSERT_TRUE(v.is_object());
-  EXPECT_EQ(v.begin().key(), "z") << "ordered_json keeps the file's order";
-  const Json& a = v["a"];
-  ASSERT_EQ(a.size(), 4u);
-  EXPECT_DOUBLE_EQ(a[1].get<double>(), -25.0);
-  EXPECT_TRUE(a[0].is_number_integer());
-  EXPECT_FALSE(a[1].is_number_integer());
-  EXPECT_TRUE(a[2].get<bool>());
-  EXPECT_TRUE(a[3].is_null());
-  EXPECT_EQ(v["s"].get<std::string>(), "x\"\\\n\xc3\xa9\xf0\x9f\x98\x80");
-  EXPECT_FALSE(v.contains("missing"));
-}
-
-TEST(ParseJson, GivenMalformedTextWhenParsedThenErrorNamesTheColumn) {
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"{\"a\": 1,}", "col 9: "},
-      {"{\"a\": NaN}", "col 7: "},
-      {"[1, 2", "end of input"},
-      {"{\"a\" 1}", "col 6: "},
-      {"\"abc", "col 5: "},
-      {"01", "col 2: "},
-      {"{\"a\": 1} x", "col 10: "},
-      {"\"\\ud800\"", "surrogate"},
-      {"", "end of input"},
-      {"tru", "col 4: "},
-      {"1.", "col 3: "},
-  };
-  for (const auto& [text, expected] : cases) {
-    Json v;
-    std::string e;
-    EXPECT_FALSE(parseJson(text, &v, &e)) << text;
-    EXPECT_NE(e.find(expected), std::string::npos) << text << " -> " << e;
-    EXPECT_EQ(e.find("[json.exception"), std::string::npos) << "the library's prefix is cut: " << e;
-  }
 }
 
 TEST(RunFromJson, GivenAContractLineWhenReadThenEveryFieldIsKept) {
@@ -148,18 +101,18 @@ TEST(RunFromJson, GivenWrongTypesOrMissingKeysWhenReadThenErrorNamesTheKey) {
       {"[1]", "must be a JSON object"},
   };
   for (const auto& [text, expected] : cases) {
-    Json v;
+    mission::Json v;
     std::string e;
-    ASSERT_TRUE(parseJson(text, &v, &e)) << text;
+    ASSERT_TRUE(mission::parseJson(text, &v, &e)) << text;
     RunRecord r;
     EXPECT_FALSE(runFromJson(v, &r, &e)) << text;
     EXPECT_NE(e.find(expected), std::string::npos) << text << " -> " << e;
   }
   // coverage_over_time must be [t, c] pairs in time order.
   std::string bad = runLine(0, "trench_finder", 10.0, "null", "[[0, 0], [2, 0.5], [1, 0.6]]");
-  Json v;
+  mission::Json v;
   std::string e;
-  ASSERT_TRUE(parseJson(bad, &v, &e));
+  ASSERT_TRUE(mission::parseJson(bad, &v, &e));
   RunRecord r;
   EXPECT_FALSE(runFromJson(v, &r, &e));
   EXPECT_NE(e.find("times go backwards"), std::string::npos) << e;
@@ -245,9 +198,9 @@ TEST(RunJsonLine, GivenAFailedRunWhenWrittenThenNoMetricsAndTheError) {
 TEST(RunRecordJson, GivenARecordWhenWrittenAndReadBackThenTheSameRecordAndBytes) {
   const RunRecord r = sampleRecord();
   const std::string line = runJsonLine(r);
-  Json j;
+  mission::Json j;
   std::string e;
-  ASSERT_TRUE(parseJson(line, &j, &e)) << e;
+  ASSERT_TRUE(mission::parseJson(line, &j, &e)) << e;
   RunRecord back;
   ASSERT_TRUE(runFromJson(j, &back, &e)) << e;
   EXPECT_EQ(back.run_index, r.run_index);
@@ -294,16 +247,16 @@ TEST(RunRecordJson, GivenAnOlderRecordWithoutTheKeysAddedSinceWhenReadThenDefaul
 }
 
 TEST(RunRecordJson, GivenAWrongTypeWhenReadThroughGetThenJsonRecordErrorNamesTheKey) {
-  Json j;
+  mission::Json j;
   std::string e;
-  ASSERT_TRUE(parseJson("{\"run_index\": \"one\"}", &j, &e)) << e;
+  ASSERT_TRUE(mission::parseJson("{\"run_index\": \"one\"}", &j, &e)) << e;
   try {
     (void)j.get<RunRecord>();
     FAIL() << "no exception";
-  } catch (const JsonRecordError& error) {
+  } catch (const mission::JsonRecordError& error) {
     EXPECT_STREQ(error.what(), "key 'run_index': expected an integer");
   }
 }
 
 }  // namespace
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval

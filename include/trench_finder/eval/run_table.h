@@ -5,7 +5,7 @@
 // listed in docs/SWEEPS.md). The sweep analysis that reads them (statistics,
 // the paper's claims, docs/RESULTS.md) is Python: scripts/results/.
 //
-// JSON: nlohmann-json (json.h); a record is written by to_json and read by
+// JSON: nlohmann-json (mission/json.h); a record is written by to_json and read by
 // from_json (RunRecord), one object a line. Numbers the schema writes as null
 // (NaN) read as NaN; a time to a coverage level written as null reads as +inf
 // (never) and is written back as null.
@@ -23,7 +23,7 @@
 #include "trench_finder/mission/json.h"
 #include "trench_finder/mission/metrics.h"
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 
 // ---------------------------------------------------------------------------
 // Run records.
@@ -48,7 +48,7 @@ struct RunRecord {
   double start_distance_to_contour_m = std::numeric_limits<double>::quiet_NaN();
   double duration_s = std::numeric_limits<double>::quiet_NaN();
   /// The metrics (metrics.json keys). time_to_first_detection_s < 0 or NaN: never.
-  Metrics metrics;
+  mission::Metrics metrics;
   std::string adaptive_behavior;
   std::int64_t features_lost = 0;
   std::int64_t turns = 0;
@@ -66,14 +66,14 @@ struct RunRecord {
 /// start_distance_to_contour_m,] duration_s, then either the metrics (metricEntries()),
 /// adaptive_behavior, features_lost, turns, state_transitions, time_to_coverage_s,
 /// coverage_over_time ([t_h, coverage] pairs) and "error": null, or "error": "<why>".
-void to_json(Json& j, const RunRecord& run);
+void to_json(mission::Json& j, const RunRecord& run);
 /// Reads what to_json writes, and the records of older versions (keys added since are
 /// optional). Throws JsonRecordError naming the key (a missing required key, a wrong type).
-void from_json(const Json& j, RunRecord& run);
+void from_json(const mission::Json& j, RunRecord& run);
 /// from_json without exceptions: false with `*error` naming the key and what was wrong.
-[[nodiscard]] bool runFromJson(const Json& value, RunRecord* out, std::string* error);
+[[nodiscard]] bool runFromJson(const mission::Json& value, RunRecord* out, std::string* error);
 /// The record as one line of a run record file (dumpJson: ", " and ": " separators, numbers
 /// "%.6g" but the start's, written exactly; no newline).
 [[nodiscard]] std::string runJsonLine(const RunRecord& run);
 
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval

@@ -1,5 +1,5 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
-#include "trench_finder/mission/run_table.h"
+#include "trench_finder/eval/run_table.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 
 #include "trench_finder/mission/output_writers.h"
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -20,23 +20,23 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Records.
 // ---------------------------------------------------------------------------
 
-void to_json(Json& j, const RunRecord& r) {
-  j = Json::object();
+void to_json(mission::Json& j, const RunRecord& r) {
+  j = mission::Json::object();
   j["run_index"] = r.run_index;
   j["run_id"] = r.run_id;
   j["sweep"] = r.sweep;
   j["world"] = r.world;
   j["mission_file"] = r.mission_file;
-  Json axes = Json::object();
-  for (const auto& [k, v] : r.axes) appendMember(&axes, k, v);
+  mission::Json axes = mission::Json::object();
+  for (const auto& [k, v] : r.axes) mission::appendMember(&axes, k, v);
   j["axes"] = std::move(axes);
-  Json overrides = Json::object();
-  for (const auto& [k, v] : r.overrides) appendMember(&overrides, k, v);
+  mission::Json overrides = mission::Json::object();
+  for (const auto& [k, v] : r.overrides) mission::appendMember(&overrides, k, v);
   j["overrides"] = std::move(overrides);
   j["seed"] = r.seed;
   j["start_index"] = r.start_index;
   if (!std::isnan(r.start_north_m)) {
-    Json start = Json::object();
+    mission::Json start = mission::Json::object();
     start["north_m"] = r.start_north_m;
     start["east_m"] = r.start_east_m;
     start["compass_heading_deg"] = r.start_compass_heading_deg;
@@ -48,24 +48,24 @@ void to_json(Json& j, const RunRecord& r) {
     j["error"] = r.error;
     return;
   }
-  for (MetricEntry& e : metricEntries(r.metrics)) j[e.key] = std::move(e.value);
+  for (mission::MetricEntry& e : mission::metricEntries(r.metrics)) j[e.key] = std::move(e.value);
   j["adaptive_behavior"] = r.adaptive_behavior;
   j["features_lost"] = r.features_lost;
   j["turns"] = r.turns;
   j["state_transitions"] = r.state_transitions;
-  Json times = Json::object();
-  for (const auto& [level, t_s] : r.time_to_coverage_s) times[jsonNumber(level)] = t_s;
+  mission::Json times = mission::Json::object();
+  for (const auto& [level, t_s] : r.time_to_coverage_s) times[mission::jsonNumber(level)] = t_s;
   j["time_to_coverage_s"] = std::move(times);
-  Json coverage = Json::array();
-  for (const CoverageAt& c : r.metrics.coverage_over_time) {
-    coverage.push_back(Json::array({c.t_h, c.contour_coverage}));
+  mission::Json coverage = mission::Json::array();
+  for (const mission::CoverageAt& c : r.metrics.coverage_over_time) {
+    coverage.push_back(mission::Json::array({c.t_h, c.contour_coverage}));
   }
   j["coverage_over_time"] = std::move(coverage);
   j["error"] = nullptr;
 }
 
-void from_json(const Json& j, RunRecord& run) {
-  const JsonFields f(j, "a run record must be a JSON object");
+void from_json(const mission::Json& j, RunRecord& run) {
+  const mission::JsonFields f(j, "a run record must be a JSON object");
   RunRecord r;
   f.integer("run_index", true, &r.run_index);
   f.text("run_id", true, &r.run_id);
@@ -76,24 +76,24 @@ void from_json(const Json& j, RunRecord& run) {
   f.scalarMap("overrides", false, &r.overrides);
   std::int64_t seed = 0;
   f.integer("seed", true, &seed);
-  if (seed < 0) JsonFields::fail("seed", "must not be negative");
+  if (seed < 0) mission::JsonFields::fail("seed", "must not be negative");
   r.seed = static_cast<std::uint64_t>(seed);
   f.integer("start_index", false, &r.start_index);
-  if (const Json* s = f.get("start", false); s != nullptr && !s->is_null()) {
-    if (!s->is_object()) JsonFields::fail("start", "expected an object");
+  if (const mission::Json* s = f.get("start", false); s != nullptr && !s->is_null()) {
+    if (!s->is_object()) mission::JsonFields::fail("start", "expected an object");
     try {
-      const JsonFields sf(*s, "");
+      const mission::JsonFields sf(*s, "");
       sf.number("north_m", false, &r.start_north_m);
       sf.number("east_m", false, &r.start_east_m);
       sf.number("compass_heading_deg", false, &r.start_compass_heading_deg);
-    } catch (const JsonRecordError& e) {
-      throw JsonRecordError(std::string("in 'start': ") + e.what());
+    } catch (const mission::JsonRecordError& e) {
+      throw mission::JsonRecordError(std::string("in 'start': ") + e.what());
     }
   }
   f.number("start_distance_to_contour_m", false, &r.start_distance_to_contour_m);
   f.number("duration_s", false, &r.duration_s);
-  if (const Json* e = f.get("error", true); !e->is_null()) {
-    if (!e->is_string()) JsonFields::fail("error", "expected null or a string");
+  if (const mission::Json* e = f.get("error", true); !e->is_null()) {
+    if (!e->is_string()) mission::JsonFields::fail("error", "expected null or a string");
     r.error = e->get<std::string>();
     if (r.error.empty()) r.error = "error";
   }
@@ -102,53 +102,55 @@ void from_json(const Json& j, RunRecord& run) {
     return;
   }
 
-  Metrics& m = r.metrics;
-  readMetricScalars(f, &m);
+  mission::Metrics& m = r.metrics;
+  mission::readMetricScalars(f, &m);
   f.text("adaptive_behavior", false, &r.adaptive_behavior);
   f.integer("features_lost", false, &r.features_lost);
   f.integer("turns", false, &r.turns);
   f.integer("state_transitions", false, &r.state_transitions);
 
-  if (const Json* t = f.get("time_to_coverage_s", false); t != nullptr) {
-    if (!t->is_object()) JsonFields::fail("time_to_coverage_s", "expected an object");
+  if (const mission::Json* t = f.get("time_to_coverage_s", false); t != nullptr) {
+    if (!t->is_object()) mission::JsonFields::fail("time_to_coverage_s", "expected an object");
     for (auto it = t->begin(); it != t->end(); ++it) {
       const std::string& key = it.key();
       char* end = nullptr;
       const double level = std::strtod(key.c_str(), &end);
       if (key.empty() || *end != '\0' || !std::isfinite(level)) {
-        JsonFields::fail("time_to_coverage_s", "level '" + key + "' is not a number");
+        mission::JsonFields::fail("time_to_coverage_s", "level '" + key + "' is not a number");
       }
-      const Json& v = it.value();
+      const mission::Json& v = it.value();
       if (v.is_null()) {
         r.time_to_coverage_s.emplace_back(level, kInf);
       } else if (v.is_number()) {
         r.time_to_coverage_s.emplace_back(level, v.get<double>());
       } else {
-        JsonFields::fail("time_to_coverage_s", "level '" + key + "': expected a number or null");
+        mission::JsonFields::fail("time_to_coverage_s",
+                                  "level '" + key + "': expected a number or null");
       }
     }
   }
-  const Json* c = f.get("coverage_over_time", true);
-  if (!c->is_array()) JsonFields::fail("coverage_over_time", "expected an array");
+  const mission::Json* c = f.get("coverage_over_time", true);
+  if (!c->is_array()) mission::JsonFields::fail("coverage_over_time", "expected an array");
   for (std::size_t i = 0; i < c->size(); ++i) {
-    const Json& p = (*c)[i];
+    const mission::Json& p = (*c)[i];
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() ||
         (!p[1].is_number() && !p[1].is_null())) {
-      JsonFields::fail("coverage_over_time",
-                       "element " + std::to_string(i) + " is not [t_h, coverage]");
+      mission::JsonFields::fail("coverage_over_time",
+                                "element " + std::to_string(i) + " is not [t_h, coverage]");
     }
-    CoverageAt s;
+    mission::CoverageAt s;
     s.t_h = p[0].get<double>();
     s.contour_coverage = p[1].is_null() ? kNaN : p[1].get<double>();
     if (!m.coverage_over_time.empty() && s.t_h < m.coverage_over_time.back().t_h) {
-      JsonFields::fail("coverage_over_time", "times go backwards at element " + std::to_string(i));
+      mission::JsonFields::fail("coverage_over_time",
+                                "times go backwards at element " + std::to_string(i));
     }
     m.coverage_over_time.push_back(s);
   }
   run = std::move(r);
 }
 
-bool runFromJson(const Json& value, RunRecord* out, std::string* error) {
+bool runFromJson(const mission::Json& value, RunRecord* out, std::string* error) {
   if (out == nullptr) return false;
   try {
     from_json(value, *out);
@@ -161,8 +163,10 @@ bool runFromJson(const Json& value, RunRecord* out, std::string* error) {
 
 std::string runJsonLine(const RunRecord& run) {
   // Exact start: the record reproduces its run (--set start.north_m=... and the search origin).
-  return dumpJson(Json(run),
-                  JsonLayout{0, JsonNumbers::kSignificant6, {{"start", JsonNumbers::kExact}}});
+  return mission::dumpJson(
+      mission::Json(run),
+      mission::JsonLayout{
+          0, mission::JsonNumbers::kSignificant6, {{"start", mission::JsonNumbers::kExact}}});
 }
 
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval

@@ -38,7 +38,7 @@
 #include <utility>
 #include <vector>
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 
 using Overrides = std::vector<std::pair<std::string, std::string>>;
 
@@ -134,4 +134,4 @@ struct SweepRun {
 /// A number as YAML text that parses back to the same double ("%.17g").
 [[nodiscard]] std::string yamlNumber(double value);
 
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval

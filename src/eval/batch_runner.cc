@@ -1,5 +1,5 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
-#include "trench_finder/mission/batch_runner.h"
+#include "trench_finder/eval/batch_runner.h"
 
 #include <algorithm>
 #include <atomic>
@@ -22,7 +22,7 @@
 #include "trench_finder/mission/target_contour.h"
 #include "trench_finder/sim/sim_random.h"
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 namespace {
 
 namespace fs = std::filesystem;
@@ -47,8 +47,8 @@ double distanceToSegment(const core::Point2& p, const core::Point2& a, const cor
 }
 
 // The first time [s] coverage_over_time reached `level`; NaN: never.
-double timeToCoverage(const std::vector<CoverageAt>& coverage, double level) {
-  for (const CoverageAt& c : coverage) {
+double timeToCoverage(const std::vector<mission::CoverageAt>& coverage, double level) {
+  for (const mission::CoverageAt& c : coverage) {
     if (c.contour_coverage >= level) return c.t_h * 3600.0;
   }
   return kNaN;
@@ -56,11 +56,11 @@ double timeToCoverage(const std::vector<CoverageAt>& coverage, double level) {
 
 std::string csvNumber(double value) {
   if (!std::isfinite(value)) return "";
-  return jsonNumber(value);
+  return mission::jsonNumber(value);
 }
 
-std::string csvValue(const Json& v) {
-  if (v.is_string()) return csvField(v.get<std::string>());
+std::string csvValue(const mission::Json& v) {
+  if (v.is_string()) return mission::csvField(v.get<std::string>());
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
   if (v.is_number()) return csvNumber(v.get<double>());
@@ -103,13 +103,13 @@ struct WorldState {
 
 void prepareWorld(const SweepConfig& sweep, int index, WorldState* w) {
   const SweepWorld& sw = sweep.worlds[static_cast<std::size_t>(index)];
-  const MissionLoadResult base = loadMission(sw.resolved_path, sw.overrides);
+  const mission::MissionLoadResult base = mission::loadMission(sw.resolved_path, sw.overrides);
   if (!base.ok()) {
     w->error = "mission file " + sw.mission_file + ": " + base.errors.front();
     return;
   }
   std::string error;
-  if (!loadWorld(base.config.world, &w->world, &error)) {
+  if (!mission::loadWorld(base.config.world, &w->world, &error)) {
     w->error = "world of " + sw.mission_file + ": " + error;
     return;
   }
@@ -119,8 +119,8 @@ void prepareWorld(const SweepConfig& sweep, int index, WorldState* w) {
   }
   std::vector<sim::Polyline> target;
   if (sweep.starts.constrainsContourDistance()) {
-    target = selectTarget(sim::contourLines(w->world, base.config.output.target_level_m),
-                          base.config.output.target_near_m);
+    target = mission::selectTarget(sim::contourLines(w->world, base.config.output.target_level_m),
+                                   base.config.output.target_near_m);
   }
   if (!drawRandomStarts(base.config.behavior.mission.zone, w->world, sweep.starts, index,
                         &w->starts, &error, target)) {
@@ -159,28 +159,28 @@ RunOutcome runOne(const SweepConfig& sweep, const SweepRun& run, const WorldStat
       }
     }
     const SweepWorld& sw = sweep.worlds[static_cast<std::size_t>(run.world_index)];
-    const MissionLoadResult loaded = loadMission(sw.resolved_path, overrides);
+    const mission::MissionLoadResult loaded = mission::loadMission(sw.resolved_path, overrides);
     if (!loaded.ok()) {
       std::string all;
       for (const std::string& e : loaded.errors) all += (all.empty() ? "" : "; ") + e;
       out.error = "mission configuration: " + all;
       return out;
     }
-    MissionRunner runner(loaded.config, w.world);
-    MissionResult result = runner.run([fraction](double f) { fraction->store(f); });
+    mission::MissionRunner runner(loaded.config, w.world);
+    mission::MissionResult result = runner.run([fraction](double f) { fraction->store(f); });
     if (!result.ok) {
       out.error = result.error.empty() ? "the mission did not run" : result.error;
       return out;
     }
     out.start_distance_to_contour_m =
         distanceToLines(core::fromNorthEast(start.north_m, start.east_m), result.target_contour);
-    Metrics m = std::move(result.metrics);
+    mission::Metrics m = std::move(result.metrics);
     // coverage_over_time: every step, plus the end.
     const double end_h = m.sim_time_s / 3600.0;
     if (m.coverage_over_time.empty() || m.coverage_over_time.back().t_h < end_h - 1e-9) {
       m.coverage_over_time.push_back({end_h, m.contour_coverage});
     }
-    const BehaviorProducts p = productsOf(runner.stack());
+    const mission::BehaviorProducts p = mission::productsOf(runner.stack());
     out.adaptive_behavior = p.adaptive_behavior;
     out.features_lost = p.features_lost;
     out.turns = p.turns;
@@ -317,7 +317,7 @@ std::string csvHeader(const SweepConfig& sweep) {
   for (const SweepAxis& a : sweep.axes) h += ",axis_" + a.name;
   h += ",seed,start_index,start_north_m,start_east_m,start_compass_heading_deg,"
        "start_distance_to_contour_m,duration_s";
-  for (const MetricEntry& e : metricEntries(Metrics{})) h += "," + e.key;
+  for (const mission::MetricEntry& e : mission::metricEntries(mission::Metrics{})) h += "," + e.key;
   h += ",adaptive_behavior,features_lost,turns,state_transitions";
   for (const CoverageLevel& level : kCoverageLevels) {
     h += std::string(",time_to_coverage_") + level.key + "_s";
@@ -330,32 +330,35 @@ std::string csvRow(const SweepConfig& sweep, const RunOutcome& o) {
   const SweepRun& r = o.run;
   const bool has_world =
       r.world_index >= 0 && static_cast<std::size_t>(r.world_index) < sweep.worlds.size();
-  std::string row =
-      std::to_string(r.run_index) + "," + csvField(r.run_id) + "," + csvField(sweep.name) + ",";
+  std::string row = std::to_string(r.run_index) + "," + mission::csvField(r.run_id) + "," +
+                    mission::csvField(sweep.name) + ",";
   if (has_world) {
     const SweepWorld& w = sweep.worlds[static_cast<std::size_t>(r.world_index)];
-    row += csvField(w.name) + "," + csvField(w.mission_file);
+    row += mission::csvField(w.name) + "," + mission::csvField(w.mission_file);
   } else {
     row += ",";
   }
   for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-    row += "," + csvField(axisValueName(sweep, r, a));
+    row += "," + mission::csvField(axisValueName(sweep, r, a));
   }
   row += "," + std::to_string(r.seed) + "," + std::to_string(r.start_index);
   if (o.start) {
-    row += "," + jsonNumberExact(o.start->north_m) + "," + jsonNumberExact(o.start->east_m) + "," +
-           jsonNumberExact(o.start->compass_heading_deg) + "," +
+    row += "," + mission::jsonNumberExact(o.start->north_m) + "," +
+           mission::jsonNumberExact(o.start->east_m) + "," +
+           mission::jsonNumberExact(o.start->compass_heading_deg) + "," +
            csvNumber(o.start_distance_to_contour_m);
   } else {
     row += ",,,,";
   }
   row += "," + csvNumber(sweep.duration_s);
   const bool ran = o.metrics && o.error.empty();
-  const std::vector<MetricEntry> entries = metricEntries(ran ? *o.metrics : Metrics{});
-  for (const MetricEntry& e : entries) row += "," + (ran ? csvValue(e.value) : std::string());
+  const std::vector<mission::MetricEntry> entries =
+      mission::metricEntries(ran ? *o.metrics : mission::Metrics{});
+  for (const mission::MetricEntry& e : entries)
+    row += "," + (ran ? csvValue(e.value) : std::string());
   if (ran) {
-    row += "," + csvField(o.adaptive_behavior) + "," + std::to_string(o.features_lost) + "," +
-           std::to_string(o.turns) + "," + std::to_string(o.state_transitions);
+    row += "," + mission::csvField(o.adaptive_behavior) + "," + std::to_string(o.features_lost) +
+           "," + std::to_string(o.turns) + "," + std::to_string(o.state_transitions);
     for (const CoverageLevel& level : kCoverageLevels) {
       row += "," + csvNumber(timeToCoverage(o.metrics->coverage_over_time, level.level));
     }
@@ -363,7 +366,7 @@ std::string csvRow(const SweepConfig& sweep, const RunOutcome& o) {
   } else {
     row += ",,,,";
     for (std::size_t i = 0; i < std::size(kCoverageLevels); ++i) row += ",";
-    row += "," + csvField(o.error.empty() ? "no metrics" : o.error);
+    row += "," + mission::csvField(o.error.empty() ? "no metrics" : o.error);
   }
   return row;
 }
@@ -435,9 +438,9 @@ bool resumablePrefix(const SweepConfig& sweep, const std::vector<SweepRun>& runs
   cl.erase(cl.begin());
   std::vector<RunRecord> kept(jl.size());
   for (std::size_t k = 0; k < jl.size(); ++k) {
-    Json line;
+    mission::Json line;
     std::string why;
-    const bool read = parseJson(jl[k], &line, &why) && runFromJson(line, &kept[k], &why);
+    const bool read = mission::parseJson(jl[k], &line, &why) && runFromJson(line, &kept[k], &why);
     if (!read || k >= runs.size() || kept[k].run_index != runs[k].run_index ||
         kept[k].run_id != runs[k].run_id) {
       *error = "--resume: line " + std::to_string(k + 1) + " of " + jsonl_path + " is not run " +
@@ -449,7 +452,7 @@ bool resumablePrefix(const SweepConfig& sweep, const std::vector<SweepRun>& runs
   }
   for (std::size_t k = 0; k < cl.size() && k < jl.size(); ++k) {
     const std::string expected =
-        std::to_string(runs[k].run_index) + "," + csvField(runs[k].run_id) + ",";
+        std::to_string(runs[k].run_index) + "," + mission::csvField(runs[k].run_id) + ",";
     if (cl[k].rfind(expected, 0) != 0) {
       *error = "--resume: row " + std::to_string(k + 1) + " of " + csv_path + " is not run '" +
                runs[k].run_id + "'; remove the files or run without --resume";
@@ -638,4 +641,4 @@ std::string batchSummary(const SweepConfig& sweep, const BatchOptions& options,
   return s;
 }
 
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval

@@ -1,5 +1,5 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
-#include "trench_finder/mission/sweep_config.h"
+#include "trench_finder/eval/sweep_config.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -14,7 +14,7 @@
 #include "trench_finder/config/yaml_schema.h"
 #include "trench_finder/mission/mission_config.h"
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 namespace {
 
 namespace fs = std::filesystem;
@@ -276,7 +276,8 @@ void checkOverrides(const SweepConfig& sweep, const std::vector<std::vector<Valu
     SweepRun probe;
     probe.world_index = static_cast<int>(i);
     probe.seed = sweep.seeds.empty() ? 1 : sweep.seeds.front();
-    const MissionLoadResult r = loadMission(w.resolved_path, missionOverrides(sweep, probe));
+    const mission::MissionLoadResult r =
+        mission::loadMission(w.resolved_path, missionOverrides(sweep, probe));
     for (const std::string& e : r.errors) {
       errors->push_back(file + ": missions." + w.name + ": " + e);
       any = true;
@@ -294,7 +295,7 @@ void checkOverrides(const SweepConfig& sweep, const std::vector<std::vector<Valu
         std::set<std::string> files;
         for (const SweepWorld& w : sweep.worlds) {
           if (!files.insert(w.resolved_path).second) continue;
-          const MissionLoadResult r = loadMission(w.resolved_path, {{key, text}});
+          const mission::MissionLoadResult r = mission::loadMission(w.resolved_path, {{key, text}});
           for (const std::string& e : r.errors) {
             errors->push_back(at(file, marks[a][v].keys[k], where,
                                  "override '" + key + ": " + text + "' on world " + w.name + " (" +
@@ -310,9 +311,9 @@ void checkOverrides(const SweepConfig& sweep, const std::vector<std::vector<Valu
   for (const SweepRun& run : expandSweep(sweep)) {
     const std::string id = comboId(sweep, run);
     if (!done.insert(id).second) continue;
-    const MissionLoadResult r =
-        loadMission(sweep.worlds[static_cast<std::size_t>(run.world_index)].resolved_path,
-                    missionOverrides(sweep, run));
+    const mission::MissionLoadResult r =
+        mission::loadMission(sweep.worlds[static_cast<std::size_t>(run.world_index)].resolved_path,
+                             missionOverrides(sweep, run));
     for (const std::string& e : r.errors) {
       errors->push_back(at(file, axes_node, "axes", "runs " + id + "/...: " + e));
     }
@@ -599,4 +600,4 @@ SweepLoadResult loadSweep(const std::string& path, bool check_overrides) {
   return result;
 }
 
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval

@@ -1,5 +1,5 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
-#include "trench_finder/mission/sweep_config.h"
+#include "trench_finder/eval/sweep_config.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 #include "trench_finder/mission/mission_config.h"
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 namespace {
 
 const std::string kRoot = TRENCH_FINDER_SOURCE_DIR;
@@ -304,7 +304,8 @@ TEST(SweepConfig, GivenNonScalarOverrideValuesThenPassedInFlowStyle) {
                        "east_m: 1500, north_m: 1200}}\n"));
   ASSERT_TRUE(r.ok()) << allErrors(r.errors);
   const SweepRun run = expandSweep(r.config).at(0);
-  const MissionLoadResult m = loadMission(kMission1, missionOverrides(r.config, run));
+  const mission::MissionLoadResult m =
+      mission::loadMission(kMission1, missionOverrides(r.config, run));
   ASSERT_TRUE(m.ok()) << allErrors(m.errors);
   EXPECT_DOUBLE_EQ(m.config.behavior.mission.zone.east_m, 1500.0);
   EXPECT_DOUBLE_EQ(m.config.behavior.mission.zone.west_m, 300.0);
@@ -314,7 +315,8 @@ TEST(SweepConfig, GivenARunWhenItsMissionOverridesAreLoadedThenDurationCoverageT
   const SweepLoadResult r = loadSweep(writeTemp("grid_overrides.yaml", gridSweep()));
   ASSERT_TRUE(r.ok()) << allErrors(r.errors);
   const SweepRun run = expandSweep(r.config).at(7);  // basin/x/q/start0/seed5
-  const MissionLoadResult m = loadMission(kMission1, missionOverrides(r.config, run));
+  const mission::MissionLoadResult m =
+      mission::loadMission(kMission1, missionOverrides(r.config, run));
   ASSERT_TRUE(m.ok()) << allErrors(m.errors);
   EXPECT_DOUBLE_EQ(m.config.duration_s, 3600.0);
   EXPECT_EQ(m.config.seed, 5u);
@@ -355,7 +357,8 @@ TEST(SweepConfig, GivenWorldSeedsThenOneWorldPerSeedWithItsOwnWorldSeed) {
   EXPECT_EQ(runs[15].run_id, "gen.w7/lm/start1/seed1");
   // The world's seed reaches the mission; the run's own overrides stay the axis's.
   EXPECT_EQ(runs[15].overrides, (Overrides{{"behavior.overrides.adaptive.kind", "lawnmower"}}));
-  const MissionLoadResult m = loadMission(kProcedural, missionOverrides(r.config, runs[15]));
+  const mission::MissionLoadResult m =
+      mission::loadMission(kProcedural, missionOverrides(r.config, runs[15]));
   ASSERT_TRUE(m.ok()) << allErrors(m.errors);
   EXPECT_EQ(m.config.world.seed, 7u);
   EXPECT_EQ(m.config.behavior.adaptive.kind, core::BehaviorKind::kLawnmower);
@@ -441,4 +444,4 @@ TEST(SweepConfig, GivenTheShippedSweepsThenTheyLoadWithTheirRunCounts) {
 }
 
 }  // namespace
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval

@@ -37,14 +37,14 @@
 #include <vector>
 
 #include "trench_finder/core/geometry.h"
+#include "trench_finder/eval/run_table.h"
+#include "trench_finder/eval/sweep_config.h"
 #include "trench_finder/mission/metrics.h"
 #include "trench_finder/mission/mission_config.h"
-#include "trench_finder/mission/run_table.h"
-#include "trench_finder/mission/sweep_config.h"
 #include "trench_finder/sim/bathymetry.h"
 #include "trench_finder/sim/contour.h"
 
-namespace trench_finder::mission {
+namespace trench_finder::eval {
 
 constexpr int kMaxStartTries = 10000;  ///< tries per random start before giving up
 
@@ -73,7 +73,7 @@ struct RunOutcome {
   SweepRun run;
   std::optional<StartPose> start;            ///< absent when no start could be drawn
   double start_distance_to_contour_m = 0.0;  ///< NaN: no target contour (or no start)
-  std::optional<Metrics> metrics;            ///< absent on error
+  std::optional<mission::Metrics> metrics;   ///< absent on error
   // From productsOf(stack), valid with metrics:
   std::string adaptive_behavior;
   std::int64_t features_lost = 0;
@@ -138,4 +138,4 @@ struct BatchResult {
 [[nodiscard]] std::string batchSummary(const SweepConfig& sweep, const BatchOptions& options,
                                        const BatchResult& result);
 
-}  // namespace trench_finder::mission
+}  // namespace trench_finder::eval
