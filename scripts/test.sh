@@ -11,8 +11,8 @@
 #     test; TIDY_FILES=REGEX narrows it),
 #  6. the firmware build: the core alone with -fno-exceptions -fno-rtti, and its tests,
 #  7. an AddressSanitizer + UndefinedBehaviorSanitizer build of the default set,
-#  8. a ThreadSanitizer build of the batch runner (trench_finder_batch, the mission library) and
-#     of the tests that run threads (ctest label "threads"), and those tests,
+#  8. a ThreadSanitizer build of the batch runner (trench_finder_batch, the eval and mission
+#     libraries) and of the tests that run threads (ctest label "threads"), and those tests,
 #  9. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, their gtests and the rostests.
 # Builds 4, 6, 7 and 8 treat every compiler warning as an error (-DTRENCH_FINDER_WERROR=ON).
 # Build folders: build/default, build/firmware, build/asan, build/tsan, build/ros_ws. Exit code
