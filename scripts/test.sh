@@ -6,14 +6,15 @@
 #     (scripts/check_duplicates.py; one test),
 #  4. the default build (core + YAML config loader + tests + benchmarks),
 #  5. the clang-tidy check: .clang-tidy's checks, every warning an error, over every translation
-#     unit of src/ and nodes/ in build/default's compile_commands.json (not src/ros, which only
-#     the catkin workspace compiles, nor test/ and benchmarks/: too slow for CI on 2 cores; one
-#     test; TIDY_FILES=REGEX narrows it),
+#     unit of src/ and nodes/ in build/default's compile_commands.json (src/ros, which only the
+#     catkin workspace compiles, in step 9; not test/ and benchmarks/: too slow for CI on 2
+#     cores; one test; TIDY_FILES=REGEX narrows it),
 #  6. the firmware build: the core alone with -fno-exceptions -fno-rtti, and its tests,
 #  7. an AddressSanitizer + UndefinedBehaviorSanitizer build of the default set,
 #  8. a ThreadSanitizer build of the batch runner (trench_finder_batch, the eval and mission
 #     libraries) and of the tests that run threads (ctest label "threads"), and those tests,
-#  9. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, their gtests and the rostests.
+#  9. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, clang-tidy over src/ros (one
+#     test), their gtests and the rostests.
 # Builds 4, 6, 7 and 8 treat every compiler warning as an error (-DTRENCH_FINDER_WERROR=ON).
 # Build folders: build/default, build/firmware, build/asan, build/tsan, build/ros_ws. Exit code
 # non-zero on any failure; the last line is "test.sh: N passed, N failed".
@@ -57,6 +58,9 @@ run_ros_suite() {
   "$root/scripts/build_ros.sh" >"$root/build/ros_ws.build.log" 2>&1 ||
     { tail -n 150 "$root/build/ros_ws.build.log"; return 1; }
   grep -E 'warning:' "$root/build/ros_ws.build.log" | head -n 40 || true
+  # src/ros compiles only here: its clang-tidy check runs on this build's compile commands.
+  run_tidy_check "$root/build/ros_ws/build" "/src/trench_finder/src/ros/" \
+    'include/trench_finder/(core|config|sim|mission|eval|ros)/' || status=1
   echo "=== ros: test (node gtests + rostests) ==="
   export PATH="/usr/bin:$PATH" ROS_HOME="$root/build/ros_home" ROS_LOG_DIR="$root/build/ros_home/log"
   export ROS_HOSTNAME=localhost
@@ -105,19 +109,25 @@ run_duplicate_check() {  # no block of >= 10 significant lines twice in src/
   fi
 }
 
-# build dir: clang-tidy (.clang-tidy, warnings are errors) on src/ and nodes/; TIDY_FILES (a
-# regex on the paths below the root, default "(src|nodes)/") narrows it, e.g. to one file.
+# build dir [path regex [header regex]]: clang-tidy (.clang-tidy, warnings are errors) on the
+# translation units of the build's compile_commands.json whose paths match (default
+# "^ROOT/(src|nodes)/"; TIDY_FILES, a regex on the paths below the root, narrows it, e.g. to one
+# file); the header regex replaces .clang-tidy's HeaderFilterRegex (the catkin workspace: our
+# headers, not the message headers catkin generates into devel/include/trench_finder/).
 run_tidy_check() {
-  local dir=$1 log=$1.clang-tidy.log rc=0 files=${TIDY_FILES:-(src|nodes)/}
+  local dir=$1 log=$1.clang-tidy.log rc=0
+  local files=${2:-^$root/${TIDY_FILES:-(src|nodes)/}} headers=${3:-}
   echo "=== clang-tidy: $files ($dir/compile_commands.json) ==="
   if [ ! -f "$dir/compile_commands.json" ]; then
     echo "clang-tidy: no $dir/compile_commands.json (the build failed to configure)"
     total_fail=$((total_fail + 1))
     return 1
   fi
+  local args=(-p "$dir" -j "$jobs" -quiet)
+  [ -n "$headers" ] && args+=("-header-filter=$headers")
   local start=$SECONDS
   # run-clang-tidy colours its output whatever the terminal: the colours are taken out.
-  run-clang-tidy -p "$dir" -j "$jobs" -quiet "^$root/$files" 2>&1 | sed 's/\x1b\[[0-9;]*m//g' >"$log" ||
+  run-clang-tidy "${args[@]}" "$files" 2>&1 | sed 's/\x1b\[[0-9;]*m//g' >"$log" ||
     rc=$?
   local n
   n=$(grep -c '^clang-tidy' "$log" || true)

@@ -19,11 +19,16 @@
 namespace trench_finder::ros1 {
 namespace {
 
-const std::set<std::string> kNodeKeys = {
-    "config_file",      "mission_file",         "overrides",
-    "lockstep",         "odom_frame",           "altimeter_frame",
-    "max_sample_age_s", "map_publish_period_s", "track_publish_period_s",
-    "track_spacing_s",  "candidate_markers",    "output_dir"};
+// The node's own parameters (the rest are behavior-config keys). A function-local static: its
+// construction may throw, which at namespace scope could not be caught.
+const std::set<std::string>& nodeKeys() {
+  static const std::set<std::string> keys = {
+      "config_file",      "mission_file",         "overrides",
+      "lockstep",         "odom_frame",           "altimeter_frame",
+      "max_sample_age_s", "map_publish_period_s", "track_publish_period_s",
+      "track_spacing_s",  "candidate_markers",    "output_dir"};
+  return keys;
+}
 
 std::string defaultOutputDir() {
   const char* home = std::getenv("ROS_HOME");
@@ -42,7 +47,7 @@ void checkPositive(double v, const std::string& name, std::vector<std::string>* 
 
 bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
                             std::vector<std::string>* errors) {
-  const std::string ns = pnh.getNamespace();
+  const std::string& ns = pnh.getNamespace();
   const YAML::Node params = parametersUnder(ns);
   const std::size_t before = errors->size();
   std::string config_file;
@@ -81,7 +86,7 @@ bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
                       "/overrides: only with ~mission_file (set configuration keys as "
                       "private parameters instead)");
   }
-  const YAML::Node config_keys = withoutKeys(params, kNodeKeys);
+  const YAML::Node config_keys = withoutKeys(params, nodeKeys());
 
   if (!mission_file.empty()) {
     // The behavior section of a mission file, exactly as the headless runner reads it.
@@ -118,7 +123,7 @@ bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
   return errors->size() == before;
 }
 
-BehaviorNode::BehaviorNode(ros::NodeHandle nh, ros::NodeHandle pnh,
+BehaviorNode::BehaviorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
                            const BehaviorNodeParams& params)
     : nh_(nh),
       pnh_(pnh),

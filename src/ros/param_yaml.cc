@@ -65,7 +65,7 @@ bool readOverrideList(const YAML::Node& node, std::vector<std::string>* out, std
   YAML::Node list = node;
   try {
     if (node.IsScalar()) {
-      const std::string text = node.Scalar();
+      const std::string& text = node.Scalar();
       const auto first = text.find_first_not_of(" \t");
       if (first != std::string::npos && text[first] == '[') {
         list = YAML::Load(text);

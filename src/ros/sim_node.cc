@@ -26,10 +26,15 @@
 namespace trench_finder::ros1 {
 namespace {
 
-const std::set<std::string> kSimKeys = {
-    "mission_file", "seed",       "overrides",      "output_dir",
-    "mode",         "speedup",    "step_timeout_s", "startup_timeout_s",
-    "map_frame",    "odom_frame", "base_frame",     "altimeter_frame"};
+// The node's parameters. A function-local static: its construction may throw, which at
+// namespace scope could not be caught.
+const std::set<std::string>& simKeys() {
+  static const std::set<std::string> keys = {
+      "mission_file", "seed",       "overrides",      "output_dir",
+      "mode",         "speedup",    "step_timeout_s", "startup_timeout_s",
+      "map_frame",    "odom_frame", "base_frame",     "altimeter_frame"};
+  return keys;
+}
 
 }  // namespace
 
@@ -40,16 +45,16 @@ struct SimNode::Broadcasters {
 
 bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
                        std::vector<std::string>* errors) {
-  const std::string ns = pnh.getNamespace();
+  const std::string& ns = pnh.getNamespace();
   const YAML::Node params = parametersUnder(ns);
   const std::size_t before = errors->size();
   for (const auto& kv : params) {
     const std::string key = kv.first.as<std::string>();
-    if (kSimKeys.count(key) == 0) {
+    if (simKeys().count(key) == 0) {
       errors->push_back(
           ns + "/" + key + ": " +
           config::schema::unknownMessage(
-              "parameter", key, std::vector<std::string>(kSimKeys.begin(), kSimKeys.end())));
+              "parameter", key, std::vector<std::string>(simKeys().begin(), simKeys().end())));
     }
   }
   std::string mission_file;
@@ -98,7 +103,8 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
   return errors->size() == before;
 }
 
-SimNode::SimNode(ros::NodeHandle nh, const SimNodeParams& params, const sim::Bathymetry& world)
+SimNode::SimNode(const ros::NodeHandle& nh, const SimNodeParams& params,
+                 const sim::Bathymetry& world)
     : nh_(nh), params_(params), world_(world), plant_(params.mission, world) {
   const core::GridGeometry geometry(params_.mission.behavior.mission.zone,
                                     params_.mission.behavior.mission.cell_size_m);

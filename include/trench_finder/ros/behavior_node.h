@@ -61,7 +61,8 @@ struct BehaviorNodeParams {
 
 class BehaviorNode {
  public:
-  BehaviorNode(ros::NodeHandle nh, ros::NodeHandle pnh, const BehaviorNodeParams& params);
+  BehaviorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
+               const BehaviorNodeParams& params);
 
   /// Writes feature_map.csv and visitation_map.csv into params.output_dir (the node calls
   /// it on shutdown; behavior_files.h). False with `*error` when a file cannot be written.

@@ -59,7 +59,7 @@ class InputGate {
  public:
   /// `expected_frame`: the frame_id every message must carry; `max_age`: the largest
   /// accepted (now - stamp); a non-positive max_age disables the staleness check.
-  InputGate(std::string expected_frame, core::Duration max_age)
+  InputGate(const std::string& expected_frame, core::Duration max_age)
       : frame_(normalizedFrame(expected_frame)), max_age_(max_age) {}
 
   /// Checks one message (checks in this order: frame, finite, order, age) and counts the

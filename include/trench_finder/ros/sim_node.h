@@ -56,7 +56,7 @@ struct SimNodeParams {
 class SimNode {
  public:
   /// `world`: loaded with mission::loadWorld(); must outlive the node.
-  SimNode(ros::NodeHandle nh, const SimNodeParams& params, const sim::Bathymetry& world);
+  SimNode(const ros::NodeHandle& nh, const SimNodeParams& params, const sim::Bathymetry& world);
   ~SimNode();
   SimNode(const SimNode&) = delete;
   SimNode& operator=(const SimNode&) = delete;
