@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
     for (const auto& e : loaded.errors) std::fprintf(stderr, "%s\n", e.c_str());
     return fail(std::to_string(loaded.errors.size()) + " error(s) in the mission configuration");
   }
-  const mission::MissionConfig& cfg = loaded.config;
+  const mission::MissionSpec& cfg = loaded.config;
   sim::Bathymetry world;
   if (!mission::loadWorld(cfg.world, &world, &error)) return fail(error);
 

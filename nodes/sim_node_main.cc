@@ -24,9 +24,8 @@ int main(int argc, char** argv) {
   }
   trench_finder::sim::Bathymetry world;
   std::string error;
-  if (!trench_finder::mission::loadWorld(params.mission.world, &world, &error)) {
-    ROS_FATAL("trench_finder_sim: %s: world: %s", params.mission.source_path.c_str(),
-              error.c_str());
+  if (!trench_finder::mission::loadWorld(params.spec.world, &world, &error)) {
+    ROS_FATAL("trench_finder_sim: %s: world: %s", params.spec.source_path.c_str(), error.c_str());
     return 1;
   }
   trench_finder::ros1::SimNode node(nh, params, world);

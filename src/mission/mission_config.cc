@@ -87,7 +87,7 @@ struct Scratch {
 };
 
 // Every key of a mission file, declared once (type, range, unit); bound to `m` and `s`.
-Key missionSchema(MissionConfig* m, Scratch* s) {
+Key missionSchema(MissionSpec* m, Scratch* s) {
   sim::ProceduralWorldParams& p = m->world.procedural;
   sim::VehicleParams& v = m->vehicle;
   sim::NavigationParams& n = m->navigation;
@@ -221,7 +221,7 @@ bool given(const YAML::Node& n) { return n.IsDefined() && !n.IsNull(); }
 MissionLoadResult loadMission(const std::string& path,
                               const std::vector<std::pair<std::string, std::string>>& overrides) {
   MissionLoadResult result;
-  MissionConfig& m = result.config;
+  MissionSpec& m = result.config;
   m.source_path = path;
 
   YAML::Node root;

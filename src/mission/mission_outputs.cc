@@ -43,7 +43,7 @@ BehaviorProducts productsOf(const core::BehaviorStack& stack) {
   return p;
 }
 
-int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
+int writeMissionOutputs(const std::string& out, const MissionSpec& cfg,
                         const sim::Bathymetry& world, const MissionResult& result,
                         const BehaviorProducts& behavior, std::vector<std::string>* errors) {
   int failures = 0;
@@ -185,7 +185,7 @@ int writeMissionOutputs(const std::string& out, const MissionConfig& cfg,
   return failures;
 }
 
-std::string summaryLine(const MissionConfig& cfg, const Metrics& m, bool some_outputs_failed) {
+std::string summaryLine(const MissionSpec& cfg, const Metrics& m, bool some_outputs_failed) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "%s: coverage %.3f (%d/%d cells), precision %.3f, first detection %.0f s, "

@@ -28,12 +28,12 @@ core::NavigationSample behaviorView(const core::NavigationSample& nav) noexcept 
   return out;
 }
 
-core::Duration controlPeriod(const MissionConfig& config) noexcept {
+core::Duration controlPeriod(const MissionSpec& config) noexcept {
   const double hz = config.behavior.arbiter.tick_rate_hz;
   return core::Duration::fromSeconds(hz > 0.0 ? 1.0 / hz : 0.1);
 }
 
-double startDepth_m(const MissionConfig& config, double bottom_depth_m) {
+double startDepth_m(const MissionSpec& config, double bottom_depth_m) {
   const core::MissionConfig& m = config.behavior.mission;
   const core::SafetyConfig& f = config.behavior.safety;
   if (!f.depth_envelope || !std::isfinite(bottom_depth_m)) return m.vehicle_depth_m;
@@ -45,7 +45,7 @@ double startDepth_m(const MissionConfig& config, double bottom_depth_m) {
                     m.vehicle_depth_m);
 }
 
-MissionPlant::MissionPlant(const MissionConfig& config, const sim::Bathymetry& world)
+MissionPlant::MissionPlant(const MissionSpec& config, const sim::Bathymetry& world)
     : config_(config),
       world_(world),
       period_(controlPeriod(config)),

@@ -43,7 +43,7 @@ void fillBehaviorTick(const core::BehaviorStack& stack, const core::ArbiterResul
   out->sensed_count = board.sensed_count;
 }
 
-MissionRecorder::MissionRecorder(const MissionConfig& config, const sim::Bathymetry& world,
+MissionRecorder::MissionRecorder(const MissionSpec& config, const sim::Bathymetry& world,
                                  const core::GridGeometry& geometry)
     : config_(config),
       world_(world),

@@ -41,7 +41,7 @@ bool loadWorld(const WorldConfig& world, sim::Bathymetry* out, std::string* erro
   return false;
 }
 
-MissionRunner::MissionRunner(const MissionConfig& config, const sim::Bathymetry& world)
+MissionRunner::MissionRunner(const MissionSpec& config, const sim::Bathymetry& world)
     : config_(config), world_(world) {
   // The mission duration is the battery budget: it sets the mission timer.
   config_.behavior.safety.mission_time_limit_s = config_.duration_s;

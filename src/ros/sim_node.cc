@@ -97,18 +97,18 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
   const mission::MissionLoadResult loaded = mission::loadMission(mission_file, ov);
   for (const std::string& e : loaded.errors) errors->push_back(e);
   if (!loaded.ok()) return false;
-  out->mission = loaded.config;
-  out->mission.behavior.safety.mission_time_limit_s = out->mission.duration_s;
-  if (out->output_dir.empty()) out->output_dir = "out/" + out->mission.name + "_ros";
+  out->spec = loaded.config;
+  out->spec.behavior.safety.mission_time_limit_s = out->spec.duration_s;
+  if (out->output_dir.empty()) out->output_dir = "out/" + out->spec.name + "_ros";
   return errors->size() == before;
 }
 
 SimNode::SimNode(const ros::NodeHandle& nh, const SimNodeParams& params,
                  const sim::Bathymetry& world)
-    : nh_(nh), params_(params), world_(world), plant_(params.mission, world) {
-  const core::GridGeometry geometry(params_.mission.behavior.mission.zone,
-                                    params_.mission.behavior.mission.cell_size_m);
-  recorder_ = std::make_unique<mission::MissionRecorder>(params_.mission, world_, geometry);
+    : nh_(nh), params_(params), world_(world), plant_(params.spec, world) {
+  const core::GridGeometry geometry(params_.spec.behavior.mission.zone,
+                                    params_.spec.behavior.mission.cell_size_m);
+  recorder_ = std::make_unique<mission::MissionRecorder>(params_.spec, world_, geometry);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   range_pub_ = nh_.advertise<sensor_msgs::Range>("altimeter", 100);
@@ -180,8 +180,8 @@ void SimNode::publishStep(const mission::PlantStep& step, bool finished) {
     if (step.has_altimeter) {
       RangeDescription d;
       d.frame_id = params_.altimeter_frame;
-      d.field_of_view_rad = 2.0 * params_.mission.altimeter.beam_half_angle_rad;
-      d.max_range_m = params_.mission.altimeter.max_range_m;
+      d.field_of_view_rad = 2.0 * params_.spec.altimeter.beam_half_angle_rad;
+      d.max_range_m = params_.spec.altimeter.max_range_m;
       range_pub_.publish(rangeFromAltimeter(step.altimeter, d));
     }
     odom_pub_.publish(odometryFromNavigation(step.nav, params_.odom_frame, params_.base_frame));
@@ -263,7 +263,7 @@ int SimNode::run() {
         "faster than the behavior can answer: the loop is then nearly open. Use lockstep "
         "for fast, exact runs.");
   }
-  ROS_INFO("trench_finder_sim: %s, %s, %lld steps of %.3f s", params_.mission.name.c_str(),
+  ROS_INFO("trench_finder_sim: %s, %s, %lld steps of %.3f s", params_.spec.name.c_str(),
            params_.lockstep ? "lockstep" : "free-running",
            static_cast<long long>(plant_.tickCount()), plant_.period().seconds());
   wall_start_ = ros::WallTime::now();
@@ -314,8 +314,8 @@ int SimNode::run() {
 
 int SimNode::finish(const std::string& run_error) {
   const double wall_s = (ros::WallTime::now() - wall_start_).toSec();
-  const core::GridGeometry geometry(params_.mission.behavior.mission.zone,
-                                    params_.mission.behavior.mission.cell_size_m);
+  const core::GridGeometry geometry(params_.spec.behavior.mission.zone,
+                                    params_.spec.behavior.mission.cell_size_m);
   mission::BehaviorProducts products;
   products.maps.init(geometry);
   products.final_state = last_state_.state;
@@ -354,7 +354,7 @@ int SimNode::finish(const std::string& run_error) {
   const mission::MissionResult result =
       recorder_->finish(products.maps.featureCount(), products.maps.visitedCount(), wall_s);
   std::vector<std::string> errors;
-  const int failures = mission::writeMissionOutputs(params_.output_dir, params_.mission, world_,
+  const int failures = mission::writeMissionOutputs(params_.output_dir, params_.spec, world_,
                                                     result, products, &errors);
   for (const std::string& e : errors) ROS_ERROR("trench_finder_sim: %s", e.c_str());
   // The final status, for monitors and for the behavior node (it publishes its maps).
@@ -362,7 +362,7 @@ int SimNode::finish(const std::string& run_error) {
     publishStep(plant_.last(), true);
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
   }
-  std::printf("%s\n", mission::summaryLine(params_.mission, result.metrics, failures > 0).c_str());
+  std::printf("%s\n", mission::summaryLine(params_.spec, result.metrics, failures > 0).c_str());
   std::printf("trench_finder_sim: outputs in %s (report.md)\n", params_.output_dir.c_str());
   std::fflush(stdout);
   if (!run_error.empty()) {

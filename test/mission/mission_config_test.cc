@@ -26,10 +26,10 @@ bool anyContains(const std::vector<std::string>& errors, const std::string& need
   return false;
 }
 
-TEST(MissionConfig, GivenMission1ThenPaperValuesInTheCoreFrame) {
+TEST(MissionSpec, GivenMission1ThenPaperValuesInTheCoreFrame) {
   const MissionLoadResult r = loadMission(kRoot + "/config/missions/mission1.yaml");
   ASSERT_TRUE(r.ok()) << r.errors.front();
-  const MissionConfig& m = r.config;
+  const MissionSpec& m = r.config;
   EXPECT_EQ(m.name, "mission1");
   EXPECT_EQ(m.world.type, WorldConfig::Type::kCharlesBasin);
   EXPECT_DOUBLE_EQ(m.start.position_m.x(), 700.0);  // East
@@ -41,7 +41,7 @@ TEST(MissionConfig, GivenMission1ThenPaperValuesInTheCoreFrame) {
   EXPECT_DOUBLE_EQ(m.output.target_level_m, 7.0);
 }
 
-TEST(MissionConfig, GivenMission3ThenBiasesAndCurrentConverted) {
+TEST(MissionSpec, GivenMission3ThenBiasesAndCurrentConverted) {
   const MissionLoadResult r = loadMission(kRoot + "/config/missions/mission3.yaml");
   ASSERT_TRUE(r.ok()) << r.errors.front();
   EXPECT_NEAR(r.config.navigation.heading_bias_rad, -1.1 * M_PI / 180.0, 1e-12);
@@ -51,7 +51,7 @@ TEST(MissionConfig, GivenMission3ThenBiasesAndCurrentConverted) {
   EXPECT_DOUBLE_EQ(r.config.duration_s, 30000.0);
 }
 
-TEST(MissionConfig, GivenEveryShippedMissionThenItLoads) {
+TEST(MissionSpec, GivenEveryShippedMissionThenItLoads) {
   for (const char* name :
        {"mission1", "mission2", "mission3", "mission3_weak_current", "merimbula", "procedural"}) {
     const MissionLoadResult r = loadMission(kRoot + "/config/missions/" + name + ".yaml");
@@ -59,7 +59,7 @@ TEST(MissionConfig, GivenEveryShippedMissionThenItLoads) {
   }
 }
 
-TEST(MissionConfig, GivenCommandLineOverridesThenTheyWinBeforeValidation) {
+TEST(MissionSpec, GivenCommandLineOverridesThenTheyWinBeforeValidation) {
   const MissionLoadResult r = loadMission(
       kRoot + "/config/missions/mission1.yaml",
       {{"duration_s", "3600"}, {"behavior.overrides.search.mode", "lawnmower"}, {"seed", "42"}});
@@ -69,14 +69,14 @@ TEST(MissionConfig, GivenCommandLineOverridesThenTheyWinBeforeValidation) {
   EXPECT_EQ(r.config.seed, 42u);
 }
 
-TEST(MissionConfig, GivenBadOverrideValueThenErrorNamesTheKey) {
+TEST(MissionSpec, GivenBadOverrideValueThenErrorNamesTheKey) {
   const MissionLoadResult r = loadMission(kRoot + "/config/missions/mission1.yaml",
                                           {{"behavior.overrides.detection.dead_band", "-1"}});
   ASSERT_FALSE(r.ok());
   EXPECT_TRUE(anyContains(r.errors, "detection.dead_band")) << r.errors.front();
 }
 
-TEST(MissionConfig, GivenUnknownKeyThenErrorWithFileLineAndKey) {
+TEST(MissionSpec, GivenUnknownKeyThenErrorWithFileLineAndKey) {
   const std::string path = writeTemp("unknown.yaml",
                                      "name: x\n"
                                      "duration_s: 10\n"
@@ -88,7 +88,7 @@ TEST(MissionConfig, GivenUnknownKeyThenErrorWithFileLineAndKey) {
       << r.errors.front();
 }
 
-TEST(MissionConfig, GivenWrongTypeOrRangeThenErrorNamesTheKey) {
+TEST(MissionSpec, GivenWrongTypeOrRangeThenErrorNamesTheKey) {
   const std::string path = writeTemp("types.yaml",
                                      "duration_s: ten\n"
                                      "altimeter: {dropout_probability: 1.5}\n"
@@ -103,7 +103,7 @@ TEST(MissionConfig, GivenWrongTypeOrRangeThenErrorNamesTheKey) {
 // Every key once through the schema layer: a duplicate is an error (yaml-cpp alone keeps one
 // silently), a --set value's error names the argument, and a behavior override's error points at
 // its line in the mission file (not at the behavior config it is merged into).
-TEST(MissionConfig, GivenADuplicateKeyThenErrorAtTheSecond) {
+TEST(MissionSpec, GivenADuplicateKeyThenErrorAtTheSecond) {
   const std::string path = writeTemp("dup.yaml",
                                      "duration_s: 60\n"
                                      "vehicle:\n"
@@ -116,7 +116,7 @@ TEST(MissionConfig, GivenADuplicateKeyThenErrorAtTheSecond) {
   EXPECT_EQ(r.errors[1], path + ":5:1: duration_s: duplicate key (first at line 1)");
 }
 
-TEST(MissionConfig, GivenBadSetValuesThenErrorsNameTheArgument) {
+TEST(MissionSpec, GivenBadSetValuesThenErrorsNameTheArgument) {
   const MissionLoadResult r = loadMission(kRoot + "/config/missions/mission1.yaml",
                                           {{"duration_s", "soon"},
                                            {"vehicle.max_speed_mps", "99"},
@@ -137,7 +137,7 @@ TEST(MissionConfig, GivenBadSetValuesThenErrorsNameTheArgument) {
   }
 }
 
-TEST(MissionConfig, GivenABadBehaviorOverrideThenErrorAtItsLineInTheMissionFile) {
+TEST(MissionSpec, GivenABadBehaviorOverrideThenErrorAtItsLineInTheMissionFile) {
   const std::string path = writeTemp("over.yaml",
                                      "duration_s: 60\n"
                                      "behavior:\n"
@@ -152,7 +152,7 @@ TEST(MissionConfig, GivenABadBehaviorOverrideThenErrorAtItsLineInTheMissionFile)
   EXPECT_TRUE(anyContains(r.errors, path + ":5:7: detection.dead_band:"));
 }
 
-TEST(MissionConfig, GivenMissingWorldFileOrMissingMissionThenClearErrors) {
+TEST(MissionSpec, GivenMissingWorldFileOrMissingMissionThenClearErrors) {
   const std::string path =
       writeTemp("world.yaml", "world: {type: grid, path: no/such/file.yaml}\n");
   const MissionLoadResult r = loadMission(path);
@@ -163,7 +163,7 @@ TEST(MissionConfig, GivenMissingWorldFileOrMissingMissionThenClearErrors) {
   EXPECT_EQ(m.errors.front(), "/nonexistent/mission.yaml: cannot open file");
 }
 
-TEST(MissionConfig, GivenAFileWithoutWorldOrOutputSectionsThenTheirDefaults) {
+TEST(MissionSpec, GivenAFileWithoutWorldOrOutputSectionsThenTheirDefaults) {
   // An absent section's keys are absent (they were once reported as given).
   const MissionLoadResult r = loadMission(writeTemp("bare.yaml", "duration_s: 60\n"));
   ASSERT_TRUE(r.ok()) << r.errors.front();
@@ -171,7 +171,7 @@ TEST(MissionConfig, GivenAFileWithoutWorldOrOutputSectionsThenTheirDefaults) {
   EXPECT_EQ(r.config.output.coverage_times_h.size(), 4u);
 }
 
-TEST(MissionConfig, GivenRasterWorldThenValuesVariableAndTheirErrors) {
+TEST(MissionSpec, GivenRasterWorldThenValuesVariableAndTheirErrors) {
   const std::string data = kRoot + "/data/bathymetry/merimbula_anuga_10m_crop2000x1600/";
   const std::string tif = data + "merimbula_anuga_10m_crop2000x1600_depth_f32.tif";
   const MissionLoadResult r = loadMission(writeTemp(
@@ -206,7 +206,7 @@ TEST(MissionConfig, GivenRasterWorldThenValuesVariableAndTheirErrors) {
                           "'geotiff' is not one of charles_basin, grid, asc, raster, procedural"));
 }
 
-TEST(MissionConfig, GivenSyntaxErrorThenLineIsReported) {
+TEST(MissionSpec, GivenSyntaxErrorThenLineIsReported) {
   const std::string path = writeTemp("syntax.yaml", "name: [unclosed\n");
   const MissionLoadResult r = loadMission(path);
   ASSERT_FALSE(r.ok());
@@ -214,7 +214,7 @@ TEST(MissionConfig, GivenSyntaxErrorThenLineIsReported) {
   EXPECT_EQ(r.errors.front().rfind(path + ":", 0), 0u);
 }
 
-TEST(MissionConfig, GivenTheProceduralMissionThenSeedKeysAndTheTargetLevel) {
+TEST(MissionSpec, GivenTheProceduralMissionThenSeedKeysAndTheTargetLevel) {
   const MissionLoadResult r = loadMission(kRoot + "/config/missions/procedural.yaml");
   ASSERT_TRUE(r.ok()) << r.errors.front();
   const WorldConfig& w = r.config.world;
@@ -244,7 +244,7 @@ TEST(MissionConfig, GivenTheProceduralMissionThenSeedKeysAndTheTargetLevel) {
   EXPECT_DOUBLE_EQ(l.config.output.target_level_m, 7.0);
 }
 
-TEST(MissionConfig, GivenBadProceduralKeysThenFileLineColumnAndKey) {
+TEST(MissionSpec, GivenBadProceduralKeysThenFileLineColumnAndKey) {
   const std::string path = writeTemp("procedural_bad.yaml",
                                      "world:\n"
                                      "  type: procedural\n"

@@ -11,7 +11,7 @@ namespace trench_finder::mission {
 namespace {
 
 TEST(StartDepth, GivenTheEnvelopeThenAStartOverShallowWaterBeginsAtTheEnvelopesDepth) {
-  MissionConfig c;  // vehicle depth 2 m, minimum altitude 1 m, envelope on down to 0.5 m
+  MissionSpec c;  // vehicle depth 2 m, minimum altitude 1 m, envelope on down to 0.5 m
   ASSERT_TRUE(c.behavior.safety.depth_envelope);
   ASSERT_DOUBLE_EQ(c.behavior.mission.vehicle_depth_m, 2.0);
   EXPECT_DOUBLE_EQ(startDepth_m(c, 10.0), 2.0);    // deep water: the operating depth
@@ -22,7 +22,7 @@ TEST(StartDepth, GivenTheEnvelopeThenAStartOverShallowWaterBeginsAtTheEnvelopesD
 }
 
 TEST(StartDepth, GivenOneConstantDepthThenTheOperatingDepthAsThePapersVehicle) {
-  MissionConfig c;
+  MissionSpec c;
   c.behavior.safety.depth_envelope = false;
   EXPECT_DOUBLE_EQ(startDepth_m(c, 1.9), 2.0);
   EXPECT_DOUBLE_EQ(startDepth_m(c, 30.0), 2.0);

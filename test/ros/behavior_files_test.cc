@@ -57,7 +57,7 @@ struct Run {
   std::vector<std::uint16_t> visits;
 };
 
-Run runWith(const mission::MissionConfig& config) {
+Run runWith(const mission::MissionSpec& config) {
   sim::Bathymetry world;
   std::string error;
   EXPECT_TRUE(mission::loadWorld(config.world, &world, &error)) << error;
@@ -90,7 +90,7 @@ void expectSameMission(const std::string& file, const Overrides& ov) {
   EXPECT_EQ(mine.config.detection.threshold, reference.config.behavior.detection.threshold);
   EXPECT_EQ(mine.config.search.mode, reference.config.behavior.search.mode);
   // Every other key: the same mission, step for step, with either configuration.
-  mission::MissionConfig swapped = reference.config;
+  mission::MissionSpec swapped = reference.config;
   swapped.behavior = mine.config;
   const Run a = runWith(reference.config);
   const Run b = runWith(swapped);

@@ -277,7 +277,7 @@ TEST(FrameConversion, GivenTheAltimeterMountWhenAppliedThenTheRangeAxisPointsDow
 // Mission 1 (the bundled basin) for `duration_s`, with `overrides`, run by the headless runner:
 // a stack in a real mid-mission state.
 struct RanMission {
-  mission::MissionConfig config;
+  mission::MissionSpec config;
   sim::Bathymetry world;
   std::unique_ptr<mission::MissionRunner> runner;
 };

@@ -50,7 +50,10 @@ struct OutputConfig {
   std::optional<core::Point2> target_near_m;
 };
 
-struct MissionConfig {
+/// A mission file, read and checked (loadMission()): the world, the behavior's configuration,
+/// the start, the vehicle, the sensors and the outputs. (A spec, not a config: the behavior's
+/// own `mission:` section is core::MissionConfig, behavior.mission here.)
+struct MissionSpec {
   std::string name;
   std::string description;
   std::string source_path;  ///< the mission file
@@ -68,7 +71,7 @@ struct MissionConfig {
 };
 
 struct MissionLoadResult {
-  MissionConfig config;
+  MissionSpec config;
   std::vector<std::string> errors;  ///< "file:line:column: key: message"
   [[nodiscard]] bool ok() const { return errors.empty(); }
 };

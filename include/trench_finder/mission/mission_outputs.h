@@ -53,12 +53,12 @@ struct BehaviorProducts {
 /// Writes every output into `dir` (created if missing). Each writer reports its own
 /// error into `*errors` and one failure does not stop the others, so that as much
 /// mission data as possible is kept. Returns the number of failures.
-int writeMissionOutputs(const std::string& dir, const MissionConfig& config,
+int writeMissionOutputs(const std::string& dir, const MissionSpec& config,
                         const sim::Bathymetry& world, const MissionResult& result,
                         const BehaviorProducts& behavior, std::vector<std::string>* errors);
 
 /// The one-line summary printed at the end of a mission.
-[[nodiscard]] std::string summaryLine(const MissionConfig& config, const Metrics& metrics,
+[[nodiscard]] std::string summaryLine(const MissionSpec& config, const Metrics& metrics,
                                       bool some_outputs_failed);
 
 }  // namespace trench_finder::mission

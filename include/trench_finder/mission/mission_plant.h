@@ -54,18 +54,18 @@ struct PlantStep {
 
 /// The behavior's control period for a mission: 1 / behavior.arbiter.tick_rate_hz, as the
 /// core's Arbiter computes it.
-[[nodiscard]] core::Duration controlPeriod(const MissionConfig& config) noexcept;
+[[nodiscard]] core::Duration controlPeriod(const MissionSpec& config) noexcept;
 
 /// [m] The vehicle's depth at the start over a bottom `bottom_depth_m` deep: the mission's
 /// vehicle depth; with safety.depth_envelope, no deeper than the envelope would command there
 /// (bottom - min_altitude_m - kDepthEnvelopeMarginM, not above min_vehicle_depth_m), so a
 /// start over shallow water is not aground at the operating depth.
-[[nodiscard]] double startDepth_m(const MissionConfig& config, double bottom_depth_m);
+[[nodiscard]] double startDepth_m(const MissionSpec& config, double bottom_depth_m);
 
 class MissionPlant {
  public:
   /// `world` must outlive the plant. The mission must have loaded without errors.
-  MissionPlant(const MissionConfig& config, const sim::Bathymetry& world);
+  MissionPlant(const MissionSpec& config, const sim::Bathymetry& world);
 
   /// The command the vehicle holds before the behavior's first command: the start
   /// heading, zero speed, the start depth (startDepth_m).
@@ -84,7 +84,7 @@ class MissionPlant {
   [[nodiscard]] const sim::AltimeterModel& altimeter() const { return altimeter_; }
 
  private:
-  MissionConfig config_;
+  MissionSpec config_;
   const sim::Bathymetry& world_;
   core::Duration period_;
   double dt_s_ = 0.1;

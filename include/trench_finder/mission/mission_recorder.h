@@ -74,7 +74,7 @@ struct MissionResult {
 class MissionRecorder {
  public:
   /// `geometry`: the behavior's map grid (the metrics judge on it).
-  MissionRecorder(const MissionConfig& config, const sim::Bathymetry& world,
+  MissionRecorder(const MissionSpec& config, const sim::Bathymetry& world,
                   const core::GridGeometry& geometry);
 
   /// Records one step. Returns true when the mission ends with it: grounded, the
@@ -93,7 +93,7 @@ class MissionRecorder {
   MissionResult finish(int feature_cells, int visited_cells, double wall_s);
 
  private:
-  MissionConfig config_;
+  MissionSpec config_;
   const sim::Bathymetry& world_;
   MissionResult result_;
   MetricsAccumulator metrics_;

@@ -38,7 +38,7 @@ namespace trench_finder::mission {
 
 class MissionRunner {
  public:
-  MissionRunner(const MissionConfig& config, const sim::Bathymetry& world);
+  MissionRunner(const MissionSpec& config, const sim::Bathymetry& world);
   /// `progress(fraction)` is called about every 1% of the mission (may be empty). When `stop`
   /// becomes true (e.g. from a signal handler; checked every step) the mission ends after the
   /// current step, recorded as interrupted (MissionResult::interrupted): the outputs then hold
@@ -48,7 +48,7 @@ class MissionRunner {
   [[nodiscard]] const core::BehaviorStack& stack() const { return *stack_; }
 
  private:
-  MissionConfig config_;
+  MissionSpec config_;
   const sim::Bathymetry& world_;
   std::unique_ptr<core::BehaviorStack> stack_;
 };

@@ -36,7 +36,7 @@
 namespace trench_finder::ros1 {
 
 struct SimNodeParams {
-  mission::MissionConfig mission;
+  mission::MissionSpec spec;  ///< the mission file
   bool lockstep = true;
   double speedup = 10.0;  ///< free_run: sim s per wall s; 0 = as fast as possible
   double step_timeout_s = 10.0;
