@@ -15,6 +15,7 @@
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_runner.h"
+#include "trench_finder/mission/output_folder.h"
 #include "trench_finder/mission/stop_signal.h"
 
 namespace {
@@ -107,6 +108,9 @@ int main(int argc, char** argv) {
 
   const std::string out = args.out.empty() ? "out/" + cfg.name : args.out;
   std::error_code ec;
+  // Before the mission runs: its outputs replace the folder as a whole (output_folder.h).
+  std::string out_error;
+  if (!mission::checkReplaceable(out, &out_error)) return fail(out_error);
   fs::create_directories(out, ec);
   if (ec) return fail("cannot create output folder " + out + ": " + ec.message());
 

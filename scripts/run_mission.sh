@@ -8,8 +8,12 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-mission=${1:-$root/config/missions/mission1.yaml}
-[ $# -gt 0 ] && shift
+# The mission file is the first argument unless it is an option (`run_mission.sh --seed 2`).
+mission=$root/config/missions/mission1.yaml
+if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then
+  mission=$1
+  shift
+fi
 jobs=$(nproc 2>/dev/null || echo 2)
 
 "$root/scripts/install_deps.sh"

@@ -2,11 +2,10 @@
 #include "trench_finder/mission/mission_outputs.h"
 
 #include <cstdio>
-#include <filesystem>
-#include <system_error>
 
 #include "trench_finder/core/trench_finder_state.h"
 #include "trench_finder/mission/figures.h"
+#include "trench_finder/mission/output_folder.h"
 #include "trench_finder/mission/output_writers.h"
 #include "trench_finder/mission/report.h"
 #include "trench_finder/sim/contour.h"
@@ -54,10 +53,9 @@ int writeMissionOutputs(const std::string& out, const MissionSpec& cfg,
       ++failures;
     }
   };
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) {
-    error = "cannot create output folder " + out + ": " + ec.message();
+  // Written into a staging folder and moved into place when complete (output_folder.h).
+  OutputFolder folder;
+  if (!folder.begin(out, &error)) {
     check(false);
     return failures;
   }
@@ -65,7 +63,7 @@ int writeMissionOutputs(const std::string& out, const MissionSpec& cfg,
   const core::FeatureMaps& maps = behavior.maps;
   const core::Box2& zone = cfg.behavior.mission.zone;
   const double level = cfg.output.target_level_m;
-  const std::string dir = out + "/";
+  const std::string dir = folder.staging() + "/";
 
   check(writeTrackCsv(dir + "track.csv", result.record, &error));
   check(writeEventsCsv(dir + "events.csv", result.record, &error));
@@ -182,6 +180,13 @@ int writeMissionOutputs(const std::string& out, const MissionSpec& cfg,
                      "track crossed them, never crossed; detections off the contour "
                      "(docs/METRICS.md)"}};
   check(writeReport(dir + "report.md", report, &error));
+  if (failures == 0) {
+    check(folder.commit(&error));
+  } else {
+    error = "outputs incomplete: the files that could be written are in " + folder.abandon() +
+            "; " + out + " was left as it was";
+    check(false);
+  }
   return failures;
 }
 

@@ -20,6 +20,7 @@
 #include "trench_finder/core/grid_geometry.h"
 #include "trench_finder/core/trench_finder_state.h"
 #include "trench_finder/mission/mission_outputs.h"
+#include "trench_finder/mission/output_folder.h"
 #include "trench_finder/ros/conversions.h"
 #include "trench_finder/ros/param_yaml.h"
 
@@ -100,6 +101,12 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
   out->spec = loaded.config;
   out->spec.behavior.safety.mission_time_limit_s = out->spec.duration_s;
   if (out->output_dir.empty()) out->output_dir = "out/" + out->spec.name + "_ros";
+  // The outputs replace the folder as a whole at the end (mission/output_folder.h): refused
+  // now, not after the mission, when it holds other files.
+  std::string out_error;
+  if (!mission::checkReplaceable(out->output_dir, &out_error)) {
+    errors->push_back("~output_dir: " + out_error);
+  }
   return errors->size() == before;
 }
 

@@ -8,12 +8,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "support/scratch_dir.h"
+#include "trench_finder/mission/output_folder.h"
 
 namespace {
 
@@ -99,6 +101,36 @@ TEST(MissionRunnerCli, GivenSeedAndSetsWhenRunThenAppliedInCommandLineOrder) {
   text << in.rdbuf();
   EXPECT_TRUE(has(text.str(), "\"seed\": 6,")) << "the later --set seed=6 wins";
   EXPECT_TRUE(has(text.str(), "\"sim_time_s\": 60,")) << text.str();
+}
+
+// The outputs replace the folder as a whole (mission/output_folder.h): every output once,
+// nothing left beside it, and a folder holding other files refused before the mission runs.
+TEST(MissionRunnerCli, GivenAnOutputFolderWhenRunTwiceThenReplacedAndOtherFilesRefused) {
+  namespace fs = std::filesystem;
+  const std::string parent = trench_finder::test::scratchDirIn(kScratchRoot);
+  const std::string out = parent + "/twice";
+  const std::string args = "--mission " + kSource + "/config/missions/mission1.yaml --out " + out +
+                           " --set duration_s=60 --quiet";
+  ASSERT_EQ(run(TF_MISSION_RUNNER, args).status, 0);
+  std::vector<std::string> written;
+  for (const auto& e : fs::directory_iterator(out)) written.push_back(e.path().filename());
+  std::vector<std::string> expected = trench_finder::mission::missionOutputFiles();
+  std::sort(written.begin(), written.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(written, expected);
+  ASSERT_EQ(run(TF_MISSION_RUNNER, args + " --seed 7").status, 0);
+  std::ifstream in(out + "/metrics.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_TRUE(has(text.str(), "\"seed\": 7,")) << text.str();
+  int beside = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(parent)) ++beside;
+  EXPECT_EQ(beside, 1) << "a staging or .incomplete folder was left beside " << out;
+  std::ofstream(out + "/notes.txt") << "mine\n";
+  const Result r = run(TF_MISSION_RUNNER, args);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(has(r.output, "'notes.txt', which is not a mission output")) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/notes.txt"));
 }
 
 TEST(BatchCli, GivenBadValuesWhenRunThenExit1NamingTheOption) {

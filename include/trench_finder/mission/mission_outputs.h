@@ -50,9 +50,11 @@ struct BehaviorProducts {
 /// The products of an in-process stack.
 [[nodiscard]] BehaviorProducts productsOf(const core::BehaviorStack& stack);
 
-/// Writes every output into `dir` (created if missing). Each writer reports its own
-/// error into `*errors` and one failure does not stop the others, so that as much
-/// mission data as possible is kept. Returns the number of failures.
+/// Writes every output into the folder `dir`, atomically (output_folder.h): into a staging
+/// folder beside it, moved into place, replacing an earlier run's folder, only when every
+/// file was written and flushed. Each writer reports its own error into `*errors` and one
+/// failure does not stop the others, so that as much mission data as possible is kept (then
+/// in "<dir>.incomplete", `dir` left as it was). Returns the number of failures.
 int writeMissionOutputs(const std::string& dir, const MissionSpec& config,
                         const sim::Bathymetry& world, const MissionResult& result,
                         const BehaviorProducts& behavior, std::vector<std::string>* errors);

@@ -1,0 +1,155 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+#include "trench_finder/mission/output_folder.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+namespace trench_finder::mission {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Flushes `path` (a file or a folder) to disk; false when it cannot be opened or flushed.
+bool syncPath(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  return ::close(fd) == 0 && ok;
+}
+
+fs::path parentOf(const fs::path& dir) {
+  const fs::path parent = dir.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+// `dir` absolute, without "." and ".." and trailing separators ("out/m/" -> "/cwd/out/m").
+fs::path normalized(const std::string& dir) {
+  std::error_code ec;
+  fs::path p = fs::absolute(fs::path(dir), ec).lexically_normal();
+  if (ec) p = fs::path(dir).lexically_normal();
+  while (p.has_parent_path() && p.filename().empty() && p != p.root_path()) p = p.parent_path();
+  return p;
+}
+
+}  // namespace
+
+const std::vector<std::string>& missionOutputFiles() {
+  static const std::vector<std::string> names = {
+      "track.csv",          "events.csv",       "feature_map.csv",
+      "visitation_map.csv", "coverage_map.csv", "estimated_contour.geojson",
+      "track.png",          "feature_map.png",  "visitation_map.png",
+      "overlay_map.png",    "coverage_map.png", "estimated_contour.png",
+      "metrics.json",       "report.md"};
+  return names;
+}
+
+bool checkReplaceable(const std::string& dir, std::string* error) {
+  std::error_code ec;
+  const fs::path path = normalized(dir);
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (ec || !fs::exists(st)) return true;  // absent (or not visible: creating it will tell)
+  if (!fs::is_directory(st)) {
+    *error = "output folder " + dir + " exists and is not a folder";
+    return false;
+  }
+  const std::vector<std::string>& ours = missionOutputFiles();
+  for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const fs::file_status entry = it->symlink_status(ec);
+    const bool output = std::find(ours.begin(), ours.end(), name) != ours.end();
+    if (fs::is_directory(entry) && !output) continue;  // carried over (e.g. behavior/)
+    if (!output || !fs::is_regular_file(entry)) {
+      *error = "output folder " + dir + " holds '" + name +
+               "', which is not a mission output: a run's folder is replaced as a whole "
+               "(its sub-folders carried over), so it must be new, empty or an earlier run's "
+               "(choose another output folder)";
+      return false;
+    }
+  }
+  if (ec) {
+    *error = "cannot list output folder " + dir + ": " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+bool OutputFolder::begin(const std::string& dir, std::string* error) {
+  if (!checkReplaceable(dir, error)) return false;
+  const fs::path path = normalized(dir);
+  dir_ = path.string();
+  const fs::path staging =
+      parentOf(path) / ("." + path.filename().string() + ".writing-" + std::to_string(::getpid()));
+  staging_ = staging.string();
+  std::error_code ec;
+  fs::remove_all(staging, ec);  // a staging folder of a killed run with this pid
+  fs::create_directories(staging, ec);
+  if (ec) {
+    *error = "cannot create output folder " + staging_ + ": " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+bool OutputFolder::commit(std::string* error) {
+  std::error_code ec;
+  bool synced = true;
+  for (fs::directory_iterator it(staging_, ec), end; !ec && it != end; it.increment(ec)) {
+    synced = syncPath(it->path()) && synced;
+  }
+  synced = !ec && syncPath(staging_) && synced;
+  if (!synced) {
+    *error = "cannot flush the outputs in " + staging_ + " to disk; kept as " + abandon();
+    return false;
+  }
+  std::string why;
+  if (!checkReplaceable(dir_, &why)) {  // something else appeared there meanwhile
+    *error = why + "; the outputs are kept in " + abandon();
+    return false;
+  }
+  const fs::path path(dir_);
+  const fs::path old =
+      parentOf(path) / ("." + path.filename().string() + ".old-" + std::to_string(::getpid()));
+  fs::remove_all(old, ec);
+  ec.clear();
+  const bool had_old = fs::exists(path, ec);
+  if (had_old) {
+    // Sub-folders (not outputs of a mission: e.g. the ROS behavior node's behavior/) move into
+    // the new folder first, so that the swap keeps them.
+    std::vector<fs::path> carried;
+    for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+      if (it->is_directory()) carried.push_back(it->path());
+    }
+    for (const fs::path& sub : carried) {
+      if (!ec) fs::rename(sub, fs::path(staging_) / sub.filename(), ec);
+    }
+    if (!ec) fs::rename(path, old, ec);
+  }
+  if (!ec) fs::rename(staging_, path, ec);
+  if (ec) {
+    if (had_old && !fs::exists(path)) {
+      std::error_code back;
+      fs::rename(old, path, back);  // put the previous run back
+    }
+    *error =
+        "cannot move the outputs into " + dir_ + ": " + ec.message() + "; kept as " + abandon();
+    return false;
+  }
+  (void)syncPath(parentOf(path));
+  fs::remove_all(old, ec);
+  return true;
+}
+
+std::string OutputFolder::abandon() {
+  const std::string kept = dir_ + ".incomplete";
+  std::error_code ec;
+  fs::remove_all(kept, ec);
+  ec.clear();
+  fs::rename(staging_, kept, ec);
+  return ec ? staging_ : kept;
+}
+
+}  // namespace trench_finder::mission
