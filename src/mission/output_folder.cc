@@ -121,7 +121,10 @@ bool OutputFolder::commit(std::string* error) {
     // the new folder first, so that the swap keeps them.
     std::vector<fs::path> carried;
     for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
-      if (it->is_directory()) carried.push_back(it->path());
+      std::error_code kind;
+      if (it->symlink_status(kind).type() == fs::file_type::directory) {
+        carried.push_back(it->path());
+      }
     }
     for (const fs::path& sub : carried) {
       if (!ec) fs::rename(sub, fs::path(staging_) / sub.filename(), ec);
