@@ -165,7 +165,18 @@ if(NOT TRENCH_FINDER_CORE_ONLY)
 
   file(GLOB TF_MISSION_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/mission/*.cc)
   if(TF_MISSION_SOURCES)
-    add_library(trench_finder_mission ${TF_MISSION_SOURCES})
+    # buildVersion() (mission/provenance.h): the version and the git commit, taken at every
+    # build by cmake/build_version.cmake (rewritten only when it changes).
+    set(TF_BUILD_VERSION_CC ${PROJECT_BINARY_DIR}/generated/build_version.cc)
+    set(TF_BUILD_VERSION_ARGS -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${TF_BUILD_VERSION_CC}
+      -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/build_version.cmake)
+    execute_process(COMMAND ${CMAKE_COMMAND} ${TF_BUILD_VERSION_ARGS})
+    add_custom_target(trench_finder_build_version
+      COMMAND ${CMAKE_COMMAND} ${TF_BUILD_VERSION_ARGS}
+      BYPRODUCTS ${TF_BUILD_VERSION_CC}
+      COMMENT "trench_finder build version")
+    add_library(trench_finder_mission ${TF_MISSION_SOURCES} ${TF_BUILD_VERSION_CC})
+    add_dependencies(trench_finder_mission trench_finder_build_version)
     target_include_directories(trench_finder_mission PUBLIC
       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
     target_include_directories(trench_finder_mission SYSTEM PRIVATE ${TF_OPENCV_INCLUDE})
