@@ -16,6 +16,7 @@
 #include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_runner.h"
 #include "trench_finder/mission/output_folder.h"
+#include "trench_finder/mission/setup_check.h"
 #include "trench_finder/mission/stop_signal.h"
 
 namespace {
@@ -105,6 +106,14 @@ int main(int argc, char** argv) {
   const mission::MissionSpec& cfg = loaded.config;
   sim::Bathymetry world;
   if (!mission::loadWorld(cfg.world, &world, &error)) return fail(error);
+  // The whole-setup checks (setup_check.h): a mission that cannot run or be judged is a
+  // configuration error, not a grounding at t = 0 or a coverage of 0/0 cells.
+  const std::vector<std::string> problems = mission::checkSetup(cfg, world);
+  for (const std::string& p : problems)
+    std::fprintf(stderr, "%s: %s\n", cfg.source_path.c_str(), p.c_str());
+  if (!problems.empty()) {
+    return fail(std::to_string(problems.size()) + " error(s) in the mission's setup");
+  }
 
   const std::string out = args.out.empty() ? "out/" + cfg.name : args.out;
   std::error_code ec;

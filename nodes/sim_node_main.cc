@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "trench_finder/mission/mission_runner.h"
+#include "trench_finder/mission/setup_check.h"
 #include "trench_finder/ros/sim_node.h"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,12 @@ int main(int argc, char** argv) {
     ROS_FATAL("trench_finder_sim: %s: world: %s", params.spec.source_path.c_str(), error.c_str());
     return 1;
   }
+  // The whole-setup checks (mission/setup_check.h), before any node waits on this one.
+  const std::vector<std::string> problems = trench_finder::mission::checkSetup(params.spec, world);
+  for (const std::string& p : problems) {
+    ROS_FATAL("trench_finder_sim: %s: %s", params.spec.source_path.c_str(), p.c_str());
+  }
+  if (!problems.empty()) return 1;
   trench_finder::ros1::SimNode node(nh, params, world);
   const int rc = node.run();
   ros::shutdown();

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -29,6 +30,13 @@ using config::schema::number;
 using config::schema::section;
 using config::schema::text;
 using config::schema::unsigned64;
+
+// "1.5 h"
+std::string hoursText(double h) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g h", h);
+  return buf;
+}
 
 // A pose in the paper's notation: {north_m, east_m, compass_heading_deg}, both positions
 // required when the map is given.
@@ -201,6 +209,13 @@ Key missionSchema(MissionSpec* m, Scratch* s) {
                                  !(h > 0.0)) {
                                ctx.error(t.Mark(), key,
                                          "entries must be positive numbers of hours");
+                               ok = false;
+                             } else if (!s->coverage_times_h.empty() &&
+                                        !(h > s->coverage_times_h.back())) {
+                               // Each time labels one column of the coverage table.
+                               ctx.error(t.Mark(), key,
+                                         "entries must increase (each once): " + hoursText(h) +
+                                             " after " + hoursText(s->coverage_times_h.back()));
                                ok = false;
                              } else {
                                s->coverage_times_h.push_back(h);
@@ -382,6 +397,13 @@ MissionLoadResult loadMission(const std::string& path,
   }
 
   result.errors = ctx.errors();
+  if (result.ok()) {
+    m.inputs.push_back(describeInput("mission", path));
+    if (!m.behavior_source.empty()) {
+      m.inputs.push_back(describeInput("behavior config", m.behavior_source));
+    }
+    if (!m.world.path.empty()) m.inputs.push_back(describeInput("world", m.world.path));
+  }
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include "trench_finder/mission/figures.h"
 #include "trench_finder/mission/output_folder.h"
 #include "trench_finder/mission/output_writers.h"
+#include "trench_finder/mission/provenance.h"
 #include "trench_finder/mission/report.h"
 #include "trench_finder/sim/contour.h"
 
@@ -104,7 +105,15 @@ int writeMissionOutputs(const std::string& out, const MissionSpec& cfg,
   Json extra = Json::object();
   extra["mission"] = cfg.name;
   extra["world"] = world.name();
-  extra["seed"] = static_cast<std::int64_t>(cfg.seed);
+  extra["seed"] = cfg.seed;  // an unsigned 64-bit integer in JSON (not -1 for 2^64 - 1)
+  extra["build_version"] = buildVersion();
+  Json inputs = Json::array();
+  for (const InputFile& f : cfg.inputs) {
+    Json entry = {{"role", f.role}, {"path", f.path}, {"sha256", f.sha256}};
+    if (!f.error.empty()) entry["error"] = f.error;
+    inputs.push_back(entry);
+  }
+  extra["inputs"] = inputs;
   extra["adaptive_behavior"] = behavior.adaptive_behavior;
   extra["final_state"] = behavior.final_state;
   extra["features_lost"] = static_cast<std::int64_t>(behavior.features_lost);
@@ -156,6 +165,8 @@ int writeMissionOutputs(const std::string& out, const MissionSpec& cfg,
   report.seed = cfg.seed;
   report.duration_s = cfg.duration_s;
   report.metrics = m;
+  report.build_version = buildVersion();
+  report.inputs = cfg.inputs;
   char line[256];
   std::snprintf(line, sizeof line,
                 "Target: %s (%.0f m of contour inside the zone). Coverage of every %.1f m contour "

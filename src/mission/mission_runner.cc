@@ -5,6 +5,7 @@
 
 #include "trench_finder/mission/mission_plant.h"
 #include "trench_finder/mission/mission_recorder.h"
+#include "trench_finder/mission/setup_check.h"
 #include "trench_finder/sim/charles_basin.h"
 #include "trench_finder/sim/procedural_world.h"
 
@@ -51,6 +52,13 @@ MissionRunner::MissionRunner(const MissionSpec& config, const sim::Bathymetry& w
 MissionResult MissionRunner::run(const std::function<void(double)>& progress,
                                  const std::atomic<bool>* stop) {
   const auto wall_start = std::chrono::steady_clock::now();
+  // The whole-setup checks (setup_check.h): the batch reports them as the run's error.
+  if (std::string problem = setupError(config_, world_); !problem.empty()) {
+    MissionResult failed;
+    failed.ok = false;
+    failed.error = "mission setup: " + problem;
+    return failed;
+  }
   MissionPlant plant(config_, world_);
   MissionRecorder recorder(config_, world_, stack_->adaptive().adaptiveMaps().geometry());
   const std::int64_t ticks = plant.tickCount();

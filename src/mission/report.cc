@@ -157,8 +157,19 @@ std::string reportMarkdown(const std::string& report_path, const ReportInput& ru
       duration(metrics.sim_time_s) + " simulated\n";
   md += "- **Wall time:** " + duration(metrics.wall_time_s) + " (real-time factor " +
         number(metrics.real_time_factor) + ")\n";
+  if (!run.build_version.empty()) md += "- **Build:** `" + run.build_version + "`\n";
   for (const std::string& line : run.extra_lines) md += "- " + line + "\n";
   md += "\n";
+  if (!run.inputs.empty()) {
+    md += "Input files (the SHA-256 of each as it was read, as `sha256sum` prints it):\n\n";
+    md += "| role | file | SHA-256 |\n";
+    md += "|---|---|---|\n";
+    for (const InputFile& f : run.inputs) {
+      md += "| " + cell(f.role) + " | `" + f.path + "` | " +
+            (f.sha256.empty() ? "unreadable: " + cell(f.error) : "`" + f.sha256 + "`") + " |\n";
+    }
+    md += "\n";
+  }
 
   md += "## Metrics\n\n";
   md += "| key | value | meaning |\n";

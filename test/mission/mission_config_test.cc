@@ -171,6 +171,23 @@ TEST(MissionSpec, GivenAFileWithoutWorldOrOutputSectionsThenTheirDefaults) {
   EXPECT_EQ(r.config.output.coverage_times_h.size(), 4u);
 }
 
+TEST(MissionSpec, GivenCoverageTimesOutOfOrderOrRepeatedThenAnErrorAtTheEntry) {
+  // Each time labels one coverage column: out of order they were once mislabelled.
+  const MissionLoadResult r =
+      loadMission(writeTemp("times.yaml", "output:\n  coverage_times_h: [1, 3, 2]\n"));
+  ASSERT_EQ(r.errors.size(), 1U);
+  EXPECT_TRUE(anyContains(r.errors,
+                          "times.yaml:2:28: output.coverage_times_h: entries must "
+                          "increase (each once): 2 h after 3 h"))
+      << r.errors.front();
+  const MissionLoadResult twice =
+      loadMission(writeTemp("twice.yaml", "output: {coverage_times_h: [1, 1]}\n"));
+  EXPECT_TRUE(anyContains(twice.errors, "1 h after 1 h")) << twice.errors.front();
+  const MissionLoadResult ok =
+      loadMission(writeTemp("sorted.yaml", "output: {coverage_times_h: [0.5, 1, 10]}\n"));
+  EXPECT_TRUE(ok.ok());
+}
+
 TEST(MissionSpec, GivenRasterWorldThenValuesVariableAndTheirErrors) {
   const std::string data = kRoot + "/data/bathymetry/merimbula_anuga_10m_crop2000x1600/";
   const std::string tif = data + "merimbula_anuga_10m_crop2000x1600_depth_f32.tif";

@@ -103,6 +103,47 @@ TEST(MissionRunnerCli, GivenSeedAndSetsWhenRunThenAppliedInCommandLineOrder) {
   EXPECT_TRUE(has(text.str(), "\"sim_time_s\": 60,")) << text.str();
 }
 
+// A setup that cannot run (setup_check.h) is a configuration error (exit 1) naming the keys,
+// not a grounding at t = 0 (exit 3) or a coverage of 0/0 cells (exit 0); no folder is made.
+TEST(MissionRunnerCli, GivenAStartOnLandOrAnAbsentContourWhenRunThenExit1NamingTheKeys) {
+  const std::string out = trench_finder::test::scratchDirIn(kScratchRoot) + "/setup";
+  const std::string args = "--mission " + kSource + "/config/missions/mission1.yaml --out " + out +
+                           " --set duration_s=60 --quiet ";
+  expectBadArguments(TF_MISSION_RUNNER, args + "--set start.north_m=100 --set start.east_m=100",
+                     "start, behavior.mission.vehicle_depth_m: start [100 N, 100 E] is 0.96 m "
+                     "deep, not deeper than the vehicle's starting depth 2.00 m");
+  expectBadArguments(TF_MISSION_RUNNER, args + "--set output.target_level_m=50",
+                     "output.target_level_m: no 50.00 m contour inside the zone");
+  expectBadArguments(TF_MISSION_RUNNER, args + "--set altimeter.sample_rate_hz=20",
+                     "altimeter.sample_rate_hz, behavior.arbiter.tick_rate_hz: the altimeter's "
+                     "20 Hz is above the control rate 10 Hz");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// metrics.json and report.md name the build and every input file with its SHA-256; the seed
+// is written as the unsigned integer given (2^64 - 1 was once written as -1).
+TEST(MissionRunnerCli, GivenARunWhenDoneThenTheBuildTheInputsAndTheSeedAreInTheOutputs) {
+  const std::string out = trench_finder::test::scratchDirIn(kScratchRoot) + "/provenance";
+  const std::string mission = kSource + "/config/missions/mission1.yaml";
+  const Result r = run(TF_MISSION_RUNNER, "--mission " + mission + " --out " + out +
+                                              " --set duration_s=30 --seed 18446744073709551615 "
+                                              "--quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::stringstream metrics;
+  metrics << std::ifstream(out + "/metrics.json").rdbuf();
+  EXPECT_TRUE(has(metrics.str(), "\"seed\": 18446744073709551615,")) << metrics.str();
+  EXPECT_TRUE(has(metrics.str(), "\"build_version\": \"0.")) << metrics.str();
+  EXPECT_TRUE(has(metrics.str(), "\"path\": \"" + kSource + "/config/trench_finder.yaml\""))
+      << metrics.str();
+  std::stringstream report;
+  report << std::ifstream(out + "/report.md").rdbuf();
+  EXPECT_TRUE(has(report.str(), "- **Seed:** 18446744073709551615\n")) << report.str();
+  EXPECT_TRUE(has(report.str(), "| mission | `" + mission + "` | `")) << report.str();
+  EXPECT_TRUE(
+      has(report.str(), "| behavior config | `" + kSource + "/config/trench_finder.yaml` | `"))
+      << report.str();
+}
+
 // The outputs replace the folder as a whole (mission/output_folder.h): every output once,
 // nothing left beside it, and a folder holding other files refused before the mission runs.
 TEST(MissionRunnerCli, GivenAnOutputFolderWhenRunTwiceThenReplacedAndOtherFilesRefused) {

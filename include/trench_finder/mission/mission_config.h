@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "trench_finder/core/config.h"
+#include "trench_finder/mission/provenance.h"
 #include "trench_finder/sim/altimeter_model.h"
 #include "trench_finder/sim/current_field.h"
 #include "trench_finder/sim/navigation_model.h"
@@ -68,6 +69,9 @@ struct MissionSpec {
   sim::CurrentParams current;
   sim::AltimeterParams altimeter;
   OutputConfig output;
+  /// The files read, each with its SHA-256 as loadMission() read it (provenance.h): the
+  /// mission file, the behavior config file, the world's file. The outputs name them.
+  std::vector<InputFile> inputs;
 };
 
 struct MissionLoadResult {

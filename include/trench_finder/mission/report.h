@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "trench_finder/mission/metrics.h"
+#include "trench_finder/mission/provenance.h"
 
 namespace trench_finder::mission {
 
@@ -34,6 +35,8 @@ struct ReportInput {
   std::optional<std::uint64_t> seed;  ///< random seed of the run
   double duration_s = std::numeric_limits<double>::quiet_NaN();  ///< commanded; NaN: not stated
   std::vector<std::string> extra_lines;  ///< more "what was run" bullets (Markdown), in order
+  std::string build_version;             ///< buildVersion() ("" -> not stated)
+  std::vector<InputFile> inputs;         ///< every input file (a table: role, path, SHA-256)
   Metrics metrics;
   std::vector<ReportFigure> figures;  ///< in order, numbered "Figure 1", "Figure 2", ...
 };
