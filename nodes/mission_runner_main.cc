@@ -26,7 +26,9 @@ using namespace trench_finder;  // NOLINT(google-build-using-namespace): a main 
 
 constexpr const char* kFooter =
     "Ctrl-C (SIGINT) or SIGTERM ends the mission after the current step and writes every\n"
-    "output for the part run (exit 130); a second one kills the runner at once.\n"
+    "output for the part run (exit 130); a second one kills the runner at once. During\n"
+    "the writes, the first one lets them finish (exit 130). The output folder always holds\n"
+    "one whole run: the outputs are moved into place only when all are written.\n"
     "Exit: 0 done, 1 bad arguments or a configuration/world error, 2 an output failed,\n"
     "3 grounded, 130 stopped.";
 
@@ -140,19 +142,28 @@ int main(int argc, char** argv) {
   const std::atomic<bool>* stop = mission::installStopSignals();
   mission::MissionResult result =
       runner.run(bar ? std::function<void(double)>(progress) : std::function<void(double)>(), stop);
-  mission::restoreDefaultSignals();
   if (bar && result.interrupted) std::fputc('\n', stderr);
   if (!result.ok) return fail(result.error);
+  // The handlers stay through the writes: a first signal now lets the outputs finish (a
+  // second one kills the runner; the next run settles what it left, output_folder.h).
+  const bool stopped_before_writes = stop->load();
   const mission::Metrics& m = result.metrics;
   std::vector<std::string> errors;
   const int failures = mission::writeMissionOutputs(out, cfg, world, result,
                                                     mission::productsOf(runner.stack()), &errors);
+  mission::restoreDefaultSignals();
   for (const std::string& e : errors) {
     std::fprintf(stderr, "trench_finder_mission_runner: %s\n", e.c_str());
+  }
+  const bool stopped_during_writes = !stopped_before_writes && stop->load();
+  if (stopped_during_writes) {
+    std::fprintf(stderr,
+                 "trench_finder_mission_runner: stopped by a signal during the writes; the "
+                 "outputs were finished first\n");
   }
   std::printf("%s%s\n", mission::summaryLine(cfg, m, failures > 0).c_str(),
               result.interrupted ? " (INTERRUPTED: outputs hold the part run)" : "");
   if (failures > 0) return 2;
-  if (result.interrupted) return 130;
+  if (result.interrupted || stopped_during_writes) return 130;
   return m.grounded ? 3 : 0;
 }

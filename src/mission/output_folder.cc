@@ -2,9 +2,11 @@
 #include "trench_finder/mission/output_folder.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
 #include <system_error>
 
@@ -33,6 +35,58 @@ fs::path normalized(const std::string& dir) {
   if (ec) p = fs::path(dir).lexically_normal();
   while (p.has_parent_path() && p.filename().empty() && p != p.root_path()) p = p.parent_path();
   return p;
+}
+
+// True when no process `pid` runs (kill(pid, 0) fails with ESRCH).
+bool processGone(long pid) {
+  return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+// The PID of a sibling `.NAME.<kind>-PID` of `name`, or -1.
+long siblingPid(const std::string& entry, const std::string& name, const std::string& kind) {
+  const std::string prefix = "." + name + "." + kind + "-";
+  if (entry.rfind(prefix, 0) != 0) return -1;
+  const std::string digits = entry.substr(prefix.size());
+  if (digits.empty() || digits.size() > 18 ||
+      digits.find_first_not_of("0123456789") != std::string::npos) {
+    return -1;
+  }
+  return std::stol(digits);
+}
+
+// Settles what runs killed during their writes left beside `path` (output_folder.h).
+void settleKilledRuns(const fs::path& path) {
+  const fs::path parent = parentOf(path);
+  const std::string name = path.filename().string();
+  std::vector<long> pids;
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string entry = it->path().filename().string();
+    for (const char* kind : {"writing", "old"}) {
+      const long pid = siblingPid(entry, name, kind);
+      if (pid > 0 && processGone(pid) && std::find(pids.begin(), pids.end(), pid) == pids.end()) {
+        pids.push_back(pid);
+      }
+    }
+  }
+  for (const long pid : pids) {
+    const fs::path staging = parent / ("." + name + ".writing-" + std::to_string(pid));
+    const fs::path old = parent / ("." + name + ".old-" + std::to_string(pid));
+    std::error_code e;
+    const bool has_old = fs::exists(old, e);
+    if (!fs::exists(path, e)) {
+      // Killed inside the swap: the staging folder was complete (commit() runs last).
+      if (has_old && fs::exists(staging, e)) {
+        fs::rename(staging, path, e);
+      } else if (has_old) {
+        fs::rename(old, path, e);
+      }
+    }
+    e.clear();
+    fs::remove_all(staging, e);
+    e.clear();
+    fs::remove_all(old, e);
+  }
 }
 
 }  // namespace
@@ -78,8 +132,9 @@ bool checkReplaceable(const std::string& dir, std::string* error) {
 }
 
 bool OutputFolder::begin(const std::string& dir, std::string* error) {
-  if (!checkReplaceable(dir, error)) return false;
   const fs::path path = normalized(dir);
+  settleKilledRuns(path);
+  if (!checkReplaceable(dir, error)) return false;
   dir_ = path.string();
   const fs::path staging =
       parentOf(path) / ("." + path.filename().string() + ".writing-" + std::to_string(::getpid()));

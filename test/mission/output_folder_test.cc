@@ -2,6 +2,8 @@
 #include "trench_finder/mission/output_folder.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -133,6 +135,73 @@ TEST(OutputFolder, GivenAForeignFileAppearingDuringTheWritesThenNotReplacedAndOu
   EXPECT_NE(error.find("notes.txt"), std::string::npos) << error;
   EXPECT_EQ(get(out + "/notes.txt"), "mine\n");
   EXPECT_EQ(get(out + ".incomplete/track.csv"), "new\n");
+}
+
+// The PID of a process that has ended (a child, waited for).
+long deadPid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return static_cast<long>(child);
+}
+
+// A run SIGKILLed during its writes left a truncated staging folder: the next run removes it
+// and the folder holds one whole run.
+TEST(OutputFolder, GivenARunKilledDuringItsWritesWhenTheNextBeginsThenItsLeftoversGo) {
+  const std::string root = scratch("killed_writing");
+  const std::string out = root + "/run";
+  fs::create_directories(out);
+  put(out + "/metrics.json", "earlier run");
+  const std::string staging = root + "/.run.writing-" + std::to_string(deadPid());
+  fs::create_directories(staging);
+  put(staging + "/track.csv", "t_s,x\n1,");  // truncated
+  OutputFolder folder;
+  std::string error;
+  ASSERT_TRUE(folder.begin(out, &error)) << error;
+  EXPECT_FALSE(fs::exists(staging));
+  EXPECT_EQ(get(out + "/metrics.json"), "earlier run");
+  put(folder.staging() + "/metrics.json", "new run");
+  ASSERT_TRUE(folder.commit(&error)) << error;
+  EXPECT_EQ(get(out + "/metrics.json"), "new run");
+  EXPECT_EQ(entries(root), 1);
+}
+
+// Killed inside the swap (the old folder moved aside, the complete staging folder not yet in
+// place): the next begin() puts the complete run in place.
+TEST(OutputFolder, GivenARunKilledInsideTheSwapWhenTheNextBeginsThenTheCompleteRunIsInPlace) {
+  const std::string root = scratch("killed_swap");
+  const std::string out = root + "/run";
+  const std::string pid = std::to_string(deadPid());
+  fs::create_directories(root + "/.run.old-" + pid);
+  put(root + "/.run.old-" + pid + "/metrics.json", "earlier run");
+  fs::create_directories(root + "/.run.writing-" + pid);
+  put(root + "/.run.writing-" + pid + "/metrics.json", "killed run, complete");
+  OutputFolder folder;
+  std::string error;
+  ASSERT_TRUE(folder.begin(out, &error)) << error;
+  EXPECT_EQ(get(out + "/metrics.json"), "killed run, complete");
+  EXPECT_FALSE(fs::exists(root + "/.run.old-" + pid));
+  EXPECT_FALSE(fs::exists(root + "/.run.writing-" + pid));
+  // Only the old folder left (killed after the first rename, staging lost): it comes back.
+  fs::remove_all(out);
+  fs::remove_all(folder.staging());
+  fs::create_directories(root + "/.run.old-" + pid);
+  put(root + "/.run.old-" + pid + "/metrics.json", "earlier run");
+  OutputFolder again;
+  ASSERT_TRUE(again.begin(out, &error)) << error;
+  EXPECT_EQ(get(out + "/metrics.json"), "earlier run");
+}
+
+// A staging folder of a run still running (this process) is not touched.
+TEST(OutputFolder, GivenAStagingFolderOfALiveRunWhenAnotherBeginsThenLeftAlone) {
+  const std::string root = scratch("live");
+  const std::string live = root + "/.run.writing-1";  // PID 1 always runs
+  fs::create_directories(live);
+  OutputFolder folder;
+  std::string error;
+  ASSERT_TRUE(folder.begin(root + "/run", &error)) << error;
+  EXPECT_TRUE(fs::exists(live));
 }
 
 }  // namespace

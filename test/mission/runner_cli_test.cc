@@ -120,6 +120,66 @@ TEST(MissionRunnerCli, GivenAStartOnLandOrAnAbsentContourWhenRunThenExit1NamingT
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// Ctrl-C during the writes (the staging folder exists): the outputs are finished and moved
+// into place, exit 130. Once a truncated track.csv was all that was left.
+TEST(MissionRunnerCli, GivenASignalDuringTheWritesWhenRunThenTheOutputsAreWholeAndExit130) {
+  namespace fs = std::filesystem;
+  const std::string parent = trench_finder::test::scratchDirIn(kScratchRoot);
+  const std::string out = parent + "/signalled";
+  // 10 h at one row per tick: writing takes long enough to be caught (about 1 s).
+  const std::string script =
+      "'" + std::string(TF_MISSION_RUNNER) + "' --mission " + kSource +
+      "/config/missions/mission1.yaml --out " + out +
+      " --quiet --set duration_s=36000 --set output.record_interval_s=0.1 & p=$!; i=0; "
+      "while [ ! -d " +
+      parent +
+      "/.signalled.writing-$p ] && [ $i -lt 6000 ]; do sleep 0.005; "
+      "i=$((i+1)); done; kill -INT $p; wait $p; echo rc=$?";
+  const std::string script_file = parent + "/signal.sh";
+  std::ofstream(script_file) << script << "\n";
+  const Result r = run("/bin/sh", "'" + script_file + "'");
+  fs::remove(script_file);
+  EXPECT_TRUE(has(r.output, "rc=130")) << r.output;
+  EXPECT_TRUE(has(r.output, "stopped by a signal during the writes; the outputs were finished"))
+      << r.output;
+  for (const std::string& name : trench_finder::mission::missionOutputFiles()) {
+    EXPECT_TRUE(fs::is_regular_file(out + "/" + name)) << name;
+  }
+  std::stringstream metrics;
+  metrics << std::ifstream(out + "/metrics.json").rdbuf();
+  EXPECT_TRUE(has(metrics.str(), "\"interrupted\": false")) << "the mission itself was whole";
+  EXPECT_TRUE(has(metrics.str(), "\"sim_time_s\": 36000,"));
+  int beside = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(parent)) ++beside;
+  EXPECT_EQ(beside, 1) << "a staging folder was left beside " << out;
+}
+
+// A full disk (here a file-size limit: writes fail with EFBIG, as with ENOSPC): exit 2 naming
+// the files, the earlier run's folder untouched, what was written kept as NAME.incomplete.
+TEST(MissionRunnerCli, GivenAFullDiskDuringTheWritesWhenRunThenTheEarlierRunStaysWhole) {
+  namespace fs = std::filesystem;
+  const std::string parent = trench_finder::test::scratchDirIn(kScratchRoot);
+  const std::string out = parent + "/full";
+  const std::string args = "--mission " + kSource + "/config/missions/mission1.yaml --out " + out +
+                           " --quiet --set duration_s=";
+  ASSERT_EQ(run(TF_MISSION_RUNNER, args + "60").status, 0);
+  const std::string script_file = parent + "/full.sh";
+  std::ofstream(script_file) << "trap '' XFSZ; ulimit -f 200; '" << TF_MISSION_RUNNER << "' "
+                             << args << "3600 --set output.record_interval_s=0.1; echo rc=$?\n";
+  const Result r = run("/bin/sh", "'" + script_file + "'");
+  fs::remove(script_file);
+  EXPECT_TRUE(has(r.output, "rc=2")) << r.output;
+  EXPECT_TRUE(has(r.output, "/track.csv': File too large")) << r.output;
+  EXPECT_TRUE(has(r.output, "outputs incomplete: the files that could be written are in " + out +
+                                ".incomplete; " + out + " was left as it was"))
+      << r.output;
+  std::stringstream metrics;
+  metrics << std::ifstream(out + "/metrics.json").rdbuf();
+  EXPECT_TRUE(has(metrics.str(), "\"sim_time_s\": 60,")) << "the earlier run, whole";
+  EXPECT_TRUE(fs::is_regular_file(out + "/track.csv"));
+  EXPECT_TRUE(fs::is_directory(out + ".incomplete"));
+}
+
 // metrics.json and report.md name the build and every input file with its SHA-256; the seed
 // is written as the unsigned integer given (2^64 - 1 was once written as -1).
 TEST(MissionRunnerCli, GivenARunWhenDoneThenTheBuildTheInputsAndTheSeedAreInTheOutputs) {

@@ -17,7 +17,13 @@
 // mission runs). Sub-folders (the ROS behavior node's `behavior/` in the layout of
 // scripts/run_ros_mission.sh) move into the new folder before the swap.
 //
-// POSIX (rename, fsync); setup-time code, no exceptions escape.
+// A run killed during the writes (SIGKILL, power loss) leaves its `.NAME.writing-PID` (and,
+// killed inside the swap, `.NAME.old-PID`) behind; the next begin() on `NAME` settles them
+// for every PID no longer running: a staging folder whose swap had begun (its `.old-PID`
+// exists and `NAME` is gone) was complete and is moved into place; otherwise `NAME` is put
+// back from `.old-PID` if it is missing, and the leftovers are removed.
+//
+// POSIX (rename, fsync, kill(pid, 0)); setup-time code, no exceptions escape.
 #pragma once
 
 #include <string>
