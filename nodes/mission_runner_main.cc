@@ -118,12 +118,10 @@ int main(int argc, char** argv) {
   }
 
   const std::string out = args.out.empty() ? "out/" + cfg.name : args.out;
-  std::error_code ec;
-  // Before the mission runs: its outputs replace the folder as a whole (output_folder.h).
-  std::string out_error;
-  if (!mission::checkReplaceable(out, &out_error)) return fail(out_error);
-  fs::create_directories(out, ec);
-  if (ec) return fail("cannot create output folder " + out + ": " + ec.message());
+  // Begun before the mission runs: its outputs replace the folder as a whole, and track.csv
+  // and events.csv stream into the staging folder as it runs (output_folder.h).
+  mission::OutputFolder folder;
+  if (std::string out_error; !folder.begin(out, &out_error)) return fail(out_error);
 
   // Progress bar on a terminal only.
   const bool bar = !args.quiet && isatty(STDERR_FILENO) != 0;
@@ -141,15 +139,19 @@ int main(int argc, char** argv) {
   mission::MissionRunner runner(cfg, world);
   const std::atomic<bool>* stop = mission::installStopSignals();
   mission::MissionResult result =
-      runner.run(bar ? std::function<void(double)>(progress) : std::function<void(double)>(), stop);
+      runner.run(bar ? std::function<void(double)>(progress) : std::function<void(double)>(), stop,
+                 folder.staging());
   if (bar && result.interrupted) std::fputc('\n', stderr);
-  if (!result.ok) return fail(result.error);
+  if (!result.ok) {
+    folder.discard();
+    return fail(result.error);
+  }
   // The handlers stay through the writes: a first signal now lets the outputs finish (a
   // second one kills the runner; the next run settles what it left, output_folder.h).
   const bool stopped_before_writes = stop->load();
   const mission::Metrics& m = result.metrics;
   std::vector<std::string> errors;
-  const int failures = mission::writeMissionOutputs(out, cfg, world, result,
+  const int failures = mission::writeMissionOutputs(&folder, cfg, world, result,
                                                     mission::productsOf(runner.stack()), &errors);
   mission::restoreDefaultSignals();
   for (const std::string& e : errors) {

@@ -550,9 +550,9 @@ core::Box2 defaultTrackView(const sim::Bathymetry& b, const core::Box2& zone,
   core::Box2 box;
   bool empty = true;
   if (validBox(zone)) growBox(&box, &empty, zone);
-  for (const TrackSample& s : record.track) {
-    grow(&box, &empty, s.truth.position_m);
-    grow(&box, &empty, s.estimate.position_m);
+  for (const TrackPoint& s : record.path) {
+    grow(&box, &empty, s.truth_m);
+    grow(&box, &empty, s.estimate_m);
   }
   return empty ? core::Box2{} : padDegenerate(box);
 }
@@ -612,11 +612,11 @@ bool drawTrackFigure(const std::string& path, const sim::Bathymetry& bathymetry,
 
     std::vector<core::Point2> truth;
     std::vector<core::Point2> estimate;
-    truth.reserve(record.track.size());
-    estimate.reserve(record.track.size());
-    for (const TrackSample& s : record.track) {
-      truth.push_back(s.truth.position_m);
-      estimate.push_back(s.estimate.position_m);
+    truth.reserve(record.path.size());
+    estimate.reserve(record.path.size());
+    for (const TrackPoint& s : record.path) {
+      truth.push_back(s.truth_m);
+      estimate.push_back(s.estimate_m);
     }
     if (options.show_estimated_track) drawDashed(plot, pixelRuns(layout, estimate), kMagenta, 2);
     if (options.show_true_track) {
@@ -628,14 +628,14 @@ bool drawTrackFigure(const std::string& path, const sim::Bathymetry& bathymetry,
     }
     // The true contour over the tracks: it is the reference the tracks are judged against.
     drawPolylines(plot, layout, target_contour, kRed, 2);
-    if (!record.track.empty()) {
+    if (!record.path.empty()) {
       const bool use_truth = options.show_true_track || !options.show_estimated_track;
-      const auto& first = record.track.front();
-      const auto& last = record.track.back();
-      drawMarker(plot, layout, use_truth ? last.truth.position_m : last.estimate.position_m,
-                 LegendStyle::kSquare, kWhite);
-      drawMarker(plot, layout, use_truth ? first.truth.position_m : first.estimate.position_m,
-                 LegendStyle::kDisc, kGreen);
+      const TrackPoint& first = record.path.front();
+      const TrackPoint& last = record.path.back();
+      drawMarker(plot, layout, use_truth ? last.truth_m : last.estimate_m, LegendStyle::kSquare,
+                 kWhite);
+      drawMarker(plot, layout, use_truth ? first.truth_m : first.estimate_m, LegendStyle::kDisc,
+                 kGreen);
     }
 
     drawAxes(c);

@@ -46,6 +46,21 @@ BehaviorProducts productsOf(const core::BehaviorStack& stack) {
 int writeMissionOutputs(const std::string& out, const MissionSpec& cfg,
                         const sim::Bathymetry& world, const MissionResult& result,
                         const BehaviorProducts& behavior, std::vector<std::string>* errors) {
+  // Written into a staging folder and moved into place when complete (output_folder.h).
+  OutputFolder folder;
+  std::string error;
+  if (!folder.begin(out, &error)) {
+    if (errors != nullptr) errors->push_back(error);
+    return 1;
+  }
+  return writeMissionOutputs(&folder, cfg, world, result, behavior, errors);
+}
+
+int writeMissionOutputs(OutputFolder* folder_ptr, const MissionSpec& cfg,
+                        const sim::Bathymetry& world, const MissionResult& result,
+                        const BehaviorProducts& behavior, std::vector<std::string>* errors) {
+  OutputFolder& folder = *folder_ptr;
+  const std::string& out = folder.dir();
   int failures = 0;
   std::string error;
   auto check = [&](bool ok) {
@@ -54,20 +69,19 @@ int writeMissionOutputs(const std::string& out, const MissionSpec& cfg,
       ++failures;
     }
   };
-  // Written into a staging folder and moved into place when complete (output_folder.h).
-  OutputFolder folder;
-  if (!folder.begin(out, &error)) {
-    check(false);
-    return failures;
-  }
   const Metrics& m = result.metrics;
   const core::FeatureMaps& maps = behavior.maps;
   const core::Box2& zone = cfg.behavior.mission.zone;
   const double level = cfg.output.target_level_m;
   const std::string dir = folder.staging() + "/";
 
-  check(writeTrackCsv(dir + "track.csv", result.record, &error));
-  check(writeEventsCsv(dir + "events.csv", result.record, &error));
+  if (result.streamed) {  // written as the mission ran (record_stream.h)
+    error = result.stream_error;
+    check(error.empty());
+  } else {
+    check(writeTrackCsv(dir + "track.csv", result.record, &error));
+    check(writeEventsCsv(dir + "events.csv", result.record, &error));
+  }
   check(writeMapCsv(dir + "feature_map.csv", maps, MapLayer::kFeatures, &error));
   check(writeMapCsv(dir + "visitation_map.csv", maps, MapLayer::kVisits, &error));
   check(writeCoverageMapCsv(dir + "coverage_map.csv", maps.geometry(), result.true_contour_cells,

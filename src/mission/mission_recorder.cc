@@ -14,6 +14,17 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kOffsetHistory = 4096;  ///< steps of navigation error kept
+// Streaming (streamTo()): the track rows kept for the figures (every 2^k-th row, k growing as
+// the mission lengthens) and the recent events and detections kept in memory.
+constexpr std::size_t kFigureTrackRows = std::size_t{1} << 16;
+constexpr std::size_t kRecentEntries = 256;
+
+// Keeps the newest kRecentEntries of `v` once it holds twice as many (amortised O(1)).
+template <typename T>
+void trimHead(std::vector<T>* v) {
+  if (v->size() < 2 * kRecentEntries) return;
+  v->erase(v->begin(), v->end() - static_cast<std::ptrdiff_t>(kRecentEntries));
+}
 
 }  // namespace
 
@@ -56,9 +67,47 @@ MissionRecorder::MissionRecorder(const MissionSpec& config, const sim::Bathymetr
   metrics_ = MetricsAccumulator(geometry, targetCells(result_.target_contour, geometry));
   zone_metrics_ = MetricsAccumulator(geometry, targetCells(all_lines_, geometry));
   result_.true_contour_cells = metrics_.contourCells();
+  result_.record.depths = DepthGrid(geometry);
 }
 
 double MissionRecorder::firstDetectionTime_s() const { return first_detection_s_; }
+
+bool MissionRecorder::streamTo(const std::string& dir, std::string* error) {
+  return stream_.open(dir, error);
+}
+
+void MissionRecorder::addEvent(MissionEvent event) {
+  std::vector<MissionEvent>& events = result_.record.events;
+  if (stream_.isOpen()) {
+    stream_.event(event);
+    trimHead(&events);
+  }
+  events.push_back(std::move(event));
+}
+
+void MissionRecorder::addTrack(TrackSample sample) {
+  MissionRecord& rec = result_.record;
+  TrackPoint point{sample.t_s, sample.truth.position_m, sample.estimate.position_m};
+  if (stream_.isOpen()) {
+    stream_.track(sample);
+  } else {
+    rec.track.push_back(std::move(sample));
+  }
+  // The figures' sample: rows 0, s, 2s, ... (s doubling whenever it fills up), and the last.
+  const bool kept = path_rows_ % path_stride_ == 0;
+  ++path_rows_;
+  last_point_ = point;
+  has_last_point_ = !kept;
+  if (!kept) return;
+  std::vector<TrackPoint>& path = rec.path;
+  path.push_back(point);
+  if (path.size() < kFigureTrackRows) return;
+  has_last_point_ = true;  // an odd index: the halving drops it, but it is the latest row
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < path.size(); k += 2) path[n++] = path[k];
+  path.resize(n);
+  path_stride_ *= 2;
+}
 
 bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bool last_step) {
   MissionRecord& rec = result_.record;
@@ -83,15 +132,16 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
     }
     const core::Point2 true_point = d.position_m + offset;
     rec.detections.push_back({t_s, d.position_m, true_point, d.signal});
-    rec.events.push_back({t_s, "detection", "filtered signal " + fixedOrEmpty(d.signal, 3),
-                          true_point, d.position_m});
+    if (stream_.isOpen()) trimHead(&rec.detections);
+    addEvent({t_s, "detection", "filtered signal " + fixedOrEmpty(d.signal, 3), true_point,
+              d.position_m});
     metrics_.onDetection(t_s, true_point);
     zone_metrics_.onDetection(t_s, true_point);
     if (first_detection_s_ < 0.0) first_detection_s_ = t_s;
   }
   for (int i = 0; i < tick.sensed_count; ++i) {
     const core::SensedPoint& s = tick.sensed[i];
-    rec.depth_samples.push_back({s.position_m, s.bottom_depth_m});
+    rec.depths.add(s.position_m, s.bottom_depth_m);
   }
   if (step.has_altimeter) {
     last_altitude_ = step.altimeter.valid ? step.altimeter.altitude_m : kNaN;
@@ -101,23 +151,23 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
 
   // Events.
   for (const std::string& transition : tick.transitions) {
-    rec.events.push_back({t_s, "state", transition, truth_xy, est_xy});
+    addEvent({t_s, "state", transition, truth_xy, est_xy});
   }
   if (tick.zone_exhausted && !zone_exhausted_) {
     zone_exhausted_ = true;
     result_.zone_exhausted_s = t_s;
     const bool ends = config_.behavior.safety.on_zone_exhausted == core::ZoneExhaustedAction::kEnd;
-    rec.events.push_back({t_s, "exhausted",
-                          ends ? "every unmapped region searched: the mission ends"
-                               : "every unmapped region searched: the behavior holds at the zone "
-                                 "centre",
-                          truth_xy, est_xy});
+    addEvent({t_s, "exhausted",
+              ends ? "every unmapped region searched: the mission ends"
+                   : "every unmapped region searched: the behavior holds at the zone "
+                     "centre",
+              truth_xy, est_xy});
   }
   if (tick.winner != last_winner_) {
     if (tick.winner != tick.adaptive && !tick.winner.empty()) {
-      rec.events.push_back({t_s, "safety", tick.winner + " took control", truth_xy, est_xy});
+      addEvent({t_s, "safety", tick.winner + " took control", truth_xy, est_xy});
     } else if (!last_winner_.empty() && last_winner_ != tick.adaptive) {
-      rec.events.push_back({t_s, "safety", last_winner_ + " released", truth_xy, est_xy});
+      addEvent({t_s, "safety", last_winner_ + " released", truth_xy, est_xy});
     }
     last_winner_ = tick.winner;
   }
@@ -136,7 +186,7 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
     s.has_waypoint = tick.has_waypoint;
     s.waypoint_m = tick.waypoint_m;
     s.winner = tick.winner;
-    rec.track.push_back(std::move(s));
+    addTrack(std::move(s));
     next_record_s_ += config_.output.record_interval_s;
   }
   while (next_coverage_ < config_.output.coverage_times_h.size() &&
@@ -150,19 +200,19 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
   if (grounded) {
     grounded_ = true;
     metrics_.onGrounded();
-    rec.events.push_back({t_s, "grounded",
-                          std::isfinite(step.bottom_depth_m) ? "the bottom is above the vehicle"
-                                                             : "the vehicle reached land (no data)",
-                          truth_xy, est_xy});
+    addEvent({t_s, "grounded",
+              std::isfinite(step.bottom_depth_m) ? "the bottom is above the vehicle"
+                                                 : "the vehicle reached land (no data)",
+              truth_xy, est_xy});
     return true;
   }
   if (tick.mission_complete) {
     timer_expired_ = true;
-    rec.events.push_back({t_s, "end",
-                          zone_exhausted_ && t_s + 1e-9 < config_.duration_s
-                              ? "mission ended: zone exhausted (safety.on_zone_exhausted: end)"
-                              : "mission timer expired",
-                          truth_xy, est_xy});
+    addEvent({t_s, "end",
+              zone_exhausted_ && t_s + 1e-9 < config_.duration_s
+                  ? "mission ended: zone exhausted (safety.on_zone_exhausted: end)"
+                  : "mission timer expired",
+              truth_xy, est_xy});
     return true;
   }
   return last_step;
@@ -174,11 +224,16 @@ void MissionRecorder::markInterrupted(const PlantStep& step) {
   char detail[96];
   std::snprintf(detail, sizeof detail, "stopped at t = %.1f s of %.1f s (signal)", step.t_s,
                 config_.duration_s);
-  result_.record.events.push_back(
-      {step.t_s, "interrupted", detail, step.truth.pose.position_m, step.nav.pose.position_m});
+  addEvent({step.t_s, "interrupted", detail, step.truth.pose.position_m, step.nav.pose.position_m});
 }
 
 MissionResult MissionRecorder::finish(int feature_cells, int visited_cells, double wall_s) {
+  if (stream_.isOpen()) {
+    result_.streamed = true;
+    (void)stream_.close(&result_.stream_error);
+  }
+  if (has_last_point_) result_.record.path.push_back(last_point_);
+  has_last_point_ = false;
   MissionResult result = std::move(result_);
   result.metrics = metrics_.finish(feature_cells, visited_cells);
   result.metrics.contour_length_m =

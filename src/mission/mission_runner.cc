@@ -50,7 +50,7 @@ MissionRunner::MissionRunner(const MissionSpec& config, const sim::Bathymetry& w
 }
 
 MissionResult MissionRunner::run(const std::function<void(double)>& progress,
-                                 const std::atomic<bool>* stop) {
+                                 const std::atomic<bool>* stop, const std::string& stream_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
   // The whole-setup checks (setup_check.h): the batch reports them as the run's error.
   if (std::string problem = setupError(config_, world_); !problem.empty()) {
@@ -61,6 +61,12 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress,
   }
   MissionPlant plant(config_, world_);
   MissionRecorder recorder(config_, world_, stack_->adaptive().adaptiveMaps().geometry());
+  if (std::string error; !stream_dir.empty() && !recorder.streamTo(stream_dir, &error)) {
+    MissionResult failed;
+    failed.ok = false;
+    failed.error = error;
+    return failed;
+  }
   const std::int64_t ticks = plant.tickCount();
   const std::int64_t progress_step = std::max<std::int64_t>(1, ticks / 100);
   std::int64_t next_progress = 0;

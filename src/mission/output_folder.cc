@@ -201,6 +201,13 @@ bool OutputFolder::commit(std::string* error) {
   return true;
 }
 
+void OutputFolder::discard() {
+  if (staging_.empty()) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  staging_.clear();
+}
+
 std::string OutputFolder::abandon() {
   const std::string kept = dir_ + ".incomplete";
   std::error_code ec;

@@ -192,69 +192,78 @@ bool writeTextFile(const std::string& path, const std::string& content, std::str
 // CSV writers.
 // ---------------------------------------------------------------------------
 
-bool writeTrackCsv(const std::string& path, const MissionRecord& record, std::string* error) {
-  std::string out =
-      "t_s,true_x_m,true_y_m,true_heading_rad,est_x_m,est_y_m,est_heading_rad,speed_mps,"
-      "true_altitude_m,measured_altitude_m,measured_depth_m,state,waypoint_x_m,waypoint_y_m,"
-      "winner\n";
-  out.reserve(out.size() + record.track.size() * 120);
-  for (const TrackSample& s : record.track) {
-    out += metres(s.t_s);
+const char* const kTrackCsvHeader =
+    "t_s,true_x_m,true_y_m,true_heading_rad,est_x_m,est_y_m,est_heading_rad,speed_mps,"
+    "true_altitude_m,measured_altitude_m,measured_depth_m,state,waypoint_x_m,waypoint_y_m,"
+    "winner\n";
+const char* const kEventsCsvHeader = "t_s,kind,detail,true_x_m,true_y_m,est_x_m,est_y_m\n";
+
+void appendTrackRow(const TrackSample& s, std::string* row) {
+  std::string& out = *row;
+  out += metres(s.t_s);
+  out += ',';
+  out += metres(s.truth.position_m.x());
+  out += ',';
+  out += metres(s.truth.position_m.y());
+  out += ',';
+  out += radians(s.truth.heading_rad);
+  out += ',';
+  out += metres(s.estimate.position_m.x());
+  out += ',';
+  out += metres(s.estimate.position_m.y());
+  out += ',';
+  out += radians(s.estimate.heading_rad);
+  out += ',';
+  out += metres(s.speed_mps);
+  out += ',';
+  out += metres(s.true_altitude_m);
+  out += ',';
+  out += metres(s.measured_altitude_m);
+  out += ',';
+  out += metres(s.measured_depth_m);
+  out += ',';
+  out += csvField(s.state);
+  out += ',';
+  if (s.has_waypoint) {
+    out += metres(s.waypoint_m.x());
     out += ',';
-    out += metres(s.truth.position_m.x());
+    out += metres(s.waypoint_m.y());
+  } else {
     out += ',';
-    out += metres(s.truth.position_m.y());
-    out += ',';
-    out += radians(s.truth.heading_rad);
-    out += ',';
-    out += metres(s.estimate.position_m.x());
-    out += ',';
-    out += metres(s.estimate.position_m.y());
-    out += ',';
-    out += radians(s.estimate.heading_rad);
-    out += ',';
-    out += metres(s.speed_mps);
-    out += ',';
-    out += metres(s.true_altitude_m);
-    out += ',';
-    out += metres(s.measured_altitude_m);
-    out += ',';
-    out += metres(s.measured_depth_m);
-    out += ',';
-    out += csvField(s.state);
-    out += ',';
-    if (s.has_waypoint) {
-      out += metres(s.waypoint_m.x());
-      out += ',';
-      out += metres(s.waypoint_m.y());
-    } else {
-      out += ',';
-    }
-    out += ',';
-    out += csvField(s.winner);
-    out += '\n';
   }
+  out += ',';
+  out += csvField(s.winner);
+  out += '\n';
+}
+
+void appendEventRow(const MissionEvent& e, std::string* row) {
+  std::string& out = *row;
+  out += metres(e.t_s);
+  out += ',';
+  out += csvField(e.kind);
+  out += ',';
+  out += csvField(e.detail);
+  out += ',';
+  out += metres(e.true_position_m.x());
+  out += ',';
+  out += metres(e.true_position_m.y());
+  out += ',';
+  out += metres(e.estimated_position_m.x());
+  out += ',';
+  out += metres(e.estimated_position_m.y());
+  out += '\n';
+}
+
+bool writeTrackCsv(const std::string& path, const MissionRecord& record, std::string* error) {
+  std::string out = kTrackCsvHeader;
+  out.reserve(out.size() + record.track.size() * 120);
+  for (const TrackSample& s : record.track) appendTrackRow(s, &out);
   return writeTextFile(path, out, error);
 }
 
 bool writeEventsCsv(const std::string& path, const MissionRecord& record, std::string* error) {
-  std::string out = "t_s,kind,detail,true_x_m,true_y_m,est_x_m,est_y_m\n";
-  for (const MissionEvent& e : record.events) {
-    out += metres(e.t_s);
-    out += ',';
-    out += csvField(e.kind);
-    out += ',';
-    out += csvField(e.detail);
-    out += ',';
-    out += metres(e.true_position_m.x());
-    out += ',';
-    out += metres(e.true_position_m.y());
-    out += ',';
-    out += metres(e.estimated_position_m.x());
-    out += ',';
-    out += metres(e.estimated_position_m.y());
-    out += '\n';
-  }
+  std::string out = kEventsCsvHeader;
+  for (const MissionEvent& e : record.events) appendEventRow(e, &out);
   return writeTextFile(path, out, error);
 }
 
@@ -515,30 +524,21 @@ bool writeMetricsJson(const std::string& path, const Metrics& metrics, const Jso
 
 std::vector<float> gridDepthSamples(const std::vector<DepthSample>& samples,
                                     const core::GridGeometry& geometry) {
-  const auto cells = static_cast<std::size_t>(geometry.cellCount());
-  std::vector<double> sum(cells, 0.0);
-  std::vector<int> count(cells, 0);
-  for (const DepthSample& s : samples) {
-    if (!std::isfinite(s.depth_m)) continue;
-    core::Cell c;
-    if (!geometry.cellAt(s.estimated_m, &c)) continue;
-    const auto i = static_cast<std::size_t>(geometry.index(c));
-    sum[i] += s.depth_m;
-    ++count[i];
-  }
-  std::vector<float> out(cells, std::numeric_limits<float>::quiet_NaN());
-  for (std::size_t i = 0; i < cells; ++i) {
-    if (count[i] > 0) out[i] = static_cast<float>(sum[i] / static_cast<double>(count[i]));
-  }
-  return out;
+  DepthGrid grid(geometry);
+  for (const DepthSample& s : samples) grid.add(s.estimated_m, s.depth_m);
+  return grid.means();
 }
 
 std::vector<sim::Polyline> estimatedContour(const MissionRecord& record,
                                             const core::GridGeometry& geometry, double level_m) {
   const int rows = geometry.rows();
   const int cols = geometry.cols();
-  if (rows <= 0 || cols <= 0 || record.depth_samples.empty() || !std::isfinite(level_m)) return {};
-  const std::vector<float> south_first = gridDepthSamples(record.depth_samples, geometry);
+  const DepthGrid& depths = record.depths;
+  if (rows <= 0 || cols <= 0 || depths.samples() == 0 || !std::isfinite(level_m) ||
+      depths.geometry().cellCount() != geometry.cellCount()) {
+    return {};
+  }
+  const std::vector<float> south_first = depths.means();
   // sim::contourLines takes the Bathymetry layout: row 0 = north.
   std::vector<float> north_first(south_first.size());
   for (int row = 0; row < rows; ++row) {

@@ -273,6 +273,14 @@ int SimNode::run() {
   ROS_INFO("trench_finder_sim: %s, %s, %lld steps of %.3f s", params_.spec.name.c_str(),
            params_.lockstep ? "lockstep" : "free-running",
            static_cast<long long>(plant_.tickCount()), plant_.period().seconds());
+  // The outputs' folder, begun now: track.csv and events.csv stream into its staging folder
+  // as the mission runs (memory bounded in the mission's length; mission/output_folder.h).
+  if (std::string out_error; !folder_.begin(params_.output_dir, &out_error) ||
+                             !recorder_->streamTo(folder_.staging(), &out_error)) {
+    ROS_FATAL("trench_finder_sim: ~output_dir: %s", out_error.c_str());
+    folder_.discard();
+    return 1;
+  }
   wall_start_ = ros::WallTime::now();
   const std::int64_t ticks = plant_.tickCount();
   std::string error;
@@ -361,8 +369,8 @@ int SimNode::finish(const std::string& run_error) {
   const mission::MissionResult result =
       recorder_->finish(products.maps.featureCount(), products.maps.visitedCount(), wall_s);
   std::vector<std::string> errors;
-  const int failures = mission::writeMissionOutputs(params_.output_dir, params_.spec, world_,
-                                                    result, products, &errors);
+  const int failures =
+      mission::writeMissionOutputs(&folder_, params_.spec, world_, result, products, &errors);
   for (const std::string& e : errors) ROS_ERROR("trench_finder_sim: %s", e.c_str());
   // The final status, for monitors and for the behavior node (it publishes its maps).
   for (int i = 0; i < 3; ++i) {

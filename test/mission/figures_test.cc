@@ -83,6 +83,7 @@ MissionRecord northboundRecord() {
     s.truth.heading_rad = core::kPi / 2.0;
     s.estimate.position_m = {700.0, 150.0 + i};
     r.track.push_back(s);
+    r.path.push_back({s.t_s, s.truth.position_m, s.estimate.position_m});
   }
   return r;
 }

@@ -5,17 +5,22 @@
 #include "trench_finder/mission/mission_runner.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "trench_finder/mission/mission_outputs.h"
+#include "trench_finder/mission/output_writers.h"
 #include "trench_finder/sim/procedural_world.h"
 
 namespace trench_finder::mission {
@@ -24,14 +29,22 @@ namespace {
 const std::string kMissions = std::string(TRENCH_FINDER_SOURCE_DIR) + "/config/missions/";
 
 MissionResult runMission(const std::string& name,
-                         const std::vector<std::pair<std::string, std::string>>& overrides = {}) {
+                         const std::vector<std::pair<std::string, std::string>>& overrides = {},
+                         const std::string& stream_dir = "") {
   const MissionLoadResult loaded = loadMission(kMissions + name + ".yaml", overrides);
   EXPECT_TRUE(loaded.ok()) << (loaded.errors.empty() ? "" : loaded.errors.front());
   sim::Bathymetry world;
   std::string error;
   EXPECT_TRUE(loadWorld(loaded.config.world, &world, &error)) << error;
   MissionRunner runner(loaded.config, world);
-  return runner.run();
+  return runner.run({}, nullptr, stream_dir);
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // True-position feature cells within `radius_m` of `centre`.
@@ -79,6 +92,43 @@ TEST(MissionRunner, GivenMission1ThenMainTrenchMappedInFiveHours) {
     EXPECT_EQ(detection_events[i]->true_position_m, r.record.detections[i].true_m) << i;
     EXPECT_EQ(detection_events[i]->estimated_position_m, r.record.detections[i].estimated_m) << i;
   }
+}
+
+// Streamed (bounded memory, record_stream.h), track.csv and events.csv are byte for byte what
+// the whole in-memory record writes; the record keeps no track rows, only recent events, and
+// the figures' path: every row up to 65536, then every 2nd row (and the last).
+TEST(MissionRunner, GivenAStreamedRunThenTheSameFilesAsTheWholeRecordAndABoundedPath) {
+  const std::string dir = ::testing::TempDir() + "tf_stream_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  // 2 h at one row per tick: 72000 rows, more than the path holds.
+  const std::vector<std::pair<std::string, std::string>> o = {{"duration_s", "7200"},
+                                                              {"output.record_interval_s", "0.1"}};
+  const MissionResult whole = runMission("mission1", o);
+  const MissionResult streamed = runMission("mission1", o, dir);
+  ASSERT_TRUE(whole.ok && streamed.ok) << streamed.error;
+  EXPECT_FALSE(whole.streamed);
+  EXPECT_TRUE(streamed.streamed);
+  EXPECT_EQ(streamed.stream_error, "");
+  std::string error;
+  ASSERT_TRUE(writeTrackCsv(dir + "/whole_track.csv", whole.record, &error)) << error;
+  ASSERT_TRUE(writeEventsCsv(dir + "/whole_events.csv", whole.record, &error)) << error;
+  EXPECT_EQ(whole.record.track.size(), 72000U);
+  EXPECT_TRUE(fileText(dir + "/track.csv") == fileText(dir + "/whole_track.csv"));
+  EXPECT_TRUE(fileText(dir + "/events.csv") == fileText(dir + "/whole_events.csv"));
+  EXPECT_TRUE(streamed.record.track.empty());
+  EXPECT_LE(streamed.record.events.size(), 512U);
+  EXPECT_EQ(streamed.record.events.back().t_s, whole.record.events.back().t_s);
+  EXPECT_EQ(streamed.metrics.contour_cells_mapped, whole.metrics.contour_cells_mapped);
+  // The path: rows 0, 2, 4, ... 71998 and the last, 71999 (36001 points), the same either way.
+  for (const MissionResult* r : {&whole, &streamed}) {
+    const std::vector<TrackPoint>& path = r->record.path;
+    ASSERT_EQ(path.size(), 36001U);
+    for (std::size_t i = 0; i < path.size(); i += 997) {
+      EXPECT_EQ(path[i].truth_m, whole.record.track[2 * i].truth.position_m) << i;
+    }
+    EXPECT_DOUBLE_EQ(path.back().t_s, 7200.0);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MissionRunner, GivenSameSeedThenIdenticalRecordAndDifferentSeedDiffers) {

@@ -668,11 +668,12 @@ template <typename Keep>
 MissionRecord slopeRecord(const core::Point2& drift_m, Keep keep) {
   MissionRecord r;
   const core::GridGeometry g = contourGrid();
+  r.depths = DepthGrid(g);
   for (int row = 0; row < g.rows(); ++row) {
     for (int col = 0; col < g.cols(); ++col) {
       if (!keep(col)) continue;
       const core::Point2 p = g.cellCentre({col, row});
-      r.depth_samples.push_back({p + drift_m, p.x() / 10.0});
+      r.depths.add(p + drift_m, p.x() / 10.0);
     }
   }
   return r;

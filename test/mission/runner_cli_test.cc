@@ -3,8 +3,11 @@
 // The runner executables' command lines (CLI11, nodes/runner_cli.h): runs
 // trench_finder_mission_runner and trench_finder_batch and checks exit status
 // and messages.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -120,20 +123,22 @@ TEST(MissionRunnerCli, GivenAStartOnLandOrAnAbsentContourWhenRunThenExit1NamingT
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-// Ctrl-C during the writes (the staging folder exists): the outputs are finished and moved
-// into place, exit 130. Once a truncated track.csv was all that was left.
+// Ctrl-C during the writes (feature_map.csv is in the staging folder): the outputs are finished and
+// moved into place, exit 130. Once a truncated track.csv was all that was left.
 TEST(MissionRunnerCli, GivenASignalDuringTheWritesWhenRunThenTheOutputsAreWholeAndExit130) {
   namespace fs = std::filesystem;
   const std::string parent = trench_finder::test::scratchDirIn(kScratchRoot);
   const std::string out = parent + "/signalled";
-  // 10 h at one row per tick: writing takes long enough to be caught (about 1 s).
+  // 10 h at one row per tick: the writes after feature_map.csv (the first file written after
+  // the mission; track.csv and events.csv stream during it) take long enough to be caught.
   const std::string script =
       "'" + std::string(TF_MISSION_RUNNER) + "' --mission " + kSource +
       "/config/missions/mission1.yaml --out " + out +
       " --quiet --set duration_s=36000 --set output.record_interval_s=0.1 & p=$!; i=0; "
-      "while [ ! -d " +
+      "while [ ! -f " +
       parent +
-      "/.signalled.writing-$p ] && [ $i -lt 6000 ]; do sleep 0.005; "
+      "/.signalled.writing-$p/feature_map.csv ] && [ $i -lt 6000 ]; "
+      "do sleep 0.005; "
       "i=$((i+1)); done; kill -INT $p; wait $p; echo rc=$?";
   const std::string script_file = parent + "/signal.sh";
   std::ofstream(script_file) << script << "\n";
@@ -178,6 +183,53 @@ TEST(MissionRunnerCli, GivenAFullDiskDuringTheWritesWhenRunThenTheEarlierRunStay
   EXPECT_TRUE(has(metrics.str(), "\"sim_time_s\": 60,")) << "the earlier run, whole";
   EXPECT_TRUE(fs::is_regular_file(out + "/track.csv"));
   EXPECT_TRUE(fs::is_directory(out + ".incomplete"));
+}
+
+// The peak resident memory [kB] of the mission runner on `args` (wait4's rusage), -1 when it
+// did not run and exit 0.
+long peakRssKb(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string program = TF_MISSION_RUNNER;
+  argv.push_back(program.data());
+  std::vector<std::string> copy = args;
+  for (std::string& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDOUT_FILENO);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  if (child < 0 || ::wait4(child, &status, 0, &usage) != child || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
+    return -1;
+  }
+  return usage.ru_maxrss;
+}
+
+// Memory flat in the mission's length (track.csv and events.csv stream to disk; the figures'
+// path is bounded): a 100 h mission peaks within 10 % of a 10 h one. Once the whole track
+// was kept (83 / 264 / 478 MB at 10 / 100 / 200 h, and std::bad_alloc for 30 days).
+TEST(MissionRunnerCli, GivenA100HourMissionWhenRunThenPeakMemoryWithinTenPercentOf10Hours) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizers' shadow memory and quarantine are not the runner's";
+#endif
+  const std::string parent = trench_finder::test::scratchDirIn(kScratchRoot);
+  auto peak = [&](int hours) {
+    return peakRssKb({"--mission", kSource + "/config/missions/mission1.yaml", "--out",
+                      parent + "/h" + std::to_string(hours), "--quiet", "--set",
+                      "duration_s=" + std::to_string(hours * 3600)});
+  };
+  const long rss_10h = peak(10);
+  const long rss_100h = peak(100);
+  ASSERT_GT(rss_10h, 0);
+  ASSERT_GT(rss_100h, 0);
+  EXPECT_LT(static_cast<double>(rss_100h), 1.1 * static_cast<double>(rss_10h))
+      << "peak RSS 10 h " << rss_10h << " kB, 100 h " << rss_100h << " kB";
+  std::filesystem::remove_all(parent);
 }
 
 // metrics.json and report.md name the build and every input file with its SHA-256; the seed

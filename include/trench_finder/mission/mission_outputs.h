@@ -17,6 +17,7 @@
 #include "trench_finder/core/grid_map.h"
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_recorder.h"
+#include "trench_finder/mission/output_folder.h"
 #include "trench_finder/sim/bathymetry.h"
 
 namespace trench_finder::mission {
@@ -56,6 +57,13 @@ struct BehaviorProducts {
 /// failure does not stop the others, so that as much mission data as possible is kept (then
 /// in "<dir>.incomplete", `dir` left as it was). Returns the number of failures.
 int writeMissionOutputs(const std::string& dir, const MissionSpec& config,
+                        const sim::Bathymetry& world, const MissionResult& result,
+                        const BehaviorProducts& behavior, std::vector<std::string>* errors);
+
+/// The same into a folder begun before the mission (OutputFolder::begin), whose staging
+/// folder the recorder streamed track.csv and events.csv into (MissionResult::streamed:
+/// those two are then not written again; a stream error is a failed output).
+int writeMissionOutputs(OutputFolder* folder, const MissionSpec& config,
                         const sim::Bathymetry& world, const MissionResult& result,
                         const BehaviorProducts& behavior, std::vector<std::string>* errors);
 

@@ -5,10 +5,12 @@
 // writers. Positions in the core frame (x = East, y = North, metres).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "trench_finder/core/geometry.h"
+#include "trench_finder/mission/depth_grid.h"
 
 namespace trench_finder::mission {
 
@@ -25,6 +27,13 @@ struct TrackSample {
   bool has_waypoint = false;
   core::Point2 waypoint_m{0.0, 0.0};
   std::string winner;  ///< winning behavior ("" if none)
+};
+
+/// Where the vehicle was and believed it was at one track row: the track figure's data.
+struct TrackPoint {
+  double t_s = 0.0;
+  core::Point2 truth_m{0.0, 0.0};
+  core::Point2 estimate_m{0.0, 0.0};
 };
 
 /// One row of events.csv.
@@ -56,10 +65,14 @@ struct CoverageAt {
 };
 
 struct MissionRecord {
+  /// Every track row; empty when they were streamed to track.csv (MissionRecorder::streamTo()).
   std::vector<TrackSample> track;
+  /// The track rows' positions for the figures, bounded: rows 0, s, 2s, ... and the last, s
+  /// doubling whenever 65536 are held (every row of an 18 h mission at one row a second).
+  std::vector<TrackPoint> path;
   std::vector<MissionEvent> events;
   std::vector<DetectionRecord> detections;
-  std::vector<DepthSample> depth_samples;
+  DepthGrid depths;  ///< the measured depths, binned (the estimated contour's data)
   std::vector<CoverageAt> coverage_over_time;
 };
 

@@ -23,6 +23,7 @@
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_plant.h"
 #include "trench_finder/mission/mission_record.h"
+#include "trench_finder/mission/record_stream.h"
 #include "trench_finder/sim/bathymetry.h"
 #include "trench_finder/sim/contour.h"
 
@@ -66,6 +67,12 @@ struct MissionResult {
   double zone_contour_length_m = 0.0;
   std::vector<CoverageAt> zone_coverage_over_time;
   bool ok = false;
+  /// track.csv and events.csv were streamed (MissionRecorder::streamTo()): they are written;
+  /// record.track is then empty, record.events / record.detections hold the recent ones
+  /// only (record.path has the figures' positions either way). stream_error: why a streamed file is
+  /// incomplete.
+  bool streamed = false;
+  std::string stream_error;
   bool interrupted =
       false;  ///< stopped before its end (markInterrupted): outputs hold the part run
   std::string error;
@@ -84,6 +91,13 @@ class MissionRecorder {
   /// event, and MissionResult::interrupted. Call after record(step, ..., true).
   void markInterrupted(const PlantStep& step);
 
+  /// Streams track.csv and events.csv into `dir` as the mission runs (record_stream.h), so
+  /// that memory stays bounded whatever the mission's length: the record then holds no track
+  /// rows (record.path, bounded, is kept either way) and only the latest 256 to 512 events
+  /// and detections. Call before the first record(). False with `*error` when the files cannot
+  /// be created.
+  bool streamTo(const std::string& dir, std::string* error);
+
   /// Coverage of the target contour so far.
   [[nodiscard]] double coverage() const { return metrics_.coverage(); }
   [[nodiscard]] bool grounded() const { return grounded_; }
@@ -93,6 +107,9 @@ class MissionRecorder {
   MissionResult finish(int feature_cells, int visited_cells, double wall_s);
 
  private:
+  void addEvent(MissionEvent event);
+  void addTrack(TrackSample sample);
+
   MissionSpec config_;
   const sim::Bathymetry& world_;
   MissionResult result_;
@@ -110,6 +127,11 @@ class MissionRecorder {
   /// Recent (stamp, truth - estimate) pairs: detections stamped at an earlier step
   /// (free-running ROS) are placed with the navigation error of their own moment.
   std::deque<std::pair<std::int64_t, core::Point2>> offsets_;
+  RecordStream stream_;
+  std::int64_t path_rows_ = 0;    ///< track rows recorded
+  std::int64_t path_stride_ = 1;  ///< every path_stride_-th row is in record.path
+  TrackPoint last_point_;         ///< the latest row's, added at finish() when not in the path
+  bool has_last_point_ = false;
 };
 
 }  // namespace trench_finder::mission

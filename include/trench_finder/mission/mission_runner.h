@@ -43,8 +43,11 @@ class MissionRunner {
   /// becomes true (e.g. from a signal handler; checked every step) the mission ends after the
   /// current step, recorded as interrupted (MissionResult::interrupted): the outputs then hold
   /// everything up to that step.
+  /// `stream_dir` (e.g. OutputFolder::staging()): track.csv and events.csv are streamed there
+  /// as the mission runs (MissionRecorder::streamTo(): memory bounded in the mission's
+  /// length); empty: the whole record is kept in memory.
   MissionResult run(const std::function<void(double)>& progress = {},
-                    const std::atomic<bool>* stop = nullptr);
+                    const std::atomic<bool>* stop = nullptr, const std::string& stream_dir = "");
   [[nodiscard]] const core::BehaviorStack& stack() const { return *stack_; }
 
  private:

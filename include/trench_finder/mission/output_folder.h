@@ -45,6 +45,8 @@ class OutputFolder {
   bool begin(const std::string& dir, std::string* error);
   /// Where the outputs are written until commit(): "<parent>/.<name>.writing-<pid>".
   [[nodiscard]] const std::string& staging() const { return staging_; }
+  /// The output folder (absolute, normal), "" before begin().
+  [[nodiscard]] const std::string& dir() const { return dir_; }
   /// Every output written: flushes the files to disk and renames the staging folder to the
   /// output folder (the previous one removed). False with `*error` (the staging folder is
   /// then kept as "<dir>.incomplete").
@@ -52,6 +54,8 @@ class OutputFolder {
   /// Some output failed: keeps the staging folder as "<dir>.incomplete" (replacing an older
   /// one); the output folder is left as it was. Returns that path.
   std::string abandon();
+  /// Nothing to keep (the mission did not run): removes the staging folder.
+  void discard();
 
  private:
   std::string dir_;

@@ -58,6 +58,13 @@ namespace trench_finder::mission {
 // Writers.
 // ---------------------------------------------------------------------------
 
+/// The header lines of track.csv and events.csv, and one row of each (appended to `*row`):
+/// what writeTrackCsv() / writeEventsCsv() write, and what a RecordStream streams.
+extern const char* const kTrackCsvHeader;
+extern const char* const kEventsCsvHeader;
+void appendTrackRow(const TrackSample& sample, std::string* row);
+void appendEventRow(const MissionEvent& event, std::string* row);
+
 /// track.csv: one row per TrackSample, header
 ///   t_s,true_x_m,true_y_m,true_heading_rad,est_x_m,est_y_m,est_heading_rad,speed_mps,
 ///   true_altitude_m,measured_altitude_m,measured_depth_m,state,waypoint_x_m,waypoint_y_m,winner
@@ -171,15 +178,16 @@ void readMetricScalars(const JsonFields& fields, Metrics* metrics);
 // The contour estimated from the mission's data (paper Fig. 27).
 // ---------------------------------------------------------------------------
 
-/// Grids `samples` into the cells of `geometry` by their ESTIMATED position: the mean
-/// depth of the samples in each cell, NaN where a cell has none. Samples off the grid
-/// or with a non-finite position or depth are ignored. Row-major in GridGeometry::index
-/// order (row 0 = SOUTH, as FeatureMaps).
+/// Grids `samples` (through a DepthGrid) into the cells of `geometry` by their ESTIMATED position:
+/// the mean depth of the samples in each cell, NaN where a cell has none. Samples off the grid or
+/// with a non-finite position or depth are ignored. Row-major in GridGeometry::index order (row 0 =
+/// SOUTH, as FeatureMaps).
 [[nodiscard]] std::vector<float> gridDepthSamples(const std::vector<DepthSample>& samples,
                                                   const core::GridGeometry& geometry);
 
-/// The `level_m` depth contour estimated from the mission data: gridDepthSamples() on
-/// `geometry` (usually the behavior's map grid), then sim::contourLines() on that grid
+/// The `level_m` depth contour estimated from the mission data: the record's binned depths
+/// (MissionRecord::depths, binned on `geometry`, the behavior's map grid; a different grid
+/// gives no contour), then sim::contourLines() on that grid
 /// (flipped to its north-first layout, cell centres = GridGeometry::cellCentre).
 /// Positions are where the vehicle BELIEVED it was, so with navigation drift the
 /// estimated contour is drawn in the vehicle's drifting frame (Figs. 26-27).

@@ -31,6 +31,7 @@
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_plant.h"
 #include "trench_finder/mission/mission_recorder.h"
+#include "trench_finder/mission/output_folder.h"
 #include "trench_finder/sim/bathymetry.h"
 
 namespace trench_finder::ros1 {
@@ -77,6 +78,7 @@ class SimNode {
   const sim::Bathymetry& world_;
   mission::MissionPlant plant_;
   std::unique_ptr<mission::MissionRecorder> recorder_;
+  mission::OutputFolder folder_;
   ros::Publisher clock_pub_;
   ros::Publisher range_pub_;
   ros::Publisher odom_pub_;
