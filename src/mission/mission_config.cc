@@ -312,6 +312,7 @@ MissionLoadResult loadMission(const std::string& path,
       if (ctx.has("world.path")) fail("world.path", "not used by a procedural world");
     } else if (type == "charles_basin") {
       m.world.type = WorldConfig::Type::kCharlesBasin;
+      if (ctx.has("world.path")) fail("world.path", "not used by the charles_basin world");
     } else if (type == "grid" || type == "asc" || type == "raster") {
       m.world.type = type == "grid"  ? WorldConfig::Type::kGrid
                      : type == "asc" ? WorldConfig::Type::kAsc

@@ -171,6 +171,14 @@ TEST(MissionSpec, GivenAFileWithoutWorldOrOutputSectionsThenTheirDefaults) {
   EXPECT_EQ(r.config.output.coverage_times_h.size(), 4u);
 }
 
+TEST(MissionSpec, GivenAPathForTheBundledBasinThenAnErrorNotIgnored) {
+  // `--set world.path=...` on a charles_basin mission once ran the basin, the path unread.
+  const MissionLoadResult r =
+      loadMission(writeTemp("basin_path.yaml", "world: {type: charles_basin, path: grid.yaml}\n"));
+  EXPECT_TRUE(anyContains(r.errors, "world.path: not used by the charles_basin world"))
+      << (r.errors.empty() ? "no error" : r.errors.front());
+}
+
 TEST(MissionSpec, GivenCoverageTimesOutOfOrderOrRepeatedThenAnErrorAtTheEntry) {
   // Each time labels one coverage column: out of order they were once mislabelled.
   const MissionLoadResult r =
