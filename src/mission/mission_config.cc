@@ -188,6 +188,26 @@ Key missionSchema(MissionSpec* m, Scratch* s) {
                   number("max_range_m", &m->altimeter.max_range_m).within(0.1, 1000.0),
                   integer("footprint_rings", &m->altimeter.footprint_rings).within(0, 8),
               }),
+          section("faults",
+                  {
+                      number("altimeter_nan_probability", &m->faults.altimeter_nan_probability)
+                          .within(0.0, 1.0)
+                          .doc("per altimeter sample: flagged valid with a NaN range"),
+                      number("nav_jump_probability", &m->faults.nav_jump_probability)
+                          .within(0.0, 1.0)
+                          .doc("per navigation sample: the position reported nav_jump_m off"),
+                      number("nav_jump_m", &m->faults.nav_jump_m).within(0.0, 1e5).unit("m"),
+                      number("nav_stuck_probability", &m->faults.nav_stuck_probability)
+                          .within(0.0, 1.0)
+                          .doc("per navigation sample: the output frozen for nav_stuck_s"),
+                      number("nav_stuck_s", &m->faults.nav_stuck_s).within(0.0, 3600.0).unit("s"),
+                      number("tick_miss_probability", &m->faults.tick_miss_probability)
+                          .within(0.0, 1.0)
+                          .doc("per control tick: the behavior does not run"),
+                      number("tick_late_probability", &m->faults.tick_late_probability)
+                          .within(0.0, 1.0)
+                          .doc("per control tick: its samples arrive one tick late"),
+                  }),
           section(
               "output",
               {

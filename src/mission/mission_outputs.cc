@@ -167,6 +167,13 @@ int writeMissionOutputs(OutputFolder* folder_ptr, const MissionSpec& cfg,
     extra["min_altitude_anticipated"] =
         static_cast<std::int64_t>(behavior.min_altitude_anticipated);
   }
+  if (cfg.faults.any()) {
+    const sim::FaultCounters& f = result.faults;
+    extra["faults"] = {
+        {"altimeter_nan", f.altimeter_nan}, {"nav_jumps", f.nav_jumps},
+        {"nav_freezes", f.nav_freezes},     {"nav_frozen_samples", f.nav_frozen_samples},
+        {"ticks_missed", f.ticks_missed},   {"ticks_late", f.ticks_late}};
+  }
   extra["interrupted"] = result.interrupted;
   extra["zone_exhausted_s"] = result.zone_exhausted_s;
   check(writeMetricsJson(dir + "metrics.json", m, extra, &error));

@@ -15,6 +15,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Independent random streams per model (see sim_random.h).
 constexpr std::uint64_t kStreamNavigation = 1;
 constexpr std::uint64_t kStreamAltimeter = 2;
+constexpr std::uint64_t kStreamFaults = 3;
 
 std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
   return seed * 0x9E3779B97F4A7C15ULL + stream;
@@ -52,6 +53,7 @@ MissionPlant::MissionPlant(const MissionSpec& config, const sim::Bathymetry& wor
       dt_s_(period_.seconds()),
       nav_(config.navigation, streamSeed(config.seed, kStreamNavigation)),
       altimeter_(config.altimeter, streamSeed(config.seed, kStreamAltimeter)),
+      faults_(config.faults, streamSeed(config.seed, kStreamFaults)),
       current_(config.current) {
   ticks_ = static_cast<std::int64_t>(std::floor(config_.duration_s / dt_s_ + 1e-9));
   truth_.pose = config_.start;
@@ -78,9 +80,11 @@ const PlantStep& MissionPlant::step(const core::Command& command) {
   last_.dt_s = dt_s_;
   last_.truth = truth_;
   last_.nav = nav_.update(truth_, now, dt_s_);
+  faults_.onNavigation(&last_.nav);
   last_.has_altimeter = altimeter_.due(now);
   if (last_.has_altimeter) {
     last_.altimeter = altimeter_.measure(world_, truth_, now);
+    faults_.onAltimeter(&last_.altimeter);
   } else {
     last_.altimeter = core::AltimeterSample{now, kNaN, false};
   }

@@ -73,13 +73,38 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress,
 
   core::Command command = plant.initialCommand();
   BehaviorTick report;
+  sim::FaultInjector& faults = plant.faults();
+  // A late tick's samples (faults.tick_late_probability), delivered at the next tick.
+  bool has_late = false;
+  core::NavigationSample late_nav;
+  bool late_has_altimeter = false;
+  core::AltimeterSample late_altimeter;
   for (std::int64_t k = 1; k <= ticks; ++k) {
     const PlantStep& step = plant.step(command);
-    (void)stack_->addNavigation(behaviorView(step.nav));
-    if (step.has_altimeter) (void)stack_->addAltimeter(step.altimeter);
-    const core::ArbiterResult r = stack_->tick(step.now);
-    if (r.has_command) command = r.command;
-    fillBehaviorTick(*stack_, r, &report);
+    if (has_late) {
+      (void)stack_->addNavigation(late_nav);
+      if (late_has_altimeter) (void)stack_->addAltimeter(late_altimeter);
+      has_late = false;
+    }
+    if (faults.lateTick()) {
+      has_late = true;
+      late_nav = behaviorView(step.nav);
+      late_has_altimeter = step.has_altimeter;
+      late_altimeter = step.altimeter;
+    } else {
+      (void)stack_->addNavigation(behaviorView(step.nav));
+      if (step.has_altimeter) (void)stack_->addAltimeter(step.altimeter);
+    }
+    if (faults.missTick()) {
+      // The behavior did not run: its last command holds and nothing new is reported.
+      report.transitions.clear();
+      report.detection_count = 0;
+      report.sensed_count = 0;
+    } else {
+      const core::ArbiterResult r = stack_->tick(step.now);
+      if (r.has_command) command = r.command;
+      fillBehaviorTick(*stack_, r, &report);
+    }
     const bool stopped = stop != nullptr && stop->load(std::memory_order_relaxed) && k < ticks;
     if (recorder.record(step, report, k == ticks || stopped)) {
       if (stopped) recorder.markInterrupted(step);
@@ -95,7 +120,9 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress,
   const core::FeatureMaps& maps = stack_->adaptive().adaptiveMaps();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return recorder.finish(maps.featureCount(), maps.visitedCount(), wall_s);
+  MissionResult result = recorder.finish(maps.featureCount(), maps.visitedCount(), wall_s);
+  result.faults = faults.counters();
+  return result;
 }
 
 }  // namespace trench_finder::mission

@@ -22,6 +22,7 @@
 #include "trench_finder/mission/provenance.h"
 #include "trench_finder/sim/altimeter_model.h"
 #include "trench_finder/sim/current_field.h"
+#include "trench_finder/sim/fault_injector.h"
 #include "trench_finder/sim/navigation_model.h"
 #include "trench_finder/sim/procedural_world.h"
 #include "trench_finder/sim/vehicle_model.h"
@@ -68,6 +69,7 @@ struct MissionSpec {
   sim::NavigationParams navigation;
   sim::CurrentParams current;
   sim::AltimeterParams altimeter;
+  sim::FaultParams faults;  ///< injected faults (robustness studies); none by default
   OutputConfig output;
   /// The files read, each with its SHA-256 as loadMission() read it (provenance.h): the
   /// mission file, the behavior config file, the world's file. The outputs name them.

@@ -26,6 +26,7 @@
 #include "trench_finder/sim/altimeter_model.h"
 #include "trench_finder/sim/bathymetry.h"
 #include "trench_finder/sim/current_field.h"
+#include "trench_finder/sim/fault_injector.h"
 #include "trench_finder/sim/navigation_model.h"
 #include "trench_finder/sim/vehicle_model.h"
 
@@ -77,6 +78,10 @@ class MissionPlant {
   [[nodiscard]] const PlantStep& last() const { return last_; }
   /// Number of steps in the mission duration: floor(duration / period).
   [[nodiscard]] std::int64_t tickCount() const { return ticks_; }
+  /// The injected faults (sim/fault_injector.h): the plant applies those of the samples, the
+  /// loop around it those of the ticks (missTick(), lateTick()).
+  [[nodiscard]] sim::FaultInjector& faults() { return faults_; }
+  [[nodiscard]] const sim::FaultInjector& faults() const { return faults_; }
   [[nodiscard]] bool finished() const { return last_.index >= ticks_; }
   [[nodiscard]] core::Duration period() const { return period_; }
   [[nodiscard]] const sim::Bathymetry& world() const { return world_; }
@@ -92,6 +97,7 @@ class MissionPlant {
   sim::VehicleState truth_;
   sim::NavigationModel nav_;
   sim::AltimeterModel altimeter_;
+  sim::FaultInjector faults_;  ///< navigation and altimeter faults (the mission's faults:)
   sim::CurrentField current_;
   PlantStep last_;
 };

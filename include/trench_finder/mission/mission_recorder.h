@@ -26,6 +26,7 @@
 #include "trench_finder/mission/record_stream.h"
 #include "trench_finder/sim/bathymetry.h"
 #include "trench_finder/sim/contour.h"
+#include "trench_finder/sim/fault_injector.h"
 
 namespace trench_finder::mission {
 
@@ -73,6 +74,7 @@ struct MissionResult {
   /// incomplete.
   bool streamed = false;
   std::string stream_error;
+  sim::FaultCounters faults;  ///< the faults injected (the mission's faults: section)
   bool interrupted =
       false;  ///< stopped before its end (markInterrupted): outputs hold the part run
   std::string error;
