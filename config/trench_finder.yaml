@@ -16,6 +16,11 @@ sensor:                          # Table I "Data filtering: moving window"
   min_valid_altitude_m: 0.1      # [m] altimeter samples below are rejected
   max_valid_altitude_m: 50.0     # [m] samples above are rejected (ST500-class range)
   max_sample_gap_s: 5.0          # [s] a longer dropout restarts the filter
+  # Not in the paper: an altitude farther than this from the median of the last
+  # outlier_window_samples (a false return, a fish) is rejected before the moving average;
+  # one 1 % of spikes otherwise costs most of the map (docs/RESULTS.md, faults). 0: off.
+  outlier_gate_m: 1.0            # [m]
+  outlier_window_samples: 5      # [samples] 3..15
 
 detection:
   type: scalar                   # Table I "Detection type": scalar | gradient

@@ -156,6 +156,15 @@ schema::Key makeSchema(core::TrenchFinderConfig* c) {
                           .unit("s")
                           .range("> 0")
                           .doc("a longer gap between samples (a dropout) restarts the filter"),
+                      number("outlier_gate_m", &c->sensor.outlier_gate_m)
+                          .unit("m")
+                          .range(">= 0 (0: off)")
+                          .doc("an altitude farther than this from the median of the last "
+                               "`outlier_window_samples` is rejected as an outlier"),
+                      integer("outlier_window_samples", &c->sensor.outlier_window_samples)
+                          .unit("samples")
+                          .range("[3, 15] (`kMaxOutlierWindow`)")
+                          .doc("the outlier gate's median window"),
                   }),
           section(
               "detection",

@@ -1,6 +1,7 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/core/sensor_processor.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace trench_finder::core {
@@ -36,9 +37,28 @@ void SensorProcessor::restart() noexcept {
   detector_.reset();
   hist_count_ = 0;
   hist_head_ = 0;
+  gate_count_ = 0;
+  gate_head_ = 0;
   board_.filter_ready = false;
   board_.in_feature = false;
   board_.side = 0;
+}
+
+bool SensorProcessor::outlierGate(double altitude_m) noexcept {
+  if (!(sensor_.outlier_gate_m > 0.0)) return false;
+  const int window = std::clamp(sensor_.outlier_window_samples, 3, kMaxOutlierWindow);
+  gate_window_[static_cast<std::size_t>(gate_head_)] = altitude_m;
+  gate_head_ = (gate_head_ + 1) % window;
+  gate_count_ = std::min(gate_count_ + 1, window);
+  if (gate_count_ < 3) return false;  // no median to judge by yet
+  std::array<double, kMaxOutlierWindow> sorted{};
+  std::copy_n(gate_window_.begin(), gate_count_, sorted.begin());
+  const auto end = sorted.begin() + gate_count_;
+  const auto mid = sorted.begin() + gate_count_ / 2;
+  std::nth_element(sorted.begin(), mid, end);
+  double median = *mid;
+  if (gate_count_ % 2 == 0) median = 0.5 * (median + *std::max_element(sorted.begin(), mid));
+  return std::fabs(altitude_m - median) > sensor_.outlier_gate_m;
 }
 
 bool SensorProcessor::addNavigation(const NavigationSample& sample) noexcept {
@@ -119,8 +139,12 @@ bool SensorProcessor::addAltimeter(const AltimeterSample& sample) noexcept {
     ++rej.no_navigation;
     return false;
   }
-
   if (has_altimeter_ && sample.stamp - last_alt_stamp_ > max_gap_) restart();
+  if (outlierGate(sample.altitude_m)) {
+    ++rej.outlier;
+    return false;
+  }
+
   has_altimeter_ = true;
   last_alt_stamp_ = sample.stamp;
   ++board_.accepted_samples;

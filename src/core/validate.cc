@@ -123,6 +123,9 @@ void checkSensor(const SensorConfig& c, Checker* k) {
                                                " m: every sample would be rejected");
   }
   k->positive("sensor.max_sample_gap_s", "maximum sample gap", "s", c.max_sample_gap_s);
+  k->nonNegative("sensor.outlier_gate_m", "outlier gate", "m", c.outlier_gate_m);
+  k->intRange("sensor.outlier_window_samples", "outlier window", "samples",
+              c.outlier_window_samples, 3, kMaxOutlierWindow);
 }
 
 void checkDetection(const DetectionConfig& c, Checker* k) {

@@ -235,6 +235,8 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "sensor.min_valid_altitude_m",
       "sensor.max_valid_altitude_m",
       "sensor.max_sample_gap_s",
+      "sensor.outlier_gate_m",
+      "sensor.outlier_window_samples",
       "detection.type",
       "detection.mode",
       "detection.threshold",

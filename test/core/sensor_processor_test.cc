@@ -36,7 +36,7 @@ AltimeterSample alt(double t_s, double altitude_m, bool valid = true) {
 
 bool zeroRejects(const RejectCounters& r) {
   return r.not_finite == 0 && r.out_of_range == 0 && r.dropout == 0 && r.time_backwards == 0 &&
-         r.no_navigation == 0 && r.overflow == 0;
+         r.no_navigation == 0 && r.overflow == 0 && r.outlier == 0;
 }
 
 // Everything a run produced, gathered from one publish() per tick.
@@ -604,6 +604,60 @@ TEST(SensorProcessor, GivenZigzagPathWhenGradientThenPathDistanceNotDisplacement
   ASSERT_GT(b.sensed_count, 0);
   EXPECT_NEAR(b.sensed[b.sensed_count - 1].signal, 0.1, 1e-9);
   EXPECT_NEAR(b.sensed[b.sensed_count - 1].position_m.x(), 0.0, 1e-9);
+}
+
+SensorConfig gatedConfig() {
+  SensorConfig c = sensorConfig();
+  c.outlier_gate_m = 1.0;
+  c.outlier_window_samples = 5;
+  return c;
+}
+
+// The outlier gate (sensor.outlier_gate_m): isolated false returns never reach the filter.
+TEST(SensorProcessor, GivenIsolatedSpikesWhenGatedThenRejectedAsOutliersAndTheFilterUntouched) {
+  SensorProcessor sp(gatedConfig(), contourConfig());
+  ASSERT_TRUE(sp.addNavigation(nav(0.0, 0.0)));
+  int accepted = 0;
+  for (int k = 0; k < 50; ++k) {
+    // 5 m of altitude, a spike to 0.5 m or 40 m at every 7th sample.
+    const double a = k % 7 == 3 ? (k % 2 == 0 ? 0.5 : 40.0) : 5.0 + 0.01 * (k % 3);
+    accepted += sp.addAltimeter(alt(0.2 * k, a)) ? 1 : 0;
+  }
+  EXPECT_EQ(sp.rejected().outlier, 7U);
+  EXPECT_EQ(accepted, 43);
+  Blackboard b;
+  sp.publish(Time::fromSeconds(10.0), &b);
+  EXPECT_NEAR(b.filtered_altitude_m, 5.01, 0.02) << "no spike in the moving average";
+}
+
+// A true step of the bottom (a cliff) is accepted once it is the window's majority: the gate
+// delays a new depth by (window - 1) / 2 samples, never locks it out.
+TEST(SensorProcessor, GivenAStepOfTheBottomWhenGatedThenAcceptedAfterHalfTheWindow) {
+  SensorProcessor sp(gatedConfig(), contourConfig());
+  ASSERT_TRUE(sp.addNavigation(nav(0.0, 0.0)));
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(sp.addAltimeter(alt(0.2 * k, 5.0)));
+  std::vector<bool> accepted;
+  for (int k = 10; k < 20; ++k) accepted.push_back(sp.addAltimeter(alt(0.2 * k, 9.0)));
+  EXPECT_EQ(accepted,
+            (std::vector<bool>{false, false, true, true, true, true, true, true, true, true}));
+  EXPECT_EQ(sp.rejected().outlier, 2U);
+}
+
+TEST(SensorProcessor, GivenTheGateOffWhenSpikesThenEverySampleAcceptedAsThePaperFilters) {
+  SensorProcessor sp(sensorConfig(), contourConfig());
+  ASSERT_TRUE(sp.addNavigation(nav(0.0, 0.0)));
+  for (int k = 0; k < 20; ++k) EXPECT_TRUE(sp.addAltimeter(alt(0.2 * k, k == 10 ? 40.0 : 5.0)));
+  EXPECT_EQ(sp.rejected().outlier, 0U);
+}
+
+// A restart (a gap longer than max_sample_gap_s) empties the gate's window too: the bottom
+// met after a long dropout is not judged against the depth before it.
+TEST(SensorProcessor, GivenAGapWhenGatedThenTheNewDepthIsAcceptedAtOnce) {
+  SensorProcessor sp(gatedConfig(), contourConfig());
+  ASSERT_TRUE(sp.addNavigation(nav(0.0, 0.0)));
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(sp.addAltimeter(alt(0.2 * k, 5.0)));
+  for (int k = 0; k < 5; ++k) EXPECT_TRUE(sp.addAltimeter(alt(20.0 + 0.2 * k, 12.0))) << k;
+  EXPECT_EQ(sp.rejected().outlier, 0U);
 }
 
 }  // namespace

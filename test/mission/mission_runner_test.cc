@@ -312,6 +312,23 @@ const std::vector<std::pair<std::string, std::string>> kBeyondThePaper = {
     {"behavior.overrides.safety.learned_shallow", "true"},
     {"behavior.overrides.safety.shoaling_lookahead_s", "10"}};
 
+// Issue 13's fault floor: 10 % altimeter dropouts with 1 % outliers (uniform false ranges)
+// cost less than 0.05 coverage on Merimbula at 10 h. Without the outlier gate
+// (sensor.outlier_gate_m: 0, the paper's moving average alone) they cost 0.90: a spike moves
+// the filtered depth by a fifth of itself for five samples (config/sweeps/faults.yaml).
+TEST(MissionFloors, GivenMerimbulaWithDropoutsAndOutliersThenLessThanFivePercentCoverageLost) {
+  std::vector<std::pair<std::string, std::string>> faulty = kBeyondThePaper;
+  faulty.emplace_back("altimeter.dropout_probability", "0.1");
+  faulty.emplace_back("altimeter.outlier_probability", "0.01");
+  const SeedMeans clean = meansOverSeeds("merimbula", 3, kBeyondThePaper);
+  const SeedMeans noisy = meansOverSeeds("merimbula", 3, faulty);
+  EXPECT_LT(clean.coverage_end - noisy.coverage_end, 0.05)
+      << "clean " << clean.coverage_end << ", faults " << noisy.coverage_end
+      << " (seeds 1-5 measured: 0.957 and 0.961)";
+  EXPECT_GE(noisy.min_precision, 0.95);
+  EXPECT_EQ(noisy.grounded, 0);
+}
+
 TEST(MissionFloors, GivenMerimbulaWithTheDefaultsBeyondThePaperThenNoGroundingOverTwentySeeds) {
   // Seeds 1-20 (issue 11's grounding floor): with the tracker alone seed 7 grounded at 7.0 h
   // in a bay, turned back into it by the paper's reflex.

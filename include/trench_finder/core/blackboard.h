@@ -39,6 +39,7 @@ struct RejectCounters {
   std::uint64_t time_backwards = 0;  ///< stamp older than the previous sample of that stream
   std::uint64_t no_navigation = 0;   ///< altimeter sample before any navigation estimate
   std::uint64_t overflow = 0;        ///< more samples in one tick than the blackboard carries
+  std::uint64_t outlier = 0;         ///< altitude beyond sensor.outlier_gate_m of the recent median
 };
 
 struct Blackboard {

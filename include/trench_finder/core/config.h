@@ -59,7 +59,15 @@ struct SensorConfig {
   double min_valid_altitude_m = 0.1;   ///< [m] below: rejected as out of range
   double max_valid_altitude_m = 50.0;  ///< [m] above: rejected (beyond the ST500-class max range)
   double max_sample_gap_s = 5.0;       ///< [s] a longer gap restarts the filter (a dropout)
+  /// [m] > 0: an altitude farther than this from the median of the last
+  /// outlier_window_samples altitudes received (this one and rejected ones included) is
+  /// rejected as an outlier (a Hampel-type gate before the moving average); 0: off (the paper)
+  double outlier_gate_m = 0.0;
+  int outlier_window_samples = 5;  ///< [samples] the gate's median window, 3..kMaxOutlierWindow
 };
+
+/// The largest outlier-gate window (SensorConfig::outlier_window_samples).
+constexpr int kMaxOutlierWindow = 15;
 
 /// Feature detection on the filtered data stream.
 struct DetectionConfig {

@@ -16,7 +16,13 @@
 //    altitude -> not_finite; altitude outside [min_valid_altitude_m,
 //    max_valid_altitude_m] -> out_of_range; stamp older than the last
 //    accepted altimeter stamp -> time_backwards (equal accepted); no
-//    navigation estimate yet -> no_navigation.
+//    navigation estimate yet -> no_navigation; with sensor.outlier_gate_m > 0, an
+//    altitude farther than the gate from the median of the last
+//    outlier_window_samples altitudes that got this far (it and earlier outliers
+//    included) -> outlier. An isolated spike (a false return) is thus dropped,
+//    while a true step of the bottom (a cliff) is accepted once it makes the
+//    majority of the window (after (window - 1) / 2 samples): the gate cannot lock
+//    out a new depth.
 //
 // Restart: when the time between two accepted altimeter samples exceeds
 // max_sample_gap_s, the filter, the gradient history and the detector are
@@ -87,6 +93,8 @@ class SensorProcessor {
 
  private:
   void restart() noexcept;  // filter, detector and gradient history
+  /// The outlier gate: records `altitude_m` and returns true when it is an outlier.
+  bool outlierGate(double altitude_m) noexcept;
   /// Updates the gradient history; true and `*signal` set when a slope exists.
   bool gradientSignal(double bottom_depth_m, double* signal) noexcept;
 
@@ -107,6 +115,10 @@ class SensorProcessor {
   static constexpr int kGradientHistory = 256;
   std::array<double, kGradientHistory> hist_s_{};
   std::array<double, kGradientHistory> hist_depth_{};
+  // The outlier gate's window of recent altitudes (a ring).
+  std::array<double, kMaxOutlierWindow> gate_window_{};
+  int gate_count_ = 0;
+  int gate_head_ = 0;
   int hist_count_ = 0;
   int hist_head_ = 0;
   double path_m_ = 0.0;
