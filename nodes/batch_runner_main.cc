@@ -69,9 +69,14 @@ int parseArgs(int argc, char** argv, Args* args) {
       ->type_name("J")
       ->check(CLI::Range(1, 1024));
   app.add_flag("--resume", o.resume,
-               "keep the runs the output files already hold (a batch stopped\n"
-               "by Ctrl-C or killed) and run the rest; the files must be of\n"
-               "this sweep and shard");
+               "keep the runs the record file already holds (a batch stopped\n"
+               "by Ctrl-C or killed) and run the rest; every record is checked\n"
+               "(a bad one is dropped and run again) and the CSV rebuilt; refused\n"
+               "when the sweep changed since (sweep, mission or behavior config\n"
+               "file, build version, run list: <out>/<name>.fingerprint.json)");
+  app.add_flag("--resume-changed", o.resume_changed,
+               "--resume, and keep the records even though the sweep changed\n"
+               "(the fingerprint file then lists which runs each setup made)");
   app.add_flag("--quiet", args->quiet, "no progress bar");
   app.add_flag("--list", args->list, "print the run ids (of the shard) and exit");
   const int status = cli::parseCommandLine(&app, argc, argv);
@@ -133,6 +138,9 @@ int main(int argc, char** argv) {
       std::fflush(stderr);
     };
   }
+  options.notice = [](const std::string& message) {
+    std::fprintf(stderr, "trench_finder_batch: %s\n", message.c_str());
+  };
   options.stop = mission::installStopSignals();
   const eval::BatchResult result = eval::runBatch(sweep, options);
   mission::restoreDefaultSignals();

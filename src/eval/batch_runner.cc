@@ -13,9 +13,13 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "trench_finder/core/frames.h"
+#include "trench_finder/eval/output_lock.h"
+#include "trench_finder/eval/record_files.h"
+#include "trench_finder/eval/sweep_fingerprint.h"
 #include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_runner.h"
 #include "trench_finder/mission/output_writers.h"
@@ -30,13 +34,6 @@ namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRadToDeg = 180.0 / core::kPi;
-
-/// The coverage levels of time_to_coverage_s, with their JSON keys.
-struct CoverageLevel {
-  double level;
-  const char* key;
-};
-constexpr CoverageLevel kCoverageLevels[] = {{0.5, "0.5"}, {0.8, "0.8"}, {0.9, "0.9"}};
 
 double distanceToSegment(const core::Point2& p, const core::Point2& a, const core::Point2& b) {
   const core::Point2 ab = b - a;
@@ -301,9 +298,9 @@ RunRecord runRecord(const SweepConfig& sweep, const RunOutcome& o) {
   rec.features_lost = o.features_lost;
   rec.turns = o.turns;
   rec.state_transitions = o.state_transitions;
-  for (const CoverageLevel& level : kCoverageLevels) {
-    const double t_s = timeToCoverage(o.metrics->coverage_over_time, level.level);
-    rec.time_to_coverage_s.emplace_back(level.level, std::isnan(t_s) ? kInf : t_s);
+  for (const double level : kCoverageLevels) {
+    const double t_s = timeToCoverage(o.metrics->coverage_over_time, level);
+    rec.time_to_coverage_s.emplace_back(level, std::isnan(t_s) ? kInf : t_s);
   }
   return rec;
 }
@@ -319,54 +316,58 @@ std::string csvHeader(const SweepConfig& sweep) {
        "start_distance_to_contour_m,duration_s";
   for (const mission::MetricEntry& e : mission::metricEntries(mission::Metrics{})) h += "," + e.key;
   h += ",adaptive_behavior,features_lost,turns,state_transitions";
-  for (const CoverageLevel& level : kCoverageLevels) {
-    h += std::string(",time_to_coverage_") + level.key + "_s";
+  for (const double level : kCoverageLevels) {
+    h += ",time_to_coverage_" + mission::jsonNumber(level) + "_s";
   }
   h += ",error";
   return h;
 }
 
 std::string csvRow(const SweepConfig& sweep, const RunOutcome& o) {
-  const SweepRun& r = o.run;
-  const bool has_world =
-      r.world_index >= 0 && static_cast<std::size_t>(r.world_index) < sweep.worlds.size();
+  return csvRow(sweep, runRecord(sweep, o));
+}
+
+std::string csvRow(const SweepConfig& sweep, const RunRecord& r) {
   std::string row = std::to_string(r.run_index) + "," + mission::csvField(r.run_id) + "," +
-                    mission::csvField(sweep.name) + ",";
-  if (has_world) {
-    const SweepWorld& w = sweep.worlds[static_cast<std::size_t>(r.world_index)];
-    row += mission::csvField(w.name) + "," + mission::csvField(w.mission_file);
-  } else {
-    row += ",";
-  }
+                    mission::csvField(r.sweep) + "," + mission::csvField(r.world) + "," +
+                    mission::csvField(r.mission_file);
   for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-    row += "," + mission::csvField(axisValueName(sweep, r, a));
+    std::string value;
+    for (const auto& [name, v] : r.axes) {
+      if (name == sweep.axes[a].name) value = v;
+    }
+    row += "," + mission::csvField(value);
   }
   row += "," + std::to_string(r.seed) + "," + std::to_string(r.start_index);
-  if (o.start) {
-    row += "," + mission::jsonNumberExact(o.start->north_m) + "," +
-           mission::jsonNumberExact(o.start->east_m) + "," +
-           mission::jsonNumberExact(o.start->compass_heading_deg) + "," +
-           csvNumber(o.start_distance_to_contour_m);
+  if (!std::isnan(r.start_north_m)) {
+    row += "," + mission::jsonNumberExact(r.start_north_m) + "," +
+           mission::jsonNumberExact(r.start_east_m) + "," +
+           mission::jsonNumberExact(r.start_compass_heading_deg) + "," +
+           csvNumber(r.start_distance_to_contour_m);
   } else {
     row += ",,,,";
   }
-  row += "," + csvNumber(sweep.duration_s);
-  const bool ran = o.metrics && o.error.empty();
+  row += "," + csvNumber(r.duration_s);
   const std::vector<mission::MetricEntry> entries =
-      mission::metricEntries(ran ? *o.metrics : mission::Metrics{});
-  for (const mission::MetricEntry& e : entries)
-    row += "," + (ran ? csvValue(e.value) : std::string());
-  if (ran) {
-    row += "," + mission::csvField(o.adaptive_behavior) + "," + std::to_string(o.features_lost) +
-           "," + std::to_string(o.turns) + "," + std::to_string(o.state_transitions);
-    for (const CoverageLevel& level : kCoverageLevels) {
-      row += "," + csvNumber(timeToCoverage(o.metrics->coverage_over_time, level.level));
+      mission::metricEntries(r.ok() ? r.metrics : mission::Metrics{});
+  for (const mission::MetricEntry& e : entries) {
+    row += "," + (r.ok() ? csvValue(e.value) : std::string());
+  }
+  if (r.ok()) {
+    row += "," + mission::csvField(r.adaptive_behavior) + "," + std::to_string(r.features_lost) +
+           "," + std::to_string(r.turns) + "," + std::to_string(r.state_transitions);
+    for (const double level : kCoverageLevels) {
+      double t_s = kNaN;
+      for (const auto& [l, t] : r.time_to_coverage_s) {
+        if (l == level) t_s = t;
+      }
+      row += "," + csvNumber(t_s);
     }
     row += ",";
   } else {
     row += ",,,,";
-    for (std::size_t i = 0; i < std::size(kCoverageLevels); ++i) row += ",";
-    row += "," + mission::csvField(o.error.empty() ? "no metrics" : o.error);
+    for (std::size_t i = 0; i < kCoverageLevels.size(); ++i) row += ",";
+    row += "," + mission::csvField(r.error);
   }
   return row;
 }
@@ -382,95 +383,46 @@ std::string outputStem(const std::string& out_dir, const SweepConfig& sweep, int
 
 namespace {
 
-std::vector<std::string> splitLines(const std::string& text, bool* last_complete) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) {
-      out.push_back(text.substr(start));
-      *last_complete = false;
-      return out;
-    }
-    out.push_back(text.substr(start, end - start));
-    start = end + 1;
+std::string joined(const std::vector<std::string>& lines, const std::string& indent,
+                   std::size_t most) {
+  std::string s;
+  for (std::size_t i = 0; i < lines.size() && i < most; ++i) s += "\n" + indent + lines[i];
+  if (lines.size() > most) {
+    s += "\n" + indent + "... and " + std::to_string(lines.size() - most) + " more";
   }
-  *last_complete = true;
-  return out;
+  return s;
 }
 
-bool readWhole(const std::string& path, std::string* out) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) return false;
-  char buf[65536];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) out->append(buf, n);
-  return std::ferror(f.get()) == 0;
-}
-
-// The runs a previous batch of this sweep and shard wrote: the longest prefix of `runs` that
-// both files hold whole, as the text to keep (CSV with its header), and how many of those runs
-// failed or grounded. False with `*error` when a file holds something else.
-bool resumablePrefix(const SweepConfig& sweep, const std::vector<SweepRun>& runs,
-                     const std::string& jsonl_path, const std::string& csv_path,
-                     std::string* keep_jsonl, std::string* keep_csv, int* count, int* failed,
-                     int* grounded, std::string* error) {
-  *count = 0;
-  *failed = 0;
-  *grounded = 0;
-  keep_jsonl->clear();
-  *keep_csv = csvHeader(sweep) + "\n";
-  std::string jsonl;
-  std::string csv;
-  const bool have_jsonl = readWhole(jsonl_path, &jsonl);
-  const bool have_csv = readWhole(csv_path, &csv);
-  if (!have_jsonl || !have_csv) return true;  // nothing to resume: a fresh batch
-  bool jsonl_complete = true;
-  bool csv_complete = true;
-  std::vector<std::string> jl = splitLines(jsonl, &jsonl_complete);
-  std::vector<std::string> cl = splitLines(csv, &csv_complete);
-  if (!jsonl_complete) jl.pop_back();  // cut by a kill while writing
-  if (!csv_complete) cl.pop_back();
-  if (cl.empty()) return true;
-  if (cl.front() != csvHeader(sweep)) {
-    *error = "--resume: " + csv_path + " has another header than this sweep's (axes changed?)";
-    return false;
+// The fingerprint file after --resume-changed kept `scan`'s records made under `was` (when
+// known): the earlier fingerprints, each with the kept runs it made.
+FingerprintFile mixedFingerprint(const SweepFingerprint& now, const FingerprintFile* was,
+                                 const std::vector<SweepRun>& runs, const RecordScan& scan) {
+  std::set<std::int64_t> kept;
+  for (std::size_t p = 0; p < runs.size(); ++p) {
+    if (scan.records[p]) kept.insert(runs[p].run_index);
   }
-  cl.erase(cl.begin());
-  std::vector<RunRecord> kept(jl.size());
-  for (std::size_t k = 0; k < jl.size(); ++k) {
-    mission::Json line;
-    std::string why;
-    const bool read = mission::parseJson(jl[k], &line, &why) && runFromJson(line, &kept[k], &why);
-    if (!read || k >= runs.size() || kept[k].run_index != runs[k].run_index ||
-        kept[k].run_id != runs[k].run_id) {
-      *error = "--resume: line " + std::to_string(k + 1) + " of " + jsonl_path + " is not run " +
-               (k < runs.size() ? "'" + runs[k].run_id + "'" : std::string("(none)")) +
-               " of this sweep and shard" + (read ? std::string() : " (" + why + ")") +
-               "; remove the files or run without --resume";
-      return false;
+  FingerprintFile file;
+  file.current = now;
+  if (was != nullptr) {
+    for (const EarlierFingerprint& e : was->earlier) {
+      EarlierFingerprint still{e.fingerprint, {}};
+      for (const std::int64_t i : e.run_indexes) {
+        if (kept.erase(i) > 0) still.run_indexes.push_back(i);
+      }
+      if (!still.run_indexes.empty()) file.earlier.push_back(std::move(still));
     }
   }
-  for (std::size_t k = 0; k < cl.size() && k < jl.size(); ++k) {
-    const std::string expected =
-        std::to_string(runs[k].run_index) + "," + mission::csvField(runs[k].run_id) + ",";
-    if (cl[k].rfind(expected, 0) != 0) {
-      *error = "--resume: row " + std::to_string(k + 1) + " of " + csv_path + " is not run '" +
-               runs[k].run_id + "'; remove the files or run without --resume";
-      return false;
-    }
+  EarlierFingerprint last;
+  if (was != nullptr) {
+    last.fingerprint = was->current;
+  } else {
+    last.fingerprint.sweep = now.sweep;
+    last.fingerprint.shard = now.shard;
+    last.fingerprint.build_version = "unknown (no fingerprint file)";
   }
-  // A kill between the two writes of a run leaves one more JSON line than CSV rows.
-  const std::size_t n = std::min(jl.size(), cl.size());
-  for (std::size_t k = 0; k < n; ++k) {
-    *keep_jsonl += jl[k] + "\n";
-    *keep_csv += cl[k] + "\n";
-  }
-  *count = static_cast<int>(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!kept[k].ok()) ++*failed;
-    if (kept[k].ok() && kept[k].metrics.grounded) ++*grounded;
-  }
-  return true;
+  last.run_indexes.assign(kept.begin(), kept.end());
+  if (!last.run_indexes.empty()) file.earlier.push_back(std::move(last));
+  return file;
 }
 
 }  // namespace
@@ -485,12 +437,9 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
     return result;
   }
   result.runs = static_cast<int>(runs.size());
-  int jobs =
-      options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
-  jobs = std::max(1, std::min(jobs, std::max(1, result.runs)));
-  result.jobs = jobs;
+  const std::size_t n = runs.size();
 
-  // Output files.
+  // The output folder, its lock and the fingerprint of what this batch writes.
   std::error_code ec;
   fs::create_directories(options.out_dir.empty() ? "." : options.out_dir, ec);
   if (ec) {
@@ -500,48 +449,159 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   const std::string stem = outputStem(options.out_dir, sweep, options.shard_k, options.shard_n);
   result.jsonl_path = stem + ".jsonl";
   result.csv_path = stem + ".csv";
-  std::string keep_jsonl;
-  std::string keep_csv = csvHeader(sweep) + "\n";
-  int resumed = 0;
+  const std::string fingerprint_path = fingerprintPath(stem);
+  OutputLock lock;
+  if (!OutputLock::acquire(stem, &lock, &result.error)) return result;
+  const SweepFingerprint now = sweepFingerprint(sweep, runs, options.shard_k, options.shard_n);
+
+  // --resume: the records kept, checked against the fingerprint and the run list.
+  const bool resume = options.resume || options.resume_changed;
+  RecordScan scan;
+  scan.records.resize(n);
+  scan.lines.resize(n);
+  std::optional<FingerprintFile> write_first;  // written before the files are rewritten
+  if (resume) {
+    std::string text;
+    bool exists = false;
+    if (!readWholeFile(result.jsonl_path, &text, &exists)) {
+      result.error = "--resume: cannot read " + result.jsonl_path;
+      return result;
+    }
+    if (!text.empty()) {
+      FingerprintFile was;
+      std::string why;
+      const bool have = readFingerprintFile(fingerprint_path, &was, &why);
+      const std::vector<std::string> changes =
+          have ? fingerprintChanges(was.current, now)
+               : std::vector<std::string>{
+                     "no fingerprint of the records (" + why +
+                     "): made by an older trench_finder_batch, or the file was removed"};
+      if (!changes.empty() && !options.resume_changed) {
+        result.error = "--resume: the sweep changed since the records in " + result.jsonl_path +
+                       " were made (their fingerprint: " + fingerprint_path +
+                       "):" + joined(changes, "  ", changes.size()) +
+                       "\nrun without --resume to start over, or with --resume-changed to keep "
+                       "the records all the same";
+        return result;
+      }
+      scan = scanRecords(sweep, runs, text);
+      if (!changes.empty()) {
+        write_first = mixedFingerprint(now, have ? &was : nullptr, runs, scan);
+        if (options.notice) {
+          options.notice("--resume-changed: keeping the records of " + result.jsonl_path +
+                         " although the sweep changed (the earlier fingerprints and the runs "
+                         "they made: " +
+                         fingerprint_path + "):" + joined(changes, "  ", changes.size()));
+        }
+      }
+    }
+    if (options.notice) {
+      std::string csv_text;
+      bool csv_exists = false;
+      const bool csv_read = readWholeFile(result.csv_path, &csv_text, &csv_exists);
+      options.notice("--resume: " + result.jsonl_path + ": " + std::to_string(scan.kept) +
+                     " kept, " + std::to_string(scan.dropped) + " dropped, " +
+                     std::to_string(result.runs - scan.kept) + " of " +
+                     std::to_string(result.runs) + " runs to run; " + result.csv_path + " " +
+                     (csv_read && csv_exists ? "rebuilt" : "was missing: regenerated") +
+                     " from the kept records" + joined(scan.drops, "  dropped ", 20));
+    }
+  }
+  const bool fingerprint_after_rewrite = scan.kept == 0;
+
+  // The lines to write, by position: the kept records now, the runs as they finish.
+  std::vector<std::string> lines(n);
+  std::vector<std::string> rows(n);
+  std::vector<char> ready(n, 0);
   int failed = 0;  // the kept runs count in the summary as if they had run now
   int grounded = 0;
-  if (options.resume &&
-      !resumablePrefix(sweep, runs, result.jsonl_path, result.csv_path, &keep_jsonl, &keep_csv,
-                       &resumed, &failed, &grounded, &result.error)) {
-    return result;
+  std::vector<std::size_t> todo;
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!scan.records[p]) {
+      todo.push_back(p);
+      continue;
+    }
+    lines[p] = scan.lines[p] + "\n";
+    rows[p] = csvRow(sweep, *scan.records[p]) + "\n";
+    ready[p] = 1;
+    if (!scan.records[p]->ok()) ++failed;
+    if (scan.records[p]->ok() && scan.records[p]->metrics.grounded) ++grounded;
   }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> jsonl(std::fopen(result.jsonl_path.c_str(), "wb"),
-                                                        &std::fclose);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv(std::fopen(result.csv_path.c_str(), "wb"),
-                                                      &std::fclose);
-  if (!jsonl || !csv) {
-    result.error = "cannot write " + (jsonl ? result.csv_path : result.jsonl_path);
-    return result;
-  }
-  std::fwrite(keep_jsonl.data(), 1, keep_jsonl.size(), jsonl.get());
-  std::fwrite(keep_csv.data(), 1, keep_csv.size(), csv.get());
-  std::fflush(jsonl.get());
-  std::fflush(csv.get());
-  result.resumed = resumed;
+  scan.records.clear();
+  scan.lines.clear();
+  result.resumed = scan.kept;
+  int jobs =
+      options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  jobs = std::max(1, std::min(jobs, std::max<int>(1, static_cast<int>(todo.size()))));
+  result.jobs = jobs;
 
-  // The worlds this shard needs, each loaded once (read-only afterwards).
+  // The files: rewritten whole (atomically) once every run up to the last kept record is
+  // there (at once unless a record in the middle was dropped: the old file stays until its
+  // run is done again), then appended in run order.
+  const std::size_t rewrite_at = scan.kept_end;
+  std::size_t next_write = 0;
+  bool appending = false;
+  AppendFile jsonl;
+  AppendFile csv;
+  std::string write_error;
+  const auto flushReady = [&]() {  // with `mutex` held, or before the threads start
+    if (!write_error.empty()) return;
+    const std::size_t from = next_write;
+    std::size_t to = from;
+    while (to < n && ready[to] != 0) ++to;
+    if (!appending && to < rewrite_at) return;
+    std::string a;
+    std::string b = appending ? std::string() : csvHeader(sweep) + "\n";
+    for (std::size_t p = appending ? from : 0; p < to; ++p) {
+      a += lines[p];
+      b += rows[p];
+      std::string().swap(lines[p]);
+      std::string().swap(rows[p]);
+    }
+    next_write = to;
+    if (appending) {
+      if (!jsonl.appendWhole(a, &write_error) || !csv.appendWhole(b, &write_error)) return;
+      return;
+    }
+    if (write_first &&
+        !replaceFile(fingerprint_path, fingerprintFileText(*write_first), &write_error)) {
+      return;
+    }
+    if (!replaceFile(result.jsonl_path, a, &write_error) ||
+        !replaceFile(result.csv_path, b, &write_error) ||
+        !jsonl.open(result.jsonl_path, &write_error) || !csv.open(result.csv_path, &write_error)) {
+      return;
+    }
+    appending = true;
+    if (fingerprint_after_rewrite) {
+      // Fresh files (nothing kept): the fingerprint after the old records are gone, so no
+      // old record ever stands under the new fingerprint.
+      (void)replaceFile(fingerprint_path, fingerprintFileText(FingerprintFile{now, {}}),
+                        &write_error);
+    }
+  };
+  flushReady();
+  if (!write_error.empty()) {
+    result.error = write_error;
+    return result;
+  }
+
+  // The worlds the runs to do need, each loaded once (read-only afterwards).
   std::vector<WorldState> worlds(sweep.worlds.size());
-  for (const SweepRun& r : runs) worlds[static_cast<std::size_t>(r.world_index)].needed = true;
+  for (const std::size_t p : todo)
+    worlds[static_cast<std::size_t>(runs[p].world_index)].needed = true;
   for (std::size_t w = 0; w < worlds.size(); ++w) {
     if (worlds[w].needed) prepareWorld(sweep, static_cast<int>(w), &worlds[w]);
   }
 
-  // Workers take runs in order; finished outcomes are written in run order.
-  std::atomic<int> next{resumed};
+  // Workers take the runs to do in order; finished runs are written in run order.
+  std::atomic<std::size_t> next{0};
   std::vector<std::atomic<double>> fractions(static_cast<std::size_t>(jobs));
   std::vector<int> current(static_cast<std::size_t>(jobs), -1);
   for (auto& f : fractions) f.store(0.0);
   std::mutex mutex;
   std::condition_variable changed;
-  std::vector<std::optional<RunOutcome>> pending(runs.size());
-  auto next_write = static_cast<std::size_t>(resumed);
-  int done = resumed;
-  bool write_failed = false;
+  int done = scan.kept;
 
   const auto stopRequested = [&]() {
     return options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
@@ -549,34 +609,34 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   auto worker = [&](int slot) {
     for (;;) {
       if (stopRequested()) return;
-      const int i = next.fetch_add(1);
-      if (i >= result.runs) return;
       {
-        std::lock_guard<std::mutex> lock(mutex);
-        current[static_cast<std::size_t>(slot)] = i;
+        std::lock_guard<std::mutex> lock_guard(mutex);
+        if (!write_error.empty()) return;  // e.g. disk full: no further run
+      }
+      const std::size_t t = next.fetch_add(1);
+      if (t >= todo.size()) return;
+      const std::size_t p = todo[t];
+      {
+        std::lock_guard<std::mutex> lock_guard(mutex);
+        current[static_cast<std::size_t>(slot)] = static_cast<int>(p);
         fractions[static_cast<std::size_t>(slot)].store(0.0);
       }
-      const SweepRun& run = runs[static_cast<std::size_t>(i)];
-      RunOutcome outcome = runOne(sweep, run, worlds[static_cast<std::size_t>(run.world_index)],
-                                  &fractions[static_cast<std::size_t>(slot)]);
-      std::lock_guard<std::mutex> lock(mutex);
+      const SweepRun& run = runs[p];
+      const RunOutcome outcome =
+          runOne(sweep, run, worlds[static_cast<std::size_t>(run.world_index)],
+                 &fractions[static_cast<std::size_t>(slot)]);
+      const RunRecord record = runRecord(sweep, outcome);
+      std::string line = runJsonLine(record) + "\n";
+      std::string row = csvRow(sweep, record) + "\n";
+      std::lock_guard<std::mutex> lock_guard(mutex);
       current[static_cast<std::size_t>(slot)] = -1;
       ++done;
       if (!outcome.error.empty()) ++failed;
       if (outcome.metrics && outcome.metrics->grounded) ++grounded;
-      pending[static_cast<std::size_t>(i)] = std::move(outcome);
-      while (next_write < pending.size() && pending[next_write]) {
-        const std::string line = jsonLine(sweep, *pending[next_write]) + "\n";
-        const std::string row = csvRow(sweep, *pending[next_write]) + "\n";
-        if (std::fwrite(line.data(), 1, line.size(), jsonl.get()) != line.size() ||
-            std::fwrite(row.data(), 1, row.size(), csv.get()) != row.size()) {
-          write_failed = true;
-        }
-        std::fflush(jsonl.get());
-        std::fflush(csv.get());
-        pending[next_write].reset();
-        ++next_write;
-      }
+      lines[p] = std::move(line);
+      rows[p] = std::move(row);
+      ready[p] = 1;
+      flushReady();
       changed.notify_all();
     }
   };
@@ -596,29 +656,28 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
                      std::min(1.0, (static_cast<double>(done) + in_flight) / total));
   };
   {
-    std::unique_lock<std::mutex> lock(mutex);
+    std::unique_lock<std::mutex> lock_guard(mutex);
     const auto interval =
         std::chrono::duration<double>(std::max(0.01, options.progress_interval_s));
-    // Until every run is done, or a stop was asked and the runs under way are done (a
-    // worker that took a run just before the stop still finishes it before join()).
+    // Until every run is done, or a stop was asked (or a write failed) and the runs under way
+    // are done (a worker that took a run just before the stop still finishes it before join()).
     const auto under_way = [&]() {
       return std::count_if(current.begin(), current.end(), [](int c) { return c >= 0; });
     };
-    while (done < result.runs && !(stopRequested() && under_way() == 0)) {
-      changed.wait_for(lock, interval);
-      if (done < result.runs) report(lock);
+    while (done < result.runs && !((stopRequested() || !write_error.empty()) && under_way() == 0)) {
+      changed.wait_for(lock_guard, interval);
+      if (done < result.runs) report(lock_guard);
     }
-    report(lock);
+    report(lock_guard);
   }
   for (std::thread& t : threads) t.join();
-  result.done = done;
-  result.interrupted = done < result.runs;
-
+  // The runs done are a prefix of the runs to do, so all are written, unless a dropped
+  // record's run stayed undone (stopped first): then the files stay as they were.
+  result.done = appending ? static_cast<int>(next_write) : scan.kept;
+  result.interrupted = result.done < result.runs;
   result.failed = failed;
   result.grounded = grounded;
-  if (write_failed || std::fflush(jsonl.get()) != 0 || std::fflush(csv.get()) != 0) {
-    result.error = "error writing " + result.jsonl_path + " or " + result.csv_path;
-  }
+  if (!write_error.empty()) result.error = "writing the records: " + write_error;
   result.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

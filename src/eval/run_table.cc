@@ -1,10 +1,14 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/eval/run_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "trench_finder/mission/output_writers.h"
 
@@ -13,6 +17,154 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// What a member of a record must hold (strictRunFromJson).
+enum class Kind {
+  kInteger,
+  kUnsigned,
+  kText,
+  kBoolean,
+  kNumber,    // a number (integer or not) or null (NaN)
+  kTextMap,   // an object of strings
+  kStart,     // {north_m, east_m, compass_heading_deg}: numbers
+  kLevels,    // {"0.5": t, "0.8": t, "0.9": t}: numbers or null
+  kCoverage,  // [[t_h, coverage], ...]: numbers (coverage may be null)
+  kNull,
+};
+
+const char* kindName(Kind kind) {
+  switch (kind) {
+    case Kind::kInteger:
+      return "an integer";
+    case Kind::kUnsigned:
+      return "an unsigned integer";
+    case Kind::kText:
+      return "a string";
+    case Kind::kBoolean:
+      return "true or false";
+    case Kind::kNumber:
+      return "a number or null";
+    case Kind::kTextMap:
+      return "an object of strings";
+    case Kind::kStart:
+      return "an object {north_m, east_m, compass_heading_deg} of numbers";
+    case Kind::kLevels:
+      return "an object of the coverage levels' times (numbers or null)";
+    case Kind::kCoverage:
+      return "an array of [t_h, coverage] pairs of numbers";
+    case Kind::kNull:
+      return "null";
+  }
+  return "?";
+}
+
+bool isNumber(const mission::Json& v, bool null_ok) {
+  return v.is_number() || (null_ok && v.is_null());
+}
+
+bool hasKind(const mission::Json& v, Kind kind) {
+  switch (kind) {
+    case Kind::kInteger:
+      return v.is_number_integer();
+    case Kind::kUnsigned:
+      return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+    case Kind::kText:
+      return v.is_string();
+    case Kind::kBoolean:
+      return v.is_boolean();
+    case Kind::kNumber:
+      return isNumber(v, true);
+    case Kind::kTextMap:
+      return v.is_object() &&
+             std::all_of(v.begin(), v.end(), [](const mission::Json& e) { return e.is_string(); });
+    case Kind::kStart: {
+      if (!v.is_object() || v.size() != 3) return false;
+      auto it = v.begin();
+      for (const char* key : {"north_m", "east_m", "compass_heading_deg"}) {
+        if (it.key() != key || !it.value().is_number()) return false;
+        ++it;
+      }
+      return true;
+    }
+    case Kind::kLevels: {
+      if (!v.is_object() || v.size() != kCoverageLevels.size()) return false;
+      auto it = v.begin();
+      for (const double level : kCoverageLevels) {
+        if (it.key() != mission::jsonNumber(level) || !isNumber(it.value(), true)) return false;
+        ++it;
+      }
+      return true;
+    }
+    case Kind::kCoverage:
+      return v.is_array() && std::all_of(v.begin(), v.end(), [](const mission::Json& p) {
+               return p.is_array() && p.size() == 2 && isNumber(p[0], false) &&
+                      isNumber(p[1], true);
+             });
+    case Kind::kNull:
+      return v.is_null();
+  }
+  return false;
+}
+
+// The members to_json writes for a record like `j` (with or without a start, an error or
+// metrics), in order.
+std::vector<std::pair<std::string, Kind>> expectedMembers(const mission::Json& j) {
+  std::vector<std::pair<std::string, Kind>> m{
+      {"run_index", Kind::kInteger},  {"run_id", Kind::kText},
+      {"sweep", Kind::kText},         {"world", Kind::kText},
+      {"mission_file", Kind::kText},  {"axes", Kind::kTextMap},
+      {"overrides", Kind::kTextMap},  {"seed", Kind::kUnsigned},
+      {"start_index", Kind::kInteger}};
+  if (j.contains("start")) {
+    m.emplace_back("start", Kind::kStart);
+    m.emplace_back("start_distance_to_contour_m", Kind::kNumber);
+  }
+  m.emplace_back("duration_s", Kind::kNumber);
+  const auto error = j.find("error");
+  if (error != j.end() && error->is_string()) {
+    m.emplace_back("error", Kind::kText);
+    return m;
+  }
+  for (const mission::MetricEntry& e : mission::metricEntries(mission::Metrics{})) {
+    m.emplace_back(e.key, e.value.is_boolean()          ? Kind::kBoolean
+                          : e.value.is_number_integer() ? Kind::kInteger
+                                                        : Kind::kNumber);
+  }
+  m.emplace_back("adaptive_behavior", Kind::kText);
+  for (const char* key : {"features_lost", "turns", "state_transitions"}) {
+    m.emplace_back(key, Kind::kInteger);
+  }
+  m.emplace_back("time_to_coverage_s", Kind::kLevels);
+  m.emplace_back("coverage_over_time", Kind::kCoverage);
+  m.emplace_back("error", Kind::kNull);
+  return m;
+}
+
+// Empty when `j` has exactly the members of expectedMembers(j), else what is wrong.
+std::string schemaError(const mission::Json& j) {
+  if (!j.is_object()) return "a run record must be a JSON object";
+  const std::vector<std::pair<std::string, Kind>> want = expectedMembers(j);
+  std::size_t i = 0;
+  for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+    const std::string& key = it.key();
+    if (i >= want.size() || key != want[i].first) {
+      const bool known =
+          std::any_of(want.begin(), want.end(), [&key](const auto& w) { return w.first == key; });
+      if (!known) return "unknown key '" + key + "'";
+      if (i < want.size() && !j.contains(want[i].first)) {
+        return "key '" + want[i].first + "' missing";
+      }
+      return "key '" + key + "' out of order" +
+             (i < want.size() ? " (expected '" + want[i].first + "' there)" : std::string());
+    }
+    if (!hasKind(it.value(), want[i].second)) {
+      return "key '" + key + "': expected " + kindName(want[i].second) + ", got " +
+             std::string(it.value().type_name());
+    }
+  }
+  if (i < want.size()) return "key '" + want[i].first + "' missing";
+  return "";
+}
 
 }  // namespace
 
@@ -159,6 +311,20 @@ bool runFromJson(const mission::Json& value, RunRecord* out, std::string* error)
     if (error != nullptr) *error = e.what();
     return false;
   }
+}
+
+bool strictRunFromJson(const mission::Json& value, RunRecord* out, std::string* error) {
+  if (out == nullptr) return false;
+  try {
+    if (std::string why = schemaError(value); !why.empty()) {
+      if (error != nullptr) *error = std::move(why);
+      return false;
+    }
+  } catch (const std::exception& e) {  // not reached: every access above is checked
+    if (error != nullptr) *error = e.what();
+    return false;
+  }
+  return runFromJson(value, out, error);
 }
 
 std::string runJsonLine(const RunRecord& run) {

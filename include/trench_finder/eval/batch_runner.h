@@ -91,6 +91,9 @@ struct RunOutcome {
 /// The CSV header and one row (no newline) for `sweep`'s axes.
 [[nodiscard]] std::string csvHeader(const SweepConfig& sweep);
 [[nodiscard]] std::string csvRow(const SweepConfig& sweep, const RunOutcome& outcome);
+/// The row of a run record (csvRow(sweep, outcome) is this of runRecord(sweep, outcome); the
+/// record read back from its JSON line gives the same row).
+[[nodiscard]] std::string csvRow(const SweepConfig& sweep, const RunRecord& record);
 
 /// The output file stem: <out>/<sweep name>[.shard-k-of-N].
 [[nodiscard]] std::string outputStem(const std::string& out_dir, const SweepConfig& sweep,
@@ -108,11 +111,21 @@ struct BatchOptions {
   /// When it becomes true (e.g. from a signal handler) no further run starts; the runs under
   /// way finish and are written, then runBatch returns with BatchResult::interrupted.
   const std::atomic<bool>* stop = nullptr;
-  /// Keep the runs the output files already hold (a batch stopped by a signal, or killed) and
-  /// run only the rest, appending: the files end as an uninterrupted batch writes them (wall
-  /// times aside). The files must be of this sweep and shard: a line that is not the run its
-  /// position says is an error (nothing is run or written); a partial last line is dropped.
+  /// Keep the runs the record file (.jsonl) already holds (a batch stopped by a signal, or
+  /// killed) and run only the rest: the files end as an uninterrupted batch writes them (wall
+  /// times aside). Each line is read in full and checked (record_files.h: scanRecords); a
+  /// line that fails (cut by a kill, corrupt, not a run of this shard) is dropped and its run
+  /// run again. The CSV is rebuilt from the kept records. The records' fingerprint
+  /// (sweep_fingerprint.h, <stem>.fingerprint.json) must equal this sweep's, else the batch
+  /// refuses (BatchResult::error names every change) and nothing is run or written.
   bool resume = false;
+  /// resume, and keep the records even when the fingerprint changed: the fingerprint file then
+  /// lists the earlier fingerprints and the runs each made. A record that is not its run of
+  /// this sweep (run id, duration, overrides, ...) is still dropped and run again.
+  bool resume_changed = false;
+  /// Called from the calling thread with what --resume found (records kept, dropped and why)
+  /// before any run starts; one message, lines separated by '\n'.
+  std::function<void(const std::string&)> notice;
 };
 
 struct BatchResult {
@@ -131,7 +144,10 @@ struct BatchResult {
 };
 
 /// Runs shard options.shard_k of options.shard_n of `sweep` and writes
-/// outputStem(...).jsonl and .csv (each line written as soon as every earlier run is done).
+/// outputStem(...).jsonl and .csv (each line written as soon as every earlier run is done,
+/// with one write and fdatasync per batch of whole lines) and .fingerprint.json, holding
+/// the lock outputStem(...).lock (output_lock.h) all along: a second batch on the same files
+/// fails at once.
 [[nodiscard]] BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options);
 
 /// The one-line summary printed at the end.

@@ -14,6 +14,7 @@
 // has it); runFromJson returns the error as text.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -28,6 +29,9 @@ namespace trench_finder::eval {
 // ---------------------------------------------------------------------------
 // Run records.
 // ---------------------------------------------------------------------------
+
+/// The coverage levels of a record's time_to_coverage_s, in order (keys "0.5", "0.8", "0.9").
+inline constexpr std::array<double, 3> kCoverageLevels{0.5, 0.8, 0.9};
 
 /// One line of runs.jsonl.
 struct RunRecord {
@@ -72,6 +76,13 @@ void to_json(mission::Json& j, const RunRecord& run);
 void from_json(const mission::Json& j, RunRecord& run);
 /// from_json without exceptions: false with `*error` naming the key and what was wrong.
 [[nodiscard]] bool runFromJson(const mission::Json& value, RunRecord* out, std::string* error);
+/// Checks `value` against the record schema the batch writes (docs/SWEEPS.md), strictly:
+/// every key to_json writes for such a record present, in its order, with its type, and no
+/// other key; then reads it (from_json's value checks too). False with `*error` naming the
+/// key and what is wrong ("key 'turns' missing", "key 'seed': expected an unsigned integer,
+/// got a string", "unknown key 'x'"). Never throws.
+[[nodiscard]] bool strictRunFromJson(const mission::Json& value, RunRecord* out,
+                                     std::string* error);
 /// The record as one line of a run record file (dumpJson: ", " and ": " separators, numbers
 /// "%.6g" but the start's, written exactly; no newline).
 [[nodiscard]] std::string runJsonLine(const RunRecord& run);
