@@ -27,6 +27,23 @@ std::string pairsText(const std::vector<std::pair<std::string, std::string>>& pa
   return s + "}";
 }
 
+// The pairs as a JSON object reads them back: a repeated key keeps its first place and takes
+// its last value.
+std::vector<std::pair<std::string, std::string>> asRead(
+    const std::vector<std::pair<std::string, std::string>>& pairs) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [k, v] : pairs) {
+    const auto at =
+        std::find_if(out.begin(), out.end(), [&k = k](const auto& e) { return e.first == k; });
+    if (at == out.end()) {
+      out.emplace_back(k, v);
+    } else {
+      at->second = v;
+    }
+  }
+  return out;
+}
+
 // write(2) until all of `text` is written. False with errno set.
 bool writeAll(int fd, const std::string& text) {
   std::size_t at = 0;
@@ -66,8 +83,9 @@ std::string recordMismatch(const SweepConfig& sweep, const SweepRun& run, const 
   if (record.axes != want.axes) {
     return differs("axes", pairsText(record.axes), pairsText(want.axes));
   }
-  if (record.overrides != want.overrides) {
-    return differs("overrides", pairsText(record.overrides), pairsText(want.overrides));
+  if (asRead(record.overrides) != asRead(want.overrides)) {
+    return differs("overrides", pairsText(asRead(record.overrides)),
+                   pairsText(asRead(want.overrides)));
   }
   if (record.seed != want.seed) {
     return differs("seed", std::to_string(record.seed), std::to_string(want.seed));

@@ -2,20 +2,27 @@
 #include "trench_finder/eval/batch_runner.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "trench_finder/core/frames.h"
 #include "trench_finder/eval/sweep_config.h"
+#include "trench_finder/eval/sweep_fingerprint.h"
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/output_writers.h"
+#include "trench_finder/mission/provenance.h"
 #include "trench_finder/sim/charles_basin.h"
 #include "trench_finder/sim/contour.h"
 
@@ -305,14 +312,22 @@ TEST(BatchRunner, GivenAStoppedBatchWhenResumedThenTheFilesEndAsAnUninterruptedB
   EXPECT_EQ(lines(readFile(rest.csv_path))[0], lines(readFile(reference.csv_path))[0]);
   EXPECT_NE(batchSummary(sweep, again, rest).find("kept from the files"), std::string::npos);
 
-  // Files of another sweep (here: a run id changed) are not resumed, nor touched.
+  // A record that is not the run its run_index says (here: its run id changed) is dropped
+  // and its run run again.
   std::string jsonl = readFile(rest.jsonl_path);
   jsonl.replace(jsonl.find("start0"), 6, "start9");
   { std::ofstream(rest.jsonl_path) << jsonl; }
-  const BatchResult refused = runBatch(sweep, again);
-  EXPECT_FALSE(refused.ok());
-  EXPECT_NE(refused.error.find("line 1"), std::string::npos) << refused.error;
-  EXPECT_EQ(readFile(rest.jsonl_path), jsonl);
+  std::string notice;
+  again.notice = [&notice](const std::string& m) { notice += m; };
+  const BatchResult redone = runBatch(sweep, again);
+  ASSERT_TRUE(redone.ok()) << redone.error;
+  EXPECT_EQ(redone.resumed, 5);
+  EXPECT_NE(notice.find("dropped line 1: run_index 0 is run 'basin/trench_finder/start0/seed1' "
+                        "in this sweep, not 'basin/trench_finder/start9/seed1'"),
+            std::string::npos)
+      << notice;
+  EXPECT_EQ(withoutWallTime(readFile(redone.jsonl_path)),
+            withoutWallTime(readFile(reference.jsonl_path)));
 }
 
 TEST(BatchRunner, GivenARunWhenWrittenThenTheContractKeysInOrder) {
@@ -533,6 +548,281 @@ TEST(BatchRunner, GivenRandomStartsThenTheMissionStartsThereWithTheSearchOriginT
     return s.substr(p, s.find(',', p) - p);
   };
   EXPECT_NE(field(line, "visited_cells"), field(transit_line, "visited_cells"));
+}
+
+// ---------------------------------------------------------------------------
+// --resume: records checked in full, the fingerprint, the lock (issue 13 item 4).
+// ---------------------------------------------------------------------------
+
+// A 6-run sweep (the tiny sweep with 3 starts) on `mission`, written to TempDir()/<name>.yaml.
+std::string resumableSweep(const std::string& name, const std::string& mission = kMission1,
+                           const std::string& duration_s = "600") {
+  std::string text = tinySweep(name);
+  text.replace(text.find("count: 1"), 8, "count: 3");
+  text.replace(text.find(kMission1), kMission1.size(), mission);
+  text.replace(text.find("duration_s: 600"), 15, "duration_s: " + duration_s);
+  return writeTemp(name + ".yaml", text);
+}
+
+// A whole batch of resumableSweep(name, ...) into TempDir()/<name>: what the tests resume.
+struct Written {
+  SweepConfig sweep;
+  BatchOptions options;  // --out, 2 threads, resume; notice appended to `notice`
+  std::string jsonl;     // the files as written
+  std::string csv;
+  std::string jsonl_path;
+  std::string csv_path;
+  std::shared_ptr<std::string> notice = std::make_shared<std::string>();
+};
+
+Written writeWhole(const std::string& name, const std::string& mission = kMission1) {
+  Written w;
+  w.sweep = loadOrDie(resumableSweep(name, mission));
+  w.options.jobs = 2;
+  w.options.out_dir = ::testing::TempDir() + name;
+  std::filesystem::remove_all(w.options.out_dir);
+  const BatchResult r = runBatch(w.sweep, w.options);
+  EXPECT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.done, 6);
+  w.jsonl_path = r.jsonl_path;
+  w.csv_path = r.csv_path;
+  w.jsonl = readFile(r.jsonl_path);
+  w.csv = readFile(r.csv_path);
+  w.options.resume = true;
+  w.options.notice = [notice = w.notice](const std::string& m) { *notice += m + "\n"; };
+  return w;
+}
+
+TEST(BatchResume, GivenCompleteRecordsWhenResumedThenAllKeptNothingRunAndTheFilesUnchanged) {
+  const Written w = writeWhole("resume_clean");
+  const BatchResult r = runBatch(w.sweep, w.options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.resumed, 6);
+  EXPECT_EQ(r.done, 6);
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_EQ(readFile(w.jsonl_path), w.jsonl) << "byte for byte, wall times too";
+  EXPECT_EQ(readFile(w.csv_path), w.csv);
+  EXPECT_NE(w.notice->find("resume_clean.jsonl: 6 kept, 0 dropped, 0 of 6 runs to run; "),
+            std::string::npos)
+      << *w.notice;
+}
+
+TEST(BatchResume, GivenARecordCorruptInItsMiddleWhenResumedThenDroppedAndRunAgain) {
+  const Written w = writeWhole("resume_corrupt");
+  std::vector<std::string> l = lines(w.jsonl);
+  ASSERT_EQ(l.size(), 6u);
+  // Line 2: whole JSON, a key gone; line 3: bytes overwritten in its middle.
+  const std::size_t turns = l[1].find("\"turns\": ");
+  ASSERT_NE(turns, std::string::npos);
+  l[1].erase(turns, l[1].find(", ", turns) + 2 - turns);
+  l[2].replace(l[2].size() / 2, 16, std::string(16, '\0'));
+  std::string text;
+  for (const std::string& line : l) text += line + "\n";
+  { std::ofstream(w.jsonl_path, std::ios::binary) << text; }
+  const BatchResult r = runBatch(w.sweep, w.options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.resumed, 4);
+  EXPECT_EQ(r.done, 6);
+  EXPECT_NE(w.notice->find("4 kept, 2 dropped, 2 of 6 runs to run"), std::string::npos)
+      << *w.notice;
+  EXPECT_NE(w.notice->find("dropped line 2: not a run record as the batch writes it: key "
+                           "'turns' missing"),
+            std::string::npos)
+      << *w.notice;
+  EXPECT_NE(w.notice->find("dropped line 3: not JSON (col "), std::string::npos) << *w.notice;
+  const std::vector<std::string> after = lines(readFile(w.jsonl_path));
+  const std::vector<std::string> before = lines(w.jsonl);
+  ASSERT_EQ(after.size(), 6u);
+  for (const std::size_t i : {0u, 3u, 4u, 5u}) EXPECT_EQ(after[i], before[i]) << "kept as is";
+  EXPECT_EQ(withoutWallTime(readFile(w.jsonl_path)), withoutWallTime(w.jsonl)) << "in run order";
+  EXPECT_EQ(lines(readFile(w.csv_path)).size(), 7u);
+}
+
+TEST(BatchResume, GivenATruncatedLastRecordWhenResumedThenDroppedAndRunAgain) {
+  const Written w = writeWhole("resume_cut");
+  const std::size_t last = w.jsonl.rfind('\n', w.jsonl.size() - 2) + 1;
+  { std::ofstream(w.jsonl_path, std::ios::binary) << w.jsonl.substr(0, last + 300); }
+  const BatchResult r = runBatch(w.sweep, w.options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.resumed, 5);
+  EXPECT_EQ(r.done, 6);
+  EXPECT_NE(w.notice->find("dropped line 6: cut short by a kill"), std::string::npos) << *w.notice;
+  const std::string after = readFile(w.jsonl_path);
+  EXPECT_EQ(after.substr(0, last), w.jsonl.substr(0, last)) << "the 5 whole records kept as is";
+  EXPECT_EQ(withoutWallTime(after), withoutWallTime(w.jsonl));
+}
+
+TEST(BatchResume, GivenTheCsvDeletedWhenResumedThenRegeneratedFromTheRecordsAndNothingRun) {
+  const Written w = writeWhole("resume_no_csv");
+  std::filesystem::remove(w.csv_path);
+  const BatchResult r = runBatch(w.sweep, w.options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.resumed, 6);
+  EXPECT_EQ(readFile(w.csv_path), w.csv) << "byte for byte: the rows of the records";
+  EXPECT_EQ(readFile(w.jsonl_path), w.jsonl);
+  EXPECT_NE(w.notice->find("resume_no_csv.csv was missing: regenerated from the kept records"),
+            std::string::npos)
+      << *w.notice;
+}
+
+TEST(BatchResume, GivenTheSweepFileChangedWhenResumedThenRefusedNamingWhatChanged) {
+  const Written w = writeWhole("resume_sweep_changed");
+  const std::string sweep_path = ::testing::TempDir() + "resume_sweep_changed.yaml";
+  // The duration.
+  SweepConfig longer = loadOrDie(resumableSweep("resume_sweep_changed", kMission1, "1200"));
+  BatchResult r = runBatch(longer, w.options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("--resume: the sweep changed since the records in " + w.jsonl_path),
+            std::string::npos)
+      << r.error;
+  EXPECT_NE(r.error.find("sweep file " + sweep_path + " changed: sha256 "), std::string::npos)
+      << r.error;
+  EXPECT_NE(r.error.find("duration_s 600 -> 1200"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("run list changed: 6 runs (sha256 "), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("--resume-changed"), std::string::npos) << r.error;
+  EXPECT_EQ(readFile(w.jsonl_path), w.jsonl) << "nothing touched";
+  EXPECT_EQ(readFile(w.csv_path), w.csv);
+  // The mission file (another one named).
+  const std::string copy = ::testing::TempDir() + "resume_sweep_changed_mission.yaml";
+  std::filesystem::copy_file(kMission1, copy, std::filesystem::copy_options::overwrite_existing);
+  SweepConfig other = loadOrDie(resumableSweep("resume_sweep_changed", copy));
+  r = runBatch(other, w.options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("mission file " + copy + " is new (sha256 "), std::string::npos)
+      << r.error;
+  EXPECT_NE(r.error.find("mission file " + kMission1 + " is no longer used"), std::string::npos)
+      << r.error;
+  EXPECT_EQ(readFile(w.jsonl_path), w.jsonl);
+  // --resume-changed: the records are kept only where they are still this sweep's runs; at
+  // another duration none is, so every run runs again.
+  BatchOptions anyway = w.options;
+  anyway.resume_changed = true;
+  r = runBatch(longer, anyway);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.resumed, 0);
+  EXPECT_EQ(r.done, 6);
+  EXPECT_NE(w.notice->find("dropped line 1: duration_s is 600, this sweep's run has 1200"),
+            std::string::npos)
+      << *w.notice;
+  for (const std::string& line : lines(readFile(w.jsonl_path))) {
+    EXPECT_NE(line.find("\"duration_s\": 1200, "), std::string::npos) << line;
+  }
+}
+
+TEST(BatchResume, GivenTheMissionFileEditedWhenResumedThenRefusedNamingItsOldAndNewHashes) {
+  const std::string mission = ::testing::TempDir() + "resume_mission_edited_mission.yaml";
+  std::filesystem::copy_file(kMission1, mission, std::filesystem::copy_options::overwrite_existing);
+  const Written w = writeWhole("resume_mission_edited", mission);
+  const std::string old_sha = mission::describeInput("mission", mission).sha256;
+  { std::ofstream(mission, std::ios::app) << "# edited\n"; }
+  const std::string new_sha = mission::describeInput("mission", mission).sha256;
+  BatchResult r = runBatch(w.sweep, w.options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("mission file " + mission + " changed: sha256 " + old_sha.substr(0, 12) +
+                         " -> " + new_sha.substr(0, 12)),
+            std::string::npos)
+      << r.error;
+  EXPECT_EQ(r.error.find("run list changed"), std::string::npos) << "the runs are the same";
+  EXPECT_EQ(readFile(w.jsonl_path), w.jsonl);
+  // Kept all the same when asked, and the fingerprint file says which runs the old file made.
+  BatchOptions anyway = w.options;
+  anyway.resume_changed = true;
+  r = runBatch(w.sweep, anyway);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.resumed, 6);
+  EXPECT_EQ(readFile(w.jsonl_path), w.jsonl);
+  FingerprintFile file;
+  std::string error;
+  ASSERT_TRUE(readFingerprintFile(fingerprintPath(outputStem(w.options.out_dir, w.sweep, 1, 1)),
+                                  &file, &error))
+      << error;
+  ASSERT_EQ(file.earlier.size(), 1u);
+  EXPECT_EQ(file.earlier[0].run_indexes, (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5}));
+  bool had_old = false;
+  for (const mission::InputFile& in : file.earlier[0].fingerprint.inputs) {
+    had_old = had_old || (in.path == mission && in.sha256 == old_sha);
+  }
+  EXPECT_TRUE(had_old);
+  // From then on the records are of the current fingerprint: a plain --resume goes on.
+  r = runBatch(w.sweep, w.options);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.resumed, 6);
+}
+
+TEST(BatchResume, GivenAnotherBuildOrNoFingerprintWhenResumedThenRefused) {
+  const Written w = writeWhole("resume_build");
+  const std::string fp = fingerprintPath(outputStem(w.options.out_dir, w.sweep, 1, 1));
+  std::string text = readFile(fp);
+  const std::string version = mission::buildVersion();
+  const std::size_t at = text.find("\"build_version\": \"" + version + "\"");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, 18 + version.size() + 1, "\"build_version\": \"0.0.1+gfeedbeef\"");
+  { std::ofstream(fp) << text; }
+  BatchResult r = runBatch(w.sweep, w.options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("build version 0.0.1+gfeedbeef -> " + version), std::string::npos)
+      << r.error;
+  std::filesystem::remove(fp);
+  r = runBatch(w.sweep, w.options);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("no fingerprint of the records"), std::string::npos) << r.error;
+  EXPECT_EQ(readFile(w.jsonl_path), w.jsonl);
+}
+
+TEST(BatchLock, GivenABatchWritingWhenASecondStartsOnTheSameFilesThenItFailsAtOnceNamingThePid) {
+  std::string text = tinySweep("locked");
+  text.replace(text.find("count: 1"), 8, "count: 50");  // 100 runs: far more than the test needs
+  const SweepConfig sweep = loadOrDie(writeTemp("locked.yaml", text));
+  std::atomic<bool> stop{false};
+  std::atomic<bool> started{false};
+  BatchOptions first;
+  first.jobs = 1;
+  first.out_dir = ::testing::TempDir() + "batch_locked";
+  first.progress_interval_s = 0.01;
+  first.progress = [&started](int, int, int, double) { started.store(true); };
+  first.stop = &stop;
+  BatchResult first_result;
+  std::thread running([&] { first_result = runBatch(sweep, first); });
+  while (!started.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+
+  BatchOptions second;
+  second.jobs = 1;
+  second.out_dir = first.out_dir;
+  for (const bool resume : {false, true}) {
+    second.resume = resume;
+    const BatchResult r = runBatch(sweep, second);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error,
+              "output folder " + first.out_dir + " is in use: another trench_finder_batch (pid " +
+                  std::to_string(::getpid()) + ") is writing locked.* there (lock " +
+                  first.out_dir + "/locked.lock); wait for it to end or give another --out");
+    EXPECT_EQ(r.done, 0);
+  }
+  // Another shard has its own files: it may run into the same folder at once.
+  BatchOptions shard = second;
+  shard.resume = false;
+  shard.shard_k = 100;
+  shard.shard_n = 100;
+  const BatchResult s = runBatch(sweep, shard);
+  EXPECT_TRUE(s.ok()) << s.error;
+  stop.store(true);
+  running.join();
+  ASSERT_TRUE(first_result.ok()) << first_result.error;
+  EXPECT_TRUE(first_result.interrupted);
+  // Every line whole and the run its place says: nothing interleaved.
+  const std::vector<std::string> l = lines(readFile(first_result.jsonl_path));
+  ASSERT_EQ(l.size(), static_cast<std::size_t>(first_result.done));
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    EXPECT_EQ(l[i].rfind("{\"run_index\": " + std::to_string(i) + ", ", 0), 0u) << l[i];
+  }
+  // The lock went with the batch: the next one resumes.
+  second.resume = true;
+  second.progress = [&stop](int, int, int, double) { stop.store(true); };
+  stop.store(false);
+  second.stop = &stop;
+  const BatchResult after = runBatch(sweep, second);
+  EXPECT_TRUE(after.ok()) << after.error;
+  EXPECT_GE(after.resumed, first_result.done);
 }
 
 }  // namespace

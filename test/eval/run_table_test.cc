@@ -258,5 +258,69 @@ TEST(RunRecordJson, GivenAWrongTypeWhenReadThroughGetThenJsonRecordErrorNamesThe
   }
 }
 
+// strictRunFromJson of `line` with `from` replaced by `to`: "" when it reads, else the error.
+std::string strictError(std::string line, const std::string& from, const std::string& to) {
+  if (!from.empty()) {
+    const std::size_t at = line.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) line.replace(at, from.size(), to);
+  }
+  mission::Json j;
+  std::string e;
+  if (!mission::parseJson(line, &j, &e)) return "not JSON: " + e;
+  RunRecord r;
+  return strictRunFromJson(j, &r, &e) ? std::string() : e;
+}
+
+TEST(StrictRunFromJson, GivenWhatTheBatchWritesWhenReadThenAccepted) {
+  const RunRecord r = sampleRecord();
+  EXPECT_EQ(strictError(runJsonLine(r), "", ""), "");
+  RunRecord failed = r;
+  failed.error = "world basin: no start";
+  EXPECT_EQ(strictError(runJsonLine(failed), "", ""), "");
+  RunRecord no_start = failed;
+  no_start.start_north_m = kNaN;
+  EXPECT_EQ(strictError(runJsonLine(no_start), "", ""), "");
+}
+
+TEST(StrictRunFromJson, GivenAMissingUnknownMistypedOrMovedKeyWhenReadThenTheErrorNamesIt) {
+  const std::string line = runJsonLine(sampleRecord());
+  EXPECT_EQ(strictError(line, "\"turns\": 3, ", ""), "key 'turns' missing");
+  EXPECT_EQ(strictError(line, "\"turns\": 3, ", "\"turns\": \"3\", "),
+            "key 'turns': expected an integer, got string");
+  EXPECT_EQ(strictError(line, "\"turns\": 3, ", "\"turns\": 3.5, "),
+            "key 'turns': expected an integer, got number");
+  EXPECT_EQ(strictError(line, "\"turns\": 3, ", "\"turns\": 3, \"tunrs\": 3, "),
+            "unknown key 'tunrs'");
+  EXPECT_EQ(strictError(line, "\"seed\": 3, ", "\"seed\": -3, "),
+            "key 'seed': expected an unsigned integer, got number");
+  EXPECT_EQ(strictError(line, "\"contour_coverage\": 0.8125, ", "\"contour_coverage\": true, "),
+            "key 'contour_coverage': expected a number or null, got boolean");
+  EXPECT_EQ(strictError(line, "\"grounded\": true", "\"grounded\": 1"),
+            "key 'grounded': expected true or false, got number");
+  EXPECT_EQ(strictError(line, "\"0.9\": null", "\"0.95\": null"),
+            "key 'time_to_coverage_s': expected an object of the coverage levels' times (numbers "
+            "or null), got object");
+  EXPECT_EQ(strictError(line, "[[0, 0], ", "[[0], "),
+            "key 'coverage_over_time': expected an array of [t_h, coverage] pairs of numbers, got "
+            "array");
+  EXPECT_EQ(strictError(line, "\"error\": null}", "\"error\": false}"),
+            "key 'error': expected null, got boolean");
+  EXPECT_EQ(strictError(line, "\"error\": null}", "\"error\": null, \"extra\": 1}"),
+            "unknown key 'extra'");
+  EXPECT_EQ(strictError(line, "\"run_index\": 7, \"run_id\": \"basin/sclc/start2/seed3\", ",
+                        "\"run_id\": \"basin/sclc/start2/seed3\", \"run_index\": 7, "),
+            "key 'run_id' out of order (expected 'run_index' there)");
+  EXPECT_EQ(strictError(line, "\"east_m\": -0.1, ", ""),
+            "key 'start': expected an object {north_m, east_m, compass_heading_deg} of numbers, "
+            "got object");
+  EXPECT_EQ(strictError(line, "\"start_distance_to_contour_m\": null, ", ""),
+            "key 'start_distance_to_contour_m' missing");
+  EXPECT_EQ(strictError("[1, 2]", "", ""), "a run record must be a JSON object");
+  // A value the schema allows but from_json does not: its error.
+  EXPECT_NE(strictError(line, "[10, 0.85]", "[-10, 0.85]").find("coverage_over_time"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace trench_finder::eval
