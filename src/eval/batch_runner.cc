@@ -459,6 +459,8 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   RecordScan scan;
   scan.records.resize(n);
   scan.lines.resize(n);
+  std::string csv_text;  // the CSV found (--resume)
+  std::string csv_state;
   std::optional<FingerprintFile> write_first;  // written before the files are rewritten
   if (resume) {
     std::string text;
@@ -495,17 +497,9 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
         }
       }
     }
-    if (options.notice) {
-      std::string csv_text;
-      bool csv_exists = false;
-      const bool csv_read = readWholeFile(result.csv_path, &csv_text, &csv_exists);
-      options.notice("--resume: " + result.jsonl_path + ": " + std::to_string(scan.kept) +
-                     " kept, " + std::to_string(scan.dropped) + " dropped, " +
-                     std::to_string(result.runs - scan.kept) + " of " +
-                     std::to_string(result.runs) + " runs to run; " + result.csv_path + " " +
-                     (csv_read && csv_exists ? "rebuilt" : "was missing: regenerated") +
-                     " from the kept records" + joined(scan.drops, "  dropped ", 20));
-    }
+    bool csv_exists = false;
+    if (!readWholeFile(result.csv_path, &csv_text, &csv_exists)) csv_text.clear();
+    csv_state = csv_exists ? "rebuilt from" : "was missing: regenerated from";
   }
   const bool fingerprint_after_rewrite = scan.kept == 0;
 
@@ -530,6 +524,23 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
   scan.records.clear();
   scan.lines.clear();
   result.resumed = scan.kept;
+  // A clean resume (the files hold exactly the kept records and their rows) leaves them as
+  // they are; otherwise both are written again.
+  bool untouched = false;
+  if (resume && scan.clean && scan.kept > 0) {
+    std::string expected = csvHeader(sweep) + "\n";
+    for (std::size_t p = 0; p < scan.prefix; ++p) expected += rows[p];
+    untouched = expected == csv_text;
+    if (untouched) csv_state = "matches";
+  }
+  std::string().swap(csv_text);
+  if (resume && options.notice) {
+    options.notice("--resume: " + result.jsonl_path + ": " + std::to_string(scan.kept) + " kept, " +
+                   std::to_string(scan.dropped) + " dropped, " +
+                   std::to_string(result.runs - scan.kept) + " of " + std::to_string(result.runs) +
+                   " runs to run; " + result.csv_path + " " + csv_state + " the kept records" +
+                   joined(scan.drops, "  dropped ", 20));
+  }
   int jobs =
       options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::max(1, std::min(jobs, std::max<int>(1, static_cast<int>(todo.size()))));
@@ -560,11 +571,16 @@ BatchResult runBatch(const SweepConfig& sweep, const BatchOptions& options) {
     }
     next_write = to;
     if (appending) {
-      if (!jsonl.appendWhole(a, &write_error) || !csv.appendWhole(b, &write_error)) return;
+      if (jsonl.appendWhole(a, &write_error)) (void)csv.appendWhole(b, &write_error);
       return;
     }
     if (write_first &&
         !replaceFile(fingerprint_path, fingerprintFileText(*write_first), &write_error)) {
+      return;
+    }
+    if (untouched) {  // the files are already what they would be written as
+      appending =
+          jsonl.open(result.jsonl_path, &write_error) && csv.open(result.csv_path, &write_error);
       return;
     }
     if (!replaceFile(result.jsonl_path, a, &write_error) ||

@@ -595,6 +595,8 @@ Written writeWhole(const std::string& name, const std::string& mission = kMissio
 
 TEST(BatchResume, GivenCompleteRecordsWhenResumedThenAllKeptNothingRunAndTheFilesUnchanged) {
   const Written w = writeWhole("resume_clean");
+  const auto jsonl_time = std::filesystem::last_write_time(w.jsonl_path);
+  const auto csv_time = std::filesystem::last_write_time(w.csv_path);
   const BatchResult r = runBatch(w.sweep, w.options);
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.resumed, 6);
@@ -602,7 +604,10 @@ TEST(BatchResume, GivenCompleteRecordsWhenResumedThenAllKeptNothingRunAndTheFile
   EXPECT_FALSE(r.interrupted);
   EXPECT_EQ(readFile(w.jsonl_path), w.jsonl) << "byte for byte, wall times too";
   EXPECT_EQ(readFile(w.csv_path), w.csv);
-  EXPECT_NE(w.notice->find("resume_clean.jsonl: 6 kept, 0 dropped, 0 of 6 runs to run; "),
+  EXPECT_EQ(std::filesystem::last_write_time(w.jsonl_path), jsonl_time) << "not even rewritten";
+  EXPECT_EQ(std::filesystem::last_write_time(w.csv_path), csv_time);
+  EXPECT_NE(w.notice->find("resume_clean.jsonl: 6 kept, 0 dropped, 0 of 6 runs to run; " +
+                           w.csv_path + " matches the kept records"),
             std::string::npos)
       << *w.notice;
 }
