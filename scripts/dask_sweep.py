@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import argparse
 import fcntl
+import hashlib
 import json
 import os
 import re
@@ -96,6 +97,31 @@ def shard_complete(shards_dir: Path, name: str, k: int, m: int, total: int) -> b
     jsonl = count_lines(stem.with_name(stem.name + ".jsonl"))
     csv = count_lines(stem.with_name(stem.name + ".csv"))
     return jsonl == (want, True) and csv == (want + 1, True)
+
+
+def shard_inputs_unchanged(shards_dir: Path, name: str, k: int, m: int,
+                           hashes: dict[str, str | None]) -> bool:
+    """True when the shard's fingerprint (the batch's <stem>.fingerprint.json, docs/SWEEPS.md)
+    is there and every input file it names (sweep, mission, behavior config, world files) still
+    has its SHA-256. A complete shard of a changed sweep is then run again with the batch's
+    --resume, which refuses naming the change, instead of being merged with the others.
+    `hashes` caches the files' digests (None: unreadable)."""
+    stem = shard_stem(shards_dir, name, k, m)
+    try:
+        text = stem.with_name(stem.name + ".fingerprint.json").read_text(encoding="utf-8")
+        inputs = json.loads(text)["current"]["inputs"]
+        for entry in inputs:
+            path = entry["path"]
+            if path not in hashes:
+                try:
+                    hashes[path] = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+                except OSError:
+                    hashes[path] = None
+            if hashes[path] is None or hashes[path] != entry["sha256"]:
+                return False
+    except (OSError, ValueError, KeyError, TypeError):
+        return False
+    return True
 
 
 def shard_counts_on_disk(shards_dir: Path, name: str) -> set[int]:
@@ -412,7 +438,10 @@ def run_on_dask(args: argparse.Namespace, batch: str, sweep: Path, out_dir: Path
         if not args.resume:
             remove_shard_files(shards_dir, name)
         shards_dir.mkdir(parents=True, exist_ok=True)
-        todo = [k for k in range(1, m + 1) if not shard_complete(shards_dir, name, k, m, total)]
+        hashes: dict[str, str | None] = {}
+        todo = [k for k in range(1, m + 1)
+                if not (shard_complete(shards_dir, name, k, m, total)
+                        and shard_inputs_unchanged(shards_dir, name, k, m, hashes))]
         if not args.quiet:
             kept = m - len(todo)
             sys.stderr.write(f"{PROG}: {name}: {total} runs in {m} shards {how}"

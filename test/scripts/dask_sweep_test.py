@@ -13,7 +13,8 @@ Checks, each against `trench_finder_batch --sweep FILE --out DIR/batch --jobs 2`
   3. --merge-only on shards that the batch wrote itself (`--shard k/3`, the Slurm route): equal;
      and with one shard missing: exit 1, naming the shard;
   4. the comparison itself catches a missing, a reordered and a changed record;
-  5. a sweep whose runs all fail (no start that deep): exit 2 from both, the same records.
+  5. a sweep whose runs all fail (no start that deep): exit 2 from both, the same records;
+  6. --resume after that sweep file changed: its complete shards are not kept; exit 1 naming it.
 Prints 'N passed, N failed' and exits non-zero on any failure.
 """
 
@@ -214,6 +215,19 @@ def main() -> int:
     diff = compare(work / "failing_batch", work / "failing_dask", "failing")
     checks.check(diff == "", "failed runs: the same records", diff)
     checks.check("12 runs, 12 failed" in proc.stdout, "failed runs: counted", proc.stdout)
+
+    # 6. --resume after the sweep file changed: the complete shards are not kept as they are;
+    #    their batches refuse naming the change (exit 1), and nothing is merged.
+    failing.write_text(failing.read_text(encoding="utf-8") + "# edited\n", encoding="utf-8")
+    merged = (work / "failing_dask" / "failing.jsonl").read_bytes()
+    proc = run([py, args.script, "--sweep", str(failing), "--batch", args.batch, "--out",
+                str(work / "failing_dask"), "--local-workers", "2", "--resume"])
+    checks.check(proc.returncode == 1 and f"sweep file {failing.resolve()} changed: sha256"
+                 in proc.stderr and "--resume: the sweep changed since the records" in proc.stderr,
+                 "--resume after the sweep file changed: refused, naming the file",
+                 f"exit {proc.returncode}: {proc.stderr[-900:]}")
+    checks.check((work / "failing_dask" / "failing.jsonl").read_bytes() == merged,
+                 "--resume after the sweep file changed: the merged records untouched")
 
     print(f"dask_sweep_test: {time.monotonic() - started:.1f} s")
     print(f"{checks.passed} passed, {checks.failed} failed")
