@@ -624,6 +624,16 @@ TEST(BatchResume, GivenARecordCorruptInItsMiddleWhenResumedThenDroppedAndRunAgai
   std::string text;
   for (const std::string& line : l) text += line + "\n";
   { std::ofstream(w.jsonl_path, std::ios::binary) << text; }
+  // Stopped before the dropped records' runs are done again: the files stay as they were (the
+  // records after them are not lost).
+  const std::atomic<bool> stop{true};
+  BatchOptions stopped = w.options;
+  stopped.stop = &stop;
+  const BatchResult none = runBatch(w.sweep, stopped);
+  ASSERT_TRUE(none.ok()) << none.error;
+  EXPECT_TRUE(none.interrupted);
+  EXPECT_EQ(none.done, 4);
+  EXPECT_EQ(readFile(w.jsonl_path), text);
   const BatchResult r = runBatch(w.sweep, w.options);
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.resumed, 4);
