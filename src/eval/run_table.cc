@@ -226,10 +226,16 @@ void from_json(const mission::Json& j, RunRecord& run) {
   f.text("mission_file", false, &r.mission_file);
   f.scalarMap("axes", true, &r.axes);
   f.scalarMap("overrides", false, &r.overrides);
-  std::int64_t seed = 0;
-  f.integer("seed", true, &seed);
-  if (seed < 0) mission::JsonFields::fail("seed", "must not be negative");
-  r.seed = static_cast<std::uint64_t>(seed);
+  // Any unsigned 64-bit seed (the sweep's seeds are), not only those JsonFields::integer reads.
+  const mission::Json* seed = f.get("seed", true);
+  if (seed->is_number_unsigned()) {
+    r.seed = seed->get<std::uint64_t>();
+  } else if (seed->is_number_integer()) {
+    mission::JsonFields::fail("seed", "must not be negative");
+  } else {
+    std::int64_t as_integer = 0;
+    f.integer("seed", true, &as_integer);  // throws naming what is wrong
+  }
   f.integer("start_index", false, &r.start_index);
   if (const mission::Json* s = f.get("start", false); s != nullptr && !s->is_null()) {
     if (!s->is_object()) mission::JsonFields::fail("start", "expected an object");

@@ -275,6 +275,12 @@ std::string strictError(std::string line, const std::string& from, const std::st
 TEST(StrictRunFromJson, GivenWhatTheBatchWritesWhenReadThenAccepted) {
   const RunRecord r = sampleRecord();
   EXPECT_EQ(strictError(runJsonLine(r), "", ""), "");
+  RunRecord big_seed = r;
+  big_seed.seed = 18446744073709551615u;  // the largest seed a sweep takes
+  const std::string line = runJsonLine(big_seed);
+  EXPECT_NE(line.find("\"seed\": 18446744073709551615, "), std::string::npos) << line;
+  EXPECT_EQ(strictError(line, "", ""), "");
+  EXPECT_EQ(parseRun(line).seed, 18446744073709551615u);
   RunRecord failed = r;
   failed.error = "world basin: no start";
   EXPECT_EQ(strictError(runJsonLine(failed), "", ""), "");
