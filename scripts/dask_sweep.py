@@ -285,9 +285,54 @@ def read_lines(path: Path) -> list[bytes]:
     return data.splitlines(keepends=True)
 
 
+def check_fingerprints(shards_dir: Path, name: str, m: int) -> None:
+    """The shards were made by one setup: every shard's fingerprint (<stem>.fingerprint.json,
+    docs/SWEEPS.md) names the same build and input files, and the files still have their SHA-256.
+    Shards of an older batch (no fingerprint at all) are not checked."""
+    setups: dict[int, tuple[str, list[tuple[str, str]]]] = {}
+    for k in range(1, m + 1):
+        stem = shard_stem(shards_dir, name, k, m)
+        path = stem.with_name(stem.name + ".fingerprint.json")
+        try:
+            current = json.loads(path.read_text(encoding="utf-8"))["current"]
+            setups[k] = (current["build_version"],
+                         sorted((e["path"], e["sha256"]) for e in current["inputs"]))
+        except FileNotFoundError:
+            continue
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            raise SweepError(f"shard {k}/{m}: {path} is not a fingerprint ({e})") from e
+    if not setups:
+        return
+    if len(setups) != m:
+        raise SweepError(f"shards {', '.join(f'{k}/{m}' for k in range(1, m + 1) if k not in setups)}"
+                         " have no fingerprint but the others do: made by another batch "
+                         "(run the sweep again without --resume)")
+    first_k, (first_build, first_inputs) = next(iter(setups.items()))
+    for k, (build, inputs) in setups.items():
+        if build != first_build:
+            raise SweepError(f"shard {k}/{m} was made by build {build}, shard {first_k}/{m} by "
+                             f"{first_build}: shards of two builds are not merged (run the sweep "
+                             "again without --resume)")
+        if inputs != first_inputs:
+            changed = sorted(set(inputs) ^ set(first_inputs))
+            raise SweepError(f"shard {k}/{m} and shard {first_k}/{m} were made from other input "
+                             f"files ({changed[0][0]}): run the sweep again without --resume")
+    for path, sha256 in first_inputs:
+        try:
+            now = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+        except OSError:
+            now = None
+        if now != sha256:
+            raise SweepError(f"input file {path} changed since the shards were made: sha256 "
+                             f"{sha256[:12]} -> {now[:12] if now else '(unreadable)'} (run the "
+                             "sweep again without --resume)")
+
+
 def merge(shards_dir: Path, out_dir: Path, name: str, m: int, run_ids: list[str]) -> Merged:
     """Writes out_dir/<name>.jsonl and .csv from the m shards, every run in run_index order, and
-    checks that the runs are exactly the sweep's (each run_index once, with its run_id)."""
+    checks that the runs are exactly the sweep's (each run_index once, with its run_id) and were
+    made by one setup (check_fingerprints)."""
+    check_fingerprints(shards_dir, name, m)
     total = len(run_ids)
     jsonl_lines: list[bytes | None] = [None] * total
     csv_rows: list[bytes | None] = [None] * total

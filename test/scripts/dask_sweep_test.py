@@ -11,7 +11,7 @@ Checks, each against `trench_finder_batch --sweep FILE --out DIR/batch --jobs 2`
   2. --resume after a shard was removed, one was cut mid-line and the merged files deleted: the
      complete shards are not run again (files untouched), the result equal again;
   3. --merge-only on shards that the batch wrote itself (`--shard k/3`, the Slurm route): equal;
-     and with one shard missing: exit 1, naming the shard;
+     with a shard of another build: exit 1, naming it; with one shard missing: exit 1, naming it;
   4. the comparison itself catches a missing, a reordered and a changed record;
   5. a sweep whose runs all fail (no start that deep): exit 2 from both, the same records;
   6. --resume after that sweep file changed: its complete shards are not kept; exit 1 naming it.
@@ -195,6 +195,14 @@ def main() -> int:
     checks.check(proc.returncode == 0, "--merge-only exits 0", proc.stderr[-600:])
     checks.check(compare(expected, slurm) == "", "merged Slurm-style shards equal the batch's",
                  compare(expected, slurm))
+    fingerprint = slurm / "shards" / f"{NAME}.shard-3-of-3.fingerprint.json"
+    original = fingerprint.read_text(encoding="utf-8")
+    fingerprint.write_text(re.sub(r'"build_version": "[^"]*"', '"build_version": "0.0.1+gold"',
+                                  original), encoding="utf-8")
+    proc = run(dask + ["--out", str(slurm), "--merge-only"])
+    checks.check(proc.returncode == 1 and "shard 3/3 was made by build 0.0.1+gold" in proc.stderr,
+                 "--merge-only of shards of two builds exits 1 naming them", proc.stderr[-600:])
+    fingerprint.write_text(original, encoding="utf-8")
     (slurm / "shards" / f"{NAME}.shard-2-of-3.jsonl").unlink()
     proc = run(dask + ["--out", str(slurm), "--merge-only"])
     checks.check(proc.returncode == 1 and "2/3" in proc.stderr,
