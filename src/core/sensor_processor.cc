@@ -68,6 +68,13 @@ bool SensorProcessor::addNavigation(const NavigationSample& sample) noexcept {
     ++board_.rejected.not_finite;
     return false;
   }
+  if (std::fabs(p.x()) > kMaxNavigationCoordinateM ||
+      std::fabs(p.y()) > kMaxNavigationCoordinateM ||
+      std::fabs(sample.vehicle_depth_m) > kMaxNavigationCoordinateM ||
+      std::fabs(sample.speed_mps) > kMaxNavigationSpeedMps) {
+    ++board_.rejected.out_of_range;
+    return false;
+  }
   if (has_navigation_ && sample.stamp < last_nav_stamp_) {
     ++board_.rejected.time_backwards;
     return false;

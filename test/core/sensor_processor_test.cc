@@ -660,5 +660,23 @@ TEST(SensorProcessor, GivenAGapWhenGatedThenTheNewDepthIsAcceptedAtOnce) {
   EXPECT_EQ(sp.rejected().outlier, 0U);
 }
 
+// Finite but absurd navigation (a fuzzed 1e300 m position) is rejected as out of range, the
+// last good pose kept: no plan is ever made from it.
+TEST(SensorProcessor, GivenAbsurdNavigationWhenAddedThenRejectedOutOfRangeAndTheGoodPoseKept) {
+  SensorProcessor sp(sensorConfig(), contourConfig());
+  ASSERT_TRUE(sp.addNavigation(nav(0.0, 10.0)));
+  EXPECT_FALSE(sp.addNavigation(nav(0.1, 1e300)));
+  EXPECT_FALSE(sp.addNavigation(nav(0.2, 0.0, -2e7)));
+  EXPECT_FALSE(sp.addNavigation(nav(0.3, 0.0, 0.0, 1e9)));
+  NavigationSample fast = nav(0.4, 0.0);
+  fast.speed_mps = 1e6;
+  EXPECT_FALSE(sp.addNavigation(fast));
+  EXPECT_EQ(sp.rejected().out_of_range, 4U);
+  EXPECT_TRUE(sp.addNavigation(nav(0.5, 9.9e6)));  // 9 900 km: far, not absurd
+  Blackboard b;
+  sp.publish(Time::fromSeconds(0.5), &b);
+  EXPECT_EQ(b.pose.position_m.x(), 9.9e6);
+}
+
 }  // namespace
 }  // namespace trench_finder::core

@@ -34,7 +34,7 @@ struct Detection {
 /// Why samples were rejected (cumulative since start).
 struct RejectCounters {
   std::uint64_t not_finite = 0;      ///< NaN or infinite altitude / navigation
-  std::uint64_t out_of_range = 0;    ///< altitude outside [min_valid, max_valid]
+  std::uint64_t out_of_range = 0;    ///< altitude outside [min_valid, max_valid], absurd navigation
   std::uint64_t dropout = 0;         ///< sensor flagged no return
   std::uint64_t time_backwards = 0;  ///< stamp older than the previous sample of that stream
   std::uint64_t no_navigation = 0;   ///< altimeter sample before any navigation estimate

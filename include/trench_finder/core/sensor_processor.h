@@ -9,7 +9,10 @@
 //
 // Rejection (counted in RejectCounters, the add function returns false; a
 // rejected sample never reaches the filter, the gradient history or the maps):
-//  - navigation: non-finite x, y, heading, depth or speed -> not_finite;
+//  - navigation: non-finite x, y, heading, depth or speed -> not_finite; |x|, |y| or
+//    |depth| beyond kMaxNavigationCoordinateM (10 000 km) or |speed| beyond
+//    kMaxNavigationSpeedMps -> out_of_range (finite but absurd: no map or plan is made
+//    from it);
 //    stamp older than the last accepted navigation stamp -> time_backwards
 //    (an equal stamp is accepted).
 //  - altimeter, checked in this order: valid == false -> dropout; non-finite
@@ -71,6 +74,11 @@
 #include "trench_finder/core/samples.h"
 
 namespace trench_finder::core {
+
+/// [m] Navigation coordinates (and depth) beyond this are absurd: rejected.
+constexpr double kMaxNavigationCoordinateM = 1e7;
+/// [m/s] Navigation speeds beyond this are absurd: rejected.
+constexpr double kMaxNavigationSpeedMps = 100.0;
 
 class SensorProcessor {
  public:
