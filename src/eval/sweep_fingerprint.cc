@@ -1,11 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/eval/sweep_fingerprint.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <exception>
-#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,34 +14,10 @@
 namespace trench_finder::eval {
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr const char* kFormat = "trench_finder_batch fingerprint 1";
 
 std::string shortHash(const std::string& sha256) {
   return sha256.empty() ? std::string("(unreadable)") : sha256.substr(0, 12);
-}
-
-// The files of a world: a grid's sidecar and the raster files it names (those present), an
-// .asc or a raster file; none for the built-in and generated worlds.
-std::vector<std::string> worldFiles(const mission::WorldConfig& world) {
-  using Type = mission::WorldConfig::Type;
-  if (world.type == Type::kCharlesBasin || world.type == Type::kProcedural) return {};
-  std::vector<std::string> files{world.path};
-  if (world.type != Type::kGrid) return files;
-  try {
-    const YAML::Node sidecar = YAML::LoadFile(world.path);
-    const YAML::Node named = sidecar["files"];
-    if (!named.IsMap()) return files;
-    for (const char* key : {"float32_tiff", "uint16_png"}) {
-      if (!named[key].IsScalar()) continue;
-      const fs::path p = fs::path(world.path).parent_path() / named[key].as<std::string>();
-      std::error_code ec;
-      if (fs::is_regular_file(p, ec)) files.push_back(p.string());
-    }
-  } catch (const std::exception&) {  // the world's loader reports it when the runs load it
-  }
-  return files;
 }
 
 // The run list's text, hashed: everything that makes each run, one line each.
@@ -190,7 +163,7 @@ SweepFingerprint sweepFingerprint(const SweepConfig& sweep, const std::vector<Sw
       if (!m.ok()) continue;  // loadSweep checked it; a file changed since fails its runs
       add("behavior config", m.config.behavior_source);
       if (o.empty()) {
-        for (const std::string& file : worldFiles(m.config.world)) add("world", file);
+        for (const std::string& file : mission::worldFiles(m.config.world)) add("world", file);
       }
     }
   }

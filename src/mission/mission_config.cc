@@ -253,6 +253,26 @@ bool given(const YAML::Node& n) { return n.IsDefined() && !n.IsNull(); }
 
 }  // namespace
 
+std::vector<std::string> worldFiles(const WorldConfig& world) {
+  using Type = WorldConfig::Type;
+  if (world.type == Type::kCharlesBasin || world.type == Type::kProcedural) return {};
+  std::vector<std::string> files{world.path};
+  std::error_code ec;
+  if (world.type != Type::kGrid || !fs::is_regular_file(world.path, ec)) return files;
+  try {
+    const YAML::Node sidecar = YAML::LoadFile(world.path);
+    const YAML::Node named = sidecar["files"];
+    if (!named.IsMap()) return files;
+    for (const char* key : {"float32_tiff", "uint16_png"}) {
+      if (!named[key].IsScalar()) continue;
+      const fs::path p = fs::path(world.path).parent_path() / named[key].as<std::string>();
+      if (fs::is_regular_file(p, ec)) files.push_back(p.lexically_normal().string());
+    }
+  } catch (const std::exception&) {  // the world's loader reports it when the world is loaded
+  }
+  return files;
+}
+
 MissionLoadResult loadMission(const std::string& path,
                               const std::vector<std::pair<std::string, std::string>>& overrides) {
   MissionLoadResult result;
@@ -423,7 +443,9 @@ MissionLoadResult loadMission(const std::string& path,
     if (!m.behavior_source.empty()) {
       m.inputs.push_back(describeInput("behavior config", m.behavior_source));
     }
-    if (!m.world.path.empty()) m.inputs.push_back(describeInput("world", m.world.path));
+    for (const std::string& file : worldFiles(m.world)) {
+      m.inputs.push_back(describeInput("world", file));
+    }
   }
   return result;
 }

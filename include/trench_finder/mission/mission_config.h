@@ -82,6 +82,11 @@ struct MissionLoadResult {
   [[nodiscard]] bool ok() const { return errors.empty(); }
 };
 
+/// The files a world reads: a grid's sidecar and the raster files it names (those present), an
+/// .asc or a raster file; none for the built-in and generated worlds. Never throws (a sidecar
+/// that cannot be read names itself only: its loader reports why).
+[[nodiscard]] std::vector<std::string> worldFiles(const WorldConfig& world);
+
 /// `overrides`: ("duration_s", "3600"), ("behavior.overrides.search.mode", "lawnmower"), ...
 [[nodiscard]] MissionLoadResult loadMission(
     const std::string& path,
