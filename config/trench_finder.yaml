@@ -21,6 +21,11 @@ sensor:                          # Table I "Data filtering: moving window"
   # one 1 % of spikes otherwise costs most of the map (docs/RESULTS.md, faults). 0: off.
   outlier_gate_m: 1.0            # [m]
   outlier_window_samples: 5      # [samples] 3..15
+  # Not in the paper: a navigation position farther than this plus the path its speed allows
+  # from the last accepted one is a jump (a glitch), rejected unless nav_jump_confirm_samples in
+  # a row agree (a position fix: accepted, the filter restarted). 0: off.
+  nav_jump_gate_m: 10.0          # [m]
+  nav_jump_confirm_samples: 3    # [samples]
 
 detection:
   type: scalar                   # Table I "Detection type": scalar | gradient

@@ -165,6 +165,15 @@ schema::Key makeSchema(core::TrenchFinderConfig* c) {
                           .unit("samples")
                           .range("[3, 15] (`kMaxOutlierWindow`)")
                           .doc("the outlier gate's median window"),
+                      number("nav_jump_gate_m", &c->sensor.nav_jump_gate_m)
+                          .unit("m")
+                          .range(">= 0 (0: off)")
+                          .doc("a navigation position this much farther than its speed allows "
+                               "from the last is a jump, rejected unless confirmed"),
+                      integer("nav_jump_confirm_samples", &c->sensor.nav_jump_confirm_samples)
+                          .unit("samples")
+                          .range("[1, 1000]")
+                          .doc("jumped samples in a row, agreeing, that are accepted as a fix"),
                   }),
           section(
               "detection",

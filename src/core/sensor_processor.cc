@@ -27,6 +27,7 @@ void SensorProcessor::reset() noexcept {
   path_m_ = 0.0;
   last_path_point_ = Point2(0.0, 0.0);
   has_path_point_ = false;
+  jump_count_ = 0;
   restart();
 }
 
@@ -42,6 +43,30 @@ void SensorProcessor::restart() noexcept {
   board_.filter_ready = false;
   board_.in_feature = false;
   board_.side = 0;
+}
+
+bool SensorProcessor::navigationJump(const NavigationSample& sample) noexcept {
+  const double gate = sensor_.nav_jump_gate_m;
+  if (!(gate > 0.0) || !has_navigation_) return false;
+  const Point2& p = sample.pose.position_m;
+  const double speed = std::max(std::fabs(sample.speed_mps), std::fabs(board_.speed_mps));
+  const double dt_s = std::max(0.0, (sample.stamp - last_nav_stamp_).seconds());
+  if ((p - board_.pose.position_m).norm() <= gate + speed * dt_s) {
+    jump_count_ = 0;
+    return false;
+  }
+  // A jump: one of a run when it agrees with the previous jumped sample.
+  const double since_s = std::max(0.0, (sample.stamp - jump_last_stamp_).seconds());
+  const bool agrees = jump_count_ > 0 && (p - jump_last_).norm() <= gate + speed * since_s;
+  jump_count_ = agrees ? jump_count_ + 1 : 1;
+  jump_last_ = p;
+  jump_last_stamp_ = sample.stamp;
+  if (jump_count_ < std::max(1, sensor_.nav_jump_confirm_samples)) return true;
+  // Confirmed (a fix): accepted; what was sensed in the old frame is not mixed with the new.
+  jump_count_ = 0;
+  restart();
+  has_path_point_ = false;
+  return false;
 }
 
 bool SensorProcessor::outlierGate(double altitude_m) noexcept {
@@ -77,6 +102,10 @@ bool SensorProcessor::addNavigation(const NavigationSample& sample) noexcept {
   }
   if (has_navigation_ && sample.stamp < last_nav_stamp_) {
     ++board_.rejected.time_backwards;
+    return false;
+  }
+  if (navigationJump(sample)) {
+    ++board_.rejected.nav_jump;
     return false;
   }
   has_navigation_ = true;

@@ -126,6 +126,9 @@ void checkSensor(const SensorConfig& c, Checker* k) {
   k->nonNegative("sensor.outlier_gate_m", "outlier gate", "m", c.outlier_gate_m);
   k->intRange("sensor.outlier_window_samples", "outlier window", "samples",
               c.outlier_window_samples, 3, kMaxOutlierWindow);
+  k->nonNegative("sensor.nav_jump_gate_m", "navigation jump gate", "m", c.nav_jump_gate_m);
+  k->intRange("sensor.nav_jump_confirm_samples", "navigation jump confirmation", "samples",
+              c.nav_jump_confirm_samples, 1, 1000);
 }
 
 void checkDetection(const DetectionConfig& c, Checker* k) {

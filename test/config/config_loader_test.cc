@@ -237,6 +237,8 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "sensor.max_sample_gap_s",
       "sensor.outlier_gate_m",
       "sensor.outlier_window_samples",
+      "sensor.nav_jump_gate_m",
+      "sensor.nav_jump_confirm_samples",
       "detection.type",
       "detection.mode",
       "detection.threshold",

@@ -36,7 +36,7 @@ AltimeterSample alt(double t_s, double altitude_m, bool valid = true) {
 
 bool zeroRejects(const RejectCounters& r) {
   return r.not_finite == 0 && r.out_of_range == 0 && r.dropout == 0 && r.time_backwards == 0 &&
-         r.no_navigation == 0 && r.overflow == 0 && r.outlier == 0;
+         r.no_navigation == 0 && r.overflow == 0 && r.outlier == 0 && r.nav_jump == 0;
 }
 
 // Everything a run produced, gathered from one publish() per tick.
@@ -676,6 +676,47 @@ TEST(SensorProcessor, GivenAbsurdNavigationWhenAddedThenRejectedOutOfRangeAndThe
   Blackboard b;
   sp.publish(Time::fromSeconds(0.5), &b);
   EXPECT_EQ(b.pose.position_m.x(), 9.9e6);
+}
+
+SensorConfig jumpGatedConfig() {
+  SensorConfig c = sensorConfig();
+  c.nav_jump_gate_m = 10.0;
+  c.nav_jump_confirm_samples = 3;
+  return c;
+}
+
+// The navigation jump gate (sensor.nav_jump_gate_m): a glitch of one sample is rejected, the
+// pose held; a move the speed allows is not a jump.
+TEST(SensorProcessor, GivenAOneSampleNavigationJumpWhenGatedThenRejectedAndThePoseHeld) {
+  SensorProcessor sp(jumpGatedConfig(), contourConfig());
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(sp.addNavigation(nav(0.1 * k, 0.1 * k)));
+  EXPECT_FALSE(sp.addNavigation(nav(1.0, 50.0)));  // 49 m off at 1 m/s: a glitch
+  EXPECT_TRUE(sp.addNavigation(nav(1.1, 1.1)));
+  EXPECT_EQ(sp.rejected().nav_jump, 1U);
+  Blackboard b;
+  sp.publish(Time::fromSeconds(1.1), &b);
+  EXPECT_DOUBLE_EQ(b.pose.position_m.x(), 1.1);
+}
+
+// A jump that persists (a position fix) is accepted at the third agreeing sample, and the
+// filter restarts: depths sensed in the old frame are not averaged with the new.
+TEST(SensorProcessor, GivenAPersistentJumpWhenGatedThenAcceptedAsAFixAndTheFilterRestarted) {
+  SensorProcessor sp(jumpGatedConfig(), contourConfig());
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_TRUE(sp.addNavigation(nav(0.1 * k, 0.1 * k)));
+    ASSERT_TRUE(sp.addAltimeter(alt(0.1 * k, 5.0)));
+  }
+  Blackboard b;
+  sp.publish(Time::fromSeconds(0.9), &b);
+  ASSERT_TRUE(b.filter_ready);
+  EXPECT_FALSE(sp.addNavigation(nav(1.0, 40.0)));
+  EXPECT_FALSE(sp.addNavigation(nav(1.1, 40.1)));
+  EXPECT_TRUE(sp.addNavigation(nav(1.2, 40.2)));  // the third in a row: a fix
+  EXPECT_TRUE(sp.addNavigation(nav(1.3, 40.3)));
+  EXPECT_EQ(sp.rejected().nav_jump, 2U);
+  sp.publish(Time::fromSeconds(1.3), &b);
+  EXPECT_DOUBLE_EQ(b.pose.position_m.x(), 40.3);
+  EXPECT_FALSE(b.filter_ready) << "restarted at the fix";
 }
 
 }  // namespace

@@ -316,7 +316,7 @@ const std::vector<std::pair<std::string, std::string>> kBeyondThePaper = {
 // cost less than 0.05 coverage on Merimbula at 10 h. Without the outlier gate
 // (sensor.outlier_gate_m: 0, the paper's moving average alone) they cost 0.90: a spike moves
 // the filtered depth by a fifth of itself for five samples (config/sweeps/faults.yaml).
-TEST(MissionFloors, GivenMerimbulaWithDropoutsAndOutliersThenLessThanFivePercentCoverageLost) {
+TEST(MissionFloors, GivenMerimbulaWithSensorFaultsThenLessThanFivePercentCoverageLost) {
   std::vector<std::pair<std::string, std::string>> faulty = kBeyondThePaper;
   faulty.emplace_back("altimeter.dropout_probability", "0.1");
   faulty.emplace_back("altimeter.outlier_probability", "0.01");
@@ -327,6 +327,14 @@ TEST(MissionFloors, GivenMerimbulaWithDropoutsAndOutliersThenLessThanFivePercent
       << " (seeds 1-5 measured: 0.957 and 0.961)";
   EXPECT_GE(noisy.min_precision, 0.95);
   EXPECT_EQ(noisy.grounded, 0);
+  // Navigation glitches, 1 % of the samples 50 m off for one sample: 0.16 lost without the
+  // jump gate (sensor.nav_jump_gate_m), 0.008 with it (seeds 1-5).
+  std::vector<std::pair<std::string, std::string>> jumpy = kBeyondThePaper;
+  jumpy.emplace_back("faults.nav_jump_probability", "0.01");
+  jumpy.emplace_back("faults.nav_jump_m", "50");
+  const SeedMeans jumped = meansOverSeeds("merimbula", 3, jumpy);
+  EXPECT_LT(clean.coverage_end - jumped.coverage_end, 0.05)
+      << "clean " << clean.coverage_end << ", jumps " << jumped.coverage_end;
 }
 
 TEST(MissionFloors, GivenMerimbulaWithTheDefaultsBeyondThePaperThenNoGroundingOverTwentySeeds) {

@@ -39,7 +39,9 @@ struct RejectCounters {
   std::uint64_t time_backwards = 0;  ///< stamp older than the previous sample of that stream
   std::uint64_t no_navigation = 0;   ///< altimeter sample before any navigation estimate
   std::uint64_t overflow = 0;        ///< more samples in one tick than the blackboard carries
-  std::uint64_t outlier = 0;         ///< altitude beyond sensor.outlier_gate_m of the recent median
+  std::uint64_t nav_jump =
+      0;  ///< navigation position jumped (sensor.nav_jump_gate_m), not confirmed
+  std::uint64_t outlier = 0;  ///< altitude beyond sensor.outlier_gate_m of the recent median
 };
 
 struct Blackboard {

@@ -64,6 +64,11 @@ struct SensorConfig {
   /// rejected as an outlier (a Hampel-type gate before the moving average); 0: off (the paper)
   double outlier_gate_m = 0.0;
   int outlier_window_samples = 5;  ///< [samples] the gate's median window, 3..kMaxOutlierWindow
+  /// [m] > 0: a navigation position farther than this (plus the path its speed allows) from
+  /// the last accepted one is a jump, rejected unless nav_jump_confirm_samples in a row agree
+  /// with one another (a position fix: then accepted, the filter restarted); 0: off (the paper)
+  double nav_jump_gate_m = 0.0;
+  int nav_jump_confirm_samples = 3;  ///< [samples] >= 1: in a row to accept a jump as a fix
 };
 
 /// The largest outlier-gate window (SensorConfig::outlier_window_samples).

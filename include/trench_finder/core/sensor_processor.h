@@ -12,7 +12,12 @@
 //  - navigation: non-finite x, y, heading, depth or speed -> not_finite; |x|, |y| or
 //    |depth| beyond kMaxNavigationCoordinateM (10 000 km) or |speed| beyond
 //    kMaxNavigationSpeedMps -> out_of_range (finite but absurd: no map or plan is made
-//    from it);
+//    from it); with sensor.nav_jump_gate_m > 0, a position farther than the gate plus
+//    speed x elapsed time from the last accepted one -> nav_jump, unless it is the
+//    nav_jump_confirm_samples-th in a row of samples that agree with one another (a
+//    position fix or a reset of the navigation): that one is accepted and the
+//    filter, the gradient history and the detector restart (their samples were
+//    placed in the old frame);
 //    stamp older than the last accepted navigation stamp -> time_backwards
 //    (an equal stamp is accepted).
 //  - altimeter, checked in this order: valid == false -> dropout; non-finite
@@ -101,6 +106,8 @@ class SensorProcessor {
 
  private:
   void restart() noexcept;  // filter, detector and gradient history
+  /// The navigation jump gate: true when `sample` is an unconfirmed jump (to reject).
+  bool navigationJump(const NavigationSample& sample) noexcept;
   /// The outlier gate: records `altitude_m` and returns true when it is an outlier.
   bool outlierGate(double altitude_m) noexcept;
   /// Updates the gradient history; true and `*signal` set when a slope exists.
@@ -123,6 +130,10 @@ class SensorProcessor {
   static constexpr int kGradientHistory = 256;
   std::array<double, kGradientHistory> hist_s_{};
   std::array<double, kGradientHistory> hist_depth_{};
+  // The navigation jump gate: the run of jumped samples that agree with one another.
+  int jump_count_ = 0;
+  Point2 jump_last_{0.0, 0.0};
+  Time jump_last_stamp_;
   // The outlier gate's window of recent altitudes (a ring).
   std::array<double, kMaxOutlierWindow> gate_window_{};
   int gate_count_ = 0;
