@@ -15,7 +15,6 @@
 
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -23,6 +22,7 @@
 #include <vector>
 
 #include "trench_finder/config/config_yaml.h"
+#include "trench_finder/config/input_file.h"
 #include "trench_finder/config/yaml_schema.h"
 #include "trench_finder/core/frames.h"
 #include "trench_finder/core/validate.h"
@@ -682,18 +682,16 @@ bool behaviorConfigDocTable(const std::string& name, std::string* table) {
 
 bool loadYamlFile(const std::string& path, YAML::Node* out, std::string* error) {
   try {
-    std::error_code ec;
-    std::ifstream in(path);
-    if (std::filesystem::is_directory(path, ec) || !in) {
-      *error = path + ": cannot open file";
-      return false;
-    }
-    *out = YAML::Load(in);
+    std::string text;
+    if (!readInputFile(path, &text, error)) return false;
+    *out = YAML::Load(text);
     return true;
   } catch (const YAML::ParserException& e) {
     *error = syntaxError(path, e);
   } catch (const std::exception& e) {
     *error = path + ": cannot read file: " + e.what();
+  } catch (...) {
+    *error = path + ": cannot read file: unknown error";
   }
   return false;
 }
@@ -738,14 +736,23 @@ bool applyYamlOverride(YAML::Node root, const std::string& dotted, const std::st
 
 std::string resolvePathBeside(const std::string& written, const std::string& file) {
   namespace fs = std::filesystem;
-  const fs::path p(written);
-  if (p.is_absolute()) return p.string();
-  const fs::path beside = fs::path(file).parent_path() / p;
-  for (const fs::path& c :
-       {beside, fs::path(TRENCH_FINDER_SOURCE_DIR) / p, fs::current_path() / p}) {
-    if (fs::exists(c)) return c.lexically_normal().string();
+  try {
+    const fs::path p(written);
+    if (p.is_absolute()) return p.string();
+    const fs::path beside = fs::path(file).parent_path() / p;
+    // The error_code overloads: a candidate that cannot be examined (a component too long, a
+    // folder without search permission, no working folder) is one that does not exist.
+    std::error_code ec;
+    std::vector<fs::path> candidates{beside, fs::path(TRENCH_FINDER_SOURCE_DIR) / p};
+    const fs::path cwd = fs::current_path(ec);
+    if (!ec) candidates.push_back(cwd / p);
+    for (const fs::path& c : candidates) {
+      if (fs::exists(c, ec) && !ec) return c.lexically_normal().string();
+    }
+    return beside.lexically_normal().string();
+  } catch (const std::exception&) {  // std::bad_alloc
+    return written;
   }
-  return beside.lexically_normal().string();
 }
 
 bool loadYamlMapFile(const std::string& path, const std::string& what, YAML::Node* out,
@@ -782,14 +789,10 @@ LoadResult loadConfigString(const std::string& yaml, const std::string& source_n
 
 LoadResult loadConfigFile(const std::string& path) {
   try {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return failure(path + ": cannot open file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in.is_open()) return failure(path + ": cannot open file");
-    std::ostringstream text;
-    if (in.peek() != std::ifstream::traits_type::eof()) text << in.rdbuf();  // empty file: defaults
-    if (in.bad() || text.bad()) return failure(path + ": cannot read file");
-    return loadConfigString(text.str(), path);
+    std::string text;
+    std::string error;
+    if (!readInputFile(path, &text, &error)) return failure(error);
+    return loadConfigString(text, path);  // an empty file: the defaults
   } catch (const std::exception& e) {
     return failure(path + ": cannot load configuration: " + e.what());
   } catch (...) {

@@ -89,6 +89,16 @@ LoadResult loadMissionBehaviorConfig(const MissionBehaviorSection& section,
   std::vector<ValueOrigin> origins;
   const YAML::Node& over = section.overrides;
   if (over.IsDefined() && over.IsMap()) {
+    // A key given twice would be merged once (the last): an error at its line instead.
+    schema::Context duplicates(mission_path);
+    for (const ValueOrigin& o : set_origins) {
+      duplicates.addOrigin(o.key, o.label, o.with_marks, o.mark);
+    }
+    if (!schema::checkUniqueKeys(over, "", &duplicates)) {
+      LoadResult failed;
+      failed.errors = duplicates.errors();
+      return failed;
+    }
     // Overridden keys are reported at their line in the mission file.
     overrideKeys(root, over, "", mission_path, &origins);
     mergeYaml(root, over);

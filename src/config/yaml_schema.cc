@@ -587,6 +587,58 @@ std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map,
   return out;
 }
 
+namespace {
+
+// Depth of nesting checkUniqueKeys() follows (deeper: reported, not walked; yaml-cpp's own
+// parser limits nesting far below the stack).
+constexpr int kMaxUniqueKeysDepth = 256;
+
+bool uniqueKeys(const YAML::Node& node, const std::string& prefix, Context* ctx, int depth) {
+  if (depth > kMaxUniqueKeysDepth) {
+    ctx->error(node.Mark(), prefix, "nested too deeply");
+    return false;
+  }
+  bool ok = true;
+  if (node.IsSequence()) {
+    std::size_t i = 0;
+    for (const YAML::Node& item : node) {
+      ok = uniqueKeys(item, prefix + "[" + std::to_string(i++) + "]", ctx, depth + 1) && ok;
+    }
+    return ok;
+  }
+  if (!node.IsMap()) return true;
+  std::map<std::string, YAML::Mark> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node k = it->first;
+    const YAML::Node v = it->second;
+    if (!k.IsScalar()) continue;  // the schema walk reports it
+    const std::string dotted = joinKey(prefix, k.Scalar());
+    const auto dup = seen.find(k.Scalar());
+    if (dup != seen.end()) {
+      ctx->error(k.Mark(), dotted,
+                 "duplicate key (first at line " + std::to_string(dup->second.line + 1) + ")");
+      ok = false;
+      continue;
+    }
+    seen.emplace(k.Scalar(), k.Mark());
+    ok = uniqueKeys(v, dotted, ctx, depth + 1) && ok;
+  }
+  return ok;
+}
+
+}  // namespace
+
+bool checkUniqueKeys(const YAML::Node& node, const std::string& prefix, Context* ctx) {
+  try {
+    return uniqueKeys(node, prefix, ctx, 0);
+  } catch (const std::exception& e) {
+    ctx->fileError(std::string("cannot read: ") + e.what());
+  } catch (...) {
+    ctx->fileError("cannot read: unknown error");
+  }
+  return false;
+}
+
 // ---------------------------------------------------------------------------
 // Documentation
 // ---------------------------------------------------------------------------

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <utility>
 
+#include "trench_finder/config/input_file.h"
 #include "trench_finder/config/yaml_schema.h"
 
 namespace trench_finder::sim {
@@ -35,6 +36,8 @@ constexpr std::int64_t kMaxRasterCells = 100000000;
 constexpr double kSquareCellTolerance = 1e-6;
 // [m] Tolerance of the sidecar's upper-left vs lower-left origin consistency check.
 constexpr double kOriginTolerance_m = 1e-3;
+// [cells] Most cells loadAsc reserves from the header before reading them.
+constexpr std::int64_t kAscReserveCells = std::int64_t{1} << 20;
 // The ESRI ASCII grid's no-data value when its header gives none.
 constexpr double kAscNoData = -9999.0;
 // Default 16-bit PNG no-data value (shared/data/bathymetry/README.md).
@@ -44,9 +47,21 @@ void setError(std::string* error, std::string message) {
   if (error != nullptr) *error = std::move(message);
 }
 
+// Whether something is at `path` (a file, a folder, a FIFO...), without opening it for a read.
 bool fileExists(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return f.good();
+  bool missing = false;
+  (void)config::inputFileProblem(path, &missing);
+  return !missing;
+}
+
+// "" when `path` is a regular file to read; else "<path>: missing file (cannot open<what>)"
+// when nothing is there, or the reason (a folder, a FIFO, a device: refused without blocking;
+// no permission; a name too long).
+std::string inputProblem(const std::string& path, const std::string& what = "") {
+  bool missing = false;
+  const std::string problem = config::inputFileProblem(path, &missing);
+  if (problem.empty()) return problem;
+  return missing ? path + ": missing file (cannot open" + what + ")" : problem;
 }
 
 std::string directoryOf(const std::string& path) {
@@ -214,6 +229,15 @@ std::string gdalTypeName(GDALDataType type) {
 // "path: unreadable ...".
 bool openRaster(const std::string& path, const GdalErrors& gdal, GdalDataset* ds,
                 std::string* error) {
+  // A folder, a FIFO or a device is refused before GDAL opens it (a FIFO would block); a
+  // path with nothing there may still be a GDAL connection string (NETCDF:"file":var).
+  if (fileExists(path)) {
+    const std::string problem = inputProblem(path);
+    if (!problem.empty()) {
+      setError(error, problem);
+      return false;
+    }
+  }
   registerGdalDrivers();
   ds->reset(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
                        nullptr, nullptr, nullptr));
@@ -281,7 +305,7 @@ bool readSidecarImage(const std::string& path, int rows, int cols, GDALDataType 
   const GdalErrors gdal;
   GdalDataset ds;
   if (!openRaster(path, gdal, &ds, error)) {
-    if (fileExists(path)) setError(error, path + ": unreadable image" + gdal.suffix());
+    if (inputProblem(path).empty()) setError(error, path + ": unreadable image" + gdal.suffix());
     return false;
   }
   const int bands = GDALGetRasterCount(ds.get());
@@ -481,15 +505,25 @@ bool Bathymetry::loadSidecar(const std::string& yaml_path, const BathymetryLoadO
     setError(error, yaml_path + ": no output grid given");
     return false;
   }
-  if (!fileExists(yaml_path)) {
-    setError(error, yaml_path + ": missing file (cannot open the sidecar)");
+  const std::string problem = inputProblem(yaml_path, " the sidecar");
+  if (!problem.empty()) {
+    setError(error, problem);
     return false;
   }
   YAML::Node loaded;
   try {
-    loaded = YAML::LoadFile(yaml_path);
+    std::string text;
+    std::string read_error;
+    if (!config::readInputFile(yaml_path, &text, &read_error)) {
+      setError(error, read_error);
+      return false;
+    }
+    loaded = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     setError(error, yaml_path + ": invalid YAML: " + e.what());
+    return false;
+  } catch (const std::exception& e) {  // std::bad_alloc
+    setError(error, yaml_path + ": cannot read the sidecar: " + e.what());
     return false;
   }
   const YAML::Node root(loaded);
@@ -542,6 +576,13 @@ bool Bathymetry::loadSidecar(const std::string& yaml_path, const BathymetryLoadO
       return false;
     }
 
+    for (const std::string& image : {tiff_path, png_path}) {
+      const std::string image_problem = image.empty() ? "" : inputProblem(image);
+      if (!image_problem.empty() && fileExists(image)) {
+        setError(error, image_problem + " (named in 'files' of " + yaml_path + ")");
+        return false;
+      }
+    }
     std::vector<float> data;
     if (!tiff_path.empty() && fileExists(tiff_path)) {
       if (!readTiff(tiff_path, rows, cols, &data, error)) return false;
@@ -579,6 +620,11 @@ bool Bathymetry::loadAsc(const std::string& path, const BathymetryLoadOptions& o
                          bool elevation, Bathymetry* out, std::string* error) {
   if (out == nullptr) {
     setError(error, path + ": no output grid given");
+    return false;
+  }
+  const std::string problem = inputProblem(path);
+  if (!problem.empty()) {
+    setError(error, problem);
     return false;
   }
   std::ifstream in(path);
@@ -663,7 +709,12 @@ bool Bathymetry::loadAsc(const std::string& path, const BathymetryLoadOptions& o
         }
         if (!(cell > 0.0)) return fail(line_no, "cellsize must be > 0");
         expected = static_cast<std::int64_t>(ncols) * static_cast<std::int64_t>(nrows);
-        data.reserve(static_cast<std::size_t>(expected));
+        if (expected > kMaxRasterCells) {
+          return fail(line_no, "ncols x nrows = " + std::to_string(expected) + " cells, at most " +
+                                   std::to_string(kMaxRasterCells));
+        }
+        // Grown as the values come: the header alone does not reserve 400 MB.
+        data.reserve(static_cast<std::size_t>(std::min<std::int64_t>(expected, kAscReserveCells)));
       }
       // Data: re-read the whole line.
       std::istringstream values(line);

@@ -3,6 +3,8 @@
 #include "trench_finder/config/config_loader.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -831,6 +833,48 @@ TEST(ConfigLoader, GivenProgrammaticNodeWhenLoadedThenNumbersAreAcceptedWithoutM
   ASSERT_EQ(r.errors.size(), 1u) << dump(r);
   EXPECT_EQ(r.errors[0].rfind("<memory>: mission.cell_size_m: cell size is -1 m", 0), 0u)
       << dump(r);
+}
+
+// Issue 13, "Crashes": a folder, a FIFO or a path component over 255 characters given as the
+// config file was an exception (std::ios_failure, std::filesystem_error) or a blocked read.
+TEST(ConfigLoader, GivenAFolderAFifoOrALongComponentWhenLoadedThenAnErrorNamingThePath) {
+  const std::string fifo = ::testing::TempDir() + "/tf_config_loader_test_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string long_path = "/tmp/" + std::string(300, 'c') + "/config.yaml";
+  for (const std::string& path : {std::string("/tmp"), fifo, long_path}) {
+    const LoadResult r = loadConfigFile(path);
+    ASSERT_EQ(r.errors.size(), 1u) << dump(r);
+    EXPECT_EQ(r.errors[0].rfind(path + ": cannot open file", 0), 0u) << dump(r);
+    YAML::Node node;
+    std::string error;
+    EXPECT_FALSE(loadYamlFile(path, &node, &error));
+    EXPECT_EQ(error.rfind(path + ": cannot open file", 0), 0u) << error;
+  }
+  EXPECT_NE(loadConfigFile(fifo).errors[0].find("FIFO"), std::string::npos);
+  EXPECT_NE(loadConfigFile("/tmp").errors[0].find("folder"), std::string::npos);
+  std::remove(fifo.c_str());
+}
+
+// fs::exists threw for a candidate it could not stat (a component over 255 characters), and
+// fs::current_path for a deleted working folder: each candidate is now one that is not there.
+TEST(ResolvePathBeside,
+     GivenAPathThatCannotBeExaminedWhenResolvedThenBesideTheFileWithoutThrowing) {
+  const std::string written = std::string(300, 'r') + "/world.yaml";
+  EXPECT_EQ(resolvePathBeside(written, "/missions/m.yaml"), "/missions/" + written);
+  EXPECT_EQ(resolvePathBeside("/abs/" + written, "/missions/m.yaml"), "/abs/" + written);
+}
+
+TEST(ResolvePathBeside, GivenADeletedWorkingFolderWhenResolvedThenBesideTheFileWithoutThrowing) {
+  char here[4096];
+  ASSERT_NE(::getcwd(here, sizeof here), nullptr);
+  const std::string gone = ::testing::TempDir() + "/tf_config_loader_test_gone";
+  ASSERT_EQ(::mkdir(gone.c_str(), 0700), 0);
+  ASSERT_EQ(::chdir(gone.c_str()), 0);
+  ASSERT_EQ(::rmdir(gone.c_str()), 0);
+  const std::string resolved = resolvePathBeside("no_such_world.yaml", "/missions/m.yaml");
+  ASSERT_EQ(::chdir(here), 0);
+  EXPECT_EQ(resolved, "/missions/no_such_world.yaml");
 }
 
 }  // namespace

@@ -136,5 +136,51 @@ TEST(MissionBehavior, GivenNestedOverridesThenMergedKeyByKey) {
   EXPECT_EQ(base["e"].as<int>(), 6);
 }
 
+// Issue 13: a key given twice in `behavior.overrides` was merged once (the last won, silently).
+TEST(MissionBehavior, GivenADuplicateKeyInTheOverridesThenAnErrorAtItsLineNamingTheKey) {
+  const std::string dir = scratch("duplicate");
+  const std::string path = dir + "/m.yaml";
+  double duration_s = 60.0;
+  MissionBehaviorSection section;
+  std::vector<std::string> errors;
+  ASSERT_TRUE(readSection(path,
+                          "behavior:\n  config: " TRENCH_FINDER_SOURCE_DIR
+                          "/config/trench_finder.yaml\n  overrides:\n    planner:\n"
+                          "      tracking: paper\n      tracking: predictive\n"
+                          "    search: {mode: box}\n    search: {mode: spiral}\n"
+                          "    lists: [{a: 1, a: 2}]\n",
+                          &duration_s, &section, &errors))
+      << joined(errors);
+  std::string source;
+  const LoadResult r = loadMissionBehaviorConfig(section, path, {}, &source);
+  ASSERT_FALSE(r.ok());
+  const std::string all = joined(r.errors);
+  EXPECT_NE(all.find(path + ":6:7: planner.tracking: duplicate key (first at line 5)"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find(path + ":8:5: search: duplicate key (first at line 7)"), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("lists[0].a: duplicate key"), std::string::npos) << all;
+}
+
+TEST(MissionBehavior, GivenADuplicateKeyInACommandLineOverrideThenTheErrorNamesTheArgument) {
+  const std::string dir = scratch("duplicate_set");
+  const std::string path = dir + "/m.yaml";
+  const std::string value = "{planner: {tracking: paper, tracking: predictive}}";
+  YAML::Node root(YAML::NodeType::Map);
+  std::string error;
+  ASSERT_TRUE(applyYamlOverride(root, "behavior.overrides", value, "--set", &error)) << error;
+  MissionBehaviorSection section;
+  section.config = TRENCH_FINDER_SOURCE_DIR "/config/trench_finder.yaml";
+  section.overrides = root["behavior"]["overrides"];
+  const std::vector<ValueOrigin> origins =
+      behaviorOverrideOrigins({{"behavior.overrides", value}}, "--set");
+  std::string source;
+  const LoadResult r = loadMissionBehaviorConfig(section, path, origins, &source);
+  ASSERT_EQ(r.errors.size(), 1U) << joined(r.errors);
+  EXPECT_EQ(r.errors[0], "--set behavior.overrides=" + value +
+                             ": planner.tracking: duplicate key (first at line 1)");
+}
+
 }  // namespace
 }  // namespace trench_finder::config

@@ -242,5 +242,24 @@ TEST(YamlSchema, GivenBehaviorConfigOriginsThenErrorsPointThere) {
             "centre)");
 }
 
+TEST(YamlSchema, GivenDuplicateKeysBelowANodeThenCheckUniqueKeysReportsEachAtItsLine) {
+  const YAML::Node node = YAML::Load(
+      "a: {b: 1, b: 2}\n"
+      "c:\n"
+      "  - {d: 1}\n"
+      "  - {d: 1, d: 2}\n"
+      "e: 1\n"
+      "e: 2\n");
+  Context ctx("f.yaml");
+  EXPECT_FALSE(checkUniqueKeys(node, "over", &ctx));
+  ASSERT_EQ(ctx.errors().size(), 3U);
+  EXPECT_EQ(ctx.errors()[0], "f.yaml:1:11: over.a.b: duplicate key (first at line 1)");
+  EXPECT_EQ(ctx.errors()[1], "f.yaml:4:12: over.c[1].d: duplicate key (first at line 4)");
+  EXPECT_EQ(ctx.errors()[2], "f.yaml:6:1: over.e: duplicate key (first at line 5)");
+  Context clean("g.yaml");
+  EXPECT_TRUE(checkUniqueKeys(YAML::Load("a: {b: 1}\nc: [1, {d: 2}]\n"), "", &clean));
+  EXPECT_TRUE(clean.errors().empty());
+}
+
 }  // namespace
 }  // namespace trench_finder::config::schema

@@ -2,10 +2,12 @@
 #include "trench_finder/sim/bathymetry.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -497,6 +499,65 @@ TEST(Bathymetry, GivenInvalidConstructorArgumentsThenEmptyGridOffEverywhere) {
   EXPECT_TRUE(std::isnan(inf.at(1, 0)));
   EXPECT_TRUE(std::isnan(inf.at(0, -1)));
   EXPECT_TRUE(std::isnan(inf.at(0, 2)));
+}
+
+// Issue 13, "Crashes": a folder given as the world grid aborted the mission runner
+// (std::ios_failure out of YAML::LoadFile); a FIFO blocked the read forever.
+TEST(Bathymetry, GivenAFolderOrAFifoAsTheSidecarOrTheAscWhenLoadedThenAnErrorNamingIt) {
+  const std::string dir = scratchDir();
+  const std::string fifo = dir + "grid.fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string long_path = dir + std::string(300, 'g') + "/grid.yaml";
+  for (const std::string& path : {std::string("/tmp"), fifo, long_path}) {
+    Bathymetry grid(1, 1, 1.0, 0.0, 0.0, {3.0F});
+    std::string error;
+    EXPECT_FALSE(Bathymetry::loadSidecar(path, {}, &grid, &error));
+    EXPECT_EQ(error.rfind(path + ": cannot open file", 0), 0U) << error;
+    EXPECT_FALSE(Bathymetry::loadAsc(path, {}, false, &grid, &error));
+    EXPECT_EQ(error.rfind(path + ": cannot open file", 0), 0U) << error;
+    EXPECT_FALSE(Bathymetry::loadRaster(path, {}, &grid, &error));
+    EXPECT_EQ(error.rfind(path + ": cannot open file", 0), 0U) << error;
+    EXPECT_EQ(grid.rows(), 1);
+    EXPECT_EQ(grid.at(0, 0), 3.0F);
+  }
+  std::string error;
+  Bathymetry grid;
+  EXPECT_FALSE(Bathymetry::loadSidecar("/tmp", {}, &grid, &error));
+  EXPECT_NE(error.find("a folder, not a regular file"), std::string::npos) << error;
+  EXPECT_FALSE(Bathymetry::loadAsc(fifo, {}, false, &grid, &error));
+  EXPECT_NE(error.find("a FIFO (named pipe), not a regular file"), std::string::npos) << error;
+  std::remove(fifo.c_str());
+}
+
+TEST(Bathymetry, GivenASidecarNamingAFolderAsItsImageWhenLoadedThenAnErrorNamingTheImage) {
+  const std::string dir = scratchDir();
+  const std::string cmd = "mkdir -p '" + dir + "image.tif'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  writeFile(dir + "grid.yaml", sidecarText(4, 5, "image.tif", ""));
+  Bathymetry grid;
+  std::string error;
+  EXPECT_FALSE(Bathymetry::loadSidecar(dir + "grid.yaml", {}, &grid, &error));
+  EXPECT_EQ(error.rfind(dir + "image.tif: cannot open file: a folder", 0), 0U) << error;
+  EXPECT_NE(error.find(dir + "grid.yaml"), std::string::npos) << error;
+}
+
+// Found by fuzzing (test/fuzz/bathymetry_fuzz.cc): a header claiming 46340 x 46340 cells
+// reserved 8.6 GB before reading a value.
+TEST(Bathymetry, GivenAnAscHeaderClaimingTooManyCellsWhenLoadedThenAnErrorWithoutReserving) {
+  const std::string dir = scratchDir();
+  writeFile(dir + "huge.asc",
+            "ncols 46340\nnrows 46340\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2 3\n");
+  writeFile(dir + "big.asc",
+            "ncols 10000\nnrows 10000\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2 3\n");
+  Bathymetry grid;
+  std::string error;
+  EXPECT_FALSE(Bathymetry::loadAsc(dir + "huge.asc", {}, false, &grid, &error));
+  EXPECT_NE(error.find(dir + "huge.asc:6: ncols x nrows = 2147395600 cells, at most 100000000"),
+            std::string::npos)
+      << error;
+  EXPECT_FALSE(Bathymetry::loadAsc(dir + "big.asc", {}, false, &grid, &error));
+  EXPECT_NE(error.find("only 3 values"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -309,6 +309,12 @@ bool checkAt(const Key& schema, const YAML::Node& node, const std::string& prefi
                                                                       const std::string& prefix,
                                                                       Context* ctx);
 
+/// Reports every duplicate key ("duplicate key (first at line N)", at the second one) in the
+/// maps of `node` and below it, through lists too: for a subtree that is merged into another
+/// before check() walks it (a mission file's `behavior.overrides`), where yaml-cpp would keep
+/// only one of the two. `prefix` is the dotted key of `node`. False when one was reported.
+bool checkUniqueKeys(const YAML::Node& node, const std::string& prefix, Context* ctx);
+
 // ---------------------------------------------------------------------------
 // Scalars and messages (shared by the custom readers)
 // ---------------------------------------------------------------------------

@@ -17,7 +17,9 @@
 //
 // Real-time safe: depth(), isLand() and the accessors are allocation-free
 // and noexcept. Construction and the loaders allocate; the loaders never
-// throw (errors are returned with a message naming the file).
+// throw (errors are returned with a message naming the file). Every file a
+// loader reads must be a regular file: a folder, a FIFO or a device is an
+// error naming it (config/input_file.h), never a blocked read.
 #pragma once
 
 #include <limits>
@@ -72,7 +74,8 @@ class Bathymetry {
   /// default -9999; an unknown key is an error). Rows are listed north
   /// first. *llcenter is the centre of the south-west cell (the corner is
   /// half a cell further south-west). Values are taken as depth, positive
-  /// down, unless `elevation` is true (then depth = -value). False with
+  /// down, unless `elevation` is true (then depth = -value). At most 46340
+  /// cells a side and 10^8 cells (as loadRaster). False with
   /// `*error` = "FILE:LINE: problem"; `*out` is then unchanged.
   [[nodiscard]] static bool loadAsc(const std::string& path, const BathymetryLoadOptions& options,
                                     bool elevation, Bathymetry* out, std::string* error);
