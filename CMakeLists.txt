@@ -504,3 +504,46 @@ if(TF_WITH_CATKIN)
   install(DIRECTORY include/trench_finder/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
   install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
+
+# ---------------------------------------------------------------------------
+# libFuzzer targets (test/fuzz, docs/FUZZING.md; scripts/fuzz.sh builds and runs them): a
+# separate configure with clang, -DTRENCH_FINDER_FUZZ=ON and
+# -DTRENCH_FINDER_SANITIZE="address;undefined". Every library of the project is instrumented
+# for coverage (-fsanitize=fuzzer-no-link); each target links libFuzzer's main. Never part of
+# the gcc builds.
+# ---------------------------------------------------------------------------
+option(TRENCH_FINDER_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(TRENCH_FINDER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRENCH_FINDER_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++)")
+  endif()
+  if(NOT TRENCH_FINDER_SANITIZE)
+    message(FATAL_ERROR "TRENCH_FINDER_FUZZ needs -DTRENCH_FINDER_SANITIZE=\"address;undefined\"")
+  endif()
+  if(NOT TARGET trench_finder_eval)
+    message(FATAL_ERROR "TRENCH_FINDER_FUZZ needs the full build (not TRENCH_FINDER_CORE_ONLY)")
+  endif()
+  foreach(lib trench_finder_baselines trench_finder_core trench_finder_config trench_finder_sim
+      trench_finder_mission trench_finder_eval)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+  # target name -> its libraries
+  set(TF_FUZZ_TARGETS config_loader mission_loader sweep_loader bathymetry sensor_stream)
+  set(TF_FUZZ_LIBS_config_loader trench_finder_config yaml-cpp)
+  set(TF_FUZZ_LIBS_mission_loader trench_finder_mission)
+  set(TF_FUZZ_LIBS_sweep_loader trench_finder_eval)
+  set(TF_FUZZ_LIBS_bathymetry trench_finder_sim GDAL::GDAL)
+  set(TF_FUZZ_LIBS_sensor_stream trench_finder_core)
+  foreach(t ${TF_FUZZ_TARGETS})
+    add_executable(fuzz_${t} test/fuzz/${t}_fuzz.cc)
+    target_link_libraries(fuzz_${t} PRIVATE ${TF_FUZZ_LIBS_${t}})
+    target_include_directories(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/test)
+    target_compile_options(fuzz_${t} PRIVATE ${TF_WARNINGS} -fsanitize=fuzzer)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(fuzz_${t} PRIVATE TRENCH_FINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+  add_custom_target(fuzz_all)
+  foreach(t ${TF_FUZZ_TARGETS})
+    add_dependencies(fuzz_all fuzz_${t})
+  endforeach()
+endif()

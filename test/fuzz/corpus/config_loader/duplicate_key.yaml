@@ -1,0 +1,3 @@
+detection:
+  threshold: 7
+  threshold: 8
