@@ -59,9 +59,9 @@ bool fileExists(const std::string& path) {
 // no permission; a name too long).
 std::string inputProblem(const std::string& path, const std::string& what = "") {
   bool missing = false;
-  const std::string problem = config::inputFileProblem(path, &missing);
-  if (problem.empty()) return problem;
-  return missing ? path + ": missing file (cannot open" + what + ")" : problem;
+  std::string problem = config::inputFileProblem(path, &missing);
+  if (problem.empty() || !missing) return problem;
+  return path + ": missing file (cannot open" + what + ")";
 }
 
 std::string directoryOf(const std::string& path) {
