@@ -10,9 +10,11 @@
 // 7 m contour runs through the start, so that features are detected and followed).
 //
 // Properties (an abort otherwise):
-//  - a sample is accepted exactly when sensor_processor.h says it is (finite values, an
+//  - a sample is accepted exactly when sensor_processor.h says it is (finite values, positions
+//    and depth within kMaxNavigationCoordinateM and speed within kMaxNavigationSpeedMps, an
 //    altitude within [min_valid, max_valid], a stamp not older than the stream's last
-//    accepted one, a navigation estimate before the first altimeter sample, no dropout);
+//    accepted one, a navigation estimate before the first altimeter sample, no dropout; the
+//    jump and outlier gates are off, their defaults);
 //  - invalid samples change nothing: a second stack fed only the samples the first accepted
 //    gives the same command on every tick and the same visitation and feature maps (so no
 //    feature cell or contour cell ever comes from an invalid sample);
@@ -82,24 +84,6 @@ double value(Bytes& b, double lo, double hi) {
   }
 }
 
-// FUZZ_NAV_LIMIT (environment, metres or m/s): when set, finite navigation values are clamped
-// to +-this (to fuzz past a known failure on absurd but finite positions; docs/FUZZING.md).
-// Unset: the full range, 1e300 and DBL_MAX included.
-double navLimit() {
-  static const double limit = [] {
-    const char* v = std::getenv("FUZZ_NAV_LIMIT");
-    return v != nullptr && *v != '\0' ? std::strtod(v, nullptr)
-                                      : std::numeric_limits<double>::infinity();
-  }();
-  return limit;
-}
-
-double navValue(Bytes& b, double lo, double hi) {
-  const double v = value(b, lo, hi);
-  const double limit = navLimit();
-  return std::isfinite(v) ? std::max(-limit, std::min(limit, v)) : v;
-}
-
 constexpr std::int64_t kSecond = 1000000000;
 constexpr std::int64_t kClockLimit = std::int64_t{1} << 61;  // |stamps| stay below: no overflow
 
@@ -159,9 +143,14 @@ struct Mirror {
   double max_alt = 0.0;
 
   bool navigation(const NavigationSample& s) {
+    const double kMaxM = tf::core::kMaxNavigationCoordinateM;
     const bool ok = std::isfinite(s.pose.position_m.x()) && std::isfinite(s.pose.position_m.y()) &&
                     std::isfinite(s.pose.heading_rad) && std::isfinite(s.vehicle_depth_m) &&
-                    std::isfinite(s.speed_mps) && (!has_nav || s.stamp.nanoseconds() >= last_nav);
+                    std::isfinite(s.speed_mps) && std::fabs(s.pose.position_m.x()) <= kMaxM &&
+                    std::fabs(s.pose.position_m.y()) <= kMaxM &&
+                    std::fabs(s.vehicle_depth_m) <= kMaxM &&
+                    std::fabs(s.speed_mps) <= tf::core::kMaxNavigationSpeedMps &&
+                    (!has_nav || s.stamp.nanoseconds() >= last_nav);
     if (ok) has_nav = true, last_nav = s.stamp.nanoseconds();
     return ok;
   }
@@ -265,12 +254,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         s.stamp = Time::fromNanoseconds(clock);
         const bool glitch = op % 8 == 6;
         const std::uint8_t which = b.u8();
-        s.pose.position_m =
-            tf::core::Point2(glitch && which % 5 != 0 ? x : navValue(b, -5000, 5000),
-                             glitch && which % 5 != 1 ? y : navValue(b, -5000, 5000));
-        s.pose.heading_rad = glitch && which % 5 != 2 ? heading : navValue(b, -10.0, 10.0);
-        s.vehicle_depth_m = glitch && which % 5 != 3 ? depth : navValue(b, -5.0, 60.0);
-        s.speed_mps = glitch && which % 5 != 4 ? speed : navValue(b, -1.0, 5.0);
+        s.pose.position_m = tf::core::Point2(glitch && which % 5 != 0 ? x : value(b, -5000, 5000),
+                                             glitch && which % 5 != 1 ? y : value(b, -5000, 5000));
+        s.pose.heading_rad = glitch && which % 5 != 2 ? heading : value(b, -10.0, 10.0);
+        s.vehicle_depth_m = glitch && which % 5 != 3 ? depth : value(b, -5.0, 60.0);
+        s.speed_mps = glitch && which % 5 != 4 ? speed : value(b, -1.0, 5.0);
         nav(s);
         break;
       }
