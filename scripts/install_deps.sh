@@ -6,7 +6,8 @@
 #         simulator's bathymetry input), Dask distributed for scripts/dask_sweep.py and its test,
 #         pandas, matplotlib, jinja2 and PyYAML for the sweep analysis (scripts/results/,
 #         docs/RESULTS.md), clang-format and clang-tidy for the format and clang-tidy checks
-#         of scripts/test.sh (default; everything but ROS)
+#         of scripts/test.sh, clang and libclang-rt-14-dev (libFuzzer) for scripts/fuzz.sh
+#         (default; everything but ROS)
 #   ros:  + Debian's ROS 1 packages for the catkin workspace, the nodes and rostest
 set -euo pipefail
 
@@ -16,7 +17,7 @@ if [ "$set_name" != core ]; then
   pkgs+=(libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
     libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libgdal-dev
     python3-distributed python3-pandas python3-matplotlib python3-jinja2 python3-yaml clang-format
-    clang-tidy)
+    clang-tidy clang libclang-rt-14-dev)
 fi
 if [ "$set_name" = ros ]; then
   pkgs+=(catkin ros-message-generation ros-message-runtime libroscpp-dev python3-rospy

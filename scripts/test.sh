@@ -7,16 +7,18 @@
 #  4. the default build (core + YAML config loader + tests + benchmarks),
 #  5. the clang-tidy check: .clang-tidy's checks, every warning an error, over every translation
 #     unit of src/ and nodes/ in build/default's compile_commands.json (src/ros, which only the
-#     catkin workspace compiles, in step 9; not test/ and benchmarks/: too slow for CI on 2
+#     catkin workspace compiles, in step 10; not test/ and benchmarks/: too slow for CI on 2
 #     cores; one test; TIDY_FILES=REGEX narrows it),
 #  6. the firmware build: the core alone with -fno-exceptions -fno-rtti, and its tests,
 #  7. an AddressSanitizer + UndefinedBehaviorSanitizer build of the default set,
 #  8. a ThreadSanitizer build of the batch runner (trench_finder_batch, the eval and mission
 #     libraries) and of the tests that run threads (ctest label "threads"), and those tests,
-#  9. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, clang-tidy over src/ros (one
+#  9. the libFuzzer targets of test/fuzz (scripts/fuzz.sh, clang, ASan + UBSan): each for
+#     FUZZ_SECONDS (30 s) from its corpus; one test per target (docs/FUZZING.md),
+# 10. the ROS 1 catkin workspace (scripts/build_ros.sh): the nodes, clang-tidy over src/ros (one
 #     test), their gtests and the rostests.
 # Builds 4, 6, 7 and 8 treat every compiler warning as an error (-DTRENCH_FINDER_WERROR=ON).
-# Build folders: build/default, build/firmware, build/asan, build/tsan, build/ros_ws. Exit code
+# Build folders: build/default, build/firmware, build/asan, build/tsan, build/fuzz, build/ros_ws. Exit code
 # non-zero on any failure; the last line is "test.sh: N passed, N failed".
 set -euo pipefail
 
@@ -160,6 +162,20 @@ run_tsan_suite() {  # ThreadSanitizer: the batch runner and the tests labelled "
   TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" run_ctest "$dir" "$dir.ctest.log" "$jobs" -L threads
 }
 
+run_fuzz() {  # scripts/fuzz.sh: each libFuzzer target FUZZ_SECONDS (30 s); one test per target
+  local out rc=0 line
+  out=$("$root/scripts/fuzz.sh" 2>&1) || rc=$?
+  echo "$out"
+  line=$(echo "$out" | grep -E '^fuzz: [0-9]+ passed, [0-9]+ failed$' | tail -n 1 || true)
+  if [ -z "$line" ]; then
+    total_fail=$((total_fail + 1))
+    return 1
+  fi
+  total_pass=$((total_pass + $(echo "$line" | sed -E 's/^fuzz: ([0-9]+) passed.*/\1/')))
+  total_fail=$((total_fail + $(echo "$line" | sed -E 's/.* ([0-9]+) failed$/\1/')))
+  return $rc
+}
+
 mkdir -p "$root/build"
 status=0
 run_format_check || status=1
@@ -176,6 +192,7 @@ run_suite "asan+ubsan" "$root/build/asan" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_
   "-DTRENCH_FINDER_SANITIZE=address;undefined" -DTRENCH_FINDER_BUILD_BENCHMARKS=OFF \
   -DTRENCH_FINDER_WERROR=ON || status=1
 run_tsan_suite || status=1
+run_fuzz || status=1
 
 run_ros_suite || status=1
 

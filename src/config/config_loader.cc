@@ -743,9 +743,12 @@ std::string resolvePathBeside(const std::string& written, const std::string& fil
     // The error_code overloads: a candidate that cannot be examined (a component too long, a
     // folder without search permission, no working folder) is one that does not exist.
     std::error_code ec;
-    std::vector<fs::path> candidates{beside, fs::path(TRENCH_FINDER_SOURCE_DIR) / p};
+    // Beside the file, then the working folder (a checkout's or a user's own edits win),
+    // then the source tree the build came from (the bundled files, from anywhere).
+    std::vector<fs::path> candidates{beside};
     const fs::path cwd = fs::current_path(ec);
     if (!ec) candidates.push_back(cwd / p);
+    candidates.push_back(fs::path(TRENCH_FINDER_SOURCE_DIR) / p);
     for (const fs::path& c : candidates) {
       if (fs::exists(c, ec) && !ec) return c.lexically_normal().string();
     }

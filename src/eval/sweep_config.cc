@@ -90,20 +90,6 @@ std::string yamlText(const YAML::Node& v) {
   return e.c_str();
 }
 
-// Resolves a mission path written in the sweep file: absolute; else beside the
-// sweep file; else in the source tree; else from the working directory.
-std::string resolvePath(const std::string& written, const std::string& sweep_path) {
-  const fs::path p(written);
-  if (p.is_absolute()) return p.string();
-  const fs::path beside = fs::path(sweep_path).parent_path() / p;
-  if (fs::exists(beside)) return beside.lexically_normal().string();
-  const fs::path in_tree = fs::path(TRENCH_FINDER_SOURCE_DIR) / p;
-  if (fs::exists(in_tree)) return in_tree.lexically_normal().string();
-  const fs::path cwd = fs::current_path() / p;
-  if (fs::exists(cwd)) return cwd.lexically_normal().string();
-  return written;
-}
-
 // Keys the sweep sets itself; an axis may not override them. The world is loaded once per
 // world from its mission file (with the world's own overrides), so an axis cannot change it.
 bool reservedKey(const std::string& key) {
@@ -163,8 +149,8 @@ void readWorld(const std::string& name, const YAML::Node& key_node, const YAML::
                   errors)) {
     return;
   }
-  w.resolved_path = resolvePath(w.mission_file, path);
-  if (!fs::exists(w.resolved_path)) {
+  w.resolved_path = config::resolvePathBeside(w.mission_file, path);
+  if (std::error_code ec; !fs::exists(w.resolved_path, ec)) {  // (never throws)
     errors->push_back(at(path, file_node, generated ? where + ".mission" : where,
                          "no such mission file: " + w.mission_file));
     return;

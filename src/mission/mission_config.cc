@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "trench_finder/config/config_yaml.h"
+#include "trench_finder/config/input_file.h"
 #include "trench_finder/config/mission_behavior.h"
 #include "trench_finder/config/yaml_schema.h"
 #include "trench_finder/core/frames.h"
@@ -361,7 +362,14 @@ MissionLoadResult loadMission(const std::string& path,
         fail("world.path", "a " + type + " world needs a path");
       } else {
         m.world.path = config::resolvePathBeside(s.world_path, path);
-        if (!fs::exists(m.world.path)) fail("world.path", "no such file: " + s.world_path);
+        // Not fs::exists, which throws on a path it cannot examine (a component too long).
+        bool missing = false;
+        const std::string problem = config::inputFileProblem(m.world.path, &missing);
+        if (missing) {
+          fail("world.path", "no such file: " + s.world_path);
+        } else if (!problem.empty()) {
+          fail("world.path", problem);
+        }
       }
     } else {
       fail("world.type",

@@ -15,7 +15,6 @@
 namespace trench_finder::mission {
 namespace {
 
-constexpr double kSecondsPerHour = 3600.0;
 constexpr double kSecondsPerMinute = 60.0;
 
 std::string number(double v) {

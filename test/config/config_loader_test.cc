@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -875,6 +876,27 @@ TEST(ResolvePathBeside, GivenADeletedWorkingFolderWhenResolvedThenBesideTheFileW
   const std::string resolved = resolvePathBeside("no_such_world.yaml", "/missions/m.yaml");
   ASSERT_EQ(::chdir(here), 0);
   EXPECT_EQ(resolved, "/missions/no_such_world.yaml");
+}
+
+// The working folder before the source tree: a checkout's (or a user's) own
+// config/trench_finder.yaml is the one used, not the one the build was made from (edits in
+// a checkout once had no effect); the source tree's stays the fallback.
+TEST(ResolvePathBeside,
+     GivenTheFileInTheWorkingFolderAndTheSourceTreeWhenResolvedThenTheWorkingOne) {
+  char here[4096];
+  ASSERT_NE(::getcwd(here, sizeof here), nullptr);
+  const std::string cwd =
+      std::filesystem::path(::testing::TempDir() + "/tf_config_loader_test_cwd").lexically_normal();
+  std::filesystem::create_directories(cwd + "/config");
+  std::ofstream(cwd + "/config/trench_finder.yaml") << "sensor: {}\n";
+  ASSERT_EQ(::chdir(cwd.c_str()), 0);
+  const std::string mine = resolvePathBeside("config/trench_finder.yaml", "/missions/m.yaml");
+  const std::string bundled =
+      resolvePathBeside("config/missions/mission1.yaml", "/missions/m.yaml");
+  ASSERT_EQ(::chdir(here), 0);
+  std::filesystem::remove_all(cwd);
+  EXPECT_EQ(mine, cwd + "/config/trench_finder.yaml");
+  EXPECT_EQ(bundled, std::string(TRENCH_FINDER_SOURCE_DIR) + "/config/missions/mission1.yaml");
 }
 
 }  // namespace

@@ -43,8 +43,9 @@ namespace trench_finder::config {
                                      std::string* error);
 
 /// A path written in the file `file`: absolute as written; else beside `file`, in the
-/// source tree or in the working folder, the first that exists; else beside `file` (the
-/// error that follows then names it).
+/// working folder or in the source tree the build came from, the first that exists (so a
+/// checkout's edited config/trench_finder.yaml wins over the build's); else beside `file`
+/// (the error that follows then names it). Never throws.
 [[nodiscard]] std::string resolvePathBeside(const std::string& written, const std::string& file);
 
 /// Values of the node that came from elsewhere than `source_name` (schema::Context::addOrigin):

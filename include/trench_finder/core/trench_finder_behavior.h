@@ -205,7 +205,6 @@ class TrenchFinderBehavior final : public Behavior, private MapListener {
   Point2 follow_from_m_{0.0, 0.0};
 
   // Waypoint.
-  std::uint64_t ranked_map_version_ = 0;
   std::uint64_t ranked_candidate_version_ = 0;
   bool has_ranked_ = false;
   Time target_since_;
