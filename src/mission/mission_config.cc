@@ -14,6 +14,7 @@
 #include "trench_finder/config/mission_behavior.h"
 #include "trench_finder/config/yaml_schema.h"
 #include "trench_finder/core/frames.h"
+#include "trench_finder/mission/output_writers.h"
 
 namespace trench_finder::mission {
 namespace {
@@ -31,13 +32,6 @@ using config::schema::number;
 using config::schema::section;
 using config::schema::text;
 using config::schema::unsigned64;
-
-// "1.5 h"
-std::string hoursText(double h) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g h", h);
-  return buf;
-}
 
 // A pose in the paper's notation: {north_m, east_m, compass_heading_deg}, both positions
 // required when the map is given.
@@ -235,8 +229,9 @@ Key missionSchema(MissionSpec* m, Scratch* s) {
                                         !(h > s->coverage_times_h.back())) {
                                // Each time labels one column of the coverage table.
                                ctx.error(t.Mark(), key,
-                                         "entries must increase (each once): " + hoursText(h) +
-                                             " after " + hoursText(s->coverage_times_h.back()));
+                                         "entries must increase (each once): " +
+                                             formatString("%g h", h) + " after " +
+                                             formatString("%g h", s->coverage_times_h.back()));
                                ok = false;
                              } else {
                                s->coverage_times_h.push_back(h);

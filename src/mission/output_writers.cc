@@ -25,27 +25,6 @@ void setError(std::string* error, std::string message) {
   if (error != nullptr) *error = std::move(message);
 }
 
-// printf into a std::string.
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char buf[64];
-  std::va_list args;
-  va_start(args, fmt);
-  std::va_list copy;
-  va_copy(copy, args);
-  const int n = std::vsnprintf(buf, sizeof(buf), fmt, args);
-  va_end(args);
-  std::string out;
-  if (n >= 0 && static_cast<std::size_t>(n) < sizeof(buf)) {
-    out.assign(buf, static_cast<std::size_t>(n));
-  } else if (n >= 0) {
-    out.assign(static_cast<std::size_t>(n) + 1, '\0');
-    std::vsnprintf(out.data(), out.size(), fmt, copy);
-    out.resize(static_cast<std::size_t>(n));
-  }
-  va_end(copy);
-  return out;
-}
-
 // "-0", "-0.000", "-0e+00": a negative zero after rounding, written without the sign.
 std::string dropNegativeZero(std::string s) {
   if (s.size() < 2 || s[0] != '-') return s;
@@ -60,7 +39,7 @@ std::string dropNegativeZero(std::string s) {
 // A number for header / comment text: up to 10 significant digits (UTM metres survive).
 std::string compactNumber(double value) {
   if (!std::isfinite(value)) return "nan";
-  return dropNegativeZero(format("%.10g", value));
+  return dropNegativeZero(formatString("%.10g", value));
 }
 
 std::string metres(double v) { return fixedOrEmpty(v, kMetreDecimals); }
@@ -83,6 +62,26 @@ void appendFinitePieces(const sim::Polyline& line, std::vector<sim::Polyline>* o
 }
 
 }  // namespace
+
+std::string formatString(const char* fmt, ...) {
+  char buf[64];
+  std::va_list args;
+  va_start(args, fmt);
+  std::va_list copy;
+  va_copy(copy, args);
+  const int n = std::vsnprintf(buf, sizeof(buf), fmt, args);
+  va_end(args);
+  std::string out;
+  if (n >= 0 && static_cast<std::size_t>(n) < sizeof(buf)) {
+    out.assign(buf, static_cast<std::size_t>(n));
+  } else if (n >= 0) {
+    out.assign(static_cast<std::size_t>(n) + 1, '\0');
+    std::vsnprintf(out.data(), out.size(), fmt, copy);
+    out.resize(static_cast<std::size_t>(n));
+  }
+  va_end(copy);
+  return out;
+}
 
 // ---------------------------------------------------------------------------
 // Helpers.
@@ -118,7 +117,7 @@ std::string jsonString(const std::string& s) {
         break;
       default:
         if (c < 0x20 || c == 0x7f) {
-          out += format("\\u%04x", static_cast<unsigned>(c));
+          out += formatString("\\u%04x", static_cast<unsigned>(c));
         } else {
           out += ch;
         }
@@ -130,7 +129,7 @@ std::string jsonString(const std::string& s) {
 
 std::string jsonNumber(double value) {
   if (!std::isfinite(value)) return "null";
-  return dropNegativeZero(format("%.6g", value));
+  return dropNegativeZero(formatString("%.6g", value));
 }
 
 std::string jsonNumberExact(double value) {
@@ -160,7 +159,7 @@ std::string fixedOrEmpty(double value, int decimals) {
   if (!std::isfinite(value)) return {};
   if (decimals < 0) decimals = 0;
   if (decimals > 17) decimals = 17;
-  return dropNegativeZero(format("%.*f", decimals, value));
+  return dropNegativeZero(formatString("%.*f", decimals, value));
 }
 
 bool writeTextFile(const std::string& path, const std::string& content, std::string* error) {

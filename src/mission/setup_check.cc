@@ -3,12 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 #include <limits>
 
 #include "trench_finder/core/frames.h"
 #include "trench_finder/mission/mission_plant.h"
+#include "trench_finder/mission/output_writers.h"
 
 namespace trench_finder::mission {
 namespace {
@@ -20,24 +19,15 @@ constexpr double kMaxZoneSamples = 4.0e6;
 // simulator integrates the first-order responses once per tick, the command held between).
 constexpr double kMaxPeriodPerTimeConstant = 0.5;
 
-// printf into a std::string (the messages' numbers).
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char buf[512];
-  std::va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
-
 // "[800 N, 700 E]": a core-frame point in the paper's notation (core/frames.h).
 std::string northEast(const core::Point2& p) {
   const Eigen::Vector2d ne = core::toNorthEast(p);
-  return format("[%.0f N, %.0f E]", ne.x(), ne.y());
+  return formatString("[%.0f N, %.0f E]", ne.x(), ne.y());
 }
 
 std::string boxText(const core::Box2& b) {
-  return format("north %.0f..%.0f m, east %.0f..%.0f m", b.south_m, b.north_m, b.west_m, b.east_m);
+  return formatString("north %.0f..%.0f m, east %.0f..%.0f m", b.south_m, b.north_m, b.west_m,
+                      b.east_m);
 }
 
 struct DepthRange {
@@ -88,9 +78,9 @@ void checkStart(const MissionSpec& spec, const sim::Bathymetry& world,
   if (bottom_m - vehicle_m <= 0.0) {
     problems->push_back(
         "start, behavior.mission.vehicle_depth_m: " + where +
-        format(" is %.2f m deep, not deeper than the vehicle's starting depth %.2f m "
-               "(it would ground at once)",
-               bottom_m, vehicle_m));
+        formatString(" is %.2f m deep, not deeper than the vehicle's starting depth %.2f m "
+                     "(it would ground at once)",
+                     bottom_m, vehicle_m));
   }
 }
 
@@ -107,9 +97,9 @@ void checkZone(const MissionSpec& spec, const sim::Bathymetry& world,
   const double level = spec.output.target_level_m;
   if (!(level > r.shallowest_m && level < r.deepest_m)) {
     problems->push_back(
-        "output.target_level_m: no " + format("%.2f", level) +
+        "output.target_level_m: no " + formatString("%.2f", level) +
         " m contour inside the zone: its water is " +
-        format("%.2f to %.2f m deep", r.shallowest_m, r.deepest_m) +
+        formatString("%.2f to %.2f m deep", r.shallowest_m, r.deepest_m) +
         " (the target level defaults to behavior detection.threshold; a contour the mission "
         "cannot meet leaves nothing to judge)");
   }
@@ -121,27 +111,27 @@ void checkRates(const MissionSpec& spec, std::vector<std::string>* problems) {
   const double dt_s = 1.0 / tick_hz;
   if (spec.altimeter.sample_rate_hz > tick_hz * (1.0 + 1e-9)) {
     problems->push_back("altimeter.sample_rate_hz, behavior.arbiter.tick_rate_hz: " +
-                        format("the altimeter's %g Hz is above the control rate %g Hz; the "
-                               "simulator samples once per tick at most (lower the sample "
-                               "rate or raise the tick rate)",
-                               spec.altimeter.sample_rate_hz, tick_hz));
+                        formatString("the altimeter's %g Hz is above the control rate %g Hz; the "
+                                     "simulator samples once per tick at most (lower the sample "
+                                     "rate or raise the tick rate)",
+                                     spec.altimeter.sample_rate_hz, tick_hz));
   }
   const sim::VehicleParams& v = spec.vehicle;
   const double tau_s = std::min(v.speed_time_constant_s, v.yaw_time_constant_s);
   if (dt_s > kMaxPeriodPerTimeConstant * tau_s * (1.0 + 1e-9)) {
     problems->push_back("behavior.arbiter.tick_rate_hz, vehicle: " +
-                        format("the control period %g s is more than half the vehicle's "
-                               "shortest time constant %g s (speed_time_constant_s, "
-                               "yaw_time_constant_s): at least %g Hz",
-                               dt_s, tau_s, 1.0 / (kMaxPeriodPerTimeConstant * tau_s)));
+                        formatString("the control period %g s is more than half the vehicle's "
+                                     "shortest time constant %g s (speed_time_constant_s, "
+                                     "yaw_time_constant_s): at least %g Hz",
+                                     dt_s, tau_s, 1.0 / (kMaxPeriodPerTimeConstant * tau_s)));
   }
   const double cell_m = spec.behavior.mission.cell_size_m;
   if (v.max_speed_mps * dt_s > cell_m) {
     problems->push_back("behavior.arbiter.tick_rate_hz, vehicle.max_speed_mps: " +
-                        format("at %g m/s the vehicle moves %g m per control period, more "
-                               "than a map cell (%g m): at least %g Hz",
-                               v.max_speed_mps, v.max_speed_mps * dt_s, cell_m,
-                               v.max_speed_mps / cell_m));
+                        formatString("at %g m/s the vehicle moves %g m per control period, more "
+                                     "than a map cell (%g m): at least %g Hz",
+                                     v.max_speed_mps, v.max_speed_mps * dt_s, cell_m,
+                                     v.max_speed_mps / cell_m));
   }
 }
 

@@ -45,6 +45,8 @@ namespace trench_finder::mission {
 /// One CSV field (RFC 4180): quoted, with inner quotes doubled, when it contains
 /// a comma, a quote, CR or LF, or starts/ends with a space; otherwise unchanged.
 [[nodiscard]] std::string csvField(const std::string& s);
+/// printf into a std::string (any length).
+[[nodiscard]] __attribute__((format(printf, 1, 2))) std::string formatString(const char* fmt, ...);
 /// `value` with printf "%.*f" (`decimals` places); NaN / inf give "" (an empty
 /// CSV field); "-0.000" is written "0.000".
 [[nodiscard]] std::string fixedOrEmpty(double value, int decimals);
