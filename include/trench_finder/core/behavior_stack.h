@@ -41,6 +41,7 @@
 #include "trench_finder/core/baselines/lawnmower_survey_behavior.h"
 #include "trench_finder/core/baselines/reactive_baseline_behavior.h"
 #include "trench_finder/core/baselines/sclc_baseline_behavior.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/min_altitude_behavior.h"
 #include "trench_finder/core/mission_timer_behavior.h"
@@ -95,6 +96,23 @@ class BehaviorStack {
   /// The depth envelope: depthLimit_m(), limiting(), limitedTicks().
   [[nodiscard]] const DepthEnvelope& depthEnvelope() const noexcept { return envelope_; }
   [[nodiscard]] const SensorProcessor& sensors() const noexcept { return sensors_; }
+
+  /// Checkpoints (core/checkpoint.h): the whole mutable state of the stack (the sensor
+  /// filters and gates, every behavior's maps, candidates, state machine and pattern
+  /// progress, the arbiter and the depth envelope). `config_tag` is the caller's hash of
+  /// the configuration (0 on restore: any); a checkpoint restores only into a stack built
+  /// from the same configuration. Not real-time in cost (O(cells)), but allocation-free.
+  /// checkpointBytes(): the exact size of this stack's checkpoint (fixed at construction).
+  [[nodiscard]] std::size_t checkpointBytes() const noexcept;
+  /// Writes the checkpoint into `data`; returns its size, 0 when `capacity` is too small.
+  std::size_t saveCheckpoint(std::uint64_t config_tag, std::uint8_t* data,
+                             std::size_t capacity) const noexcept;
+  /// Restores the state saved by saveCheckpoint(); the stack is unchanged unless kOk.
+  /// `info` (optional) receives the header (its time is the checkpoint's last tick).
+  CheckpointStatus restoreCheckpoint(std::uint64_t config_tag, const std::uint8_t* data,
+                                     std::size_t size, CheckpointInfo* info = nullptr) noexcept;
+  /// The members, in checkpoint order (CheckpointArchive).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   SensorProcessor sensors_;
