@@ -1,6 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/core/arbiter.h"
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 Arbiter::Arbiter(const ArbiterConfig& config) noexcept
@@ -58,5 +60,23 @@ ArbiterResult Arbiter::tick(const Blackboard& board) noexcept {
   last_ = result;
   return result;
 }
+
+void Arbiter::checkpoint(CheckpointArchive& a) noexcept {
+  // The entries and their order are the stack's wiring, made at construction.
+  a.field(wins_);
+  a.field(started_);
+  a.field(last_time_);
+  a.field(last_);
+  a.field(ticks_);
+  a.field(rejected_ticks_);
+  if (a.loading()) {
+    last_.winner_name = last_.winner >= 0 && last_.winner < count_ &&
+                                entries_[static_cast<std::size_t>(last_.winner)].behavior != nullptr
+                            ? entries_[static_cast<std::size_t>(last_.winner)].behavior->name()
+                            : "";
+  }
+}
+
+void FixedRateTimer::checkpoint(CheckpointArchive& a) noexcept { a.field(next_); }
 
 }  // namespace trench_finder::core

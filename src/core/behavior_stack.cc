@@ -1,6 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/core/behavior_stack.h"
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 BehaviorStack::BehaviorStack(const TrenchFinderConfig& config)
@@ -60,6 +62,43 @@ ArbiterResult BehaviorStack::tick(Time now) noexcept {
     timer_.endNow();
   }
   return result;
+}
+
+void BehaviorStack::checkpoint(CheckpointArchive& a) noexcept {
+  // The kind and the wiring (adaptive_, the arbiter's entries) are the configuration's.
+  auto kind = static_cast<std::int32_t>(kind_);
+  a.bounded(kind, static_cast<std::int32_t>(kind_), static_cast<std::int32_t>(kind_));
+  sensors_.checkpoint(a);
+  trench_finder_.checkpoint(a);
+  if (reactive_) reactive_->checkpoint(a);
+  if (sclc_) sclc_->checkpoint(a);
+  if (lawnmower_) lawnmower_->checkpoint(a);
+  min_altitude_.checkpoint(a);
+  region_.checkpoint(a);
+  timer_.checkpoint(a);
+  arbiter_.checkpoint(a);
+  envelope_.checkpoint(a);
+  a.field(board_);
+  a.field(ticked_);
+  a.field(last_tick_);
+}
+
+std::size_t BehaviorStack::checkpointBytes() const noexcept {
+  // The sizer only counts: nothing is written.
+  return core::checkpointBytes(const_cast<BehaviorStack&>(*this));  // NOLINT
+}
+
+std::size_t BehaviorStack::saveCheckpoint(std::uint64_t config_tag, std::uint8_t* data,
+                                          std::size_t capacity) const noexcept {
+  // The saver reads the members only.
+  return checkpointSave(const_cast<BehaviorStack&>(*this),  // NOLINT
+                        kCheckpointWhatBehaviorStack, config_tag, last_tick_, data, capacity);
+}
+
+CheckpointStatus BehaviorStack::restoreCheckpoint(std::uint64_t config_tag,
+                                                  const std::uint8_t* data, std::size_t size,
+                                                  CheckpointInfo* info) noexcept {
+  return checkpointRestore(*this, kCheckpointWhatBehaviorStack, config_tag, data, size, info);
 }
 
 }  // namespace trench_finder::core

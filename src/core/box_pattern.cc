@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 namespace {
 
@@ -126,6 +128,12 @@ double BoxPattern::progress() const noexcept {
   if (carrot_.done) return 1.0;
   const double total = path_.end();
   return total > 0.0 ? std::clamp(carrot_.u / total, 0.0, 1.0) : 0.0;
+}
+
+void BoxPattern::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(p_);
+  a.field(path_);
+  a.field(carrot_);
 }
 
 }  // namespace trench_finder::core

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 Breadcrumbs::Breadcrumbs(int capacity, double spacing_m)
@@ -48,6 +50,12 @@ std::uint64_t Breadcrumbs::deepest(std::uint64_t from_seq) const noexcept {
     if (at(s - 1).bottom_depth_m > at(best).bottom_depth_m) best = s - 1;
   }
   return best;
+}
+
+void Breadcrumbs::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(ring_);
+  a.bounded(count_, 0, static_cast<int>(ring_.size()));
+  a.field(next_seq_);
 }
 
 }  // namespace trench_finder::core

@@ -91,4 +91,12 @@ bool CandidateSet::contains(const Cell& c) const noexcept {
   return geometry_.contains(c) && position_[static_cast<std::size_t>(geometry_.index(c))] >= 0;
 }
 
+void CandidateSet::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(list_);
+  a.field(position_);
+  a.field(abandoned_);
+  a.bounded(count_, std::size_t{0}, list_.size());
+  a.field(version_);
+}
+
 }  // namespace trench_finder::core

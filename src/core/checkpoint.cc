@@ -21,15 +21,22 @@ T get(const std::uint8_t* data, std::size_t offset) noexcept {
 
 const char* toString(CheckpointStatus s) noexcept {
   switch (s) {
-    case CheckpointStatus::kOk: return "ok";
-    case CheckpointStatus::kTooSmall: return "truncated: shorter than its header says";
-    case CheckpointStatus::kNotACheckpoint: return "not a trench_finder checkpoint";
-    case CheckpointStatus::kOtherVersion: return "written by another checkpoint format version";
-    case CheckpointStatus::kOtherObject: return "a checkpoint of another kind of object";
-    case CheckpointStatus::kOtherConfig: return "written under another configuration";
+    case CheckpointStatus::kOk:
+      return "ok";
+    case CheckpointStatus::kTooSmall:
+      return "truncated: shorter than its header says";
+    case CheckpointStatus::kNotACheckpoint:
+      return "not a trench_finder checkpoint";
+    case CheckpointStatus::kOtherVersion:
+      return "written by another checkpoint format version";
+    case CheckpointStatus::kOtherObject:
+      return "a checkpoint of another kind of object";
+    case CheckpointStatus::kOtherConfig:
+      return "written under another configuration";
     case CheckpointStatus::kOtherLayout:
       return "written by another build or for other map sizes (its payload does not fit)";
-    case CheckpointStatus::kCorrupt: return "corrupt (hash, size or value check failed)";
+    case CheckpointStatus::kCorrupt:
+      return "corrupt (hash, size or value check failed)";
   }
   return "unknown";
 }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 namespace {
@@ -454,6 +456,38 @@ void ContourTracker::end(TrackEnd why) noexcept {
   active_ = false;
   overrun_ = false;
   last_end_ = why;
+}
+
+void ContourTracker::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(points_);
+  a.bounded(head_, 0, kMaxTrackHistory - 1);
+  a.bounded(count_, 0, kMaxTrackHistory);
+  a.field(line_);
+  a.field(has_line_);
+  a.field(active_);
+  a.field(aim_m_);
+  a.field(aim_from_m_);
+  a.field(crossing_m_);
+  a.field(crossing_s_m_);
+  a.field(target_cell_);
+  a.field(overrun_);
+  a.field(overrun_dir_);
+  a.field(overrun_from_m_);
+  a.field(overshoot_m_);
+  a.field(flip_mean_m_);
+  a.field(deep_vote_);
+  a.enumeration(last_end_, 6);
+  a.field(holes_);
+  a.bounded(hole_count_, 0, kMaxTrackHoles);
+  a.field(hole_);
+  a.field(hole_phase_);
+  a.field(hole_approach_);
+  a.field(hole_now_);
+  a.field(hole_from_m_);
+  a.field(hole_to_m_);
+  a.field(hole_budget_m_);
+  a.field(last_pose_m_);
+  a.field(counters_);
 }
 
 }  // namespace trench_finder::core

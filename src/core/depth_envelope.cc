@@ -52,4 +52,11 @@ Command DepthEnvelope::apply(const Command& command) const noexcept {
   return limited;
 }
 
+void DepthEnvelope::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(limit_m_);
+  a.field(has_time_);
+  a.field(last_time_);
+  a.field(limited_ticks_);
+}
+
 }  // namespace trench_finder::core

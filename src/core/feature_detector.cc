@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 namespace {
 
@@ -107,6 +109,16 @@ bool FeatureDetector::update(const SensedPoint& sample, Detection* out) noexcept
   has_previous_ = true;
   if (detected && out != nullptr) *out = d;
   return detected;
+}
+
+void FeatureDetector::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(in_feature_);
+  a.field(side_);
+  a.field(has_previous_);
+  a.field(previous_);
+  a.field(crossed_);
+  a.field(first_cross_);
+  a.field(last_cross_);
 }
 
 }  // namespace trench_finder::core

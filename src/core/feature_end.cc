@@ -86,4 +86,6 @@ bool FeatureEndFinder::find(const FeatureMaps& maps, const Point2& from_m, doubl
   return true;
 }
 
+void FeatureEndFinder::checkpoint(CheckpointArchive& a) noexcept { a.field(tried_); }
+
 }  // namespace trench_finder::core

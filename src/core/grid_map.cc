@@ -68,4 +68,12 @@ std::uint16_t FeatureMaps::visitCount(const Cell& c) const noexcept {
                                : std::uint16_t{0};
 }
 
+void FeatureMaps::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(visits_);
+  a.field(features_);
+  a.bounded(visited_count_, 0, static_cast<int>(visits_.size()));
+  a.bounded(feature_count_, 0, static_cast<int>(features_.size()));
+  a.field(version_);
+}
+
 }  // namespace trench_finder::core

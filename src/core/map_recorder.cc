@@ -38,4 +38,6 @@ MapUpdate MapRecorder::update(const Blackboard& board, MapListener* listener) no
   return u;
 }
 
+void MapRecorder::checkpoint(CheckpointArchive& a) noexcept { maps_.checkpoint(a); }
+
 }  // namespace trench_finder::core

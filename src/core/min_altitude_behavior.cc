@@ -235,4 +235,33 @@ std::optional<Command> MinAltitudeBehavior::tickRetrace(const Blackboard& board)
   return Command{heading_rad_, speed_mps, depth_m};
 }
 
+void MinAltitudeBehavior::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(engaged_);
+  a.field(heading_rad_);
+  a.field(engaged_at_);
+  a.field(triggers_);
+  a.field(escalations_);
+  a.field(latched_at_);
+  a.field(altitude_at_latch_m_);
+  a.field(min_since_latch_m_);
+  a.field(peak_since_settle_m_);
+  a.field(has_peak_);
+  crumbs_.checkpoint(a);
+  a.field(has_target_);
+  a.field(cursor_);
+  a.field(target_);
+  a.field(critical_);
+  a.field(rising_);
+  a.field(critical_armed_);
+  a.field(stop_altitude_m_);
+  a.field(critical_at_);
+  a.field(critical_stops_);
+  a.field(bottom_ring_m_);
+  a.bounded(ring_size_, 0, kShoalingSamples);
+  a.bounded(ring_next_, 0, kShoalingSamples - 1);
+  a.field(last_ring_sample_);
+  a.field(shoaling_rate_mps_);
+  a.field(anticipated_);
+}
+
 }  // namespace trench_finder::core

@@ -14,4 +14,12 @@ std::optional<Command> MissionTimerBehavior::tick(const Blackboard& board) noexc
   return Command{board.pose.heading_rad, 0.0, 0.0};
 }
 
+void MissionTimerBehavior::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(limit_);
+  a.field(started_);
+  a.field(start_);
+  a.field(elapsed_);
+  a.field(expired_);
+}
+
 }  // namespace trench_finder::core

@@ -41,4 +41,12 @@ double MovingAverage::mean() const noexcept {
   return count_ > 0 ? sum_ / static_cast<double>(count_) : 0.0;
 }
 
+void MovingAverage::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(buffer_);
+  a.bounded(window_, 1, kMaxFilterWindow);
+  a.bounded(count_, 0, kMaxFilterWindow);
+  a.bounded(head_, 0, kMaxFilterWindow - 1);
+  a.field(sum_);
+}
+
 }  // namespace trench_finder::core

@@ -12,4 +12,6 @@ std::optional<Command> OperatingRegionBehavior::tick(const Blackboard& board) no
   return Command{bearing(p, zone_.centre()), speed_mps_, depth_m_};
 }
 
+void OperatingRegionBehavior::checkpoint(CheckpointArchive& a) noexcept { a.field(engaged_); }
+
 }  // namespace trench_finder::core

@@ -74,4 +74,24 @@ bool PatternDriver::legBlocked(const Point2& from, const Point2& to) noexcept {
   return leg_blocked_;
 }
 
+void PatternDriver::checkpoint(CheckpointArchive& a, SearchPattern* const* patterns,
+                               int count) noexcept {
+  int index = -1;
+  for (int i = 0; i < count; ++i) {
+    if (patterns[i] == pattern_) index = i;
+  }
+  a.bounded(index, -1, count - 1);
+  if (a.loading() && a.ok()) pattern_ = index < 0 ? nullptr : patterns[index];
+  a.field(best_progress_);
+  a.field(progress_time_);
+  a.field(shallow_);
+  a.field(skips_);
+  a.field(shallow_skips_);
+  a.field(shallow_skipped_m_);
+  a.field(leg_from_m_);
+  a.field(leg_to_m_);
+  a.field(leg_shallow_count_);
+  a.field(leg_blocked_);
+}
+
 }  // namespace trench_finder::core

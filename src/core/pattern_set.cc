@@ -26,4 +26,12 @@ SearchPattern& PatternSet::survey(SurveyPattern pattern) noexcept {
                                               : static_cast<SearchPattern&>(spiral_);
 }
 
+void PatternSet::checkpoint(CheckpointArchive& a) noexcept {
+  spiral_.checkpoint(a);
+  lawnmower_.checkpoint(a);
+  box_.checkpoint(a);
+  wagon_wheel_.checkpoint(a);
+  reactive_.checkpoint(a);
+}
+
 }  // namespace trench_finder::core

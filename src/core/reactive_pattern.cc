@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 namespace {
 
@@ -91,6 +93,13 @@ PatternGoal ReactivePattern::update(const Pose2& pose) noexcept {
   }
   goal.heading_rad = heading_rad_;
   return goal;
+}
+
+void ReactivePattern::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(p_);
+  a.field(state_);
+  a.field(heading_rad_);
+  a.field(bounces_);
 }
 
 }  // namespace trench_finder::core

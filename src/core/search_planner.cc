@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 namespace {
@@ -204,6 +206,21 @@ PatternGoal SearchPlanner::update(const Blackboard& board, const FeatureMaps& ma
     break;
   }
   return PatternGoal{};  // exhausted, or no progress possible this tick
+}
+
+void SearchPlanner::checkpoint(CheckpointArchive& a) noexcept {
+  regions_.checkpoint(a);
+  ends_.checkpoint(a);
+  patterns_.checkpoint(a);
+  const std::array<SearchPattern*, 5> all = patterns_.all();
+  driver_.checkpoint(a, all.data(), static_cast<int>(all.size()));
+  a.field(status_);
+  a.field(initial_started_);
+  a.field(pattern_centre_m_);
+  a.field(pattern_radius_m_);
+  a.field(region_);
+  a.field(end_);
+  a.field(leg_deadline_);
 }
 
 }  // namespace trench_finder::core

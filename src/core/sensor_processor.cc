@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 SensorProcessor::SensorProcessor(const SensorConfig& sensor,
@@ -231,6 +233,31 @@ void SensorProcessor::publish(Time now, Blackboard* out) noexcept {
   out->altitude_valid = has_altimeter_ && age <= max_gap_ && age >= Duration() - max_gap_;
   board_.sensed_count = 0;
   board_.detection_count = 0;
+}
+
+void SensorProcessor::checkpoint(CheckpointArchive& a) noexcept {
+  filter_.checkpoint(a);
+  filter_x_.checkpoint(a);
+  filter_y_.checkpoint(a);
+  detector_.checkpoint(a);
+  a.field(board_);
+  a.field(has_navigation_);
+  a.field(has_altimeter_);
+  a.field(last_nav_stamp_);
+  a.field(last_alt_stamp_);
+  a.field(hist_s_);
+  a.field(hist_depth_);
+  a.field(jump_count_);
+  a.field(jump_last_);
+  a.field(jump_last_stamp_);
+  a.field(gate_window_);
+  a.bounded(gate_count_, 0, kMaxOutlierWindow);
+  a.bounded(gate_head_, 0, kMaxOutlierWindow - 1);
+  a.bounded(hist_count_, 0, kGradientHistory);
+  a.bounded(hist_head_, 0, kGradientHistory - 1);
+  a.field(path_m_);
+  a.field(last_path_point_);
+  a.field(has_path_point_);
 }
 
 }  // namespace trench_finder::core

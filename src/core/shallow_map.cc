@@ -62,4 +62,9 @@ bool ShallowMap::blocked(const Point2& from, const Point2& to) const noexcept {
   return false;
 }
 
+void ShallowMap::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(cells_);
+  a.bounded(count_, 0, static_cast<int>(cells_.size()));
+}
+
 }  // namespace trench_finder::core

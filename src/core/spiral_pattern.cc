@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 Point2 SpiralPath::point(double theta) const noexcept {
@@ -64,6 +66,12 @@ double SpiralPattern::progress() const noexcept {
   const double total = path_.arcLength(path_.theta_end) - l0;
   if (!(total > 0.0)) return 0.0;
   return std::clamp((path_.arcLength(carrot_.u) - l0) / total, 0.0, 1.0);
+}
+
+void SpiralPattern::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(p_);
+  a.field(path_);
+  a.field(carrot_);
 }
 
 }  // namespace trench_finder::core

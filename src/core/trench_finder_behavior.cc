@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 namespace {
@@ -386,6 +388,32 @@ std::optional<Command> TrenchFinderBehavior::actWaypoint(const Blackboard& board
   }
   status_.has_target = true;
   return follower_.steer(pose, status_.target_m);
+}
+
+void TrenchFinderBehavior::checkpoint(CheckpointArchive& a) noexcept {
+  recorder_.checkpoint(a);
+  shallow_map_.checkpoint(a);
+  candidates_.checkpoint(a);
+  search_.checkpoint(a);
+  tracker_.checkpoint(a);
+  a.field(status_);
+  a.field(last_transition_);
+  a.field(transitioned_);
+  a.field(state_entered_);
+  a.field(started_);
+  a.field(new_feature_);
+  a.field(new_feature_point_m_);
+  a.field(follow_heading_rad_);
+  a.field(follow_from_m_);
+  a.field(ranked_candidate_version_);
+  a.field(has_ranked_);
+  a.field(target_since_);
+  a.field(transit_deadline_);
+  a.field(survey_under_way_);
+  a.field(survey_done_);
+  a.field(shallow_);
+  a.field(shallow_onset_);
+  a.field(reflex_engaged_);
 }
 
 }  // namespace trench_finder::core

@@ -189,4 +189,9 @@ bool UnmappedRegionFinder::find(const FeatureMaps& maps, double min_radius_m,
   return true;
 }
 
+void UnmappedRegionFinder::checkpoint(CheckpointArchive& a) noexcept {
+  // dist_, tmp_, line_out_, v_ and z_ are work buffers, rewritten by every search.
+  a.field(covered_);
+}
+
 }  // namespace trench_finder::core

@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "support/closed_loop.h"
 #include "support/counting_allocator.h"
@@ -125,6 +126,24 @@ TEST(Realtime, CounterWorks) {
   g_counting = false;
   delete p;
   EXPECT_EQ(g_allocations, 1) << "the counting operator new is not in use";
+}
+
+TEST(Realtime, GivenABufferWhenCheckpointingAndRestoringMidMissionThenNoAllocation) {
+  TrenchFinderConfig c = baseConfig();
+  c.planner.tracking = TrackingMode::kPredictive;
+  const StraightTrench trench;
+  ClosedLoop<StraightTrench> loop(c, trench, Pose2{Point2(150.0, 500.0), 0.0}, 11);
+  for (int i = 0; i < 8000; ++i) (void)loop.step();
+  std::vector<std::uint8_t> buffer(loop.stack.checkpointBytes());
+  g_allocations = 0;
+  g_counting = true;
+  const std::size_t n = loop.stack.saveCheckpoint(7, buffer.data(), buffer.size());
+  const CheckpointStatus s = loop.stack.restoreCheckpoint(7, buffer.data(), buffer.size());
+  for (int i = 0; i < 2000; ++i) (void)loop.step();
+  g_counting = false;
+  EXPECT_EQ(n, buffer.size());
+  EXPECT_EQ(s, CheckpointStatus::kOk);
+  EXPECT_EQ(g_allocations, 0);
 }
 
 }  // namespace

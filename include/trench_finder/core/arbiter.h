@@ -19,6 +19,7 @@
 #include <cstdint>
 
 #include "trench_finder/core/behavior.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/time.h"
 
@@ -63,6 +64,9 @@ class Arbiter {
   /// Ticks won per behavior (registration order), for mission statistics.
   [[nodiscard]] std::uint64_t wins(int index) const noexcept { return wins_[index]; }
 
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
+
  private:
   struct Entry {
     Behavior* behavior = nullptr;
@@ -95,6 +99,9 @@ class FixedRateTimer {
     return true;
   }
   [[nodiscard]] Time next() const noexcept { return next_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   Time next_;

@@ -14,6 +14,7 @@
 // Real-time safe.
 #pragma once
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/path_carrot.h"
 #include "trench_finder/core/search_pattern.h"
 
@@ -51,6 +52,9 @@ class BoxPattern final : public SearchPattern {
   [[nodiscard]] double progress() const noexcept override;
   void skipAhead(double distance_m) noexcept override { skipCarrot(path_, distance_m, carrot_); }
   [[nodiscard]] const BoxPath& path() const noexcept { return path_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   PatternParams p_{};

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/geometry.h"
 
 namespace trench_finder::core {
@@ -66,6 +67,9 @@ class Breadcrumbs {
                 std::uint64_t* seq) const noexcept;
   /// The deepest crumb at or before `from_seq` (the most recent of equals); precondition: !empty().
   [[nodiscard]] std::uint64_t deepest(std::uint64_t from_seq) const noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   std::vector<Breadcrumb> ring_;

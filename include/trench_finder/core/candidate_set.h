@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/grid_map.h"
 
 namespace trench_finder::core {
@@ -46,6 +47,9 @@ class CandidateSet {
   /// Increments on every change of the set (and on init(), clear(), rebuild()).
   [[nodiscard]] std::uint64_t version() const noexcept { return version_; }
   [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   void add(int index) noexcept;

@@ -25,6 +25,10 @@
 //   bytes 40..47  uint64 FNV-1a 64 hash of the payload
 //   bytes 48..    the payload (the members, in checkpoint() order)
 //
+// The payload hash detects a damaged file; a checkpoint is otherwise trusted input, like the
+// configuration: a crafted one with a valid hash is checked for its sizes, enumerations,
+// booleans and the indices of the rings it restores, not for the sense of every value.
+//
 // Real-time: the archive writes into and reads from the caller's buffer only;
 // nothing allocates, locks or throws. A restore is all or nothing: the payload
 // is verified first (hash, sizes, enumerations in range), then loaded.
@@ -49,13 +53,13 @@ constexpr std::uint32_t kCheckpointWhatSimulator = 2;
 
 enum class CheckpointStatus : std::uint8_t {
   kOk,
-  kTooSmall,         ///< the buffer is smaller than the checkpoint
-  kNotACheckpoint,   ///< no magic: not a trench_finder checkpoint
-  kOtherVersion,     ///< written by another format version
-  kOtherObject,      ///< a checkpoint of another kind of object
-  kOtherConfig,      ///< written under another configuration (config tag)
-  kOtherLayout,      ///< another build or map size: the payload does not fit this object
-  kCorrupt,          ///< the payload's hash, a size or an enumeration is wrong
+  kTooSmall,        ///< the buffer is smaller than the checkpoint
+  kNotACheckpoint,  ///< no magic: not a trench_finder checkpoint
+  kOtherVersion,    ///< written by another format version
+  kOtherObject,     ///< a checkpoint of another kind of object
+  kOtherConfig,     ///< written under another configuration (config tag)
+  kOtherLayout,     ///< another build or map size: the payload does not fit this object
+  kCorrupt,         ///< the payload's hash, a size or an enumeration is wrong
 };
 const char* toString(CheckpointStatus s) noexcept;
 
@@ -155,6 +159,20 @@ class CheckpointArchive {
     if (u < 0 || u >= count) ok_ = false;
     if (ok_ && mode_ == Mode::kLoad) e = static_cast<E>(u);
   }
+  /// An integer that indexes or counts into a buffer: lo <= v <= hi is checked on load
+  /// (so that a crafted checkpoint cannot index outside a ring).
+  template <class T>
+  void bounded(T& v, T lo, T hi) noexcept {
+    static_assert(std::is_integral_v<T>);
+    T u = v;
+    if (mode_ == Mode::kSize || mode_ == Mode::kSave) {
+      raw(&u, sizeof u);
+      return;
+    }
+    read(&u, sizeof u);
+    if (u < lo || u > hi) ok_ = false;
+    if (ok_ && mode_ == Mode::kLoad) v = u;
+  }
   /// A bool, saved as one byte 0 or 1 (anything else fails the load).
   void boolean(bool& b) noexcept {
     std::uint8_t u = b ? 1 : 0;
@@ -169,7 +187,9 @@ class CheckpointArchive {
   /// `n` bytes at `p`, saved or loaded as they are.
   void raw(void* p, std::size_t n) noexcept {
     switch (mode_) {
-      case Mode::kSize: pos_ += n; break;
+      case Mode::kSize:
+        pos_ += n;
+        break;
       case Mode::kSave:
         if (n > cap_ - pos_ || pos_ > cap_) {
           ok_ = false;
@@ -179,8 +199,12 @@ class CheckpointArchive {
         std::memcpy(data_ + pos_, p, n);
         pos_ += n;
         break;
-      case Mode::kVerify: skip(n); break;
-      case Mode::kLoad: read(p, n); break;
+      case Mode::kVerify:
+        skip(n);
+        break;
+      case Mode::kLoad:
+        read(p, n);
+        break;
     }
   }
 
@@ -190,8 +214,9 @@ class CheckpointArchive {
   template <class T, class = void>
   struct HasMember : std::false_type {};
   template <class T>
-  struct HasMember<T, std::void_t<decltype(std::declval<T&>().checkpoint(
-                          std::declval<CheckpointArchive&>()))>> : std::true_type {};
+  struct HasMember<
+      T, std::void_t<decltype(std::declval<T&>().checkpoint(std::declval<CheckpointArchive&>()))>>
+      : std::true_type {};
   void skip(std::size_t n) noexcept {
     if (!ok_ || n > cap_ - pos_) {
       ok_ = false;
@@ -248,8 +273,8 @@ template <class T>
 std::size_t checkpointSave(T& object, std::uint32_t what, std::uint64_t config_tag, Time time,
                            std::uint8_t* data, std::size_t capacity) noexcept {
   if (data == nullptr || capacity < kCheckpointHeaderBytes) return 0;
-  CheckpointArchive a = CheckpointArchive::saver(data + kCheckpointHeaderBytes,
-                                                 capacity - kCheckpointHeaderBytes);
+  CheckpointArchive a =
+      CheckpointArchive::saver(data + kCheckpointHeaderBytes, capacity - kCheckpointHeaderBytes);
   object.checkpoint(a);
   if (!a.ok()) return 0;
   checkpointWriteHeader(data, what, config_tag, a.bytes(), time);
@@ -266,12 +291,11 @@ CheckpointStatus checkpointRestore(T& object, std::uint32_t what, std::uint64_t 
   const CheckpointStatus s = checkpointCheck(data, size, what, config_tag, payload, out);
   if (s != CheckpointStatus::kOk) return s;
   const std::uint8_t* body = data + kCheckpointHeaderBytes;
-  CheckpointArchive verify = CheckpointArchive::reader(CheckpointArchive::Mode::kVerify, body,
-                                                       payload);
+  CheckpointArchive verify =
+      CheckpointArchive::reader(CheckpointArchive::Mode::kVerify, body, payload);
   object.checkpoint(verify);
   if (!verify.ok() || verify.bytes() != payload) return CheckpointStatus::kCorrupt;
-  CheckpointArchive load = CheckpointArchive::reader(CheckpointArchive::Mode::kLoad, body,
-                                                     payload);
+  CheckpointArchive load = CheckpointArchive::reader(CheckpointArchive::Mode::kLoad, body, payload);
   object.checkpoint(load);
   return load.ok() ? CheckpointStatus::kOk : CheckpointStatus::kCorrupt;
 }

@@ -64,6 +64,7 @@
 #include <array>
 #include <cstdint>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/geometry.h"
 #include "trench_finder/core/grid_geometry.h"
@@ -185,6 +186,9 @@ class ContourTracker {
   [[nodiscard]] const Point2& newest() const noexcept;
   /// The point before the newest (valid when pointCount() > 1).
   [[nodiscard]] const Point2& previous() const noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   void push(const Point2& p) noexcept;

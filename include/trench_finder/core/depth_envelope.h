@@ -38,6 +38,7 @@
 #include <cstdint>
 
 #include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/command.h"
 #include "trench_finder/core/config.h"
 
@@ -77,6 +78,9 @@ class DepthEnvelope {
   /// `bottom_depth_m` (raw target - hysteresis, clamped): with the vehicle at
   /// any settled depth the altitude is at most bottom_depth_m minus this.
   [[nodiscard]] double settledLimitOver_m(double bottom_depth_m) const noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   bool enabled_;

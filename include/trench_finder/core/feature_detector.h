@@ -43,6 +43,7 @@
 #include <array>
 
 #include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 
 namespace trench_finder::core {
@@ -56,6 +57,9 @@ class FeatureDetector {
   [[nodiscard]] bool inFeature() const noexcept { return in_feature_; }
   /// CONTOUR: +1 above threshold + dead band, -1 below threshold - dead band, 0 not yet known.
   [[nodiscard]] int side() const noexcept { return side_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   DetectionConfig config_;

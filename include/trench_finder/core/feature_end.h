@@ -40,6 +40,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/grid_map.h"
 
 namespace trench_finder::core {
@@ -73,6 +74,9 @@ class FeatureEndFinder {
   /// Blocks the cells within kFeatureEndTriedRadiusCells of `c`.
   void markTried(const Cell& c) noexcept;
   [[nodiscard]] bool tried(const Cell& c) const noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   GridGeometry geometry_;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/grid_geometry.h"
 
 namespace trench_finder::core {
@@ -47,6 +48,9 @@ class FeatureMaps {
   /// Raw row-major layers (index = GridGeometry::index), for export.
   [[nodiscard]] const std::vector<std::uint16_t>& visitLayer() const noexcept { return visits_; }
   [[nodiscard]] const std::vector<std::uint8_t>& featureLayer() const noexcept { return features_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   GridGeometry geometry_;

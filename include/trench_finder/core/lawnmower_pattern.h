@@ -14,6 +14,7 @@
 // Real-time safe.
 #pragma once
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/path_carrot.h"
 #include "trench_finder/core/search_pattern.h"
 
@@ -58,6 +59,9 @@ class LawnmowerPattern final : public SearchPattern {
   [[nodiscard]] const LawnmowerPath& path() const noexcept { return path_; }
   /// The rectangle swept (bounds clipped to the max_radius_m square).
   [[nodiscard]] const Box2& area() const noexcept { return area_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   PatternParams p_{};

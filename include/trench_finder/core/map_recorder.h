@@ -14,6 +14,7 @@
 #pragma once
 
 #include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/grid_geometry.h"
 #include "trench_finder/core/grid_map.h"
 
@@ -59,6 +60,9 @@ class MapRecorder {
 
   [[nodiscard]] const FeatureMaps& maps() const noexcept { return maps_; }
   [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   GridGeometry geometry_;

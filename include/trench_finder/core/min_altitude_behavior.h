@@ -75,6 +75,7 @@
 
 #include "trench_finder/core/behavior.h"
 #include "trench_finder/core/breadcrumbs.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 
 namespace trench_finder::core {
@@ -137,6 +138,9 @@ class MinAltitudeBehavior final : public Behavior {
     return safety_.depth_envelope ? board.bottom_depth_m - safety_.min_vehicle_depth_m
                                   : board.filtered_altitude_m;
   }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   SafetyConfig safety_;

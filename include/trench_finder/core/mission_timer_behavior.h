@@ -7,6 +7,7 @@
 #pragma once
 
 #include "trench_finder/core/behavior.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 
 namespace trench_finder::core {
@@ -24,6 +25,9 @@ class MissionTimerBehavior final : public Behavior {
   /// the timer wins as if the limit had passed.
   void endNow() noexcept { expired_ = true; }
   [[nodiscard]] Duration elapsed() const noexcept { return elapsed_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   Duration limit_;

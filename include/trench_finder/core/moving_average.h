@@ -12,6 +12,8 @@
 
 #include <array>
 
+#include "trench_finder/core/checkpoint.h"
+
 namespace trench_finder::core {
 
 constexpr int kMaxFilterWindow = 64;
@@ -31,6 +33,9 @@ class MovingAverage {
   [[nodiscard]] int window() const noexcept { return window_; }
   /// Mean of the samples in the window; 0 when empty.
   [[nodiscard]] double mean() const noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   std::array<double, kMaxFilterWindow> buffer_{};

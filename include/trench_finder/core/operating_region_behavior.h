@@ -8,6 +8,7 @@
 #pragma once
 
 #include "trench_finder/core/behavior.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 
 namespace trench_finder::core {
@@ -26,6 +27,9 @@ class OperatingRegionBehavior final : public Behavior {
 
   [[nodiscard]] bool engaged() const noexcept { return engaged_; }
   [[nodiscard]] const Box2& box() const noexcept { return outer_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   Box2 zone_;

@@ -31,6 +31,7 @@
 #include <cstdint>
 
 #include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/search_pattern.h"
 #include "trench_finder/core/shallow_map.h"
 #include "trench_finder/core/time.h"
@@ -72,6 +73,10 @@ class PatternDriver {
   [[nodiscard]] std::uint64_t skips() const noexcept { return skips_; }
   /// Skips made since init because a leg crossed the learned shallow layer.
   [[nodiscard]] std::uint64_t shallowSkips() const noexcept { return shallow_skips_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h); the pattern driven is saved
+  /// as its index in `patterns` (the ones it may be driving), -1 for none.
+  void checkpoint(CheckpointArchive& a, SearchPattern* const* patterns, int count) noexcept;
 
  private:
   void skip() noexcept;

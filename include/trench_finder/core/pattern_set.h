@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "trench_finder/core/box_pattern.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/lawnmower_pattern.h"
 #include "trench_finder/core/reactive_pattern.h"
@@ -28,6 +29,13 @@ class PatternSet {
   SearchPattern& get(SearchMode mode) noexcept;
   /// The survey pattern: the spiral or the lawnmower (kNone or out of range: the spiral).
   SearchPattern& survey(SurveyPattern pattern) noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
+  /// Every pattern of the set (the targets a PatternDriver may hold).
+  [[nodiscard]] std::array<SearchPattern*, 5> all() noexcept {
+    return {&spiral_, &lawnmower_, &box_, &wagon_wheel_, &reactive_};
+  }
 
  private:
   SpiralPattern spiral_;

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/search_pattern.h"
 
 namespace trench_finder::core {
@@ -46,6 +47,9 @@ class ReactivePattern final : public SearchPattern {
   void skipAhead(double /*distance_m*/) noexcept override;
   /// Number of bounces (new headings drawn at an edge) since start().
   [[nodiscard]] int bounces() const noexcept { return bounces_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   double nextUniform() noexcept;  // [0, 1), splitmix64-based, portable

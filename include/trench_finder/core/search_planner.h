@@ -37,6 +37,7 @@
 #include <cstdint>
 
 #include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/feature_end.h"
 #include "trench_finder/core/grid_map.h"
@@ -89,6 +90,9 @@ class SearchPlanner {
   /// The search patterns' interval: search.interval_m, or from search.feature_size_m for the
   /// spiral and the box.
   [[nodiscard]] double searchInterval_m() const noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   /// The way to a region's centre or a feature end's restart point.

@@ -73,6 +73,7 @@
 #include <array>
 
 #include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/feature_detector.h"
 #include "trench_finder/core/moving_average.h"
@@ -103,6 +104,9 @@ class SensorProcessor {
   void publish(Time now, Blackboard* out) noexcept;
 
   [[nodiscard]] const RejectCounters& rejected() const noexcept { return board_.rejected; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   void restart() noexcept;  // filter, detector and gradient history

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/geometry.h"
 #include "trench_finder/core/grid_geometry.h"
 
@@ -45,6 +46,9 @@ class ShallowMap {
   [[nodiscard]] bool blocked(const Point2& from, const Point2& to) const noexcept;
   [[nodiscard]] int count() const noexcept { return count_; }
   [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   GridGeometry geometry_;

@@ -76,6 +76,7 @@
 
 #include "trench_finder/core/behavior.h"
 #include "trench_finder/core/candidate_set.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/contour_tracker.h"
 #include "trench_finder/core/grid_map.h"
@@ -160,6 +161,9 @@ class TrenchFinderBehavior final : public Behavior, private MapListener {
   int rank(const Pose2& pose, RankedCandidate* out, int capacity) noexcept {
     return ranker_.rank(candidates_, pose, out, capacity);
   }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   /// Step 1: the maps (recorder_, which tells this behavior of each change: the MapListener

@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/grid_map.h"
 
 namespace trench_finder::core {
@@ -54,6 +55,9 @@ class UnmappedRegionFinder {
   /// to a mapped one has a radius of one cell.
   [[nodiscard]] bool find(const FeatureMaps& maps, double min_radius_m,
                           UnmappedRegion* out) noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   /// dist_ <- squared distance [cells^2] of each cell to the nearest visited or covered cell,

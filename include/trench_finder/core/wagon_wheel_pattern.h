@@ -12,6 +12,7 @@
 // are skipped (the vehicle turns back at the edge). Real-time safe.
 #pragma once
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/path_carrot.h"
 #include "trench_finder/core/search_pattern.h"
 
@@ -43,6 +44,9 @@ class WagonWheelPattern final : public SearchPattern {
   [[nodiscard]] double progress() const noexcept override;
   void skipAhead(double distance_m) noexcept override { skipCarrot(path_, distance_m, carrot_); }
   [[nodiscard]] const WagonWheelPath& path() const noexcept { return path_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   PatternParams p_{};

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "../checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 void FollowTurn::init(const MissionConfig& mission, double turn_timeout_s) noexcept {
@@ -71,6 +73,22 @@ FollowTurn::Event FollowTurn::update(const Blackboard& board, Command* out) noex
   }
   if (phase_ == Phase::kFollow) *out = follower_.hold(held_heading_rad_);
   return event;
+}
+
+void FollowTurn::checkpoint(CheckpointArchive& a) noexcept {
+  a.enumeration(phase_, 3);
+  a.field(held_heading_rad_);
+  a.field(pass_from_m_);
+  a.field(detected_since_follow_);
+  a.field(side_);
+  a.field(next_side_);
+  a.field(reversed_heading_rad_);
+  a.field(turned_rad_);
+  a.field(last_heading_rad_);
+  a.field(turn_started_);
+  a.field(last_position_m_);
+  a.field(path_since_turn_m_);
+  a.field(turns_);
 }
 
 }  // namespace trench_finder::core

@@ -1,6 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/core/baselines/lawnmower_survey_behavior.h"
 
+#include "../checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 LawnmowerSurveyBehavior::LawnmowerSurveyBehavior(const TrenchFinderConfig& config)
@@ -79,6 +81,20 @@ std::optional<Command> LawnmowerSurveyBehavior::tick(const Blackboard& board) no
   status_.has_target = true;
   status_.target_m = config_.mission.zone.centre();
   return follower_.steer(pose, status_.target_m);
+}
+
+void LawnmowerSurveyBehavior::checkpoint(CheckpointArchive& a) noexcept {
+  recorder_.checkpoint(a);
+  pattern_.checkpoint(a);
+  SearchPattern* const patterns[] = {&pattern_};
+  driver_.checkpoint(a, patterns, 1);
+  a.enumeration(state_, 3);
+  a.field(status_);
+  a.field(last_transition_);
+  a.field(transitioned_);
+  a.field(started_);
+  a.field(state_entered_);
+  if (a.loading()) status_.state = toString(state_);
 }
 
 }  // namespace trench_finder::core

@@ -1,6 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/core/baselines/reactive_baseline_behavior.h"
 
+#include "../checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 ReactiveBaselineBehavior::ReactiveBaselineBehavior(const TrenchFinderConfig& config)
@@ -108,6 +110,22 @@ std::optional<Command> ReactiveBaselineBehavior::tick(const Blackboard& board) n
   }
   status_.turns = follow_.turns();
   return c;
+}
+
+void ReactiveBaselineBehavior::checkpoint(CheckpointArchive& a) noexcept {
+  recorder_.checkpoint(a);
+  follow_.checkpoint(a);
+  pattern_.checkpoint(a);
+  a.enumeration(state_, 4);
+  a.field(status_);
+  a.field(last_transition_);
+  a.field(transitioned_);
+  a.field(started_);
+  a.field(started_at_);
+  a.field(wander_heading_rad_);
+  a.field(bouncing_);
+  a.field(shallow_);
+  if (a.loading()) status_.state = toString(state_);
 }
 
 }  // namespace trench_finder::core

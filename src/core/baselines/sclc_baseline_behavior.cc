@@ -1,6 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/core/baselines/sclc_baseline_behavior.h"
 
+#include "../checkpoint_fields.h"
+
 namespace trench_finder::core {
 
 SclcBaselineBehavior::SclcBaselineBehavior(const TrenchFinderConfig& config) : config_(config) {
@@ -147,6 +149,24 @@ std::optional<Command> SclcBaselineBehavior::tick(const Blackboard& board) noexc
     }
   }
   return std::nullopt;
+}
+
+void SclcBaselineBehavior::checkpoint(CheckpointArchive& a) noexcept {
+  recorder_.checkpoint(a);
+  follow_.checkpoint(a);
+  spiral_.checkpoint(a);
+  SearchPattern* const patterns[] = {&spiral_};
+  driver_.checkpoint(a, patterns, 1);
+  a.enumeration(state_, 5);
+  a.field(status_);
+  a.field(last_transition_);
+  a.field(transitioned_);
+  a.field(started_);
+  a.field(state_entered_);
+  a.field(transit_deadline_);
+  a.field(last_detection_);
+  a.field(spiral_centre_m_);
+  if (a.loading()) status_.state = toString(state_);
 }
 
 }  // namespace trench_finder::core

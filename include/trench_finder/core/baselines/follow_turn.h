@@ -33,6 +33,7 @@
 #include <cstdint>
 
 #include "trench_finder/core/blackboard.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/command.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/waypoint_follower.h"
@@ -73,6 +74,9 @@ class FollowTurn {
   [[nodiscard]] int nextSide() const noexcept { return next_side_; }
   [[nodiscard]] double heldHeading() const noexcept { return held_heading_rad_; }
   [[nodiscard]] std::uint64_t turns() const noexcept { return turns_; }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   WaypointFollower follower_;

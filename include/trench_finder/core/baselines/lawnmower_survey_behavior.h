@@ -29,6 +29,7 @@
 #pragma once
 
 #include "trench_finder/core/adaptive_behavior.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/lawnmower_pattern.h"
 #include "trench_finder/core/map_recorder.h"
@@ -63,6 +64,9 @@ class LawnmowerSurveyBehavior final : public AdaptiveBehavior {
   [[nodiscard]] double progress() const noexcept { return driver_.progress(); }
 
   static const char* toString(State s) noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   void enter(State to, const Blackboard& board, const char* reason) noexcept;

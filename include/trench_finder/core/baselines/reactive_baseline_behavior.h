@@ -52,6 +52,7 @@
 
 #include "trench_finder/core/adaptive_behavior.h"
 #include "trench_finder/core/baselines/follow_turn.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/map_recorder.h"
 #include "trench_finder/core/reactive_pattern.h"
@@ -85,6 +86,9 @@ class ReactiveBaselineBehavior final : public AdaptiveBehavior {
   [[nodiscard]] bool bouncing() const noexcept { return bouncing_; }
 
   static const char* toString(State s) noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   void enter(State to, const Blackboard& board, const char* reason) noexcept;

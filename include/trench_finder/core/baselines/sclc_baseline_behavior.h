@@ -49,6 +49,7 @@
 
 #include "trench_finder/core/adaptive_behavior.h"
 #include "trench_finder/core/baselines/follow_turn.h"
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/map_recorder.h"
 #include "trench_finder/core/pattern_driver.h"
@@ -83,6 +84,9 @@ class SclcBaselineBehavior final : public AdaptiveBehavior {
   [[nodiscard]] const Point2& spiralCentre() const noexcept { return spiral_centre_m_; }
 
   static const char* toString(State s) noexcept;
+
+  /// The mutable state, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   void enter(State to, const Blackboard& board, const char* reason) noexcept;
