@@ -286,7 +286,10 @@ TEST(BehaviorStackCheckpoint, GivenACheckpointThatIsNotThisStacksThenRefusedAndS
                 "not a checkpoint");
   expectRefused({}, 42, CheckpointStatus::kNotACheckpoint, "empty");
   std::vector<std::uint8_t> version = good;
-  version[8] ^= 0x01;
+  ASSERT_GT(version.size(), kCheckpointHeaderBytes);
+  std::uint8_t* const version_word = version.data() + 8;  // the header's format version
+  ASSERT_NE(version_word, nullptr);
+  *version_word ^= 0x01;
   expectRefused(version, 42, CheckpointStatus::kOtherVersion, "another format version");
 
   TrenchFinderConfig bigger = c;
