@@ -6,6 +6,7 @@
 // several configurations.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "support/closed_loop.h"
 #include "support/counting_allocator.h"
 #include "trench_finder/core/behavior_stack.h"
+#include "trench_finder/core/drift_estimator.h"
 
 namespace trench_finder::core {
 namespace {
@@ -144,6 +146,28 @@ TEST(Realtime, GivenABufferWhenCheckpointingAndRestoringMidMissionThenNoAllocati
   EXPECT_EQ(n, buffer.size());
   EXPECT_EQ(s, CheckpointStatus::kOk);
   EXPECT_EQ(g_allocations, 0);
+}
+
+TEST(Realtime, GivenAnInitialisedDriftEstimatorWhenFedAndFittedThenNoAllocation) {
+  DriftEstimator e;
+  DriftConfig dc;
+  dc.max_samples = 512;  // the store fills and decimates within the run
+  e.init(dc, Time());
+  auto bottom = [](const Point2& p) {  // slopes every way: the fits run
+    return 8.0 + 3.0 * std::sin(p.x() / 80.0) * std::cos(p.y() / 60.0);
+  };
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 1; k <= 72000; ++k) {  // 2 h at 10 Hz on a Lissajous figure, in a current
+    const double s = 0.1 * k;
+    const Point2 p(300.0 + 250.0 * std::sin(s / 400.0), 500.0 + 250.0 * std::sin(s / 290.0));
+    const Time t = Time::fromNanoseconds(100'000'000LL * k);
+    e.addSample(t, p, bottom(p + Point2(0.01, 0.0) * t.seconds()));
+    (void)e.update(t);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0);
+  EXPECT_GT(e.estimate().updates, 0u);
 }
 
 }  // namespace

@@ -1,0 +1,127 @@
+// Copyright 2026 trench_finder developers. Apache-2.0.
+//
+// The drift estimator on synthetic missions: a vehicle dead-reckoning through a current it
+// cannot sense, over bottoms with and without the slopes that make the current observable.
+#include "trench_finder/core/drift_estimator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace trench_finder::core {
+namespace {
+
+using Bottom = double (*)(const Point2&);
+
+double rolling(const Point2& p) {  // slopes every way: the current is observable
+  return 8.0 + 3.0 * std::sin(p.x() / 80.0) * std::cos(p.y() / 60.0) + 0.002 * p.x();
+}
+double flat(const Point2& /*p*/) { return 8.0; }
+double trench(const Point2& p) {  // depth varies East-West only
+  const double d = (p.x() - 300.0) / 60.0;
+  return 3.0 + 8.0 * std::exp(-0.5 * d * d);
+}
+
+struct Flight {
+  Point2 true_current{0.0, 0.0};
+  Point2 end_truth{0.0, 0.0};
+  Point2 end_dr{0.0, 0.0};
+  Time end;
+};
+
+/// `hours` of 1 m/s legs between seeded waypoints in a 600 m square (in dead reckoning),
+/// through `current`; the estimator gets the bottom depth (+ noise) every 0.2 s.
+Flight fly(DriftEstimator& est, Bottom bottom, const Point2& current, double hours,
+           std::uint64_t seed = 3) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> box(0.0, 600.0);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  const double dt = 0.2;
+  Point2 truth(300.0, 300.0);
+  Point2 dr = truth;
+  Point2 goal(box(rng), box(rng));
+  const auto ticks = static_cast<std::int64_t>(hours * 3600.0 / dt);
+  Time t;
+  for (std::int64_t k = 1; k <= ticks; ++k) {
+    if ((goal - dr).norm() < 5.0) goal = Point2(box(rng), box(rng));
+    const Point2 h = (goal - dr).normalized();
+    dr += h * dt;
+    truth += (h + current) * dt;
+    t = Time::fromNanoseconds(k * 200'000'000LL);
+    est.addSample(t, dr, bottom(truth) + noise(rng));
+    (void)est.update(t);
+  }
+  return Flight{current, truth, dr, t};
+}
+
+DriftEstimator make() {
+  DriftEstimator e;
+  e.init(DriftConfig{}, Time());
+  return e;
+}
+
+TEST(DriftEstimator, GivenARollingBottomAndAWeakCurrentThenTheCurrentIsFoundAndTheDriftRemoved) {
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    DriftEstimator e = make();
+    const Flight r = fly(e, rolling, Point2(0.011, 0.004), 4.0, seed);
+    const DriftEstimate& d = e.estimate();
+    EXPECT_TRUE(d.observable) << "seed " << seed;
+    EXPECT_LT((d.current_mps - r.true_current).norm(), 0.002)
+        << "seed " << seed << ": " << d.current_mps.transpose() << " (sigma " << d.sigmaMax_mps()
+        << ", " << d.pairs << " pairs)";
+    const double raw_error = (r.end_dr - r.end_truth).norm();
+    const double corrected_error = (r.end_dr + e.offset_m(r.end) - r.end_truth).norm();
+    EXPECT_GT(raw_error, 150.0);
+    EXPECT_LT(corrected_error, 25.0) << "seed " << seed << ": raw " << raw_error;
+  }
+}
+
+TEST(DriftEstimator, GivenTheSameSamplesThenTheSameEstimate) {
+  DriftEstimator a = make();
+  DriftEstimator b = make();
+  (void)fly(a, rolling, Point2(0.02, -0.01), 2.0);
+  (void)fly(b, rolling, Point2(0.02, -0.01), 2.0);
+  EXPECT_EQ(a.estimate().current_mps, b.estimate().current_mps);
+  EXPECT_EQ(a.estimate().pairs, b.estimate().pairs);
+}
+
+TEST(DriftEstimator, GivenTheStrongPrintedCurrentThenTheCoarseSearchFindsItToo) {
+  DriftEstimator e = make();
+  const Flight r = fly(e, rolling, Point2(0.11, 0.004), 3.0);
+  const DriftEstimate& d = e.estimate();
+  EXPECT_TRUE(d.observable);
+  EXPECT_LT((d.current_mps - r.true_current).norm(), 0.003) << d.current_mps.transpose();
+}
+
+TEST(DriftEstimator, GivenNoCurrentThenItReportsNoDriftWithinItsUncertainty) {
+  DriftEstimator e = make();
+  const Flight r = fly(e, rolling, Point2(0.0, 0.0), 3.0);
+  const DriftEstimate& d = e.estimate();
+  EXPECT_TRUE(d.observable);
+  EXPECT_LT(d.current_mps.norm(), 3.0 * d.sigmaMax_mps() + 0.0005) << d.current_mps.transpose();
+  EXPECT_LT(e.offset_m(r.end).norm(), 10.0);
+}
+
+TEST(DriftEstimator, GivenAFlatBottomThenNothingIsObservableAndNothingCorrected) {
+  DriftEstimator e = make();
+  const Flight r = fly(e, flat, Point2(0.011, 0.004), 3.0);
+  EXPECT_FALSE(e.estimate().observable);
+  EXPECT_EQ(e.estimate().observable_directions, 0);
+  EXPECT_EQ(e.offset_m(r.end), Point2(0.0, 0.0));
+}
+
+TEST(DriftEstimator, GivenAStraightTrenchThenOnlyTheAcrossTrenchComponentIsCorrected) {
+  DriftEstimator e = make();
+  const Flight r = fly(e, trench, Point2(0.011, 0.004), 4.0);
+  const DriftEstimate& d = e.estimate();
+  EXPECT_FALSE(d.observable);
+  EXPECT_EQ(d.observable_directions, 1);
+  const Point2 off = e.offset_m(r.end);
+  const Point2 drift = r.end_truth - r.end_dr;
+  EXPECT_LT(std::fabs(off.y()), 5.0) << "nothing along the trench's axis";
+  EXPECT_LT(std::fabs(drift.x() - off.x()), 15.0) << "across: " << drift.x() << " vs " << off.x();
+}
+
+}  // namespace
+}  // namespace trench_finder::core
