@@ -32,7 +32,14 @@
 // and a straight trench's axis are judged unobservable and left alone). Not yet wired into
 // the BehaviorStack. Replayed offline on mission3_weak_current's Charles basin track, the
 // coarse search still falls into wrong matches along the main trench's axis, which the
-// residual test then refuses: no correction, no harm, no gain yet.
+// residual test then refuses: no correction, no harm, no gain yet. Measured offline on that
+// track (seed 1): its drift is exactly current (0.0110, 0.0040) m/s plus a similarity
+// (scale 5.2 %, rotation 1.1 deg) about the start; the close-pair cost is blurred by the
+// slope inside the pair radius (0.31 m at the true current, 0.30 at zero), while a crossover
+// cost (the depths interpolated at the exact intersection of the two corrected track
+// segments) has a clear minimum (0.13 m at the true current against 0.23 at zero and 0.72
+// typical), about +/-0.005 m/s wide after 8 h: the next step is crossovers, a global search
+// early (a wide basin) and a local search around the estimate after.
 //
 // Real-time: init() allocates the store; addSample(), resetEpoch() and update() allocate
 // nothing and throw nothing. update() does its work only when due (update_interval_s):
