@@ -31,9 +31,9 @@ namespace {
 // namespace scope could not be caught.
 const std::set<std::string>& simKeys() {
   static const std::set<std::string> keys = {
-      "mission_file", "seed",       "overrides",      "output_dir",
-      "mode",         "speedup",    "step_timeout_s", "startup_timeout_s",
-      "map_frame",    "odom_frame", "base_frame",     "altimeter_frame"};
+      "mission_file", "seed",           "overrides",      "output_dir",        "mode",
+      "speedup",      "step_timeout_s", "republish_s",    "startup_timeout_s", "map_frame",
+      "odom_frame",   "base_frame",     "altimeter_frame"};
   return keys;
 }
 
@@ -66,6 +66,7 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
   readParam(params, ns, "mode", &mode, errors);
   readParam(params, ns, "speedup", &out->speedup, errors);
   readParam(params, ns, "step_timeout_s", &out->step_timeout_s, errors);
+  readParam(params, ns, "republish_s", &out->republish_s, errors);
   readParam(params, ns, "startup_timeout_s", &out->startup_timeout_s, errors);
   readParam(params, ns, "output_dir", &out->output_dir, errors);
   readParam(params, ns, "map_frame", &out->map_frame, errors);
@@ -83,6 +84,9 @@ bool loadSimNodeParams(const ros::NodeHandle& pnh, SimNodeParams* out,
     errors->push_back(ns + "/speedup: must be a finite number >= 0 (0: as fast as possible)");
   }
   if (!(out->step_timeout_s > 0.0)) errors->push_back(ns + "/step_timeout_s: must be > 0");
+  if (!(out->republish_s >= 0.0) || !std::isfinite(out->republish_s)) {
+    errors->push_back(ns + "/republish_s: must be a finite number >= 0 (0: never re-send a step)");
+  }
   if (!(out->startup_timeout_s > 0.0)) errors->push_back(ns + "/startup_timeout_s: must be > 0");
   if (mission_file.empty()) {
     errors->push_back(ns +
@@ -178,20 +182,24 @@ bool SimNode::waitForBehavior() {
   return false;
 }
 
+void SimNode::publishSensors(const mission::PlantStep& step) {
+  rosgraph_msgs::Clock clock;
+  clock.clock = toRosTime(step.now);
+  clock_pub_.publish(clock);
+  if (step.has_altimeter) {
+    RangeDescription d;
+    d.frame_id = params_.altimeter_frame;
+    d.field_of_view_rad = 2.0 * params_.spec.altimeter.beam_half_angle_rad;
+    d.max_range_m = params_.spec.altimeter.max_range_m;
+    range_pub_.publish(rangeFromAltimeter(step.altimeter, d));
+  }
+  odom_pub_.publish(odometryFromNavigation(step.nav, params_.odom_frame, params_.base_frame));
+}
+
 void SimNode::publishStep(const mission::PlantStep& step, bool finished) {
   const ros::Time stamp = toRosTime(step.now);
   if (!finished) {
-    rosgraph_msgs::Clock clock;
-    clock.clock = stamp;
-    clock_pub_.publish(clock);
-    if (step.has_altimeter) {
-      RangeDescription d;
-      d.frame_id = params_.altimeter_frame;
-      d.field_of_view_rad = 2.0 * params_.spec.altimeter.beam_half_angle_rad;
-      d.max_range_m = params_.spec.altimeter.max_range_m;
-      range_pub_.publish(rangeFromAltimeter(step.altimeter, d));
-    }
-    odom_pub_.publish(odometryFromNavigation(step.nav, params_.odom_frame, params_.base_frame));
+    publishSensors(step);
     core::NavigationSample truth;
     truth.stamp = step.now;
     truth.pose = step.truth.pose;
@@ -208,7 +216,12 @@ void SimNode::publishStep(const mission::PlantStep& step, bool finished) {
                                    params_.odom_frame, params_.base_frame, stamp));
     tf_->dynamic.sendTransform(tfs);
   }
+  publishStatus(step, finished);
+}
+
+void SimNode::publishStatus(const mission::PlantStep& step, bool finished) {
   trench_finder::SimStatus st;
+  const ros::Time stamp = toRosTime(step.now);
   st.header.stamp = stamp;
   st.step = static_cast<std::uint64_t>(step.index);
   st.total_steps = static_cast<std::uint64_t>(plant_.tickCount());
@@ -223,14 +236,38 @@ void SimNode::publishStep(const mission::PlantStep& step, bool finished) {
   status_pub_.publish(st);
 }
 
-bool SimNode::waitForTick(core::Time t) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.step_timeout_s);
+bool SimNode::waitForTick(const mission::PlantStep& step) {
+  const core::Time t = step.now;
+  const ros::WallTime start = ros::WallTime::now();
+  const ros::WallTime deadline = start + ros::WallDuration(params_.step_timeout_s);
+  const bool republish = params_.republish_s > 0.0;
+  ros::WallTime next_republish = start + ros::WallDuration(republish ? params_.republish_s : 0.0);
+  bool republished = false;
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   while (ros::ok()) {
     if (has_command_stamp_ && command_stamp_ >= t && has_state_stamp_ && state_stamp_ >= t) {
       return true;
     }
-    if (ros::WallTime::now() > deadline) return false;
+    const ros::WallTime now = ros::WallTime::now();
+    if (now > deadline) return false;
+    if (republish && now >= next_republish) {
+      // The behavior has not answered: it may have died and restarted (respawn), after this
+      // step's messages went out. Sent again (no ground truth, no tf: nothing the behavior
+      // reads), it rejoins at this step; a behavior that already has them drops the repeats.
+      if (!republished) {
+        republished = true;
+        ++republished_steps_;
+        ROS_WARN(
+            "trench_finder_sim: no answer from the behavior for step %lld (t = %.3f s) within "
+            "%.1f s: sending the step again every %.1f s (a restarted behavior rejoins here; "
+            "giving up after %.1f s)",
+            static_cast<long long>(step.index), step.t_s, params_.republish_s, params_.republish_s,
+            params_.step_timeout_s);
+      }
+      publishSensors(step);
+      publishStatus(step, false);
+      next_republish = now + ros::WallDuration(params_.republish_s);
+    }
     queue->callAvailable(ros::WallDuration(0.001));
   }
   return false;
@@ -290,7 +327,7 @@ int SimNode::run() {
     const mission::PlantStep& step = plant_.step(command_);
     publishStep(step, false);
     if (params_.lockstep) {
-      if (!waitForTick(step.now)) {
+      if (!waitForTick(step)) {
         if (ros::ok()) {
           char text[200];
           std::snprintf(text, sizeof text,
@@ -376,6 +413,10 @@ int SimNode::finish(const std::string& run_error) {
   for (int i = 0; i < 3; ++i) {
     publishStep(plant_.last(), true);
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+  }
+  if (republished_steps_ > 0) {
+    ROS_INFO("trench_finder_sim: %lld step(s) sent again while waiting for the behavior",
+             static_cast<long long>(republished_steps_));
   }
   std::printf("%s\n", mission::summaryLine(params_.spec, result.metrics, failures > 0).c_str());
   std::printf("trench_finder_sim: outputs in %s (report.md)\n", params_.output_dir.c_str());

@@ -12,6 +12,10 @@
 //   SimStatus for the step
 //   lockstep:   wait for the BehaviorCommand and BehaviorState stamped t_k
 //               (the behavior's tick for this step), then record the step;
+//               when no answer came for ~republish_s (wall), publish the step's
+//               /clock, altimeter, odom and SimStatus again, so that a behavior
+//               node that died and restarted (respawn) rejoins the loop at this
+//               step (messages it already had are duplicates it ignores);
 //   free_run:   record with the latest BehaviorState received, and pace the
 //               loop at ~speedup sim seconds per wall second (0: no pacing).
 // At the end (duration, mission timer, grounding): ask the behavior for its
@@ -41,6 +45,7 @@ struct SimNodeParams {
   bool lockstep = true;
   double speedup = 10.0;  ///< free_run: sim s per wall s; 0 = as fast as possible
   double step_timeout_s = 10.0;
+  double republish_s = 1.0;  ///< lockstep: wall s without an answer until a step is re-sent
   double startup_timeout_s = 30.0;
   std::string output_dir;
   std::string map_frame = "map";
@@ -69,7 +74,9 @@ class SimNode {
   void onState(const trench_finder::BehaviorState::ConstPtr& msg);
   bool waitForBehavior();
   void publishStep(const mission::PlantStep& step, bool finished);
-  bool waitForTick(core::Time t);
+  void publishSensors(const mission::PlantStep& step);
+  void publishStatus(const mission::PlantStep& step, bool finished);
+  bool waitForTick(const mission::PlantStep& step);
   void takeTick(mission::BehaviorTick* tick);
   int finish(const std::string& error);
 
@@ -101,6 +108,7 @@ class SimNode {
   std::vector<std::string> transitions_;
   ros::WallTime wall_start_;
   std::uint64_t states_received_ = 0;
+  std::int64_t republished_steps_ = 0;  ///< lockstep steps sent again (waitForTick)
 };
 
 }  // namespace trench_finder::ros1
