@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <utility>
 
 #include "trench_finder/config/config_yaml.h"
@@ -219,6 +220,15 @@ CheckpointFile::Found CheckpointFile::open() {
   pending_ = false;
   std::size_t size = 0;
   std::string error;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder_, ec)) {
+    std::filesystem::create_directories(folder_, ec);
+    if (ec) {
+      message_ = folder_ + ": cannot create the checkpoint folder: " + ec.message() +
+                 " (a fresh start; checkpoints to it will fail)";
+      return Found::kFailed;
+    }
+  }
   const FileRead r = readCheckpointFile(path_, buffer_.data(), buffer_.size(), &size, &error);
   if (r == FileRead::kMissing) {
     message_ = path_ + ": no checkpoint yet (a fresh start)";

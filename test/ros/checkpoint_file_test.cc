@@ -146,6 +146,19 @@ TEST(CheckpointFileOpen, GivenNoFileWhenOpenedThenAFreshStart) {
   EXPECT_EQ(size, 0U);
 }
 
+TEST(CheckpointFileOpen, GivenNoFolderWhenOpenedThenTheFolderIsCreatedAndWritesWork) {
+  const std::string dir = scratch("openmkdir");
+  const std::string path = dir + "/a/b/behavior.ckpt";
+  CheckpointFile f(path, 60.0, kTag, kBytes);
+  EXPECT_EQ(f.open(), CheckpointFile::Found::kNothing) << f.message();
+  EXPECT_TRUE(fs::is_directory(dir + "/a/b"));
+  const std::vector<std::uint8_t> b = checkpoint(1.0);
+  std::copy(b.begin(), b.end(), f.buffer());
+  std::string error;
+  EXPECT_TRUE(f.write(b.size(), core::Time::fromSeconds(1.0), &error)) << error;
+  EXPECT_EQ(readAll(path), b);
+}
+
 TEST(CheckpointFileOpen, GivenACheckpointWhenTheFirstTickIsLaterThenItIsRestoredOnce) {
   const std::string dir = scratch("openok");
   const std::string path = dir + "/behavior.ckpt";
