@@ -56,3 +56,9 @@ uint64 shallow_skips             # 10 m search-pattern stretches skipped for the
 bool shoaling_anticipation
 uint64 min_altitude_triggers     # the minimum-altitude reflex took control
 uint64 min_altitude_anticipated  # ... of those, brought forward by the anticipation
+# Checkpoints (~checkpoint_path; README "trench_finder_behavior"): a node that was restarted
+# resumes the mission from the last checkpoint; false and 0 without checkpoints.
+bool resumed                     # this node restored a checkpoint at its first tick
+float64 resumed_from_s           # [s] the time of that checkpoint (its last tick), when resumed
+uint64 checkpoints_written       # by this node since it started
+uint64 checkpoint_failures       # writes that failed (each logged, throttled, as ROS_ERROR)

@@ -26,7 +26,8 @@ const std::set<std::string>& nodeKeys() {
       "config_file",      "mission_file",         "overrides",
       "lockstep",         "odom_frame",           "altimeter_frame",
       "max_sample_age_s", "map_publish_period_s", "track_publish_period_s",
-      "track_spacing_s",  "candidate_markers",    "output_dir"};
+      "track_spacing_s",  "candidate_markers",    "output_dir",
+      "checkpoint_path",  "checkpoint_interval_s"};
   return keys;
 }
 
@@ -65,6 +66,8 @@ bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
   readParam(params, ns, "track_spacing_s", &out->track_spacing_s, errors);
   readParam(params, ns, "candidate_markers", &out->candidate_markers, errors);
   readParam(params, ns, "output_dir", &out->output_dir, errors);
+  readParam(params, ns, "checkpoint_path", &out->checkpoint_path, errors);
+  readParam(params, ns, "checkpoint_interval_s", &out->checkpoint_interval_s, errors);
   if (out->output_dir.empty()) out->output_dir = defaultOutputDir();
   if (!(out->max_sample_age_s >= 0.0) || !std::isfinite(out->max_sample_age_s)) {
     errors->push_back(ns + "/max_sample_age_s: must be a finite number >= 0 (0: no check)");
@@ -72,6 +75,11 @@ bool loadBehaviorNodeParams(const ros::NodeHandle& pnh, BehaviorNodeParams* out,
   checkPositive(out->map_publish_period_s, ns + "/map_publish_period_s", errors);
   checkPositive(out->track_publish_period_s, ns + "/track_publish_period_s", errors);
   checkPositive(out->track_spacing_s, ns + "/track_spacing_s", errors);
+  checkPositive(out->checkpoint_interval_s, ns + "/checkpoint_interval_s", errors);
+  if (!out->checkpoint_path.empty() && out->checkpoint_path.back() == '/') {
+    errors->push_back(ns + "/checkpoint_path: must name a file, not a folder (got '" +
+                      out->checkpoint_path + "')");
+  }
   if (out->candidate_markers < 0 || out->candidate_markers > 100000) {
     errors->push_back(ns + "/candidate_markers: must be in [0, 100000]");
   }
@@ -153,6 +161,27 @@ BehaviorNode::BehaviorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   ROS_INFO("trench_finder_behavior: %s mode, %.1f Hz, config from %s, maps to %s",
            params_.lockstep ? "lockstep" : "free-running", 1.0 / stack_->period().seconds(),
            params_.config_source.c_str(), params_.output_dir.c_str());
+  if (!params_.checkpoint_path.empty()) {
+    config_tag_ = behaviorConfigTag(params_.config);
+    checkpoint_ =
+        std::make_unique<CheckpointFile>(params_.checkpoint_path, params_.checkpoint_interval_s,
+                                         config_tag_, stack_->checkpointBytes());
+    ROS_INFO(
+        "trench_finder_behavior: checkpoints every %.1f s of tick time to %s (%zu bytes, "
+        "config tag %016llx)",
+        params_.checkpoint_interval_s, params_.checkpoint_path.c_str(), checkpoint_->capacity(),
+        static_cast<unsigned long long>(config_tag_));
+    switch (checkpoint_->open()) {
+      case CheckpointFile::Found::kNothing:
+      case CheckpointFile::Found::kPending:
+        ROS_INFO("trench_finder_behavior: %s", checkpoint_->message().c_str());
+        break;
+      case CheckpointFile::Found::kRejected:
+      case CheckpointFile::Found::kFailed:
+        ROS_ERROR("trench_finder_behavior: %s", checkpoint_->message().c_str());
+        break;
+    }
+  }
 }
 
 InputCounters BehaviorNode::counters() const {
@@ -183,7 +212,11 @@ void BehaviorNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
     }
     tryLockstepTick();
   } else if (v == InputVerdict::kAccept) {
-    if (!stack_->addNavigation(nav)) ++rejected_by_core_;
+    if (holdingSamples()) {
+      pending_nav_.push_back(nav);  // until the checkpoint is restored at the first tick
+    } else if (!stack_->addNavigation(nav)) {
+      ++rejected_by_core_;
+    }
   }
 }
 
@@ -209,7 +242,11 @@ void BehaviorNode::onRange(const sensor_msgs::Range::ConstPtr& msg) {
     }
     tryLockstepTick();
   } else if (v == InputVerdict::kAccept) {
-    if (!stack_->addAltimeter(a)) ++rejected_by_core_;
+    if (holdingSamples()) {
+      pending_alt_.push_back(a);
+    } else if (!stack_->addAltimeter(a)) {
+      ++rejected_by_core_;
+    }
   }
 }
 
@@ -219,8 +256,18 @@ void BehaviorNode::onSimStatus(const trench_finder::SimStatus::ConstPtr& msg) {
     publishTrack(msg->header.stamp);
     return;
   }
+  const core::Time stamp = toCoreTime(msg->header.stamp);
+  // A step already answered: the simulator sent it again (its ~republish_s) before our
+  // answer reached it. Nothing to do; its sensor messages are dropped as repeats.
+  if (has_ticked_ && stamp <= last_tick_) return;
+  // A new step: the simulator has the answer to the previous one, whose checkpoint is now
+  // safe to write (a restarted node resumes at a step after it).
+  if (checkpoint_due_) {
+    checkpoint_due_ = false;
+    writeCheckpoint();
+  }
   has_step_ = true;
-  step_time_ = toCoreTime(msg->header.stamp);
+  step_time_ = stamp;
   step_expects_altimeter_ = msg->altimeter_published;
   tryLockstepTick();
 }
@@ -229,11 +276,18 @@ void BehaviorNode::tryLockstepTick() {
   if (!has_step_) return;
   if (!has_nav_arrival_ || nav_arrival_ < step_time_) return;
   if (step_expects_altimeter_ && (!has_alt_arrival_ || alt_arrival_ < step_time_)) return;
-  // Feed everything up to the step in stamp order, navigation first on equal stamps (as
-  // the headless runner does within a step).
+  if (first_tick_) resumeAtFirstTick(step_time_);
+  feedPending(step_time_);
+  has_step_ = false;
+  tick(step_time_);
+}
+
+void BehaviorNode::feedPending(core::Time upto) {
+  // Everything up to `upto` in stamp order, navigation first on equal stamps (as the
+  // headless runner does within a step).
   while (true) {
-    const bool nav_ready = !pending_nav_.empty() && pending_nav_.front().stamp <= step_time_;
-    const bool alt_ready = !pending_alt_.empty() && pending_alt_.front().stamp <= step_time_;
+    const bool nav_ready = !pending_nav_.empty() && pending_nav_.front().stamp <= upto;
+    const bool alt_ready = !pending_alt_.empty() && pending_alt_.front().stamp <= upto;
     if (!nav_ready && !alt_ready) break;
     if (nav_ready && (!alt_ready || pending_nav_.front().stamp <= pending_alt_.front().stamp)) {
       if (!stack_->addNavigation(pending_nav_.front())) ++rejected_by_core_;
@@ -243,8 +297,6 @@ void BehaviorNode::tryLockstepTick() {
       pending_alt_.pop_front();
     }
   }
-  has_step_ = false;
-  tick(step_time_);
 }
 
 void BehaviorNode::onTimer(const ros::TimerEvent& event) {
@@ -252,9 +304,88 @@ void BehaviorNode::onTimer(const ros::TimerEvent& event) {
   // a jump of /clock, its callbacks run back to back, each for its own period.
   const core::Time t = toCoreTime(event.current_expected);
   if (has_ticked_ && t <= last_tick_) return;  // the clock went backwards or stood still
-  has_ticked_ = true;
-  last_tick_ = t;
+  if (first_tick_) {
+    // The samples held back until now (holdingSamples()) go in after the restore.
+    const bool held = holdingSamples();
+    resumeAtFirstTick(t);
+    if (held) {
+      core::Time last = t;
+      if (!pending_nav_.empty() && pending_nav_.back().stamp > last) {
+        last = pending_nav_.back().stamp;
+      }
+      if (!pending_alt_.empty() && pending_alt_.back().stamp > last) {
+        last = pending_alt_.back().stamp;
+      }
+      feedPending(last);
+    }
+  }
   tick(t);
+}
+
+void BehaviorNode::resumeAtFirstTick(core::Time now) {
+  first_tick_ = false;
+  if (!checkpoint_) return;
+  const bool had_pending = checkpoint_->hasPending();
+  std::size_t size = 0;
+  const std::uint8_t* data = checkpoint_->takePending(now, &size);
+  if (data != nullptr) {
+    core::CheckpointInfo info;
+    const core::CheckpointStatus s = stack_->restoreCheckpoint(config_tag_, data, size, &info);
+    if (s == core::CheckpointStatus::kOk) {
+      resumed_ = true;
+      resumed_from_ = info.time;
+      const core::FeatureMaps& maps = stack_->adaptive().adaptiveMaps();
+      ROS_INFO(
+          "trench_finder_behavior: resumed from %s (t = %.3f s, %d visited cells, %d "
+          "feature cells; this tick t = %.3f s)",
+          checkpoint_->path().c_str(), info.time.seconds(), maps.visitedCount(),
+          maps.featureCount(), now.seconds());
+    } else {
+      checkpoint_->rejectPending(core::toString(s));
+      ROS_ERROR("trench_finder_behavior: %s", checkpoint_->message().c_str());
+    }
+  } else if (had_pending) {
+    ROS_WARN("trench_finder_behavior: %s", checkpoint_->message().c_str());
+  }
+  if (!resumed_) {
+    // Again at the first tick, when the node's subscribers (a monitor, a test) are connected.
+    ROS_INFO("trench_finder_behavior: first tick at t = %.3f s, a fresh start (%s)",
+             now.seconds(), checkpoint_->message().c_str());
+  }
+  checkpoint_->startInterval(now);
+}
+
+void BehaviorNode::writeCheckpoint() {
+  const ros::WallTime start = ros::WallTime::now();
+  const std::size_t n =
+      stack_->saveCheckpoint(config_tag_, checkpoint_->buffer(), checkpoint_->capacity());
+  const ros::WallTime saved = ros::WallTime::now();
+  std::string error;
+  const bool ok = checkpoint_->write(n, last_tick_, &error);
+  const ros::WallTime done = ros::WallTime::now();
+  const double save_ms = (saved - start).toSec() * 1e3;
+  const double write_ms = (done - saved).toSec() * 1e3;
+  if (!ok) {
+    if (warnNow(&last_checkpoint_error_)) {
+      ROS_ERROR(
+          "trench_finder_behavior: checkpoint of t = %.3f s not written (%llu failure(s) "
+          "so far, %llu written): %s",
+          last_tick_.seconds(), static_cast<unsigned long long>(checkpoint_->failures()),
+          static_cast<unsigned long long>(checkpoint_->written()), error.c_str());
+    }
+    return;
+  }
+  if (!logged_checkpoint_cost_) {
+    logged_checkpoint_cost_ = true;
+    ROS_INFO(
+        "trench_finder_behavior: first checkpoint (t = %.3f s) written to %s: %zu bytes in "
+        "%.2f ms (save %.2f ms, write + fsync + rename %.2f ms)",
+        last_tick_.seconds(), checkpoint_->path().c_str(), n, save_ms + write_ms, save_ms,
+        write_ms);
+  } else if (save_ms + write_ms > 250.0 && warnNow(&last_checkpoint_error_)) {
+    ROS_WARN("trench_finder_behavior: a checkpoint write took %.0f ms (the control loop waited)",
+             save_ms + write_ms);
+  }
 }
 
 bool BehaviorNode::warnNow(ros::WallTime* last) {
@@ -266,6 +397,8 @@ bool BehaviorNode::warnNow(ros::WallTime* last) {
 }
 
 void BehaviorNode::tick(core::Time now) {
+  has_ticked_ = true;
+  last_tick_ = now;
   const core::ArbiterResult r = stack_->tick(now);
   if (r.rejected) {
     if (warnNow(&last_tick_warning_)) {
@@ -291,6 +424,13 @@ void BehaviorNode::tick(core::Time now) {
     publishTrack(stamp);
     last_track_publish_ = now;
   }
+  if (checkpoint_ && checkpoint_->due(now)) {
+    if (params_.lockstep) {
+      checkpoint_due_ = true;  // written when the next step arrives (onSimStatus)
+    } else {
+      writeCheckpoint();
+    }
+  }
 }
 
 void BehaviorNode::publishTick(const core::ArbiterResult& r, ros::Time stamp) {
@@ -299,6 +439,10 @@ void BehaviorNode::publishTick(const core::ArbiterResult& r, ros::Time stamp) {
   trench_finder::BehaviorState& s = state_msg_;
   fillBehaviorState(*stack_, r, InputStatus{counters(), rejected_by_core_}, params_.odom_frame,
                     stamp, &s);
+  s.resumed = resumed_;
+  s.resumed_from_s = resumed_ ? resumed_from_.seconds() : 0.0;
+  s.checkpoints_written = checkpoint_ ? checkpoint_->written() : 0U;
+  s.checkpoint_failures = checkpoint_ ? checkpoint_->failures() : 0U;
   state_pub_.publish(s);
 
   if (s.has_waypoint && waypoint_pub_.getNumSubscribers() > 0) {

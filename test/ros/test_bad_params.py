@@ -59,6 +59,13 @@ class BadParams(unittest.TestCase):
         self.expect_failure("trench_finder_behavior", "bad_behavior_mission_file",
                             ["_mission_file:=" + missing], [missing])
 
+    def test_behavior_zero_checkpoint_interval(self):
+        rc, _ = self.expect_failure("trench_finder_behavior", "bad_behavior_checkpoint_interval",
+                                    ["_checkpoint_path:=" + os.path.join(tempfile.gettempdir(),
+                                                                         "tf_bad_params.ckpt"),
+                                     "_checkpoint_interval_s:=0.0"], ["checkpoint_interval_s"])
+        self.assertEqual(rc, 1)
+
     # --- simulator node ---------------------------------------------------------------------
     def test_sim_missing_mission_file(self):
         missing = os.path.join(tempfile.gettempdir(), "no_such_trench_finder_mission.yaml")
@@ -79,6 +86,11 @@ class BadParams(unittest.TestCase):
                             ["_mission_file:=" + util.mission_path(),
                              "_overrides:=[duration_z=900]", "_startup_timeout_s:=2.0"],
                             ["duration_z"])
+
+    def test_sim_negative_republish(self):
+        self.expect_failure("trench_finder_sim", "bad_sim_republish",
+                            ["_mission_file:=" + util.mission_path(), "_republish_s:=-1.0",
+                             "_startup_timeout_s:=2.0"], ["republish_s"])
 
 
 if __name__ == "__main__":

@@ -16,6 +16,15 @@
 //                 arrived, whatever order the topics deliver them in; the
 //                 tick time is the step's stamp. This reproduces the headless
 //                 runner's closed loop exactly.
+//
+// Checkpoints (~checkpoint_path; checkpoint_file.h): every ~checkpoint_interval_s
+// of tick time the stack is saved into a buffer allocated at start and written
+// atomically. In lockstep the checkpoint of a tick is written when the next step
+// arrives (the simulator has then received that tick's command, so a restarted
+// node never resumes at a step the simulator is still waiting for). A node that
+// starts with a checkpoint at the path restores it at its first tick (before
+// that tick's samples are fed), when the tick is not earlier than the
+// checkpoint; BehaviorState says `resumed`.
 #pragma once
 
 #include <nav_msgs/Odometry.h>
@@ -36,6 +45,7 @@
 #include "trench_finder/core/config.h"
 #include "trench_finder/core/frames.h"
 #include "trench_finder/core/waypoint_ranker.h"
+#include "trench_finder/ros/checkpoint_file.h"
 #include "trench_finder/ros/input_gate.h"
 
 namespace trench_finder::ros1 {
@@ -52,6 +62,8 @@ struct BehaviorNodeParams {
   double track_spacing_s = 5.0;
   int candidate_markers = 50;
   std::string output_dir;
+  std::string checkpoint_path;  ///< "" = no checkpoints
+  double checkpoint_interval_s = 60.0;
 };
 
 /// Reads the private parameters of `pnh` (see README). False with one message per
@@ -79,6 +91,14 @@ class BehaviorNode {
                  trench_finder::GetBehaviorMaps::Response& res);
 
   void tryLockstepTick();
+  void feedPending(core::Time upto);
+  /// Free-running: the samples that arrive before the first tick wait in pending_* while a
+  /// checkpoint is to be restored at that tick (the restore would overwrite them).
+  [[nodiscard]] bool holdingSamples() const {
+    return first_tick_ && checkpoint_ && checkpoint_->hasPending();
+  }
+  void resumeAtFirstTick(core::Time now);
+  void writeCheckpoint();
   void tick(core::Time now);
   void publishTick(const core::ArbiterResult& result, ros::Time stamp);
   void publishMaps(ros::Time stamp);
@@ -94,6 +114,15 @@ class BehaviorNode {
   InputGate odom_gate_;
   InputGate range_gate_;
   std::uint64_t rejected_by_core_ = 0;
+  // Checkpoints (null without ~checkpoint_path).
+  std::unique_ptr<CheckpointFile> checkpoint_;
+  std::uint64_t config_tag_ = 0;
+  bool first_tick_ = true;       ///< the next tick is the first: restore a checkpoint then
+  bool checkpoint_due_ = false;  ///< lockstep: write at the next step
+  bool resumed_ = false;
+  core::Time resumed_from_;
+  bool logged_checkpoint_cost_ = false;
+  ros::WallTime last_checkpoint_error_;
 
   ros::Subscriber odom_sub_;
   ros::Subscriber range_sub_;
