@@ -349,8 +349,8 @@ void BehaviorNode::resumeAtFirstTick(core::Time now) {
   }
   if (!resumed_) {
     // Again at the first tick, when the node's subscribers (a monitor, a test) are connected.
-    ROS_INFO("trench_finder_behavior: first tick at t = %.3f s, a fresh start (%s)",
-             now.seconds(), checkpoint_->message().c_str());
+    ROS_INFO("trench_finder_behavior: first tick at t = %.3f s, a fresh start (%s)", now.seconds(),
+             checkpoint_->message().c_str());
   }
   checkpoint_->startInterval(now);
 }
