@@ -181,6 +181,12 @@ BehaviorNode::BehaviorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
         ROS_ERROR("trench_finder_behavior: %s", checkpoint_->message().c_str());
         break;
     }
+    if (checkpoint_->staleTemporaries() > 0) {
+      ROS_INFO(
+          "trench_finder_behavior: removed %d temporary checkpoint file(s) of a writer that "
+          "died mid-write (%s.tmp-PID)",
+          checkpoint_->staleTemporaries(), checkpoint_->path().c_str());
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 #include "trench_finder/ros/checkpoint_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -216,6 +217,26 @@ CheckpointFile::CheckpointFile(std::string path, double interval_s, std::uint64_
       config_tag_(config_tag),
       buffer_(bytes) {}
 
+int CheckpointFile::removeStaleTemporaries() {
+  // PATH.tmp-PID of a process that is gone: a writer killed between its write and rename.
+  const std::string prefix = std::filesystem::path(tmp_path_).filename().string();
+  const std::string stem = prefix.substr(0, prefix.rfind('-') + 1);  // "NAME.tmp-"
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(folder_, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() <= stem.size() || name.compare(0, stem.size(), stem) != 0) continue;
+    const std::string digits = name.substr(stem.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const long pid = std::stol(digits);
+    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+      std::error_code rm;
+      if (std::filesystem::remove(e.path(), rm)) ++removed;
+    }
+  }
+  return removed;
+}
+
 CheckpointFile::Found CheckpointFile::open() {
   pending_ = false;
   std::size_t size = 0;
@@ -229,6 +250,7 @@ CheckpointFile::Found CheckpointFile::open() {
       return Found::kFailed;
     }
   }
+  stale_temporaries_ = removeStaleTemporaries();
   const FileRead r = readCheckpointFile(path_, buffer_.data(), buffer_.size(), &size, &error);
   if (r == FileRead::kMissing) {
     message_ = path_ + ": no checkpoint yet (a fresh start)";

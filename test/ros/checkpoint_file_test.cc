@@ -159,6 +159,20 @@ TEST(CheckpointFileOpen, GivenNoFolderWhenOpenedThenTheFolderIsCreatedAndWritesW
   EXPECT_EQ(readAll(path), b);
 }
 
+TEST(CheckpointFileOpen, GivenTemporariesOfDeadWritersWhenOpenedThenOnlyThoseAreRemoved) {
+  const std::string dir = scratch("openstale");
+  const std::string path = dir + "/behavior.ckpt";
+  const std::string live = path + ".tmp-" + std::to_string(::getpid());
+  const std::vector<std::string> kept = {live, path + ".tmp-x1", dir + "/other.ckpt.tmp-999999"};
+  for (const std::string& p : kept) writeRaw(p, {1});
+  writeRaw(path + ".tmp-999999999", {1});  // beyond pid_max (4194304): not running
+  CheckpointFile f(path, 60.0, kTag, kBytes);
+  EXPECT_EQ(f.open(), CheckpointFile::Found::kNothing) << f.message();
+  EXPECT_EQ(f.staleTemporaries(), 1);
+  EXPECT_FALSE(fs::exists(path + ".tmp-999999999"));
+  for (const std::string& p : kept) EXPECT_TRUE(fs::exists(p)) << p;
+}
+
 TEST(CheckpointFileOpen, GivenACheckpointWhenTheFirstTickIsLaterThenItIsRestoredOnce) {
   const std::string dir = scratch("openok");
   const std::string path = dir + "/behavior.ckpt";

@@ -13,7 +13,8 @@
 //    the one buffer (allocated once, the stack's checkpointBytes()) and checks
 //    its header: a file of another configuration (config tag), object, build
 //    or map size, or not a checkpoint at all, is set aside as PATH.rejected
-//    (never silently overwritten) and the node starts fresh. At the first
+//    (never silently overwritten) and the node starts fresh; the temporary
+//    files of writers that died mid-write are removed. At the first
 //    tick, takePending() gives the checked checkpoint when that tick is not
 //    earlier than the checkpoint's time (else the file is from another, later
 //    run: set aside too). Then due()/write() every interval of tick time.
@@ -109,9 +110,12 @@ class CheckpointFile {
   [[nodiscard]] const std::string& rejectedPath() const noexcept { return rejected_path_; }
   [[nodiscard]] std::uint64_t written() const noexcept { return written_; }
   [[nodiscard]] std::uint64_t failures() const noexcept { return failures_; }
+  /// The temporary files of dead writers (PATH.tmp-PID, PID not running) open() removed.
+  [[nodiscard]] int staleTemporaries() const noexcept { return stale_temporaries_; }
 
  private:
   void setAside(const std::string& why);
+  int removeStaleTemporaries();
 
   std::string path_;
   std::string tmp_path_;
@@ -128,6 +132,7 @@ class CheckpointFile {
   core::Time last_;
   std::uint64_t written_ = 0;
   std::uint64_t failures_ = 0;
+  int stale_temporaries_ = 0;
 };
 
 }  // namespace trench_finder::ros1
