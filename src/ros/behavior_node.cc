@@ -310,6 +310,11 @@ void BehaviorNode::onTimer(const ros::TimerEvent& event) {
   // a jump of /clock, its callbacks run back to back, each for its own period.
   const core::Time t = toCoreTime(event.current_expected);
   if (has_ticked_ && t <= last_tick_) return;  // the clock went backwards or stood still
+  // A node started into a running clock (a restart): its timer was set up before the first
+  // /clock (time 0), so its first event is long overdue. Not a tick: roscpp resets an
+  // overdue timer to the present after it, and the first tick (which decides on the
+  // checkpoint) is then at the present time.
+  if (first_tick_ && toCoreTime(event.current_real) - t > stack_->period()) return;
   if (first_tick_) {
     // The samples held back until now (holdingSamples()) go in after the restore.
     const bool held = holdingSamples();
