@@ -42,6 +42,7 @@ BEHAVIOR = "/trench_finder_behavior"
 SIM = "/trench_finder_sim"
 RUN_TIMEOUT_S = 240.0  # wall, for the ROS mission (about 20 s unloaded) and the runner
 RESPAWN_TIMEOUT_S = 60.0  # wall, from the kill to the new node's first tick
+KILL_LATENESS_S = 5.0  # sim s: how far past ~kill_at_s the node may still tick before it dies
 MIN_CHECKPOINT_VISITED = 20  # visited cells at the checkpoint: a fresh start has about 1
 
 
@@ -177,6 +178,10 @@ class RestartResume(unittest.TestCase):
         cls.old_last_t = old_last["t"]
         cls.figures["last_tick_before_kill_s"] = cls.old_last_t
         cls.figures["checkpoints_before_kill"] = old_last["written"]
+        assert cls.old_last_t - cls.kill_at_s < KILL_LATENESS_S, (
+            "the kill landed at t = %.1f s, not near ~kill_at_s = %.1f s (the test lagged behind "
+            "the mission, or subscribed late: the .test's sim starts late for that)"
+            % (cls.old_last_t, cls.kill_at_s))
         new_pid = util.wall_wait(lambda: (node_pid(BEHAVIOR) or old_pid) != old_pid and
                                  node_pid(BEHAVIOR), RESPAWN_TIMEOUT_S)
         assert new_pid, "the behavior node was not respawned within %.0f s" % RESPAWN_TIMEOUT_S
