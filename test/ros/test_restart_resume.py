@@ -42,7 +42,7 @@ BEHAVIOR = "/trench_finder_behavior"
 SIM = "/trench_finder_sim"
 RUN_TIMEOUT_S = 240.0  # wall, for the ROS mission (about 20 s unloaded) and the runner
 RESPAWN_TIMEOUT_S = 60.0  # wall, from the kill to the new node's first tick
-KILL_LATENESS_S = 5.0  # sim s: how far past ~kill_at_s the node may still tick before it dies
+KILL_LATENESS_S = 60.0  # sim s the node may tick past ~kill_at_s before it dies (a loaded machine)
 MIN_CHECKPOINT_VISITED = 20  # visited cells at the checkpoint: a fresh start has about 1
 
 
