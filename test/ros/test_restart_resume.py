@@ -164,6 +164,9 @@ class RestartResume(unittest.TestCase):
     def run_mission(cls):
         old_pid = util.wall_wait(lambda: node_pid(BEHAVIOR), util.STARTUP_GRACE_S)
         assert old_pid, "the behavior node did not start within %.0f s" % util.STARTUP_GRACE_S
+        # Subscribed to the behavior (it advertises at start): the simulator may start now.
+        util.wall_wait(lambda: cls.states.sub.get_num_connections() > 0, util.STARTUP_GRACE_S)
+        rospy.set_param("/restart_test_ready", True)
         last = util.wall_wait(lambda: (cls.states.last_stamp() or -1.0) >= cls.kill_at_s,
                               RUN_TIMEOUT_S, 0.001)
         assert last, ("no behavior_state at t >= %.1f s within %.0f wall s (last at %s s)"
