@@ -269,7 +269,15 @@ CheckpointFile::Found CheckpointFile::open() {
   const core::CheckpointStatus s = core::checkpointCheck(
       buffer_.data(), size, core::kCheckpointWhatBehaviorStack, config_tag_, payload, &info_);
   if (s != core::CheckpointStatus::kOk) {
-    setAside(std::string(core::toString(s)));
+    std::string why = core::toString(s);
+    if (s == core::CheckpointStatus::kOtherConfig) {
+      char tags[80];
+      std::snprintf(tags, sizeof tags, " (its config tag %016llx, this node's %016llx)",
+                    static_cast<unsigned long long>(info_.config_tag),
+                    static_cast<unsigned long long>(config_tag_));
+      why += tags;
+    }
+    setAside(why);
     return Found::kRejected;
   }
   pending_ = true;

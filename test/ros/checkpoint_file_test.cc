@@ -212,10 +212,11 @@ TEST(CheckpointFileOpen, GivenACheckpointOfAnotherConfigurationWhenOpenedThenSet
   writeRaw(path, b);
   CheckpointFile f(path, 60.0, kTag, kBytes);
   EXPECT_EQ(f.open(), CheckpointFile::Found::kRejected);
-  EXPECT_EQ(f.message(), path +
-                             ": not resumed: written under another configuration; the file is "
-                             "kept as " +
-                             path + ".rejected and the mission starts fresh");
+  EXPECT_EQ(f.message(),
+            path +
+                ": not resumed: written under another configuration (its config tag "
+                "1234567890abcdf0, this node's 1234567890abcdef); the file is kept as " +
+                path + ".rejected and the mission starts fresh");
   EXPECT_FALSE(fs::exists(path));
   EXPECT_EQ(readAll(path + ".rejected"), b);
   std::size_t size = 0;
