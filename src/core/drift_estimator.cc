@@ -2,27 +2,35 @@
 #include "trench_finder/core/drift_estimator.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace trench_finder::core {
 namespace {
 
-constexpr int kRecent = 32;          // stored samples kept for the along-track slope
-constexpr int kMinSearchPairs = 20;  // fewer close pairs: a candidate current is not judged
-constexpr double kTruncateM = 1.0;   // [m] depth disagreement counted at most this much
-constexpr double kCoarseStepMps = 0.02;
-constexpr double kFineStepMps = 0.004;
-constexpr int kIrlsIterations = 3;
-constexpr double kMinPairShare = 0.25;  // of the most pairs a coarse candidate finds
-// A fit whose residuals exceed this many times the pairs' noise is not believed: the
-// estimate is wrong (a false match) and the coarse search runs again.
-constexpr double kMaxResidualRatio = 3.0;
-// A direction is observable only if the pairs' gradients point along it too: the minor share
-// of sum(u u^T) over the pairs' unit gradients u must reach this (a straight trench's
-// gradients all point across it: its along-axis share is the slopes' noise, whose spurious
-// information would otherwise make the axis look observable).
-constexpr double kMinGradientSpread = 0.05;
+constexpr double kTruncateM = 1.0;       // [m] a crossover's disagreement counts at most this
+constexpr double kCoarseStepMps = 0.02;  // the global search's grid
+constexpr double kFineStepMps = 0.004;   // ... and its refinement around the best
+constexpr int kLocalHalf = 3;            // the local fit's grid: 7 x 7 trials
+constexpr int kLocalSide = 2 * kLocalHalf + 1;
+constexpr auto kLocalTrials =
+    static_cast<std::size_t>(kLocalSide) * static_cast<std::size_t>(kLocalSide);
+
+std::size_t localIndex(int ix, int iy) {
+  return static_cast<std::size_t>(iy + kLocalHalf) * static_cast<std::size_t>(kLocalSide) +
+         static_cast<std::size_t>(ix + kLocalHalf);
+}
+constexpr double kMinLocalStepMps = 0.0005;
+constexpr double kMaxLocalStepMps = 0.004;
+constexpr double kMaxLocalShiftM =
+    30.0;  // [m] the local grid's edge moves the oldest samples this far
+// The lock: the best cost at most this share of the typical one, and below it by at least
+// kMinContrastM2 (a flat bottom agrees under every current).
+constexpr double kLockRatio = 0.5;
+constexpr double kMinContrastM2 = 0.01;
+constexpr double kMinRiseOverScatter = 4.0;  // a curvature must rise this far above the jitter
 
 std::size_t nextPowerOfTwo(std::size_t n) {
   std::size_t p = 1;
@@ -41,39 +49,33 @@ void DriftEstimator::init(const DriftConfig& config, Time start) {
   config_ = config;
   const auto n = static_cast<std::size_t>(std::max(config.max_samples, 16));
   samples_.assign(n, Sample{});
-  recent_.assign(kRecent, Sample{});
   heads_.assign(nextPowerOfTwo(2 * n), -1);
   next_.assign(n, -1);
-  pairs_.assign(static_cast<std::size_t>(std::max(config.max_pairs, 1)), Pair{});
   const int g =
       2 * static_cast<int>(std::floor(std::max(config.max_current_mps, 0.0) / kCoarseStepMps)) + 1;
-  costs_.assign(static_cast<std::size_t>(g) * static_cast<std::size_t>(g), 0.0);
-  candidates_.assign(costs_.size(), Candidate{});
+  trials_.assign(static_cast<std::size_t>(g) * static_cast<std::size_t>(g), Trial{});
+  costs_.assign(trials_.size(), 0.0);
   reset(start);
 }
 
 void DriftEstimator::reset(Time start) noexcept {
   count_ = 0;
-  recent_count_ = 0;
-  recent_head_ = 0;
   path_m_ = 0.0;
   path_at_store_m_ = 0.0;
   has_last_ = false;
   epoch_start_ns_ = start.nanoseconds();
   last_update_ns_ = start.nanoseconds();
-  has_update_ = false;
   has_search_ = false;
   last_search_ns_ = 0;
+  typical_cost_ = 0.0;
   estimate_ = DriftEstimate{};
-  const double p = config_.prior_sigma_mps * config_.prior_sigma_mps;
-  estimate_.covariance = Eigen::Matrix2d::Identity() * p;
-  gate_cov_ = estimate_.covariance;
+  estimate_.covariance =
+      Eigen::Matrix2d::Identity() * (config_.prior_sigma_mps * config_.prior_sigma_mps);
 }
 
 void DriftEstimator::resetEpoch(Time t) noexcept {
   epoch_start_ns_ = t.nanoseconds();
-  has_last_ = false;  // the position jumped: no slope across it
-  recent_count_ = 0;
+  has_last_ = false;  // the position jumped: no segment across it
 }
 
 void DriftEstimator::addSample(Time stamp, const Point2& dr_position_m,
@@ -82,11 +84,13 @@ void DriftEstimator::addSample(Time stamp, const Point2& dr_position_m,
       !std::isfinite(bottom_depth_m)) {
     return;
   }
+  const bool joins = has_last_;
   if (has_last_) path_m_ += (dr_position_m - last_position_m_).norm();
-  const bool first = !has_last_;
   has_last_ = true;
   last_position_m_ = dr_position_m;
-  if (!first && path_m_ - path_at_store_m_ < config_.sample_spacing_m) return;
+  const bool joined_store =
+      joins && count_ > 0 && samples_[static_cast<std::size_t>(count_ - 1)].path_m <= path_m_;
+  if (joined_store && path_m_ - path_at_store_m_ < config_.sample_spacing_m) return;
   path_at_store_m_ = path_m_;
   Sample s;
   s.t_ns = stamp.nanoseconds();
@@ -94,24 +98,17 @@ void DriftEstimator::addSample(Time stamp, const Point2& dr_position_m,
   s.dr_m = dr_position_m;
   s.z_m = bottom_depth_m;
   s.path_m = path_m_;
-  // The slope over the last slope_window_m of straight path, from the recent ring.
-  for (int age = 1; age <= recent_count_; ++age) {
-    const int k = (recent_head_ - age + 2 * kRecent) % kRecent;
-    const Sample& back = recent_[static_cast<std::size_t>(k)];
+  s.joins = joined_store;
+  // The slope over the last slope_window_m of path, from the store's newest samples.
+  for (int k = count_ - 1; k >= 0 && s.joins; --k) {
+    const Sample& back = samples_[static_cast<std::size_t>(k)];
     const double along = s.path_m - back.path_m;
-    if (along < config_.slope_window_m) continue;
-    const Point2 d = s.dr_m - back.dr_m;
-    const double chord = d.norm();
-    if (chord >= 0.9 * along && chord > 0.0) {
-      s.has_slope = true;
-      s.slope = (s.z_m - back.z_m) / chord;
-      s.dir = d / chord;
+    if (along >= config_.slope_window_m) {
+      s.slope = (s.z_m - back.z_m) / along;
+      break;
     }
-    break;
+    if (!back.joins) break;
   }
-  recent_[static_cast<std::size_t>(recent_head_)] = s;
-  recent_head_ = (recent_head_ + 1) % kRecent;
-  recent_count_ = std::min(recent_count_ + 1, kRecent);
   store(s);
 }
 
@@ -123,10 +120,14 @@ void DriftEstimator::store(const Sample& s) noexcept {
 
 void DriftEstimator::decimate() noexcept {
   // Every other sample: the store keeps the whole mission at half the density (the oldest
-  // samples carry the most drift).
+  // samples carry the most drift). A kept sample joins its predecessor when both it and the
+  // dropped one between them did.
   int w = 0;
-  for (int r = 0; r < count_; r += 2)
-    samples_[static_cast<std::size_t>(w++)] = samples_[static_cast<std::size_t>(r)];
+  for (int r = 0; r < count_; r += 2) {
+    Sample s = samples_[static_cast<std::size_t>(r)];
+    if (r > 0) s.joins = s.joins && samples_[static_cast<std::size_t>(r - 1)].joins;
+    samples_[static_cast<std::size_t>(w++)] = s;
+  }
   count_ = w;
 }
 
@@ -137,239 +138,236 @@ std::size_t DriftEstimator::bucket(std::int64_t ix, std::int64_t iy) const noexc
   return static_cast<std::size_t>((h ^ (h >> 29U)) & (heads_.size() - 1));
 }
 
-void DriftEstimator::buildIndex(const Point2& c, int stride) noexcept {
+void DriftEstimator::buildIndex(const Point2& c) noexcept {
   std::fill(heads_.begin(), heads_.end(), -1);
-  const double r = config_.pair_radius_m;
-  for (int i = 0; i < count_; i += stride) {
-    const Point2 q = corrected(samples_[static_cast<std::size_t>(i)], c);
-    const std::size_t b = bucket(static_cast<std::int64_t>(std::floor(q.x() / r)),
-                                 static_cast<std::int64_t>(std::floor(q.y() / r)));
-    next_[static_cast<std::size_t>(i)] = heads_[b];
-    heads_[b] = i;
+  const double cell = cellSize_m();
+  for (int i = 1; i < count_; ++i) {
+    const Sample& b = samples_[static_cast<std::size_t>(i)];
+    if (!b.joins) continue;
+    const Point2 m =
+        0.5 * (corrected(b, c) + corrected(samples_[static_cast<std::size_t>(i - 1)], c));
+    const std::size_t k = bucket(static_cast<std::int64_t>(std::floor(m.x() / cell)),
+                                 static_cast<std::int64_t>(std::floor(m.y() / cell)));
+    next_[static_cast<std::size_t>(i)] = heads_[k];
+    heads_[k] = i;
   }
 }
 
-bool DriftEstimator::agreement(const Point2& c, int stride, double* cost, int* pairs) noexcept {
-  buildIndex(c, stride);
-  const double r = config_.pair_radius_m;
-  const double r2 = r * r;
+bool DriftEstimator::judge(const Point2& c, Trial* out) noexcept {
+  buildIndex(c);
+  const double cell = cellSize_m();
   const auto min_sep_ns = static_cast<std::int64_t>(config_.min_separation_s * 1e9);
+  const double sin_min = std::sin(config_.min_crossing_rad);
   double sum = 0.0;
   int n = 0;
-  // Only samples on a slope judge: on flat ground every current agrees.
-  const double min_slope = std::max(
-      config_.min_slope, 3.0 * config_.depth_sigma_m * std::sqrt(2.0) / config_.slope_window_m);
-  for (int i = 0; i < count_; i += stride) {
-    const Sample& si = samples_[static_cast<std::size_t>(i)];
-    if (!si.has_slope || !(std::fabs(si.slope) >= min_slope)) continue;
-    const Point2 qi = corrected(si, c);
-    const auto cx = static_cast<std::int64_t>(std::floor(qi.x() / r));
-    const auto cy = static_cast<std::int64_t>(std::floor(qi.y() / r));
+  for (int i = 1; i < count_; ++i) {
+    const Sample& a1 = samples_[static_cast<std::size_t>(i)];
+    if (!a1.joins) continue;
+    const Sample& a0 = samples_[static_cast<std::size_t>(i - 1)];
+    const Point2 p = corrected(a0, c);
+    const Point2 r = corrected(a1, c) - p;
+    const Point2 m = p + 0.5 * r;
+    const auto cx = static_cast<std::int64_t>(std::floor(m.x() / cell));
+    const auto cy = static_cast<std::int64_t>(std::floor(m.y() / cell));
+    const bool a_slopes = std::fabs(a1.slope) >= config_.min_slope;
     for (std::int64_t dy = -1; dy <= 1; ++dy) {
       for (std::int64_t dx = -1; dx <= 1; ++dx) {
         for (std::int32_t j = heads_[bucket(cx + dx, cy + dy)]; j >= 0;
              j = next_[static_cast<std::size_t>(j)]) {
-          const Sample& sj = samples_[static_cast<std::size_t>(j)];
-          if (si.t_ns - sj.t_ns < min_sep_ns) continue;  // each pair once, passes apart
-          if ((corrected(sj, c) - qi).squaredNorm() > r2) continue;
-          sum += std::min(std::fabs(si.z_m - sj.z_m), kTruncateM);
+          const Sample& b1 = samples_[static_cast<std::size_t>(j)];
+          if (a1.t_ns - b1.t_ns < min_sep_ns) continue;  // each pair once, passes apart
+          if (!a_slopes && !(std::fabs(b1.slope) >= config_.min_slope)) continue;
+          const Sample& b0 = samples_[static_cast<std::size_t>(j - 1)];
+          const Point2 q = corrected(b0, c);
+          const Point2 s = corrected(b1, c) - q;
+          const double den = r.x() * s.y() - r.y() * s.x();
+          if (!(std::fabs(den) > sin_min * r.norm() * s.norm())) continue;  // near parallel
+          const Point2 d = q - p;
+          const double u = (d.x() * s.y() - d.y() * s.x()) / den;
+          const double v = (d.x() * r.y() - d.y() * r.x()) / den;
+          if (u < 0.0 || u > 1.0 || v < 0.0 || v > 1.0) continue;
+          const double za = a0.z_m + u * (a1.z_m - a0.z_m);
+          const double zb = b0.z_m + v * (b1.z_m - b0.z_m);
+          const double e = std::min(std::fabs(za - zb), kTruncateM);
+          sum += e * e;
           ++n;
         }
       }
     }
   }
-  *pairs = n;
-  if (n < kMinSearchPairs) return false;
-  *cost = sum / n;
-  return true;
+  out->current = c;
+  out->crossovers = n;
+  out->cost = n > 0 ? sum / n : 0.0;
+  return n >= config_.min_crossovers;
 }
 
-void DriftEstimator::coarseSearch() noexcept {
-  const int stride =
-      std::max(1, (count_ + config_.search_subsample - 1) / std::max(config_.search_subsample, 1));
+void DriftEstimator::globalSearch() noexcept {
+  estimate_.searches += 1;
   const int n =
       static_cast<int>(std::floor(std::max(config_.max_current_mps, 0.0) / kCoarseStepMps));
-  // Every candidate of the grid judged once; the best agreement is then taken among those
-  // with at least kMinPairShare of the most pairs any found (a current that scatters the
-  // samples so far that few pairs remain must not win on a lucky few).
-  int most = 0;
   std::size_t judged = 0;
+  int most = 0;
   for (int iy = -n; iy <= n; ++iy) {
     for (int ix = -n; ix <= n; ++ix) {
-      if (judged >= candidates_.size()) break;
-      const Point2 c(ix * kCoarseStepMps, iy * kCoarseStepMps);
-      Candidate& k = candidates_[judged];
-      if (agreement(c, stride, &k.cost, &k.pairs)) {
-        k.current = c;
-        most = std::max(most, k.pairs);
+      if (judged >= trials_.size()) break;
+      Trial& t = trials_[judged];
+      if (judge(Point2(ix * kCoarseStepMps, iy * kCoarseStepMps), &t)) {
+        most = std::max(most, t.crossovers);
         ++judged;
       }
     }
   }
-  const auto min_pairs = static_cast<int>(std::ceil(kMinPairShare * most));
+  // The best among the trials with at least a quarter of the most crossovers (a current that
+  // scatters the track so that few crossings remain must not win on a lucky few).
+  const int min_n = (most + 3) / 4;
+  const Trial* best = nullptr;
   std::size_t eligible = 0;
-  const Candidate* best = nullptr;
   for (std::size_t i = 0; i < judged; ++i) {
-    const Candidate& k = candidates_[i];
-    if (k.pairs < min_pairs) continue;
-    costs_[eligible++] = k.cost;
-    if (best == nullptr || k.cost < best->cost) best = &k;
+    const Trial& t = trials_[i];
+    if (t.crossovers < min_n) continue;
+    costs_[eligible++] = t.cost;
+    if (best == nullptr || t.cost < best->cost) best = &t;
   }
   if (best == nullptr || eligible < 9) return;
-  // The bottom must tell currents apart: the best agreement well below the typical one (a
-  // flat bottom agrees under every current).
   const auto mid = costs_.begin() + static_cast<std::ptrdiff_t>(eligible / 2);
   std::nth_element(costs_.begin(), mid, costs_.begin() + static_cast<std::ptrdiff_t>(eligible));
-  const double median = *mid;
-  double best_cost = best->cost;
-  if (!(median - best_cost >= 3.0 * config_.depth_sigma_m && best_cost <= 0.7 * median)) return;
-  // Along a valley of equal agreement (a bottom that slopes one way: any current along its
-  // contours agrees) the prior decides: the weakest current as good as the best.
-  const double margin = std::max(0.1 * (median - best_cost), config_.depth_sigma_m);
-  for (std::size_t i = 0; i < judged; ++i) {
-    const Candidate& k = candidates_[i];
-    if (k.pairs >= min_pairs && k.cost <= best_cost + margin &&
-        k.current.squaredNorm() < best->current.squaredNorm()) {
-      best = &k;
-    }
-  }
-  best_cost = best->cost;
-  const Point2 centre = best->current;
-  Point2 found = centre;
+  const double typical = *mid;
+  Trial found = *best;
   const int f = static_cast<int>(std::round(kCoarseStepMps / kFineStepMps));
   for (int iy = -f; iy <= f; ++iy) {
     for (int ix = -f; ix <= f; ++ix) {
-      const Point2 c = centre + Point2(ix * kFineStepMps, iy * kFineStepMps);
-      double cost = 0.0;
-      int pairs = 0;
-      if (agreement(c, stride, &cost, &pairs) && pairs >= min_pairs && cost < best_cost) {
-        best_cost = cost;
-        found = c;
+      Trial t;
+      if (judge(best->current + Point2(ix * kFineStepMps, iy * kFineStepMps), &t) &&
+          t.crossovers >= min_n && t.cost < found.cost) {
+        found = t;
       }
     }
   }
-  estimate_.current_mps = found;
-  estimate_.searched = true;
-  // The pairs of the refinement are gated by the search's resolution.
-  gate_cov_ = Eigen::Matrix2d::Identity() * (kFineStepMps * kFineStepMps);
+  if (!(found.cost <= kLockRatio * typical && typical - found.cost >= kMinContrastM2)) return;
+  typical_cost_ = typical;
+  estimate_.locked = true;
+  local_step_mps_ = kFineStepMps;
+  estimate_.current_mps = found.current;
+  estimate_.covariance = Eigen::Matrix2d::Identity() * (kFineStepMps * kFineStepMps);
 }
 
-void DriftEstimator::refine() noexcept {
-  const Point2 c0 = estimate_.current_mps;
-  buildIndex(c0, 1);
-  const double r = config_.pair_radius_m;
-  const double r2 = r * r;
-  const auto min_sep_ns = static_cast<std::int64_t>(config_.min_separation_s * 1e9);
-  const double sin_min = std::sin(config_.min_crossing_rad);
-  // One slope's noise: two depths over the slope window.
-  const double slope_sigma = config_.depth_sigma_m * std::sqrt(2.0) / config_.slope_window_m;
-  int n = 0;
-  const int cap = static_cast<int>(pairs_.size());
-  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
-  for (int i = 0; i < count_ && n < cap; ++i) {
-    const Sample& si = samples_[static_cast<std::size_t>(i)];
-    if (!si.has_slope) continue;
-    const Point2 qi = corrected(si, c0);
-    const auto cx = static_cast<std::int64_t>(std::floor(qi.x() / r));
-    const auto cy = static_cast<std::int64_t>(std::floor(qi.y() / r));
-    for (std::int64_t dy = -1; dy <= 1 && n < cap; ++dy) {
-      for (std::int64_t dx = -1; dx <= 1 && n < cap; ++dx) {
-        for (std::int32_t j = heads_[bucket(cx + dx, cy + dy)]; j >= 0 && n < cap;
-             j = next_[static_cast<std::size_t>(j)]) {
-          const Sample& sj = samples_[static_cast<std::size_t>(j)];
-          if (!sj.has_slope || si.t_ns - sj.t_ns < min_sep_ns) continue;
-          const Point2 qj = corrected(sj, c0);
-          if ((qj - qi).squaredNorm() > r2) continue;
-          const double dtau = si.tau_s - sj.tau_s;
-          // The gradient from the two crossing tracks: g . dir_i = slope_i, g . dir_j = slope_j.
-          const double det = si.dir.x() * sj.dir.y() - si.dir.y() * sj.dir.x();
-          if (std::fabs(det) < sin_min) continue;
-          const Point2 g((si.slope * sj.dir.y() - sj.slope * si.dir.y()) / det,
-                         (si.dir.x() * sj.slope - sj.dir.x() * si.slope) / det);
-          const double slope = g.norm();
-          if (!(slope >= config_.min_slope && slope >= 3.0 * slope_sigma / std::fabs(det))) {
-            continue;  // flat, or no more than the slopes' noise
-          }
-          // Linear enough: the offset's uncertainty along the gradient, over the pair's time.
-          const Eigen::Vector2d u = g / slope;
-          const double along = std::sqrt(std::max(0.0, u.dot(gate_cov_ * u)));
-          if (along * std::fabs(dtau) > config_.linear_length_m) continue;
-          spread += u * u.transpose();
-          Pair& p = pairs_[static_cast<std::size_t>(n++)];
-          p.h = dtau * g.transpose();
-          p.y = si.z_m - sj.z_m - g.dot(qi - qj);
-        }
+void DriftEstimator::localFit() noexcept {
+  // No wider than moves the oldest samples kMaxLocalShiftM (beyond, the depths no longer
+  // correlate and the cost saturates).
+  const double tau_span =
+      count_ > 0 ? std::fabs(samples_[static_cast<std::size_t>(count_ - 1)].tau_s) : 0.0;
+  const double widest = std::clamp(kMaxLocalShiftM / std::max(tau_span * kLocalHalf, 1.0),
+                                   kMinLocalStepMps, kMaxLocalStepMps);
+  const double step = std::min(local_step_mps_, widest);
+  const Point2 centre = estimate_.current_mps;
+  // Least squares for cost = a + b.x + x^T H x / 2 over the grid (x = trial - centre, in
+  // steps), 6 unknowns: a, bx, by, hxx, hxy, hyy.
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+  Trial best;
+  bool has_best = false;
+  int judged = 0;
+  Trial at_centre;
+  bool has_centre = false;
+  std::array<bool, kLocalTrials> judged_at{};
+  std::array<double, kLocalTrials> cost_at{};
+  for (int iy = -kLocalHalf; iy <= kLocalHalf; ++iy) {
+    for (int ix = -kLocalHalf; ix <= kLocalHalf; ++ix) {
+      Trial t;
+      if (!judge(centre + Point2(ix * step, iy * step), &t)) continue;
+      const std::size_t at = localIndex(ix, iy);
+      judged_at[at] = true;
+      cost_at[at] = t.cost;
+      if (ix == 0 && iy == 0) {
+        at_centre = t;
+        has_centre = true;
       }
+      if (!has_best || t.cost < best.cost) {
+        best = t;
+        has_best = true;
+      }
+      const double x = ix;
+      const double y = iy;
+      Eigen::Matrix<double, 6, 1> row;
+      row << 1.0, x, y, 0.5 * x * x, x * y, 0.5 * y * y;
+      ata += row * row.transpose();
+      atb += row * t.cost;
+      ++judged;
     }
   }
-  estimate_.pairs = n;
   estimate_.updates += 1;
-  // Huber-weighted least squares for d = c - c0 with the prior c ~ N(0, prior^2).
-  const double sigma = config_.depth_sigma_m * std::sqrt(2.0);
-  const double prior_info = 1.0 / (config_.prior_sigma_mps * config_.prior_sigma_mps);
-  Eigen::Vector2d d = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d info = Eigen::Matrix2d::Identity() * prior_info;
-  for (int it = 0; it < kIrlsIterations; ++it) {
-    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d b = Eigen::Vector2d::Zero();
-    for (int k = 0; k < n; ++k) {
-      const Pair& p = pairs_[static_cast<std::size_t>(k)];
-      const double e = (p.y - p.h * d) / sigma;
-      const double w = std::fabs(e) <= config_.huber_k ? 1.0 : config_.huber_k / std::fabs(e);
-      a += (w / (sigma * sigma)) * p.h.transpose() * p.h;
-      b += (w / (sigma * sigma)) * p.h.transpose() * p.y;
-    }
-    // (A + P) d = b - P c0: the prior pulls c = c0 + d towards zero.
-    info = a + Eigen::Matrix2d::Identity() * prior_info;
-    const Eigen::Vector2d rhs = b - prior_info * Eigen::Vector2d(c0.x(), c0.y());
-    d = info.ldlt().solve(rhs);
-    if (!d.allFinite()) d.setZero();
-  }
-  double ss = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const Pair& p = pairs_[static_cast<std::size_t>(k)];
-    const double e = p.y - p.h * d;
-    ss += e * e;
-  }
-  estimate_.rms_residual_m = n > 0 ? std::sqrt(ss / n) : 0.0;
-  estimate_.current_mps = c0 + Point2(d.x(), d.y());
-  estimate_.covariance = info.inverse();
-  if (!estimate_.covariance.allFinite()) {
-    estimate_.covariance = Eigen::Matrix2d::Identity() / prior_info;
-  }
-  estimate_.observable_projection.setZero();
-  estimate_.observable_directions = 0;
-  const double limit = config_.observable_sigma_mps * config_.observable_sigma_mps;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> shares(spread);
-  const double total = shares.eigenvalues().sum();
-  if (n > 0 && total > 0.0 && shares.eigenvalues()(0) < kMinGradientSpread * total) {
-    // Gradients one way only: at most the direction they span; the other is the prior's.
-    const Eigen::Vector2d v = shares.eigenvectors().col(1);
-    const Eigen::Vector2d w = shares.eigenvectors().col(0);
-    const double var_v = v.dot(estimate_.covariance * v);
-    estimate_.covariance = var_v * v * v.transpose() + (w * w.transpose()) / prior_info;
-    if (var_v <= limit) {
-      estimate_.observable_projection = v * v.transpose();
-      estimate_.observable_directions = 1;
-    }
-  } else {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(estimate_.covariance);
-    for (int k = 0; k < 2; ++k) {
-      if (eig.eigenvalues()(k) <= limit) {
-        const Eigen::Vector2d v = eig.eigenvectors().col(k);
-        estimate_.observable_projection += v * v.transpose();
-        estimate_.observable_directions += 1;
-      }
-    }
-  }
-  if (n == 0 || estimate_.rms_residual_m > kMaxResidualRatio * sigma) {
-    // No pairs, or they disagree beyond their noise: nothing is believed.
-    estimate_.observable_projection.setZero();
+  if (!has_best || !has_centre || judged < 12 ||
+      !(best.cost <= kLockRatio * typical_cost_ && typical_cost_ - best.cost >= kMinContrastM2)) {
+    // The minimum no longer stands out: the lock is lost, nothing is corrected.
+    estimate_.locked = false;
     estimate_.observable_directions = 0;
-    estimate_.searched = n > 0 ? false : estimate_.searched;
+    estimate_.observable = false;
+    estimate_.observable_projection.setZero();
+    return;
   }
-  estimate_.observable = estimate_.observable_directions == 2;
-  gate_cov_ = estimate_.covariance;
+  const Eigen::Matrix<double, 6, 1> q = ata.colPivHouseholderQr().solve(atb);
+  // The fit's own scatter: a curvature that does not rise above it over the grid is noise
+  // (a trial current moves which crossings exist, so the cost jitters even where the bottom
+  // says nothing, as along a straight trench).
+  double scatter = 0.0;
+  for (int iy = -kLocalHalf; iy <= kLocalHalf; ++iy) {
+    for (int ix = -kLocalHalf; ix <= kLocalHalf; ++ix) {
+      const std::size_t at = localIndex(ix, iy);
+      if (!judged_at[at]) continue;
+      const double x = ix;
+      const double y = iy;
+      const double fit =
+          q(0) + q(1) * x + q(2) * y + 0.5 * q(3) * x * x + q(4) * x * y + 0.5 * q(5) * y * y;
+      scatter += (cost_at[at] - fit) * (cost_at[at] - fit);
+    }
+  }
+  scatter = std::sqrt(scatter / judged);
+  Eigen::Matrix2d h;  // per step^2
+  h << q(3), q(4), q(4), q(5);
+  const Eigen::Vector2d g(q(1), q(2));
+  // Laplace: information = N * H / (2 sigma^2), H per (m/s)^2.
+  const double sigma2 = std::max(at_centre.cost, 1e-6);
+  const Eigen::Matrix2d info =
+      (static_cast<double>(at_centre.crossovers) / (2.0 * sigma2)) * h / (step * step);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(info);
+  const double prior_var = config_.prior_sigma_mps * config_.prior_sigma_mps;
+  const double limit = config_.observable_sigma_mps * config_.observable_sigma_mps;
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d projection = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d move = Eigen::Vector2d::Zero();  // [steps]
+  int directions = 0;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector2d v = eig.eigenvectors().col(k);
+    const double lambda = eig.eigenvalues()(k);
+    // The rise of the cost over the grid's half-width along v, in cost units (h per step^2).
+    const double rise = 0.5 * v.dot(h * v) * kLocalHalf * kLocalHalf;
+    const bool curved = rise >= kMinRiseOverScatter * scatter;
+    const double var = curved && lambda > 1.0 / prior_var ? 1.0 / lambda : prior_var;
+    cov += var * v * v.transpose();
+    if (var <= limit) {
+      projection += v * v.transpose();
+      ++directions;
+    }
+    // The quadratic's minimum along this direction (curved up), within the grid.
+    const double hk = v.dot(h * v);
+    if (curved && hk > 0.0)
+      move += std::clamp(-v.dot(g) / hk, -1.0 * kLocalHalf, 1.0 * kLocalHalf) * v;
+  }
+  Point2 next = centre + Point2(move.x(), move.y()) * step;
+  if (directions == 0 || !next.allFinite()) next = best.current;
+  // The next grid: wider while a direction is not curved above the jitter, else about twice
+  // the estimate's uncertainty.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> spread(cov, Eigen::EigenvaluesOnly);
+  local_step_mps_ = directions < 2 ? std::min(2.0 * step, widest)
+                                   : std::clamp(2.0 * std::sqrt(spread.eigenvalues()(1)),
+                                                kMinLocalStepMps, kMaxLocalStepMps);
+  estimate_.current_mps = next;
+  estimate_.covariance = cov;
+  estimate_.observable_projection = projection;
+  estimate_.observable_directions = directions;
+  estimate_.observable = directions == 2;
+  estimate_.crossovers = at_centre.crossovers;
+  estimate_.rms_residual_m = std::sqrt(at_centre.cost);
 }
 
 bool DriftEstimator::update(Time now) noexcept {
@@ -378,15 +376,15 @@ bool DriftEstimator::update(Time now) noexcept {
   const auto interval_ns = static_cast<std::int64_t>(config_.update_interval_s * 1e9);
   if (t - last_update_ns_ < interval_ns) return false;
   last_update_ns_ = t;
-  if (estimate_.observable_directions == 0 &&
-      (!has_search_ ||
-       t - last_search_ns_ >= static_cast<std::int64_t>(config_.search_interval_s * 1e9))) {
+  if (!estimate_.locked) {
+    const auto search_ns = static_cast<std::int64_t>(config_.search_interval_s * 1e9);
+    if (has_search_ && t - last_search_ns_ < search_ns) return true;
     has_search_ = true;
     last_search_ns_ = t;
-    coarseSearch();
+    globalSearch();
+    if (!estimate_.locked) return true;
   }
-  if (!estimate_.searched) return true;  // the bottom has not told currents apart yet
-  refine();
+  localFit();
   return true;
 }
 

@@ -66,10 +66,13 @@ TEST(DriftEstimator, GivenARollingBottomAndAWeakCurrentThenTheCurrentIsFoundAndT
     DriftEstimator e = make();
     const Flight r = fly(e, rolling, Point2(0.011, 0.004), 4.0, seed);
     const DriftEstimate& d = e.estimate();
-    EXPECT_TRUE(d.observable) << "seed " << seed;
+    EXPECT_TRUE(d.observable) << "seed " << seed << ": locked " << d.locked << ", "
+                              << d.observable_directions << " directions, " << d.crossovers
+                              << " crossovers, rms " << d.rms_residual_m << " m, sigma "
+                              << d.sigmaMax_mps();
     EXPECT_LT((d.current_mps - r.true_current).norm(), 0.002)
         << "seed " << seed << ": " << d.current_mps.transpose() << " (sigma " << d.sigmaMax_mps()
-        << ", " << d.pairs << " pairs)";
+        << ", " << d.crossovers << " crossovers)";
     const double raw_error = (r.end_dr - r.end_truth).norm();
     const double corrected_error = (r.end_dr + e.offset_m(r.end) - r.end_truth).norm();
     EXPECT_GT(raw_error, 150.0);
@@ -83,7 +86,7 @@ TEST(DriftEstimator, GivenTheSameSamplesThenTheSameEstimate) {
   (void)fly(a, rolling, Point2(0.02, -0.01), 2.0);
   (void)fly(b, rolling, Point2(0.02, -0.01), 2.0);
   EXPECT_EQ(a.estimate().current_mps, b.estimate().current_mps);
-  EXPECT_EQ(a.estimate().pairs, b.estimate().pairs);
+  EXPECT_EQ(a.estimate().crossovers, b.estimate().crossovers);
 }
 
 TEST(DriftEstimator, GivenTheStrongPrintedCurrentThenTheCoarseSearchFindsItToo) {

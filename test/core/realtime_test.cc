@@ -167,7 +167,7 @@ TEST(Realtime, GivenAnInitialisedDriftEstimatorWhenFedAndFittedThenNoAllocation)
   }
   g_counting = false;
   EXPECT_EQ(g_allocations, 0);
-  EXPECT_GT(e.estimate().updates, 0u);
+  EXPECT_GT(e.estimate().searches + e.estimate().updates, 1u);
 }
 
 }  // namespace

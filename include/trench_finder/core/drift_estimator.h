@@ -9,42 +9,44 @@
 //     truth(t) = dr(t) + c * tau(t),      tau = t - (the start, or the last navigation reset)
 // (a constant current; a heading bias or a speed bias rotate and scale the dead-reckoned map
 // about its start, which the map's own consistency cannot see: they are left to acoustic
-// fixes). Samples of the filtered bottom depth z at dead-reckoned positions are kept in a
-// bounded store. Two samples i, j taken at least min_separation_s apart whose corrected
-// positions q = dr + c_hat * tau lie within pair_radius_m of one another, on tracks that cross
-// at an angle, read the same bottom up to its slope:
-//     z_i - z_j = g . (truth_i - truth_j) = g . (q_i - q_j) + (tau_i - tau_j) g . (c - c_hat)
-// where g, the bottom gradient there, comes from the along-track slopes of the two crossing
-// tracks (two directions, two slopes). Each pair is one linear equation in c - c_hat.
+// fixes). Samples of the filtered bottom depth at dead-reckoned positions are kept in a
+// bounded store; consecutive samples make track segments.
 //
-// Fit. First a coarse search: the current on a grid over +/- max_current_mps whose corrected
-// samples agree best (mean truncated |z_i - z_j| over close pairs); then, at every update,
-// a Gauss-Newton step on the pairs with Huber weights and a Gaussian prior, relinearised at
-// the new estimate (pairs whose offset uncertainty sigma * |tau_i - tau_j| exceeds
-// linear_length_m are left out until the estimate is good enough for them). The estimate is
-// observable when the posterior standard deviation along its weakest direction is at most
-// observable_sigma_mps. Each direction of the covariance is judged on its own: a flat bottom
-// (no slope) makes none observable and offset_m() stays zero; one sloping one way only (a
-// straight trench) makes the across-slope component observable and corrects only that.
+// Crossovers (the marine geophysicist's crossover analysis). Under a trial current c the
+// corrected track q = dr + c * tau crosses itself; at each crossing of two segments taken at
+// least min_separation_s apart, the depths interpolated along each segment at the exact
+// intersection must agree. The cost of c is the mean of the squared disagreements
+// (truncated at 1 m), over the crossovers where the bottom slopes (on flat ground every
+// current agrees).
 //
-// Status (issue 14, first part): tested on synthetic missions (test/core/drift_estimator_test.cc:
-// a rolling bottom gives the current within 0.002 m/s and removes the drift; a flat bottom
-// and a straight trench's axis are judged unobservable and left alone). Not yet wired into
-// the BehaviorStack. Replayed offline on mission3_weak_current's Charles basin track, the
-// coarse search still falls into wrong matches along the main trench's axis, which the
-// residual test then refuses: no correction, no harm, no gain yet. Measured offline on that
-// track (seed 1): its drift is exactly current (0.0110, 0.0040) m/s plus a similarity
-// (scale 5.2 %, rotation 1.1 deg) about the start; the close-pair cost is blurred by the
-// slope inside the pair radius (0.31 m at the true current, 0.30 at zero), while a crossover
-// cost (the depths interpolated at the exact intersection of the two corrected track
-// segments) has a clear minimum (0.13 m at the true current against 0.23 at zero and 0.72
-// typical), about +/-0.005 m/s wide after 8 h: the next step is crossovers, a global search
-// early (a wide basin) and a local search around the estimate after.
+// Fit. A global search over +/- max_current_mps (a coarse grid, then a finer one around its
+// best) locks on when the best cost stands well below the typical one; from then on, every
+// update searches a small grid around the estimate, fits a quadratic to the cost there and
+// takes its minimum. The quadratic's curvature, with the crossovers' own noise, is the
+// information (a Laplace approximation): covariance = (N * H / (2 sigma^2))^-1, where H is the
+// cost's Hessian, N the crossovers and sigma^2 the mean squared disagreement at the minimum.
+// Each direction is judged on its own: observable when its standard deviation is at most
+// observable_sigma_mps. A flat bottom makes none observable and offset_m() stays zero; a
+// bottom sloping one way only (a straight trench) makes the across-slope component observable
+// and corrects only that. The lock is dropped when the minimum stops standing out.
 //
-// Real-time: init() allocates the store; addSample(), resetEpoch() and update() allocate
-// nothing and throw nothing. update() does its work only when due (update_interval_s):
-// O(samples) per Gauss-Newton step and O(grid x search_subsample) for the coarse search,
-// which runs until the estimate is observable.
+// Status (issue 14, first part): not yet wired into the BehaviorStack. Tested on synthetic
+// missions (test/core/drift_estimator_test.cc): on a rolling bottom the current within 0.002
+// m/s (4 seeds) and the drift removed; the printed 0.11 m/s found; no current reported as
+// none; a flat bottom and a straight trench's axis judged unobservable and left alone.
+// Replayed offline on mission3_weak_current's Charles basin track (seed 1; its drift is
+// exactly current (0.0110, 0.0040) m/s plus a similarity, scale 5.2 % and rotation 1.1 deg,
+// about the start), the crossover cost has its clear minimum at the true current (0.13 m
+// mean disagreement against 0.23 at zero and 0.72 typical, offline), but the global search
+// locks after 30 min onto a false minimum at the grid's edge (-0.30, -0.10) m/s and one fit
+// then corrects along a direction it wrongly believes observable: the lock must not be
+// trusted yet (a search that grows with the time span, a lock confirmed by later searches,
+// an absolute residual test) before this is wired.
+//
+// Real-time: init() allocates the store and the search grids; addSample(), resetEpoch() and
+// update() allocate nothing and throw nothing. update() does its work only when due
+// (update_interval_s): O(samples) per trial current, a global search (about 1100 trials)
+// until locked, then 49 trials per update.
 #pragma once
 
 #include <Eigen/Core>
@@ -57,43 +59,39 @@
 namespace trench_finder::core {
 
 struct DriftConfig {
-  double sample_spacing_m = 5.0;     ///< [m] path between stored samples
-  int max_samples = 8192;            ///< the store; when full, every other sample is dropped
-  double slope_window_m = 10.0;      ///< [m] along-track slope over this much straight path
-  double pair_radius_m = 8.0;        ///< [m] corrected positions this close make a pair
-  double min_separation_s = 120.0;   ///< [s] pairs only between passes this far apart
-  double min_crossing_rad = 0.3;     ///< tracks crossing at less than this [rad] give no gradient
-  double min_slope = 0.003;          ///< [m/m] flatter pairs carry no information
-  double depth_sigma_m = 0.05;       ///< [m] one sample's bottom depth (filtered altitude)
-  double update_interval_s = 60.0;   ///< [s] between fits
-  double search_interval_s = 600.0;  ///< [s] between coarse searches (until observable)
-  double prior_sigma_mps = 0.3;      ///< [m/s] prior on each current component
-  double max_current_mps = 0.3;      ///< [m/s] coarse search over +/- this per axis
-  double linear_length_m = 25.0;     ///< [m] largest offset uncertainty a pair may carry
-  double observable_sigma_mps = 0.004;  ///< [m/s] posterior sigma that makes it observable
-  int search_subsample = 1024;          ///< samples the coarse search uses (at most)
-  int max_pairs = 8192;                 ///< pairs one fit uses (at most)
-  double huber_k = 1.5;                 ///< Huber threshold [sigma]
+  double sample_spacing_m = 5.0;        ///< [m] path between stored samples
+  int max_samples = 8192;               ///< the store; when full, every other sample is dropped
+  double slope_window_m = 10.0;         ///< [m] a sample's along-track slope, over this much path
+  double min_separation_s = 120.0;      ///< [s] crossovers only between passes this far apart
+  double min_crossing_rad = 0.2;        ///< segments crossing at a smaller angle are not used
+  double min_slope = 0.01;              ///< [m/m] crossovers flatter than this are not judged
+  double update_interval_s = 60.0;      ///< [s] between fits
+  double search_interval_s = 600.0;     ///< [s] between global searches (until locked)
+  double prior_sigma_mps = 0.3;         ///< [m/s] what an unobservable component is worth
+  double max_current_mps = 0.3;         ///< [m/s] the global search covers +/- this per axis
+  double observable_sigma_mps = 0.004;  ///< [m/s] a component this well known is corrected
+  int min_crossovers = 20;              ///< fewer: a trial current is not judged
 };
 
 /// What the estimator believes (DriftEstimator::estimate()).
 struct DriftEstimate {
   Point2 current_mps{0.0, 0.0};  ///< the unsensed current: truth - dead reckoning grows at this
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  ///< [m^2/s^2]
-  bool observable = false;        ///< the weakest direction's sigma <= observable_sigma_mps
+  bool locked = false;            ///< the global search found a minimum that stands out
+  bool observable = false;        ///< both components observable
   int observable_directions = 0;  ///< 0, 1 (a bottom sloping one way) or 2
   /// Projection onto the observable directions (offsets use only these components).
   Eigen::Matrix2d observable_projection = Eigen::Matrix2d::Zero();
-  bool searched = false;        ///< the coarse search has run (the estimate is not the prior)
-  int pairs = 0;                ///< pairs in the last fit
-  double rms_residual_m = 0.0;  ///< of the last fit's pairs
-  std::uint64_t updates = 0;    ///< fits made
+  int crossovers = 0;                                  ///< at the estimate, in the last fit
+  double rms_residual_m = 0.0;                         ///< the crossovers' depth disagreement there
+  std::uint64_t updates = 0;                           ///< local fits made
+  std::uint64_t searches = 0;                          ///< global searches made
   [[nodiscard]] double sigmaMax_mps() const noexcept;  ///< along the weakest direction
 };
 
 class DriftEstimator {
  public:
-  /// Allocates the store (config.max_samples) and the pair buffers; the epoch starts at `start`.
+  /// Allocates the store (config.max_samples) and the search grids; the epoch starts at `start`.
   void init(const DriftConfig& config, Time start);
   /// Clears the samples and the estimate; the epoch starts at `start`.
   void reset(Time start) noexcept;
@@ -110,7 +108,7 @@ class DriftEstimator {
   /// The correction for a dead-reckoned position taken at `t` in the current epoch:
   /// truth ~ dr + offset_m(t), in the observable directions only (zero when none is).
   [[nodiscard]] Point2 offset_m(Time t) const noexcept;
-  /// The same for a stored sample's own epoch (tau = its time since its epoch start).
+  /// The same for a time `tau_s` since its epoch started.
   [[nodiscard]] Point2 offsetAt_m(double tau_s) const noexcept;
   [[nodiscard]] int sampleCount() const noexcept { return count_; }
   [[nodiscard]] const DriftConfig& config() const noexcept { return config_; }
@@ -122,36 +120,33 @@ class DriftEstimator {
     Point2 dr_m{0.0, 0.0};
     double z_m = 0.0;
     double path_m = 0.0;  ///< path travelled since reset() when stored
-    // Along-track slope over the preceding slope_window_m (valid when has_slope).
-    bool has_slope = false;
-    double slope = 0.0;
-    Point2 dir{1.0, 0.0};
+    bool joins = false;   ///< a segment joins it to the previous stored sample
+    double slope = 0.0;   ///< along-track slope over the preceding slope_window_m (0: none)
   };
-  struct Pair {
-    Eigen::RowVector2d h{0.0, 0.0};  ///< (tau_i - tau_j) g
-    double y = 0.0;                  ///< z_i - z_j - g . (q_i - q_j), at the linearisation point
+  struct Trial {
+    Point2 current{0.0, 0.0};
+    double cost = 0.0;  ///< mean truncated squared disagreement [m^2]
+    int crossovers = 0;
   };
 
   void store(const Sample& s) noexcept;
   void decimate() noexcept;
-  void coarseSearch() noexcept;
-  /// Mean truncated depth disagreement of the subsample's close pairs under `c`; false
-  /// when fewer than a minimum of pairs were found.
-  bool agreement(const Point2& c, int stride, double* cost, int* pairs) noexcept;
-  void refine() noexcept;
-  /// The spatial hash over corrected positions of every `stride`-th sample under `c`.
-  void buildIndex(const Point2& c, int stride) noexcept;
+  /// The cost of a trial current over the crossovers of the store; false when fewer than
+  /// min_crossovers were found.
+  bool judge(const Point2& c, Trial* out) noexcept;
+  void globalSearch() noexcept;
+  void localFit() noexcept;
+  /// The spatial hash of the segments' midpoints under `c`.
+  void buildIndex(const Point2& c) noexcept;
   [[nodiscard]] std::size_t bucket(std::int64_t ix, std::int64_t iy) const noexcept;
   [[nodiscard]] Point2 corrected(const Sample& s, const Point2& c) const noexcept {
     return s.dr_m + c * s.tau_s;
   }
+  [[nodiscard]] double cellSize_m() const noexcept { return 2.0 * config_.sample_spacing_m; }
 
   DriftConfig config_;
   std::vector<Sample> samples_;
   int count_ = 0;
-  std::vector<Sample> recent_;  ///< ring of the last stored samples, for the slope
-  int recent_count_ = 0;
-  int recent_head_ = 0;
   double path_m_ = 0.0;  ///< path travelled since reset()
   double path_at_store_m_ = 0.0;
   bool has_last_ = false;
@@ -160,21 +155,14 @@ class DriftEstimator {
   std::int64_t last_update_ns_ = 0;
   bool has_search_ = false;
   std::int64_t last_search_ns_ = 0;
-  bool has_update_ = false;
-  // The spatial hash: heads_[bucket] -> first sample, next_[sample] -> the next in its bucket.
+  double local_step_mps_ = 0.004;  ///< [m/s] the local fit's grid step
+  double typical_cost_ = 0.0;      ///< the global search's median cost (what "stands out" means)
+  // The spatial hash: heads_[bucket] -> first segment (by its end sample), next_[sample] ->
+  // the next in its bucket.
   std::vector<std::int32_t> heads_;
   std::vector<std::int32_t> next_;
-  std::vector<Pair> pairs_;
-  std::vector<double> costs_;  ///< the coarse grid's costs (for the contrast test)
-  struct Candidate {
-    Point2 current{0.0, 0.0};
-    double cost = 0.0;
-    int pairs = 0;
-  };
-  std::vector<Candidate> candidates_;  ///< the coarse grid's judged currents
-  /// The uncertainty that gates the pairs of a refinement (the search's resolution, then the
-  /// fit's covariance).
-  Eigen::Matrix2d gate_cov_ = Eigen::Matrix2d::Identity();
+  std::vector<Trial> trials_;  ///< the global grid's judged currents
+  std::vector<double> costs_;  ///< their costs, for the median
   DriftEstimate estimate_;
 };
 
