@@ -206,28 +206,27 @@ void DriftEstimator::globalSearch() noexcept {
   const int n =
       static_cast<int>(std::floor(std::max(config_.max_current_mps, 0.0) / kCoarseStepMps));
   std::size_t judged = 0;
-  int most = 0;
   for (int iy = -n; iy <= n; ++iy) {
     for (int ix = -n; ix <= n; ++ix) {
       if (judged >= trials_.size()) break;
       Trial& t = trials_[judged];
       if (judge(Point2(ix * kCoarseStepMps, iy * kCoarseStepMps), &t)) {
-        most = std::max(most, t.crossovers);
         ++judged;
       }
     }
   }
-  // The best among the trials with at least a quarter of the most crossovers (a current that
-  // scatters the track so that few crossings remain must not win on a lucky few).
-  const int min_n = (most + 3) / 4;
+  // The best trial; one on the grid's edge is not believed (the current is beyond the
+  // search, or the track is smeared into crossings that agree by chance).
+  const double edge = n * kCoarseStepMps - 0.5 * kCoarseStepMps;
   const Trial* best = nullptr;
   std::size_t eligible = 0;
   for (std::size_t i = 0; i < judged; ++i) {
     const Trial& t = trials_[i];
-    if (t.crossovers < min_n) continue;
     costs_[eligible++] = t.cost;
+    if (std::fabs(t.current.x()) > edge || std::fabs(t.current.y()) > edge) continue;
     if (best == nullptr || t.cost < best->cost) best = &t;
   }
+  const int min_n = config_.min_crossovers;
   if (best == nullptr || eligible < 9) return;
   const auto mid = costs_.begin() + static_cast<std::ptrdiff_t>(eligible / 2);
   std::nth_element(costs_.begin(), mid, costs_.begin() + static_cast<std::ptrdiff_t>(eligible));

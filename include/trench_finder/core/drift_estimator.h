@@ -38,10 +38,10 @@
 // exactly current (0.0110, 0.0040) m/s plus a similarity, scale 5.2 % and rotation 1.1 deg,
 // about the start), the crossover cost has its clear minimum at the true current (0.13 m
 // mean disagreement against 0.23 at zero and 0.72 typical, offline), but the global search
-// locks after 30 min onto a false minimum at the grid's edge (-0.30, -0.10) m/s and one fit
-// then corrects along a direction it wrongly believes observable: the lock must not be
-// trusted yet (a search that grows with the time span, a lock confirmed by later searches,
-// an absolute residual test) before this is wired.
+// still locks onto a false minimum, (-0.24, -0.09) m/s, where a strong trial current smears
+// the track into crossings that agree by chance; its local fits then find no direction
+// observable and correct nothing (no harm, no gain). Next: a search range bounded by what
+// the time span can tell (max current x span), locks confirmed by later searches.
 //
 // Real-time: init() allocates the store and the search grids; addSample(), resetEpoch() and
 // update() allocate nothing and throw nothing. update() does its work only when due
