@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "runner_cli.h"
+#include "trench_finder/mission/mission_checkpoint.h"
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_runner.h"
@@ -29,8 +30,22 @@ constexpr const char* kFooter =
     "output for the part run (exit 130); a second one kills the runner at once. During\n"
     "the writes, the first one lets them finish (exit 130). The output folder always holds\n"
     "one whole run: the outputs are moved into place only when all are written.\n"
+    "Checkpoints: --checkpoint-every S writes the whole state of the mission every S s of\n"
+    "mission time to <out>.checkpoint beside the output folder (atomically; a completed run\n"
+    "removes it). A run killed after one (SIGKILL, power loss) goes on with the same command\n"
+    "line plus --resume-from <out>.checkpoint, to the same outputs as a run never killed;\n"
+    "another build, mission file, world file, seed or --set is refused (exit 1).\n"
     "Exit: 0 done, 1 bad arguments or a configuration/world error, 2 an output failed,\n"
     "3 grounded, 130 stopped.";
+
+// `path` absolute and normal, without a trailing separator (as OutputFolder::dir()).
+std::string normalizedPath(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::absolute(fs::path(path), ec).lexically_normal();
+  if (ec) p = fs::path(path).lexically_normal();
+  while (p.has_parent_path() && p.filename().empty() && p != p.root_path()) p = p.parent_path();
+  return p.string();
+}
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "trench_finder_mission_runner: %s\n", message.c_str());
@@ -43,6 +58,8 @@ struct Args {
   /// --seed N and --set K=V in command-line order (a later one wins).
   std::vector<std::pair<std::string, std::string>> overrides;
   bool quiet = false;
+  double checkpoint_every_s = 0.0;  ///< 0: none
+  std::string resume_from;
 };
 
 /// -1: run; otherwise the exit status (--help, or a bad command line).
@@ -72,6 +89,15 @@ int parseArgs(int argc, char** argv, Args* args) {
                          ->check(cli::keyValue())
                          ->allow_extra_args(false)
                          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--checkpoint-every", args->checkpoint_every_s,
+                 "write a checkpoint every SECONDS of mission time to <out>.checkpoint\n"
+                 "(beside the output folder; removed when the run completes)")
+      ->type_name("SECONDS")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--resume-from", args->resume_from,
+                 "go on with a killed run from its checkpoint (give the killed run's\n"
+                 "--mission, --seed and --set; --out defaults to the checkpoint's)")
+      ->type_name("CHECKPOINT");
   app.add_flag("--quiet", args->quiet, "no progress bar");
   const int status = cli::parseCommandLine(&app, argc, argv);
   if (status >= 0) return status;
@@ -117,11 +143,41 @@ int main(int argc, char** argv) {
     return fail(std::to_string(problems.size()) + " error(s) in the mission's setup");
   }
 
-  const std::string out = args.out.empty() ? "out/" + cfg.name : args.out;
+  const std::string fingerprint = mission::runFingerprint(cfg, args.overrides);
+  mission::MissionRunner runner(cfg, world);
+  std::string out = args.out.empty() ? "out/" + cfg.name : args.out;
+  mission::MissionCheckpointFile checkpoint;
+  if (!args.resume_from.empty()) {
+    // Everything is checked and restored in memory before the killed run's staging folder
+    // is touched: a refused resume leaves it and the checkpoint as they were.
+    if (!mission::readCheckpointFile(args.resume_from, &checkpoint, &error)) return fail(error);
+    if (!args.out.empty() && normalizedPath(args.out) != checkpoint.run.out_dir) {
+      return fail("checkpoint " + args.resume_from + " is of a run into " + checkpoint.run.out_dir +
+                  ", not " + normalizedPath(args.out));
+    }
+    out = checkpoint.run.out_dir;
+    if (!runner.restore(checkpoint, fingerprint, &error)) return fail(error);
+  }
   // Begun before the mission runs: its outputs replace the folder as a whole, and track.csv
-  // and events.csv stream into the staging folder as it runs (output_folder.h).
+  // and events.csv stream into the staging folder as it runs (output_folder.h). A resumed run
+  // adopts the killed run's staging folder, with the rows streamed up to its checkpoint.
   mission::OutputFolder folder;
-  if (std::string out_error; !folder.begin(out, &out_error)) return fail(out_error);
+  if (std::string out_error; args.resume_from.empty()
+                                 ? !folder.begin(out, &out_error)
+                                 : !folder.adopt(out, checkpoint.run.staging, &out_error)) {
+    return fail(args.resume_from.empty()
+                    ? out_error
+                    : "cannot resume from " + args.resume_from + ": " + out_error);
+  }
+  if (!args.resume_from.empty() && !args.quiet) {
+    std::fprintf(stderr, "trench_finder_mission_runner: resuming from %s at t = %.1f s\n",
+                 args.resume_from.c_str(), checkpoint.run.time_s);
+  }
+  mission::CheckpointWriter checkpoints;
+  checkpoints.interval_s = args.checkpoint_every_s;
+  checkpoints.path = mission::checkpointPathFor(folder.dir());
+  checkpoints.fingerprint = fingerprint;
+  checkpoints.out_dir = folder.dir();
 
   // Progress bar on a terminal only.
   const bool bar = !args.quiet && isatty(STDERR_FILENO) != 0;
@@ -136,12 +192,25 @@ int main(int argc, char** argv) {
     if (f >= 1.0) std::fputc('\n', stderr);
   };
 
-  mission::MissionRunner runner(cfg, world);
   const std::atomic<bool>* stop = mission::installStopSignals();
   mission::MissionResult result =
       runner.run(bar ? std::function<void(double)>(progress) : std::function<void(double)>(), stop,
-                 folder.staging());
+                 folder.staging(), &checkpoints);
   if (bar && result.interrupted) std::fputc('\n', stderr);
+  if (!checkpoints.error.empty()) {
+    std::fprintf(stderr, "trench_finder_mission_runner: warning: %s\n", checkpoints.error.c_str());
+  }
+  if (checkpoints.written > 0 && !args.quiet) {
+    std::fprintf(stderr,
+                 "trench_finder_mission_runner: %d checkpoint(s) written to %s (%zu bytes, "
+                 "%.1f ms at most)\n",
+                 checkpoints.written, checkpoints.path.c_str(), checkpoints.bytes,
+                 checkpoints.write_s_max * 1e3);
+  }
+  // The run is over (done, stopped or failed): its staging folder is gone, and with it what a
+  // checkpoint could resume.
+  const bool had_checkpoint = checkpoints.interval_s > 0.0 || !args.resume_from.empty();
+  if (had_checkpoint) (void)std::remove(checkpoints.path.c_str());
   if (!result.ok) {
     folder.discard();
     return fail(result.error);

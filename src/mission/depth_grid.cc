@@ -29,4 +29,10 @@ std::vector<float> DepthGrid::means() const {
   return out;
 }
 
+void DepthGrid::checkpoint(core::CheckpointArchive& a) noexcept {
+  a.field(sum_m_);
+  a.field(count_);
+  a.field(samples_);
+}
+
 }  // namespace trench_finder::mission

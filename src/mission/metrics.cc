@@ -137,4 +137,29 @@ Metrics MetricsAccumulator::finish(int behavior_feature_cells, int visited_cells
   return m;
 }
 
+void MetricsAccumulator::checkpoint(core::CheckpointArchive& a) noexcept {
+  a.field(features_);
+  a.field(entered_);
+  a.field(crossed_);
+  a.field(contour_crossed_);
+  a.field(has_depth_);
+  a.field(last_depth_m_);
+  a.field(last_depth_point_);
+  a.field(contour_mapped_);
+  a.field(sim_time_s_);
+  a.field(on_target_s_);
+  a.field(path_m_);
+  a.field(has_last_);
+  a.field(last_truth_);
+  a.field(last_cell_);
+  a.field(entries_);
+  a.field(distinct_);
+  a.field(first_detection_s_);
+  a.field(tracked_s_);
+  a.field(tracked_cells_);
+  a.field(nav_error_final_m_);
+  a.field(nav_error_max_m_);
+  a.field(grounded_);
+}
+
 }  // namespace trench_finder::mission

@@ -175,6 +175,10 @@ int writeMissionOutputs(OutputFolder* folder_ptr, const MissionSpec& cfg,
         {"ticks_missed", f.ticks_missed},   {"ticks_late", f.ticks_late}};
   }
   extra["interrupted"] = result.interrupted;
+  if (result.resumed_from_s >= 0.0) {
+    extra["resumed_from"] = {{"checkpoint", result.resumed_from},
+                             {"time_s", result.resumed_from_s}};
+  }
   extra["zone_exhausted_s"] = result.zone_exhausted_s;
   check(writeMetricsJson(dir + "metrics.json", m, extra, &error));
 

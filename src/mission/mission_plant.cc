@@ -7,6 +7,7 @@
 
 #include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/frames.h"
+#include "trench_finder/sim/sim_checkpoint.h"
 
 namespace trench_finder::mission {
 namespace {
@@ -93,6 +94,24 @@ const PlantStep& MissionPlant::step(const core::Command& command) {
   last_.true_altitude_m = std::isfinite(bottom) ? bottom - truth_.depth_m : kNaN;
   last_.grounded = !std::isfinite(bottom) || bottom - truth_.depth_m <= 0.0;
   return last_;
+}
+
+void MissionPlant::checkpoint(core::CheckpointArchive& a) noexcept {
+  a.field(truth_);
+  a.field(nav_);
+  a.field(altimeter_);
+  a.field(faults_);
+  a.field(last_.index);
+  a.field(last_.now);
+  a.field(last_.t_s);
+  a.field(last_.dt_s);
+  a.field(last_.truth);
+  sim::checkpointSample(a, last_.nav);
+  a.field(last_.has_altimeter);
+  sim::checkpointSample(a, last_.altimeter);
+  a.field(last_.bottom_depth_m);
+  a.field(last_.true_altitude_m);
+  a.field(last_.grounded);
 }
 
 }  // namespace trench_finder::mission

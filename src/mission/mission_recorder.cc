@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "trench_finder/core/trench_finder_state.h"
+#include "trench_finder/mission/mission_checkpoint.h"
 #include "trench_finder/mission/output_writers.h"
 #include "trench_finder/mission/target_contour.h"
 
@@ -24,6 +25,46 @@ template <typename T>
 void trimHead(std::vector<T>* v) {
   if (v->size() < 2 * kRecentEntries) return;
   v->erase(v->begin(), v->end() - static_cast<std::ptrdiff_t>(kRecentEntries));
+}
+
+void checkpointTrackSample(core::CheckpointArchive& a, TrackSample& s) {
+  a.field(s.t_s);
+  a.field(s.truth);
+  a.field(s.estimate);
+  a.field(s.speed_mps);
+  a.field(s.true_altitude_m);
+  a.field(s.measured_altitude_m);
+  a.field(s.measured_depth_m);
+  checkpointString(a, s.state);
+  a.field(s.has_waypoint);
+  a.field(s.waypoint_m);
+  checkpointString(a, s.winner);
+}
+
+void checkpointTrackPoint(core::CheckpointArchive& a, TrackPoint& p) {
+  a.field(p.t_s);
+  a.field(p.truth_m);
+  a.field(p.estimate_m);
+}
+
+void checkpointEvent(core::CheckpointArchive& a, MissionEvent& e) {
+  a.field(e.t_s);
+  checkpointString(a, e.kind);
+  checkpointString(a, e.detail);
+  a.field(e.true_position_m);
+  a.field(e.estimated_position_m);
+}
+
+void checkpointDetection(core::CheckpointArchive& a, DetectionRecord& d) {
+  a.field(d.t_s);
+  a.field(d.estimated_m);
+  a.field(d.true_m);
+  a.field(d.depth_m);
+}
+
+void checkpointCoverage(core::CheckpointArchive& a, CoverageAt& c) {
+  a.field(c.t_h);
+  a.field(c.contour_coverage);
 }
 
 }  // namespace
@@ -74,6 +115,51 @@ double MissionRecorder::firstDetectionTime_s() const { return first_detection_s_
 
 bool MissionRecorder::streamTo(const std::string& dir, std::string* error) {
   return stream_.open(dir, error);
+}
+
+bool MissionRecorder::resumeStream(const std::string& dir, std::uint64_t track_bytes,
+                                   std::uint64_t events_bytes, std::string* error) {
+  return stream_.reopen(dir, track_bytes, events_bytes, error);
+}
+
+bool MissionRecorder::syncStream(std::uint64_t* track_bytes, std::uint64_t* events_bytes,
+                                 std::string* error) {
+  return stream_.sync(track_bytes, events_bytes, error);
+}
+
+void MissionRecorder::checkpoint(core::CheckpointArchive& a) {
+  MissionRecord& rec = result_.record;
+  checkpointSequence(a, rec.track, checkpointTrackSample);
+  checkpointSequence(a, rec.path, checkpointTrackPoint);
+  checkpointSequence(a, rec.events, checkpointEvent);
+  checkpointSequence(a, rec.detections, checkpointDetection);
+  a.field(rec.depths);
+  checkpointSequence(a, rec.coverage_over_time, checkpointCoverage);
+  checkpointSequence(a, result_.zone_coverage_over_time, checkpointCoverage);
+  a.field(result_.zone_exhausted_s);
+  a.field(result_.interrupted);
+  a.field(metrics_);
+  a.field(zone_metrics_);
+  a.field(next_record_s_);
+  auto next_coverage = static_cast<std::uint64_t>(next_coverage_);
+  a.field(next_coverage);
+  if (a.loading()) next_coverage_ = static_cast<std::size_t>(next_coverage);
+  checkpointString(a, last_winner_);
+  a.field(last_altitude_);
+  a.field(grounded_);
+  a.field(timer_expired_);
+  a.field(zone_exhausted_);
+  a.field(first_detection_s_);
+  checkpointSequence(a, offsets_, [](core::CheckpointArchive& ar, auto& o) {
+    ar.field(o.first);
+    ar.field(o.second);
+  });
+  a.field(path_rows_);
+  a.field(path_stride_);
+  a.field(last_point_.t_s);
+  a.field(last_point_.truth_m);
+  a.field(last_point_.estimate_m);
+  a.field(has_last_point_);
 }
 
 void MissionRecorder::addEvent(MissionEvent event) {

@@ -149,6 +149,45 @@ bool OutputFolder::begin(const std::string& dir, std::string* error) {
   return true;
 }
 
+bool OutputFolder::adopt(const std::string& dir, const std::string& killed_staging,
+                         std::string* error) {
+  const fs::path path = normalized(dir);
+  const fs::path killed = normalized(killed_staging);
+  const std::string name = path.filename().string();
+  const long pid = siblingPid(killed.filename().string(), name, "writing");
+  if (pid <= 0 || killed.parent_path() != parentOf(path)) {
+    *error = killed_staging + " is not a staging folder of the output folder " + dir;
+    return false;
+  }
+  const long self = static_cast<long>(::getpid());
+  if (pid != self && !processGone(pid)) {
+    *error = "the run that writes " + killed_staging + " (PID " + std::to_string(pid) +
+             ") is still running";
+    return false;
+  }
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(killed, ec))) {
+    *error = "the killed run's staging folder " + killed_staging +
+             " is gone: the files it streamed are needed to resume (run the mission anew)";
+    return false;
+  }
+  const fs::path staging = parentOf(path) / ("." + name + ".writing-" + std::to_string(self));
+  if (staging != killed) {
+    fs::remove_all(staging, ec);  // a staging folder of a killed run with this pid
+    ec.clear();
+    fs::rename(killed, staging, ec);
+    if (ec) {
+      *error = "cannot rename " + killed_staging + " to " + staging.string() + ": " + ec.message();
+      return false;
+    }
+  }
+  settleKilledRuns(path);
+  if (!checkReplaceable(dir, error)) return false;
+  dir_ = path.string();
+  staging_ = staging.string();
+  return true;
+}
+
 bool OutputFolder::commit(std::string* error) {
   std::error_code ec;
   bool synced = true;

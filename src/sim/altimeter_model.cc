@@ -122,4 +122,12 @@ double AltimeterModel::trueRange(const Bathymetry& bottom,
   return nearestBottom(bottom, truth, rings_, tan_half_angle_);
 }
 
+void AltimeterModel::checkpoint(core::CheckpointArchive& a) noexcept {
+  a.field(rng_);
+  a.field(started_);
+  a.field(start_);
+  a.field(next_k_);
+  a.field(counters_);
+}
+
 }  // namespace trench_finder::sim

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "trench_finder/sim/sim_checkpoint.h"
+
 namespace trench_finder::sim {
 
 FaultInjector::FaultInjector(const FaultParams& params, std::uint64_t seed) noexcept
@@ -54,6 +56,14 @@ bool FaultInjector::lateTick() noexcept {
   const bool late = draw(p_.tick_late_probability);
   if (late) ++counters_.ticks_late;
   return late;
+}
+
+void FaultInjector::checkpoint(core::CheckpointArchive& a) noexcept {
+  a.field(rng_);
+  a.field(counters_);
+  a.field(frozen_);
+  checkpointSample(a, frozen_sample_);
+  a.field(frozen_until_);
 }
 
 }  // namespace trench_finder::sim

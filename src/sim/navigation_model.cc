@@ -73,4 +73,12 @@ core::NavigationSample NavigationModel::update(const VehicleState& truth, core::
   return sample;
 }
 
+void NavigationModel::checkpoint(core::CheckpointArchive& a) noexcept {
+  a.field(rng_);
+  a.field(estimate_);
+  a.field(started_);
+  a.field(next_fix_);
+  a.field(counters_);
+}
+
 }  // namespace trench_finder::sim

@@ -28,6 +28,12 @@ Random::Random(std::uint64_t seed, std::uint64_t stream) noexcept {
 }
 
 // xoshiro256** 1.0 (Blackman & Vigna 2018).
+void Random::checkpoint(core::CheckpointArchive& a) noexcept {
+  a.field(s_);
+  a.field(has_spare_);
+  a.field(spare_);
+}
+
 std::uint64_t Random::next() noexcept {
   const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
   const std::uint64_t t = s_[1] << 17;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/geometry.h"
 #include "trench_finder/core/grid_geometry.h"
 
@@ -27,6 +28,8 @@ class DepthGrid {
   [[nodiscard]] std::vector<float> means() const;
   [[nodiscard]] const core::GridGeometry& geometry() const { return geometry_; }
   [[nodiscard]] std::int64_t samples() const { return samples_; }
+  /// The sums, counts and sample count (mission_checkpoint.h); the geometry is not saved.
+  void checkpoint(core::CheckpointArchive& a) noexcept;
 
  private:
   core::GridGeometry geometry_;

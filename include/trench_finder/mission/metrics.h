@@ -48,6 +48,7 @@ struct Metrics {
 
 #include <cstdint>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/grid_geometry.h"
 
 namespace trench_finder::mission {
@@ -82,6 +83,9 @@ class MetricsAccumulator {
   [[nodiscard]] const std::vector<std::uint8_t>& contourCells() const { return contour_; }
   /// 1 = a true contour cell the true track crossed the level in (onTrueDepth).
   [[nodiscard]] const std::vector<std::uint8_t>& crossedCells() const { return crossed_; }
+  /// The accumulators (mission_checkpoint.h); the geometry and the contour cells, fixed at
+  /// construction, are not saved.
+  void checkpoint(core::CheckpointArchive& a) noexcept;
 
  private:
   core::GridGeometry geometry_;

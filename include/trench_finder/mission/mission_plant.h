@@ -19,6 +19,7 @@
 
 #include <cstdint>
 
+#include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/command.h"
 #include "trench_finder/core/samples.h"
 #include "trench_finder/core/time.h"
@@ -87,6 +88,11 @@ class MissionPlant {
   [[nodiscard]] const sim::Bathymetry& world() const { return world_; }
   [[nodiscard]] const sim::NavigationModel& navigation() const { return nav_; }
   [[nodiscard]] const sim::AltimeterModel& altimeter() const { return altimeter_; }
+  /// The simulator's mutable state (mission_checkpoint.h: part 3): the true vehicle state,
+  /// the navigation, altimeter and fault models (their random streams), the last step (its
+  /// index is the step counter). A plant restored into one built from the same mission and
+  /// world steps on exactly as the saved one would. Allocation-free.
+  void checkpoint(core::CheckpointArchive& a) noexcept;
 
  private:
   MissionSpec config_;

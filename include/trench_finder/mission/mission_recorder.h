@@ -78,6 +78,10 @@ struct MissionResult {
   bool interrupted =
       false;  ///< stopped before its end (markInterrupted): outputs hold the part run
   std::string error;
+  /// Resumed from a checkpoint (MissionRunner::restore): its file and mission time (-1: not
+  /// resumed); metrics.json's "resumed_from".
+  std::string resumed_from;
+  double resumed_from_s = -1.0;
 };
 
 class MissionRecorder {
@@ -99,6 +103,18 @@ class MissionRecorder {
   /// and detections. Call before the first record(). False with `*error` when the files cannot
   /// be created.
   bool streamTo(const std::string& dir, std::string* error);
+  /// Resumes a killed run's streamed files in `dir` instead (RecordStream::reopen): each cut
+  /// back to its size at the checkpoint the recorder was restored from.
+  bool resumeStream(const std::string& dir, std::uint64_t track_bytes, std::uint64_t events_bytes,
+                    std::string* error);
+  /// Flushes the streamed files to disk and gives their sizes (RecordStream::sync).
+  bool syncStream(std::uint64_t* track_bytes, std::uint64_t* events_bytes, std::string* error);
+  /// Everything recorded so far (mission_checkpoint.h: part 4): the record's path, recent
+  /// events and detections, depth grid and coverage at times, both metrics accumulators, the
+  /// next track row's and coverage time's, the flags, the navigation offsets. What the
+  /// constructor derives from the mission and the world (the contours, the target cells) is
+  /// not saved. Sizes, saves and loads (a load resizes: not real-time); never verifies.
+  void checkpoint(core::CheckpointArchive& a);
 
   /// Coverage of the target contour so far.
   [[nodiscard]] double coverage() const { return metrics_.coverage(); }

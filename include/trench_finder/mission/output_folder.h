@@ -43,6 +43,12 @@ class OutputFolder {
   /// Creates the staging folder beside `dir` (and `dir`'s parent folders). False with
   /// `*error` when `dir` is not replaceable or the staging folder cannot be made.
   bool begin(const std::string& dir, std::string* error);
+  /// begin() for a run resumed from a checkpoint (mission_checkpoint.h): the killed run's
+  /// staging folder `killed_staging` (a `.NAME.writing-PID` beside `dir` whose process is
+  /// gone) becomes this run's, renamed to this process's staging name before the leftovers
+  /// of killed runs are settled (which would remove it). False with `*error` when it is gone,
+  /// is not a staging folder of `dir`, its process still runs, or `dir` is not replaceable.
+  bool adopt(const std::string& dir, const std::string& killed_staging, std::string* error);
   /// Where the outputs are written until commit(): "<parent>/.<name>.writing-<pid>".
   [[nodiscard]] const std::string& staging() const { return staging_; }
   /// The output folder (absolute, normal), "" before begin().

@@ -10,6 +10,7 @@
 // byte for byte the one writeTrackCsv() / writeEventsCsv() write from the whole record.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -28,6 +29,14 @@ class RecordStream {
   /// naming the file.
   bool open(const std::string& dir, std::string* error);
   [[nodiscard]] bool isOpen() const { return track_ != nullptr; }
+  /// Resumes the files of a killed run in `dir` (mission_checkpoint.h): each cut back to the
+  /// size it had at the checkpoint (`track_bytes`, `events_bytes`), then appended to. False
+  /// with `*error` naming the file when one is missing or shorter than that.
+  bool reopen(const std::string& dir, std::uint64_t track_bytes, std::uint64_t events_bytes,
+              std::string* error);
+  /// Flushes both files to disk (fflush, fsync) and gives their sizes: the rows so far, for a
+  /// checkpoint. False with `*error` after a write error (then or earlier).
+  bool sync(std::uint64_t* track_bytes, std::uint64_t* events_bytes, std::string* error);
 
   void track(const TrackSample& sample);
   void event(const MissionEvent& event);

@@ -81,6 +81,8 @@ class AltimeterModel {
   [[nodiscard]] double trueRange(const Bathymetry& bottom,
                                  const VehicleState& truth) const noexcept;
   [[nodiscard]] const AltimeterCounters& counters() const noexcept { return counters_; }
+  /// The mutable state: the random stream, the sample clock, the counters (sim_checkpoint.h).
+  void checkpoint(core::CheckpointArchive& a) noexcept;
 
  private:
   [[nodiscard]] core::Time sampleTime(std::int64_t k) const noexcept;

@@ -63,6 +63,9 @@ class FaultInjector {
 
   [[nodiscard]] const FaultCounters& counters() const noexcept { return counters_; }
   [[nodiscard]] const FaultParams& params() const noexcept { return p_; }
+  /// The mutable state: the random stream, the counters, a freeze in progress
+  /// (sim_checkpoint.h).
+  void checkpoint(core::CheckpointArchive& a) noexcept;
 
  private:
   [[nodiscard]] bool draw(double probability) noexcept;

@@ -80,6 +80,9 @@ class NavigationModel {
   core::NavigationSample update(const VehicleState& truth, core::Time now, double dt_s) noexcept;
   [[nodiscard]] const core::Pose2& estimate() const noexcept { return estimate_; }
   [[nodiscard]] const NavigationCounters& counters() const noexcept { return counters_; }
+  /// The mutable state: the random stream, the estimate, the fix clock, the counters
+  /// (sim_checkpoint.h).
+  void checkpoint(core::CheckpointArchive& a) noexcept;
 
  private:
   NavigationParams p_;

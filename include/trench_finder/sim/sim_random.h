@@ -17,6 +17,8 @@
 #include <array>
 #include <cstdint>
 
+#include "trench_finder/core/checkpoint.h"
+
 namespace trench_finder::sim {
 
 class Random {
@@ -27,6 +29,8 @@ class Random {
   double uniform(double lo, double hi) noexcept;  ///< [lo, hi)
   double gaussian(double sigma = 1.0) noexcept;   ///< N(0, sigma^2), Box-Muller
   bool bernoulli(double p) noexcept;              ///< true with probability p
+  /// The generator's state and the cached Gaussian (sim_checkpoint.h).
+  void checkpoint(core::CheckpointArchive& a) noexcept;
 
  private:
   std::array<std::uint64_t, 4> s_{};
