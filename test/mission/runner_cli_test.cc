@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "support/scratch_dir.h"
+#include "trench_finder/mission/json.h"
 #include "trench_finder/mission/output_folder.h"
 
 namespace {
@@ -89,6 +91,7 @@ TEST(MissionRunnerCli, GivenHelpWhenRunThenExit0AndEveryOption) {
   for (const char* flag : {"--help", "-h"}) {
     expectHelp(TF_MISSION_RUNNER, flag,
                {"--mission FILE", "--out DIR", "--seed N", "--set K=V", "--quiet", "SIGINT",
+                "--checkpoint-every SECONDS", "--resume-from CHECKPOINT", "<out>.checkpoint",
                 "Exit: 0 done"});
   }
 }
@@ -284,6 +287,160 @@ TEST(MissionRunnerCli, GivenAnOutputFolderWhenRunTwiceThenReplacedAndOtherFilesR
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_TRUE(has(r.output, "'notes.txt', which is not a mission output")) << r.output;
   EXPECT_TRUE(fs::exists(out + "/notes.txt"));
+}
+
+// --checkpoint-every and --resume-from (mission_checkpoint.h). A 10 h Mission 1 takes about a
+// second: the first checkpoint (at 30 min of mission time) comes early enough for the kill to
+// land mid-run; where it lands does not change the result, only which checkpoint is resumed.
+namespace fs = std::filesystem;
+using trench_finder::mission::Json;
+
+const std::string kResumeArgs = " --set duration_s=36000 --seed 3 --quiet";
+
+std::string missionArgs(const std::string& out) {
+  return "--mission " + kSource + "/config/missions/mission1.yaml --out " + out + kResumeArgs;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Starts the runner (output discarded), waits for `checkpoint` to appear, kills the runner with
+// SIGKILL. True when the kill landed (the runner had not finished).
+bool runAndKillAfterCheckpoint(const std::string& out, const std::string& checkpoint) {
+  std::vector<std::string> args = {TF_MISSION_RUNNER,
+                                   "--mission",
+                                   kSource + "/config/missions/mission1.yaml",
+                                   "--out",
+                                   out,
+                                   "--set",
+                                   "duration_s=36000",
+                                   "--seed",
+                                   "3",
+                                   "--quiet",
+                                   "--checkpoint-every",
+                                   "1800"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  if (pid < 0) return false;
+  for (int i = 0; i < 120000 && !fs::exists(checkpoint); ++i) usleep(500);
+  kill(pid, SIGKILL);
+  int w = 0;
+  waitpid(pid, &w, 0);
+  return WIFSIGNALED(w) && WTERMSIG(w) == SIGKILL;
+}
+
+// metrics.json without what depends on the wall clock or names the resume.
+Json comparableMetrics(const std::string& path) {
+  Json j;
+  std::string error;
+  EXPECT_TRUE(trench_finder::mission::parseJson(readAll(path), &j, &error)) << path << error;
+  for (const char* key : {"wall_time_s", "real_time_factor", "resumed_from"}) j.erase(key);
+  return j;
+}
+
+TEST(MissionRunnerResume, GivenARunKilledAfterACheckpointWhenResumedThenTheOutputsAreTheWholeRuns) {
+  const std::string dir = trench_finder::test::scratchDirIn(kScratchRoot);
+  const std::string whole = dir + "/whole";
+  const Result w = run(TF_MISSION_RUNNER, missionArgs(whole));
+  ASSERT_EQ(w.status, 0) << w.output;
+
+  const std::string killed = dir + "/killed";
+  const std::string checkpoint = killed + ".checkpoint";
+  ASSERT_TRUE(runAndKillAfterCheckpoint(killed, checkpoint))
+      << "the runner finished before the kill";
+  ASSERT_TRUE(fs::exists(checkpoint));
+  EXPECT_FALSE(fs::exists(killed)) << "a killed run leaves no output folder";
+  int staging = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    staging += e.path().filename().string().rfind(".killed.writing-", 0) == 0 ? 1 : 0;
+  }
+  ASSERT_EQ(staging, 1);
+
+  // Other inputs, a missing or a corrupt checkpoint: refused, naming what is wrong, and the
+  // killed run's files left as they were.
+  const std::string resume = " --resume-from " + checkpoint;
+  expectBadArguments(TF_MISSION_RUNNER, missionArgs(killed) + resume + " --seed 4",
+                     "checkpoint " + checkpoint +
+                         ": written by a run of other inputs: the seed changed (3 then, 4 now)");
+  expectBadArguments(TF_MISSION_RUNNER,
+                     missionArgs(killed) + resume + " --set output.record_interval_s=2",
+                     "the overrides changed (--set duration_s=36000 --set seed=3 then, --set "
+                     "duration_s=36000 --set seed=3 --set output.record_interval_s=2 now)");
+  expectBadArguments(TF_MISSION_RUNNER, missionArgs(killed) + " --resume-from " + dir + "/none",
+                     "checkpoint " + dir + "/none: ");
+  std::string bytes = readAll(checkpoint);
+  const std::string corrupt = dir + "/corrupt.checkpoint";
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x04);
+  std::ofstream(corrupt, std::ios::binary) << bytes;
+  expectBadArguments(TF_MISSION_RUNNER, missionArgs(killed) + " --resume-from " + corrupt,
+                     "checkpoint " + corrupt + ": ");
+  expectBadArguments(TF_MISSION_RUNNER, missionArgs(killed) + " --resume-from " + corrupt,
+                     "corrupt (hash, size or value check failed)");
+
+  const Result r = run(TF_MISSION_RUNNER, missionArgs(killed) + resume);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(fs::exists(checkpoint)) << "a completed run removes its checkpoint";
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_NE(e.path().filename().string().rfind(".killed.", 0), 0U) << e.path();
+  }
+  for (const char* name : {"track.csv", "events.csv", "feature_map.csv", "visitation_map.csv",
+                           "coverage_map.csv", "estimated_contour.geojson", "track.png",
+                           "feature_map.png", "overlay_map.png", "coverage_map.png"}) {
+    const std::string a = readAll(whole + "/" + name);
+    EXPECT_FALSE(a.empty()) << name;
+    EXPECT_TRUE(a == readAll(killed + "/" + name)) << name << " differs";
+  }
+  EXPECT_EQ(comparableMetrics(whole + "/metrics.json"),
+            comparableMetrics(killed + "/metrics.json"));
+  Json m;
+  std::string error;
+  ASSERT_TRUE(trench_finder::mission::parseJson(readAll(killed + "/metrics.json"), &m, &error));
+  ASSERT_TRUE(m.contains("resumed_from")) << m.dump();
+  EXPECT_EQ(m["resumed_from"]["checkpoint"], checkpoint);
+  const double t = m["resumed_from"]["time_s"].get<double>();
+  EXPECT_GE(t, 1800.0);
+  EXPECT_EQ(std::fmod(t, 1800.0), 0.0) << t;
+}
+
+TEST(MissionRunnerResume, GivenTheStagingFolderRemovedWhenResumedThenExit1NamingIt) {
+  const std::string dir = trench_finder::test::scratchDirIn(kScratchRoot);
+  const std::string killed = dir + "/killed";
+  const std::string checkpoint = killed + ".checkpoint";
+  ASSERT_TRUE(runAndKillAfterCheckpoint(killed, checkpoint))
+      << "the runner finished before the kill";
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().rfind(".killed.writing-", 0) == 0) fs::remove_all(e.path());
+  }
+  expectBadArguments(TF_MISSION_RUNNER, missionArgs(killed) + " --resume-from " + checkpoint,
+                     "cannot resume from " + checkpoint + ": the killed run's staging folder " +
+                         dir + "/.killed.writing-");
+  expectBadArguments(TF_MISSION_RUNNER, missionArgs(killed) + " --resume-from " + checkpoint,
+                     "is gone: the files it streamed are needed to resume");
+  EXPECT_TRUE(fs::exists(checkpoint)) << "a refused resume keeps the checkpoint";
+}
+
+TEST(MissionRunnerResume, GivenACheckpointWithAnotherOutputFolderThenRefused) {
+  const std::string dir = trench_finder::test::scratchDirIn(kScratchRoot);
+  const std::string killed = dir + "/killed";
+  const std::string checkpoint = killed + ".checkpoint";
+  ASSERT_TRUE(runAndKillAfterCheckpoint(killed, checkpoint))
+      << "the runner finished before the kill";
+  expectBadArguments(
+      TF_MISSION_RUNNER, missionArgs(dir + "/elsewhere") + " --resume-from " + checkpoint,
+      "checkpoint " + checkpoint + " is of a run into " + killed + ", not " + dir + "/elsewhere");
 }
 
 TEST(BatchCli, GivenBadValuesWhenRunThenExit1NamingTheOption) {
