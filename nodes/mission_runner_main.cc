@@ -207,12 +207,12 @@ int main(int argc, char** argv) {
                  checkpoints.written, checkpoints.path.c_str(), checkpoints.bytes,
                  checkpoints.write_s_max * 1e3);
   }
-  // The run is over (done, stopped or failed): its staging folder is gone, and with it what a
-  // checkpoint could resume.
+  // Once the run is over (done, stopped or failed) its staging folder is gone, and with it what
+  // a checkpoint could resume; a kill during the writes leaves the checkpoint, which resumes.
   const bool had_checkpoint = checkpoints.interval_s > 0.0 || !args.resume_from.empty();
-  if (had_checkpoint) (void)std::remove(checkpoints.path.c_str());
   if (!result.ok) {
     folder.discard();
+    if (had_checkpoint) (void)std::remove(checkpoints.path.c_str());
     return fail(result.error);
   }
   // The handlers stay through the writes: a first signal now lets the outputs finish (a
@@ -223,6 +223,7 @@ int main(int argc, char** argv) {
   const int failures = mission::writeMissionOutputs(&folder, cfg, world, result,
                                                     mission::productsOf(runner.stack()), &errors);
   mission::restoreDefaultSignals();
+  if (had_checkpoint) (void)std::remove(checkpoints.path.c_str());
   for (const std::string& e : errors) {
     std::fprintf(stderr, "trench_finder_mission_runner: %s\n", e.c_str());
   }
