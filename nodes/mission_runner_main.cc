@@ -202,9 +202,10 @@ int main(int argc, char** argv) {
   }
   if (checkpoints.written > 0 && !args.quiet) {
     std::fprintf(stderr,
-                 "trench_finder_mission_runner: %d checkpoint(s) written to %s (%zu bytes, "
-                 "%.1f ms at most)\n",
+                 "trench_finder_mission_runner: %d checkpoint(s) written to %s (the last %zu "
+                 "bytes; %.1f ms each on average, %.1f ms at most)\n",
                  checkpoints.written, checkpoints.path.c_str(), checkpoints.bytes,
+                 checkpoints.write_s_total * 1e3 / checkpoints.written,
                  checkpoints.write_s_max * 1e3);
   }
   // Once the run is over (done, stopped or failed) its staging folder is gone, and with it what

@@ -310,10 +310,12 @@ std::string readAll(const std::string& path) {
 
 // Starts the runner (output discarded), waits for `checkpoint` to appear, kills the runner with
 // SIGKILL. True when the kill landed (the runner had not finished).
-bool runAndKillAfterCheckpoint(const std::string& out, const std::string& checkpoint) {
+bool runAndKillAfterCheckpoint(const std::string& out, const std::string& checkpoint,
+                               const std::string& mission = kSource +
+                                                            "/config/missions/mission1.yaml") {
   std::vector<std::string> args = {TF_MISSION_RUNNER,
                                    "--mission",
-                                   kSource + "/config/missions/mission1.yaml",
+                                   mission,
                                    "--out",
                                    out,
                                    "--set",
@@ -430,6 +432,21 @@ TEST(MissionRunnerResume, GivenTheStagingFolderRemovedWhenResumedThenExit1Naming
   expectBadArguments(TF_MISSION_RUNNER, missionArgs(killed) + " --resume-from " + checkpoint,
                      "is gone: the files it streamed are needed to resume");
   EXPECT_TRUE(fs::exists(checkpoint)) << "a refused resume keeps the checkpoint";
+}
+
+TEST(MissionRunnerResume, GivenAnEditedMissionFileWhenResumedThenExit1NamingIt) {
+  const std::string dir = trench_finder::test::scratchDirIn(kScratchRoot);
+  const std::string mission = dir + "/m.yaml";
+  fs::copy_file(kSource + "/config/missions/mission1.yaml", mission);
+  const std::string killed = dir + "/killed";
+  const std::string checkpoint = killed + ".checkpoint";
+  ASSERT_TRUE(runAndKillAfterCheckpoint(killed, checkpoint, mission))
+      << "the runner finished before the kill";
+  std::ofstream(mission, std::ios::app) << "# edited after the checkpoint\n";
+  expectBadArguments(
+      TF_MISSION_RUNNER,
+      "--mission " + mission + " --out " + killed + kResumeArgs + " --resume-from " + checkpoint,
+      "written by a run of other inputs: the mission file " + mission + " changed (sha256 ");
 }
 
 TEST(MissionRunnerResume, GivenACheckpointWithAnotherOutputFolderThenRefused) {
