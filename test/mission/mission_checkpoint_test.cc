@@ -7,6 +7,7 @@
 #include "trench_finder/mission/mission_checkpoint.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
@@ -18,9 +19,12 @@
 
 #include "support/scratch_dir.h"
 #include "trench_finder/core/behavior_stack.h"
+#include "trench_finder/mission/json.h"
+#include "trench_finder/mission/mission_outputs.h"
 #include "trench_finder/mission/mission_plant.h"
 #include "trench_finder/mission/mission_recorder.h"
 #include "trench_finder/mission/mission_runner.h"
+#include "trench_finder/mission/output_folder.h"
 
 namespace trench_finder::mission {
 namespace {
@@ -360,6 +364,103 @@ TEST(MissionCheckpoint, GivenChangedInputsThenTheChangeIsNamed) {
   EXPECT_NE(fingerprintTag(a), fingerprintTag(c));
   EXPECT_EQ(checkpointPathFor("out/m/"), "out/m.checkpoint");
 }
+
+// The runner's way (nodes/mission_runner_main.cc), in process: a whole run writing checkpoints,
+// then a run restored from its last checkpoint, streaming into a copy of the whole run's
+// track.csv and events.csv (cut back to the checkpoint's sizes): the same outputs.
+std::string fileText(const std::string& path) {
+  std::stringstream text;
+  text << std::ifstream(path, std::ios::binary).rdbuf();
+  return text.str();
+}
+
+class ResumeInProcess
+    : public ::testing::TestWithParam<
+          std::pair<const char*, std::vector<std::pair<std::string, std::string>>>> {};
+
+TEST_P(ResumeInProcess, GivenARunRestoredFromItsLastCheckpointThenItsOutputsAreTheWholeRuns) {
+  const auto& [name, extra] = GetParam();
+  std::vector<std::pair<std::string, std::string>> overrides = {{"duration_s", "3600"}};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  const MissionLoadResult loaded = loadMission(
+      std::string(TRENCH_FINDER_SOURCE_DIR) + "/config/missions/" + name + ".yaml", overrides);
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front();
+  const MissionSpec& cfg = loaded.config;
+  sim::Bathymetry world;
+  std::string error;
+  ASSERT_TRUE(loadWorld(cfg.world, &world, &error)) << error;
+  const std::string dir = test::scratchDirIn(kScratchRoot);
+  const std::string fingerprint = runFingerprint(cfg, overrides);
+
+  OutputFolder whole_folder;
+  ASSERT_TRUE(whole_folder.begin(dir + "/whole", &error)) << error;
+  CheckpointWriter writer;
+  writer.interval_s = 1000.0;
+  writer.path = checkpointPathFor(whole_folder.dir());
+  writer.fingerprint = fingerprint;
+  writer.out_dir = whole_folder.dir();
+  MissionRunner whole(cfg, world);
+  const MissionResult a = whole.run({}, nullptr, whole_folder.staging(), &writer);
+  ASSERT_TRUE(a.ok) << a.error;
+  EXPECT_EQ(writer.written, 3) << writer.error;
+  std::vector<std::string> errors;
+  ASSERT_EQ(writeMissionOutputs(&whole_folder, cfg, world, a, productsOf(whole.stack()), &errors),
+            0);
+
+  // The resumed run's staging folder: the whole run's streamed files, cut back by the resume.
+  const std::string resumed_dir = dir + "/resumed";
+  const std::string staging = dir + "/.resumed.writing-" + std::to_string(::getpid());
+  std::filesystem::create_directories(staging);
+  for (const char* f : {"/track.csv", "/events.csv"}) {
+    std::filesystem::copy_file(dir + "/whole" + f, staging + f);
+  }
+  MissionCheckpointFile checkpoint;
+  ASSERT_TRUE(readCheckpointFile(writer.path, &checkpoint, &error)) << error;
+  EXPECT_EQ(checkpoint.run.time_s, 3000.0);
+  MissionRunner resumed(cfg, world);
+  ASSERT_TRUE(resumed.restore(checkpoint, fingerprint, &error)) << error;
+  OutputFolder resumed_folder;
+  ASSERT_TRUE(resumed_folder.adopt(resumed_dir, staging, &error)) << error;
+  const MissionResult b = resumed.run({}, nullptr, resumed_folder.staging());
+  ASSERT_TRUE(b.ok) << b.error;
+  EXPECT_EQ(b.resumed_from_s, 3000.0);
+  ASSERT_EQ(
+      writeMissionOutputs(&resumed_folder, cfg, world, b, productsOf(resumed.stack()), &errors), 0);
+
+  for (const std::string& f : missionOutputFiles()) {
+    if (f == "metrics.json" || f == "report.md") continue;
+    EXPECT_TRUE(fileText(dir + "/whole/" + f) == fileText(resumed_dir + "/" + f)) << f;
+  }
+  Json ma;
+  Json mb;
+  ASSERT_TRUE(parseJson(fileText(dir + "/whole/metrics.json"), &ma, &error)) << error;
+  ASSERT_TRUE(parseJson(fileText(resumed_dir + "/metrics.json"), &mb, &error)) << error;
+  EXPECT_EQ(mb["resumed_from"]["time_s"], 3000.0);
+  for (Json* m : {&ma, &mb}) {
+    for (const char* key : {"wall_time_s", "real_time_factor", "resumed_from"}) m->erase(key);
+  }
+  EXPECT_EQ(ma, mb);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Missions, ResumeInProcess,
+    ::testing::Values(
+        std::make_pair("mission1", std::vector<std::pair<std::string, std::string>>{}),
+        std::make_pair("mission1",
+                       std::vector<std::pair<std::string, std::string>>{
+                           {"behavior.overrides.planner.tracking", "predictive"},
+                           {"behavior.overrides.safety.depth_envelope", "true"},
+                           {"behavior.overrides.safety.learned_shallow", "true"}}),
+        std::make_pair("mission1",
+                       std::vector<std::pair<std::string, std::string>>{
+                           {"faults.tick_miss_probability", "0.02"},
+                           {"faults.tick_late_probability", "0.02"},
+                           {"faults.nav_stuck_probability", "0.001"},
+                           {"altimeter.dropout_probability", "0.05"}}),
+        std::make_pair("mission3", std::vector<std::pair<std::string, std::string>>{}),
+        std::make_pair("baseline_reactive", std::vector<std::pair<std::string, std::string>>{}),
+        std::make_pair("baseline_sclc", std::vector<std::pair<std::string, std::string>>{}),
+        std::make_pair("baseline_lawnmower", std::vector<std::pair<std::string, std::string>>{})));
 
 }  // namespace
 }  // namespace trench_finder::mission
