@@ -204,5 +204,44 @@ TEST(OutputFolder, GivenAStagingFolderOfALiveRunWhenAnotherBeginsThenLeftAlone) 
   EXPECT_TRUE(fs::exists(live));
 }
 
+// adopt() (a resumed run): the killed run's staging folder becomes this run's, its files kept,
+// while other killed runs' leftovers are settled as begin() settles them.
+TEST(OutputFolder, GivenAKilledRunsStagingFolderWhenAdoptedThenItIsThisRunsWithItsFiles) {
+  const std::string root = scratch("adopt");
+  const std::string out = root + "/run";
+  const std::string killed = root + "/.run.writing-" + std::to_string(deadPid());
+  fs::create_directories(killed);
+  put(killed + "/track.csv", "t_s,x\n1,2\n");
+  OutputFolder folder;
+  std::string error;
+  ASSERT_TRUE(folder.adopt(out, killed, &error)) << error;
+  EXPECT_EQ(folder.staging(), root + "/.run.writing-" + std::to_string(::getpid()));
+  EXPECT_FALSE(fs::exists(killed));
+  EXPECT_EQ(get(folder.staging() + "/track.csv"), "t_s,x\n1,2\n");
+  put(folder.staging() + "/metrics.json", "resumed run");
+  ASSERT_TRUE(folder.commit(&error)) << error;
+  EXPECT_EQ(get(out + "/track.csv"), "t_s,x\n1,2\n");
+  EXPECT_EQ(entries(root), 1);
+}
+
+TEST(OutputFolder, GivenAGoneLiveOrForeignStagingFolderWhenAdoptedThenRefusedNamingIt) {
+  const std::string root = scratch("adopt_refused");
+  const std::string out = root + "/run";
+  OutputFolder folder;
+  std::string error;
+  const std::string gone = root + "/.run.writing-" + std::to_string(deadPid());
+  EXPECT_FALSE(folder.adopt(out, gone, &error));
+  EXPECT_EQ(error, "the killed run's staging folder " + gone +
+                       " is gone: the files it streamed are needed to resume (run the mission "
+                       "anew)");
+  const std::string live = root + "/.run.writing-1";  // PID 1 always runs
+  fs::create_directories(live);
+  EXPECT_FALSE(folder.adopt(out, live, &error));
+  EXPECT_EQ(error, "the run that writes " + live + " (PID 1) is still running");
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_FALSE(folder.adopt(out, root + "/.other.writing-12", &error));
+  EXPECT_EQ(error, root + "/.other.writing-12 is not a staging folder of the output folder " + out);
+}
+
 }  // namespace
 }  // namespace trench_finder::mission
