@@ -4,9 +4,7 @@ detects the contour, follows it and grows its feature map; the simulator ends th
 metrics.json (coverage > 0) and its report, and the behavior's maps agree with its last state."""
 
 import os
-import shutil
 import sys
-import unittest
 
 import rospy
 import rostest
@@ -21,7 +19,7 @@ RUN_TIMEOUT_S = 240.0  # wall: 45 s at 20x, with a wide margin for a loaded mach
 MIN_FEATURE_CELLS = 10  # the headless runner maps ~25 cells of the main trench in 900 s
 
 
-class ClosedLoop(unittest.TestCase):
+class ClosedLoop(util.KeepOnFailure):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_closed_loop")
@@ -46,14 +44,7 @@ class ClosedLoop(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        if not cls.failed and cls.out.startswith("/") and os.path.isdir(cls.out):
-            shutil.rmtree(cls.out, ignore_errors=True)  # kept for inspection when a test failed
-
-    def run(self, result=None):
-        result = super().run(result)
-        if result is not None and (result.failures or result.errors):
-            type(self).failed = True
-        return result
+        cls.remove_outputs(cls.out)  # kept for inspection when a test failed
 
     def setUp(self):
         self.assertIsNone(self.down, self.down)

@@ -7,10 +7,8 @@ except the wall-clock numbers. The runner gets the simulator node's ~seed and ~o
 
 import difflib
 import os
-import shutil
 import sys
 import tempfile
-import unittest
 
 import rospy
 import rostest
@@ -37,7 +35,7 @@ def first_difference(a_path, b_path):
     return "%d vs %d lines\n%s" % (len(a), len(b), "\n".join(diff[:12]))
 
 
-class LockstepEquality(unittest.TestCase):
+class LockstepEquality(util.KeepOnFailure):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_lockstep_equality")
@@ -64,16 +62,7 @@ class LockstepEquality(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        if not cls.failed:  # kept for inspection when a test failed
-            for d in (cls.ros_out, cls.runner_out):
-                if d.startswith("/") and os.path.isdir(d):
-                    shutil.rmtree(d, ignore_errors=True)
-
-    def run(self, result=None):
-        result = super().run(result)
-        if result is not None and (result.failures or result.errors):
-            type(self).failed = True
-        return result
+        cls.remove_outputs(cls.ros_out, cls.runner_out)  # kept when a test failed
 
     def setUp(self):
         self.assertIsNone(self.down, self.down)

@@ -19,14 +19,12 @@ and write time) go to $ROS_LOG_DIR/<test name>_figures.json and to the test's ou
 import json
 import math
 import os
-import shutil
 import signal
 import struct
 import sys
 import tempfile
 import threading
 import time
-import unittest
 import xmlrpc.client
 
 import rosgraph
@@ -133,7 +131,7 @@ def node_pid(name):
         return None
 
 
-class RestartResume(unittest.TestCase):
+class RestartResume(util.KeepOnFailure):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_restart_resume")
@@ -233,16 +231,7 @@ class RestartResume(unittest.TestCase):
         if log_dir and os.path.isdir(log_dir):
             with open(os.path.join(log_dir, cls.name + "_figures.json"), "w") as f:
                 f.write(text + "\n")
-        if not cls.failed:  # kept for inspection when a test failed
-            for d in (cls.out, cls.runner_out, os.path.dirname(cls.ckpt)):
-                if d and d.startswith("/") and os.path.isdir(d):
-                    shutil.rmtree(d, ignore_errors=True)
-
-    def run(self, result=None):
-        result = super().run(result)
-        if result is not None and (result.failures or result.errors):
-            type(self).failed = True
-        return result
+        cls.remove_outputs(cls.out, cls.runner_out, os.path.dirname(cls.ckpt))
 
     def setUp(self):
         self.assertIsNone(self.problem, self.problem)

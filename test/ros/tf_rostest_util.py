@@ -3,9 +3,11 @@
 import json
 import math
 import os
+import shutil
 import subprocess
 import threading
 import time
+import unittest
 
 import rosgraph
 import rospkg
@@ -147,3 +149,24 @@ def run(cmd, timeout_s, env=None):
 def tail(text, n=25):
     lines = text.rstrip().splitlines()
     return "\n".join(lines[-n:])
+
+
+class KeepOnFailure(unittest.TestCase):
+    """A test case whose output folders are removed after the class, unless a test failed
+    (kept for inspection): setUpClass sets nothing; tearDownClass calls remove_outputs(dirs)."""
+
+    failed = False
+
+    def run(self, result=None):
+        result = super().run(result)
+        if result is not None and (result.failures or result.errors):
+            type(self).failed = True
+        return result
+
+    @classmethod
+    def remove_outputs(cls, *dirs):
+        if cls.failed:
+            return
+        for d in dirs:
+            if d and d.startswith("/") and os.path.isdir(d):
+                shutil.rmtree(d, ignore_errors=True)
