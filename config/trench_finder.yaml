@@ -152,3 +152,14 @@ adaptive:                        # the behavior in the adaptive slot (priority 1
     turn_timeout_s: 120.0        # [s] a turn not done by then is given up (also SCLC), > 0
   sclc:                          # state-configured layered control
     lost_timeout_s: 60.0         # [s] no detection this long while following: spiral again, > 0
+
+drift:                           # beyond the paper: dead-reckoning drift estimation (issue 14)
+  enabled: false                 # correct the positions by the estimated current; off until the
+                                 # closed loop gains from it (docs/CONFIG.md, drift_estimator.h)
+  sample_spacing_m: 5.0          # [m] path between stored bottom depths, > 0
+  max_samples: 8192              # the store (allocated at start-up), [16, 1048576]
+  min_separation_s: 400.0        # [s] crossovers only between passes this far apart, > 0
+  min_slope: 0.01                # [m/m] flatter crossovers are not judged, >= 0
+  update_interval_s: 120.0       # [s] between fits, > 0
+  max_current_mps: 0.3           # [m/s] the search covers +/- this per axis, (0, 2]
+  observable_sigma_mps: 0.004    # [m/s] components known this well are corrected, > 0

@@ -628,6 +628,48 @@ schema::Key makeSchema(core::TrenchFinderConfig* c) {
                                     "lost, a new spiral starts where the vehicle is")
                                .ref("Fig. 9")}),
               }),
+          section(
+              "drift",
+              {
+                  boolean("enabled", &c->drift.enabled)
+                      .range("`true`, `false`")
+                      .doc("beyond the paper: estimate the current the dead reckoning cannot "
+                           "sense from where the track crosses itself (the bottom must read the "
+                           "same depth there) and correct the positions every behavior, map "
+                           "and zone check uses (`drift_estimator.h`); `false` (the default until "
+                           "the closed loop gains from it: issue 14): positions as the "
+                           "navigation gives them"),
+                  number("sample_spacing_m", &c->drift.sample_spacing_m)
+                      .unit("m")
+                      .range("> 0")
+                      .doc("path between the bottom depths the estimator stores"),
+                  integer("max_samples", &c->drift.max_samples)
+                      .unit("samples")
+                      .range("[16, 1048576]")
+                      .doc("the store, allocated at start-up; when full every other sample is "
+                           "dropped (the whole mission kept at half the density)"),
+                  number("min_separation_s", &c->drift.min_separation_s)
+                      .unit("s")
+                      .range("> 0")
+                      .doc("crossovers only between passes at least this far apart in time"),
+                  number("min_slope", &c->drift.min_slope)
+                      .unit("m/m")
+                      .range(">= 0")
+                      .doc("crossovers on flatter bottom are not judged (they say nothing)"),
+                  number("update_interval_s", &c->drift.update_interval_s)
+                      .unit("s")
+                      .range("> 0")
+                      .doc("between fits of the estimate"),
+                  number("max_current_mps", &c->drift.max_current_mps)
+                      .unit("m/s")
+                      .range("(0, 2]")
+                      .doc("the search for the current covers +/- this per axis"),
+                  number("observable_sigma_mps", &c->drift.observable_sigma_mps)
+                      .unit("m/s")
+                      .range("> 0")
+                      .doc("a component of the current known at least this well is corrected; "
+                           "others (a flat bottom, along a straight trench) are left alone"),
+              }),
       });
 }
 

@@ -1,6 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 #include "trench_finder/core/behavior_stack.h"
 
+#include <algorithm>
+
 #include "checkpoint_fields.h"
 
 namespace trench_finder::core {
@@ -15,6 +17,8 @@ BehaviorStack::BehaviorStack(const TrenchFinderConfig& config)
       timer_(config.safety),
       arbiter_(config.arbiter),
       envelope_(config.safety, config.mission) {
+  drift_enabled_ = config.drift.enabled;
+  if (drift_enabled_) drift_.init(config.drift, Time());
   end_when_exhausted_ = config.safety.on_zone_exhausted == ZoneExhaustedAction::kEnd;
   switch (kind_) {
     case BehaviorKind::kReactive:
@@ -40,6 +44,33 @@ BehaviorStack::BehaviorStack(const TrenchFinderConfig& config)
   (void)arbiter_.add(timer_, kPriorityMissionTimer);
 }
 
+bool BehaviorStack::addNavigation(const NavigationSample& s) noexcept {
+  if (!drift_enabled_) return sensors_.addNavigation(s);
+  if (nav_started_) {
+    // Towards the estimate's correction at this sample's time, by at most the slew.
+    const Point2 target = drift_.offset_m(s.stamp);
+    const double dt_s = std::max(0.0, (s.stamp - last_nav_stamp_).seconds());
+    const Point2 step = target - correction_m_;
+    const double most_m = kCorrectionSlewMps * dt_s;
+    correction_m_ += step.norm() <= most_m ? step : step * (most_m / step.norm());
+  }
+  sensors_.setPositionCorrection(correction_m_);
+  const bool accepted = sensors_.addNavigation(s);
+  if (!accepted) return false;
+  if (!nav_started_) {
+    nav_started_ = true;
+    drift_.reset(s.stamp);  // the epoch starts at the first position
+  }
+  last_nav_stamp_ = s.stamp;
+  if (sensors_.navigationFixes() != fixes_seen_) {
+    // A fix: the navigation is right again, its drift starts from zero.
+    fixes_seen_ = sensors_.navigationFixes();
+    drift_.resetEpoch(s.stamp);
+    correction_m_ = Point2(0.0, 0.0);
+  }
+  return true;
+}
+
 ArbiterResult BehaviorStack::tick(Time now) noexcept {
   if (ticked_ && now <= last_tick_) {
     // Time did not advance: let the arbiter reject and count the tick, but
@@ -53,6 +84,13 @@ ArbiterResult BehaviorStack::tick(Time now) noexcept {
   ticked_ = true;
   last_tick_ = now;
   sensors_.publish(now, &board_);
+  if (drift_enabled_) {
+    for (int i = 0; i < board_.sensed_count; ++i) {
+      const SensedPoint& p = board_.sensed[static_cast<std::size_t>(i)];
+      drift_.addSample(p.stamp, p.dr_position_m, p.bottom_depth_m);
+    }
+    (void)drift_.update(now);
+  }
   board_.min_altitude_engaged = min_altitude_.engaged();
   ArbiterResult result = arbiter_.tick(board_);
   envelope_.update(board_);
@@ -78,6 +116,11 @@ void BehaviorStack::checkpoint(CheckpointArchive& a) noexcept {
   timer_.checkpoint(a);
   arbiter_.checkpoint(a);
   envelope_.checkpoint(a);
+  drift_.checkpoint(a);
+  a.field(nav_started_);
+  a.field(last_nav_stamp_);
+  a.field(fixes_seen_);
+  a.field(correction_m_);
   a.field(board_);
   a.field(ticked_);
   a.field(last_tick_);

@@ -6,6 +6,7 @@ namespace trench_finder::core {
 void checkpointFields(CheckpointArchive& a, SensedPoint& p) noexcept {
   a.field(p.stamp);
   a.field(p.position_m);
+  a.field(p.dr_position_m);
   a.field(p.bottom_depth_m);
   a.field(p.signal);
 }
@@ -35,6 +36,8 @@ void checkpointFields(CheckpointArchive& a, Blackboard& b) noexcept {
   a.bounded(b.detection_count, 0, kMaxDetectionsPerTick);
   a.field(b.rejected);
   a.field(b.accepted_samples);
+  a.field(b.navigation_fixes);
+  a.field(b.position_correction_m);
   a.field(b.min_altitude_engaged);
 }
 

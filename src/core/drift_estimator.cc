@@ -11,8 +11,7 @@ namespace trench_finder::core {
 namespace {
 
 constexpr double kTruncateM = 1.0;       // [m] a crossover's disagreement counts at most this
-constexpr double kCoarseStepMps = 0.02;  // the global search's grid
-constexpr double kFineStepMps = 0.004;   // ... and its refinement around the best
+constexpr double kCoarseStepMps = 0.02;  // the global search's grid step at most
 constexpr int kLocalHalf = 3;            // the local fit's grid: 7 x 7 trials
 constexpr int kLocalSide = 2 * kLocalHalf + 1;
 constexpr auto kLocalTrials =
@@ -30,7 +29,17 @@ constexpr double kMaxLocalShiftM =
 // kMinContrastM2 (a flat bottom agrees under every current).
 constexpr double kLockRatio = 0.5;
 constexpr double kMinContrastM2 = 0.01;
-constexpr double kMinRiseOverScatter = 4.0;  // a curvature must rise this far above the jitter
+constexpr double kMinRiseOverScatter = 4.0;
+constexpr double kDescendRatio = 0.8;
+// At the right current two passes disagree by about the bottom's roughness at the sample
+// spacing (interpolation along the segments, the altimeter's noise after filtering); a fit
+// disagreeing by more than this many times that is not a fit (a trial current that folds
+// the track, or crossings that agree by chance, disagree by 5-10 times).
+constexpr double kResidualOverRoughness = 4.0;
+constexpr double kMinResidualM = 0.05;
+constexpr int kMaxWeakFits =
+    5;  // fits seeing fewer directions before the estimate gives way  // a grid trial this much
+        // better than the centre wins  // a curvature must rise this far above the jitter
 
 std::size_t nextPowerOfTwo(std::size_t n) {
   std::size_t p = 1;
@@ -51,10 +60,10 @@ void DriftEstimator::init(const DriftConfig& config, Time start) {
   samples_.assign(n, Sample{});
   heads_.assign(nextPowerOfTwo(2 * n), -1);
   next_.assign(n, -1);
-  const int g =
-      2 * static_cast<int>(std::floor(std::max(config.max_current_mps, 0.0) / kCoarseStepMps)) + 1;
+  const int g = 2 * std::max(config.search_half_steps, 1) + 1;
   trials_.assign(static_cast<std::size_t>(g) * static_cast<std::size_t>(g), Trial{});
   costs_.assign(trials_.size(), 0.0);
+  anchors_.assign(n, 0);
   reset(start);
 }
 
@@ -68,6 +77,9 @@ void DriftEstimator::reset(Time start) noexcept {
   has_search_ = false;
   last_search_ns_ = 0;
   typical_cost_ = 0.0;
+  rough_sum_m2_ = 0.0;
+  rough_count_ = 0;
+  weak_fits_ = 0;
   estimate_ = DriftEstimate{};
   estimate_.covariance =
       Eigen::Matrix2d::Identity() * (config_.prior_sigma_mps * config_.prior_sigma_mps);
@@ -109,7 +121,19 @@ void DriftEstimator::addSample(Time stamp, const Point2& dr_position_m,
     }
     if (!back.joins) break;
   }
+  if (s.joins && count_ >= 2 && samples_[static_cast<std::size_t>(count_ - 1)].joins) {
+    const double r = samples_[static_cast<std::size_t>(count_ - 1)].z_m -
+                     0.5 * (samples_[static_cast<std::size_t>(count_ - 2)].z_m + s.z_m);
+    rough_sum_m2_ += r * r;
+    ++rough_count_;
+  }
   store(s);
+}
+
+double DriftEstimator::maxResidual_m() const noexcept {
+  const double rough =
+      rough_count_ > 0 ? std::sqrt(rough_sum_m2_ / static_cast<double>(rough_count_)) : 0.0;
+  return std::max(kMinResidualM, kResidualOverRoughness * rough);
 }
 
 void DriftEstimator::store(const Sample& s) noexcept {
@@ -153,10 +177,11 @@ void DriftEstimator::buildIndex(const Point2& c) noexcept {
   }
 }
 
-bool DriftEstimator::judge(const Point2& c, Trial* out) noexcept {
+bool DriftEstimator::judge(const Point2& c, Trial* out, double max_lag_s) noexcept {
   buildIndex(c);
   const double cell = cellSize_m();
   const auto min_sep_ns = static_cast<std::int64_t>(config_.min_separation_s * 1e9);
+  const auto max_lag_ns = static_cast<std::int64_t>(std::min(max_lag_s, 1e9) * 1e9);
   const double sin_min = std::sin(config_.min_crossing_rad);
   double sum = 0.0;
   int n = 0;
@@ -175,7 +200,8 @@ bool DriftEstimator::judge(const Point2& c, Trial* out) noexcept {
         for (std::int32_t j = heads_[bucket(cx + dx, cy + dy)]; j >= 0;
              j = next_[static_cast<std::size_t>(j)]) {
           const Sample& b1 = samples_[static_cast<std::size_t>(j)];
-          if (a1.t_ns - b1.t_ns < min_sep_ns) continue;  // each pair once, passes apart
+          const std::int64_t lag_ns = a1.t_ns - b1.t_ns;
+          if (lag_ns < min_sep_ns || lag_ns > max_lag_ns) continue;  // each pair once
           if (!a_slopes && !(std::fabs(b1.slope) >= config_.min_slope)) continue;
           const Sample& b0 = samples_[static_cast<std::size_t>(j - 1)];
           const Point2 q = corrected(b0, c);
@@ -201,23 +227,58 @@ bool DriftEstimator::judge(const Point2& c, Trial* out) noexcept {
   return n >= config_.min_crossovers;
 }
 
+double DriftEstimator::span_s() const noexcept {
+  if (count_ < 2) return 0.0;
+  return samples_[static_cast<std::size_t>(count_ - 1)].tau_s - samples_[0].tau_s;
+}
+
+double DriftEstimator::progressRatio(const Point2& c) const noexcept {
+  if (anchor_count_ < 2 || !(dr_progress_m_ > 0.0)) return 1.0;
+  double corrected_m = 0.0;
+  for (int k = 1; k < anchor_count_; ++k) {
+    const Sample& a = samples_[static_cast<std::size_t>(anchors_[static_cast<std::size_t>(k - 1)])];
+    const Sample& b = samples_[static_cast<std::size_t>(anchors_[static_cast<std::size_t>(k)])];
+    if (b.tau_s < a.tau_s) continue;  // an epoch between them
+    corrected_m += (corrected(b, c) - corrected(a, c)).norm();
+  }
+  return corrected_m / dr_progress_m_;
+}
+
 void DriftEstimator::globalSearch() noexcept {
   estimate_.searches += 1;
-  const int n =
-      static_cast<int>(std::floor(std::max(config_.max_current_mps, 0.0) / kCoarseStepMps));
+  // The windows of net progress (progressRatio), from the store as it is now.
+  anchor_count_ = 0;
+  dr_progress_m_ = 0.0;
+  for (int i = 0; i < count_; ++i) {
+    const Sample& s = samples_[static_cast<std::size_t>(i)];
+    if (anchor_count_ > 0) {
+      const Sample& last =
+          samples_[static_cast<std::size_t>(anchors_[static_cast<std::size_t>(anchor_count_ - 1)])];
+      if (s.tau_s >= last.tau_s && s.tau_s - last.tau_s < config_.progress_window_s) continue;
+      if (s.tau_s >= last.tau_s) dr_progress_m_ += (s.dr_m - last.dr_m).norm();
+    }
+    anchors_[static_cast<std::size_t>(anchor_count_++)] = i;
+  }
+  // The grid covers +/- max_current_mps in search_half_steps steps. Its step resolves the
+  // cost's basin only over pairs of passes at most basin_m / step apart: the coarse grid
+  // judges those (a lag window); each refinement doubles the window and halves the step
+  // around the best so far (a continuation), until the window holds the whole span.
+  const double span = std::max(span_s(), 1.0);
+  const int n = std::max(config_.search_half_steps, 1);
+  double step = std::max(std::max(config_.max_current_mps, 0.0) / n, kMinLocalStepMps);
+  double window_s = config_.basin_m / step;
   std::size_t judged = 0;
   for (int iy = -n; iy <= n; ++iy) {
     for (int ix = -n; ix <= n; ++ix) {
       if (judged >= trials_.size()) break;
-      Trial& t = trials_[judged];
-      if (judge(Point2(ix * kCoarseStepMps, iy * kCoarseStepMps), &t)) {
-        ++judged;
-      }
+      const Point2 c(ix * step, iy * step);
+      if (progressRatio(c) < config_.min_progress_ratio) continue;
+      if (judge(c, &trials_[judged], window_s)) ++judged;
     }
   }
   // The best trial; one on the grid's edge is not believed (the current is beyond the
   // search, or the track is smeared into crossings that agree by chance).
-  const double edge = n * kCoarseStepMps - 0.5 * kCoarseStepMps;
+  const double edge = (n - 0.5) * step;
   const Trial* best = nullptr;
   std::size_t eligible = 0;
   for (std::size_t i = 0; i < judged; ++i) {
@@ -226,28 +287,65 @@ void DriftEstimator::globalSearch() noexcept {
     if (std::fabs(t.current.x()) > edge || std::fabs(t.current.y()) > edge) continue;
     if (best == nullptr || t.cost < best->cost) best = &t;
   }
-  const int min_n = config_.min_crossovers;
   if (best == nullptr || eligible < 9) return;
   const auto mid = costs_.begin() + static_cast<std::ptrdiff_t>(eligible / 2);
   std::nth_element(costs_.begin(), mid, costs_.begin() + static_cast<std::ptrdiff_t>(eligible));
-  const double typical = *mid;
+  double typical = *mid;
   Trial found = *best;
-  const int f = static_cast<int>(std::round(kCoarseStepMps / kFineStepMps));
-  for (int iy = -f; iy <= f; ++iy) {
-    for (int ix = -f; ix <= f; ++ix) {
-      Trial t;
-      if (judge(best->current + Point2(ix * kFineStepMps, iy * kFineStepMps), &t) &&
-          t.crossovers >= min_n && t.cost < found.cost) {
-        found = t;
+  // The continuation, then a last refinement over every pair at a quarter step.
+  bool last = false;
+  while (!last) {
+    last = window_s >= span;
+    if (last) {
+      step *= 0.25;
+      window_s = 1e300;
+    } else {
+      step *= 0.5;
+      window_s *= 2.0;
+    }
+    const Point2 centre = found.current;
+    Trial level_best;
+    bool has_level = false;
+    double level_sum = 0.0;
+    int level_n = 0;
+    for (int iy = -4; iy <= 4; ++iy) {
+      for (int ix = -4; ix <= 4; ++ix) {
+        Trial t;
+        const Point2 c = centre + Point2(ix * step, iy * step);
+        if (progressRatio(c) < config_.min_progress_ratio || !judge(c, &t, window_s)) continue;
+        level_sum += t.cost;
+        ++level_n;
+        if (!has_level || t.cost < level_best.cost) {
+          level_best = t;
+          has_level = true;
+        }
       }
+    }
+    if (!has_level) return;  // the wider window found too few crossovers: nothing to lock
+    found = level_best;
+    // What "typical" means over the last window: the global median where the window held
+    // every pair already, else the level's mean (its grid spans the basin's shoulders).
+    if (last && window_s > span && level_n > 0 && step * 4.0 * 4.0 < 2.0 * config_.basin_m / span) {
+      typical = std::max(typical, level_sum / level_n);
     }
   }
   if (!(found.cost <= kLockRatio * typical && typical - found.cost >= kMinContrastM2)) return;
+  if (estimate_.locked) {
+    // A recheck: the lock moves only to a minimum far from it that is much better than the
+    // estimate is now.
+    Trial held;
+    const bool far = (found.current - estimate_.current_mps).norm() > 12.0 * step;
+    if (!far || (judge(estimate_.current_mps, &held) && found.cost > kLockRatio * held.cost)) {
+      typical_cost_ = typical;
+      return;
+    }
+    estimate_.switches += 1;
+  }
   typical_cost_ = typical;
   estimate_.locked = true;
-  local_step_mps_ = kFineStepMps;
+  local_step_mps_ = std::clamp(step, kMinLocalStepMps, kMaxLocalStepMps);
   estimate_.current_mps = found.current;
-  estimate_.covariance = Eigen::Matrix2d::Identity() * (kFineStepMps * kFineStepMps);
+  estimate_.covariance = Eigen::Matrix2d::Identity() * (step * step);
 }
 
 void DriftEstimator::localFit() noexcept {
@@ -296,7 +394,8 @@ void DriftEstimator::localFit() noexcept {
   }
   estimate_.updates += 1;
   if (!has_best || !has_centre || judged < 12 ||
-      !(best.cost <= kLockRatio * typical_cost_ && typical_cost_ - best.cost >= kMinContrastM2)) {
+      !(best.cost <= kLockRatio * typical_cost_ && typical_cost_ - best.cost >= kMinContrastM2) ||
+      std::sqrt(best.cost) > maxResidual_m()) {
     // The minimum no longer stands out: the lock is lost, nothing is corrected.
     estimate_.locked = false;
     estimate_.observable_directions = 0;
@@ -353,13 +452,28 @@ void DriftEstimator::localFit() noexcept {
       move += std::clamp(-v.dot(g) / hk, -1.0 * kLocalHalf, 1.0 * kLocalHalf) * v;
   }
   Point2 next = centre + Point2(move.x(), move.y()) * step;
-  if (directions == 0 || !next.allFinite()) next = best.current;
+  // A grid trial clearly better than the centre: the minimum is there (the cost is a narrow
+  // well on a plateau more than a quadratic), the centre moves to it.
+  const bool descend = best.cost < kDescendRatio * at_centre.cost;
+  if (descend || directions == 0 || !next.allFinite()) next = best.current;
   // The next grid: wider while a direction is not curved above the jitter, else about twice
   // the estimate's uncertainty.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> spread(cov, Eigen::EigenvaluesOnly);
   local_step_mps_ = directions < 2 ? std::min(2.0 * step, widest)
                                    : std::clamp(2.0 * std::sqrt(spread.eigenvalues()(1)),
                                                 kMinLocalStepMps, kMaxLocalStepMps);
+  if (directions < estimate_.observable_directions && weak_fits_ < kMaxWeakFits) {
+    // Fewer directions than the estimate has: one fit does not undo it (the grid may have
+    // come out too fine or too coarse); the estimate stays, moving only to a clearly better
+    // trial within the directions it has.
+    ++weak_fits_;
+    if (descend) estimate_.current_mps += estimate_.observable_projection * (best.current - centre);
+    local_step_mps_ = std::min(2.0 * step, widest);
+    estimate_.crossovers = at_centre.crossovers;
+    estimate_.rms_residual_m = std::sqrt(at_centre.cost);
+    return;
+  }
+  weak_fits_ = 0;
   estimate_.current_mps = next;
   estimate_.covariance = cov;
   estimate_.observable_projection = projection;
@@ -369,20 +483,50 @@ void DriftEstimator::localFit() noexcept {
   estimate_.rms_residual_m = std::sqrt(at_centre.cost);
 }
 
+void DriftEstimator::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(samples_);
+  a.bounded(count_, 0, static_cast<int>(samples_.size()));
+  a.field(path_m_);
+  a.field(path_at_store_m_);
+  a.field(has_last_);
+  a.field(last_position_m_);
+  a.field(epoch_start_ns_);
+  a.field(last_update_ns_);
+  a.field(has_search_);
+  a.field(last_search_ns_);
+  a.field(local_step_mps_);
+  a.field(typical_cost_);
+  a.field(rough_sum_m2_);
+  a.field(rough_count_);
+  a.bounded(weak_fits_, 0, kMaxWeakFits);
+  DriftEstimate& e = estimate_;
+  a.field(e.current_mps);
+  a.raw(e.covariance.data(), sizeof(double) * 4);
+  a.field(e.locked);
+  a.field(e.observable);
+  a.bounded(e.observable_directions, 0, 2);
+  a.raw(e.observable_projection.data(), sizeof(double) * 4);
+  a.field(e.crossovers);
+  a.field(e.rms_residual_m);
+  a.field(e.updates);
+  a.field(e.searches);
+  a.field(e.switches);
+}
+
 bool DriftEstimator::update(Time now) noexcept {
   if (samples_.empty()) return false;
   const std::int64_t t = now.nanoseconds();
   const auto interval_ns = static_cast<std::int64_t>(config_.update_interval_s * 1e9);
   if (t - last_update_ns_ < interval_ns) return false;
   last_update_ns_ = t;
-  if (!estimate_.locked) {
-    const auto search_ns = static_cast<std::int64_t>(config_.search_interval_s * 1e9);
-    if (has_search_ && t - last_search_ns_ < search_ns) return true;
+  const double interval_s =
+      estimate_.locked ? config_.recheck_interval_s : config_.search_interval_s;
+  if (!has_search_ || t - last_search_ns_ >= static_cast<std::int64_t>(interval_s * 1e9)) {
     has_search_ = true;
     last_search_ns_ = t;
     globalSearch();
-    if (!estimate_.locked) return true;
   }
+  if (!estimate_.locked) return true;
   localFit();
   return true;
 }

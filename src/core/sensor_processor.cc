@@ -15,6 +15,8 @@ SensorProcessor::SensorProcessor(const SensorConfig& sensor,
       filter_(sensor.filter_window_samples),
       filter_x_(sensor.filter_window_samples),
       filter_y_(sensor.filter_window_samples),
+      filter_dr_x_(sensor.filter_window_samples),
+      filter_dr_y_(sensor.filter_window_samples),
       detector_(detection),
       max_gap_(Duration::fromSeconds(sensor.max_sample_gap_s)),
       hist_spacing_m_(detection.gradient_baseline_m /
@@ -30,6 +32,7 @@ void SensorProcessor::reset() noexcept {
   last_path_point_ = Point2(0.0, 0.0);
   has_path_point_ = false;
   jump_count_ = 0;
+  dr_position_m_ = Point2(0.0, 0.0);
   restart();
 }
 
@@ -37,6 +40,8 @@ void SensorProcessor::restart() noexcept {
   filter_.reset();
   filter_x_.reset();
   filter_y_.reset();
+  filter_dr_x_.reset();
+  filter_dr_y_.reset();
   detector_.reset();
   hist_count_ = 0;
   hist_head_ = 0;
@@ -53,7 +58,7 @@ bool SensorProcessor::navigationJump(const NavigationSample& sample) noexcept {
   const Point2& p = sample.pose.position_m;
   const double speed = std::max(std::fabs(sample.speed_mps), std::fabs(board_.speed_mps));
   const double dt_s = std::max(0.0, (sample.stamp - last_nav_stamp_).seconds());
-  if ((p - board_.pose.position_m).norm() <= gate + speed * dt_s) {
+  if ((p - dr_position_m_).norm() <= gate + speed * dt_s) {
     jump_count_ = 0;
     return false;
   }
@@ -66,6 +71,8 @@ bool SensorProcessor::navigationJump(const NavigationSample& sample) noexcept {
   if (jump_count_ < std::max(1, sensor_.nav_jump_confirm_samples)) return true;
   // Confirmed (a fix): accepted; what was sensed in the old frame is not mixed with the new.
   jump_count_ = 0;
+  ++board_.navigation_fixes;
+  board_.position_correction_m = Point2(0.0, 0.0);  // a fix is the truth: no drift yet
   restart();
   has_path_point_ = false;
   return false;
@@ -112,12 +119,15 @@ bool SensorProcessor::addNavigation(const NavigationSample& sample) noexcept {
   }
   has_navigation_ = true;
   last_nav_stamp_ = sample.stamp;
-  if (has_path_point_) path_m_ += (p - last_path_point_).norm();
-  last_path_point_ = p;
+  dr_position_m_ = p;
+  const Point2 corrected = p + board_.position_correction_m;
+  if (has_path_point_) path_m_ += (corrected - last_path_point_).norm();
+  last_path_point_ = corrected;
   has_path_point_ = true;
 
   board_.navigation_valid = true;
   board_.pose = sample.pose;
+  board_.pose.position_m = corrected;
   board_.vehicle_depth_m = sample.vehicle_depth_m;
   board_.speed_mps = sample.speed_mps;
   return true;
@@ -191,6 +201,8 @@ bool SensorProcessor::addAltimeter(const AltimeterSample& sample) noexcept {
   // The window's mean position: where the mean altitude belongs.
   const Point2 window_centre(filter_x_.add(board_.pose.position_m.x()),
                              filter_y_.add(board_.pose.position_m.y()));
+  const Point2 dr_window_centre(filter_dr_x_.add(dr_position_m_.x()),
+                                filter_dr_y_.add(dr_position_m_.y()));
   const double bottom = filtered + board_.vehicle_depth_m;
   board_.filtered_altitude_m = filtered;
   board_.bottom_depth_m = bottom;
@@ -203,6 +215,7 @@ bool SensorProcessor::addAltimeter(const AltimeterSample& sample) noexcept {
   SensedPoint point;
   point.stamp = sample.stamp;
   point.position_m = window_centre;
+  point.dr_position_m = dr_window_centre;
   point.bottom_depth_m = bottom;
   point.signal = signal;
   board_.signal = signal;
@@ -239,6 +252,9 @@ void SensorProcessor::checkpoint(CheckpointArchive& a) noexcept {
   filter_.checkpoint(a);
   filter_x_.checkpoint(a);
   filter_y_.checkpoint(a);
+  filter_dr_x_.checkpoint(a);
+  filter_dr_y_.checkpoint(a);
+  a.field(dr_position_m_);
   detector_.checkpoint(a);
   a.field(board_);
   a.field(has_navigation_);

@@ -23,6 +23,8 @@ namespace {
 /// Largest grid accepted (cells of one map); keeps both maps in a few tens of MB.
 constexpr double kMaxCells = 4.0e6;
 constexpr double kMaxTickRateHz = 1000.0;
+constexpr int kMaxDriftSamples = 1 << 20;
+constexpr double kMaxDriftCurrentMps = 2.0;
 constexpr double kMaxCruiseSpeedMps = 5.0;
 constexpr int kMinAdjacencyRadius = 1;
 constexpr int kMaxAdjacencyRadius = 10;
@@ -107,6 +109,17 @@ class Checker {
 
 void checkArbiter(const ArbiterConfig& c, Checker* k) {
   k->range("arbiter.tick_rate_hz", "tick rate", "Hz", c.tick_rate_hz, 0.0, true, kMaxTickRateHz);
+}
+
+void checkDrift(const DriftConfig& c, Checker* k) {
+  k->positive("drift.sample_spacing_m", "drift sample spacing", "m", c.sample_spacing_m);
+  k->intRange("drift.max_samples", "drift store", "samples", c.max_samples, 16, kMaxDriftSamples);
+  k->positive("drift.min_separation_s", "drift crossover separation", "s", c.min_separation_s);
+  k->nonNegative("drift.min_slope", "drift minimum slope", "m/m", c.min_slope);
+  k->positive("drift.update_interval_s", "drift update interval", "s", c.update_interval_s);
+  k->range("drift.max_current_mps", "drift search range", "m/s", c.max_current_mps, 0.0, true,
+           kMaxDriftCurrentMps);
+  k->positive("drift.observable_sigma_mps", "drift observability", "m/s", c.observable_sigma_mps);
 }
 
 void checkSensor(const SensorConfig& c, Checker* k) {
@@ -436,6 +449,7 @@ std::vector<ConfigError> validate(const TrenchFinderConfig& config) {
   std::vector<ConfigError> errors;
   Checker k(&errors);
   checkArbiter(config.arbiter, &k);
+  checkDrift(config.drift, &k);
   checkSensor(config.sensor, &k);
   checkDetection(config.detection, &k);
   checkPlanner(config.planner, &k);

@@ -311,6 +311,14 @@ TEST(ConfigLoader, GivenShippedConfigWhenInspectedThenEveryKeyIsPresent) {
       "adaptive.reactive.lost_distance_m",
       "adaptive.reactive.turn_timeout_s",
       "adaptive.sclc.lost_timeout_s",
+      "drift.enabled",
+      "drift.sample_spacing_m",
+      "drift.max_samples",
+      "drift.min_separation_s",
+      "drift.min_slope",
+      "drift.update_interval_s",
+      "drift.max_current_mps",
+      "drift.observable_sigma_mps",
   };
   EXPECT_EQ(keys, expected);
 }

@@ -101,8 +101,10 @@ TEST(DriftEstimator, GivenNoCurrentThenItReportsNoDriftWithinItsUncertainty) {
   DriftEstimator e = make();
   const Flight r = fly(e, rolling, Point2(0.0, 0.0), 3.0);
   const DriftEstimate& d = e.estimate();
-  EXPECT_TRUE(d.observable);
-  EXPECT_LT(d.current_mps.norm(), 3.0 * d.sigmaMax_mps() + 0.0005) << d.current_mps.transpose();
+  // What it corrects is within its uncertainty, and small.
+  const Point2 corrected_current = d.observable_projection * d.current_mps;
+  EXPECT_LT(corrected_current.norm(), 3.0 * d.sigmaMax_mps() + 0.0005)
+      << d.current_mps.transpose() << ", " << d.observable_directions << " directions";
   EXPECT_LT(e.offset_m(r.end).norm(), 10.0);
 }
 

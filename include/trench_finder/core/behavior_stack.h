@@ -43,6 +43,7 @@
 #include "trench_finder/core/baselines/sclc_baseline_behavior.h"
 #include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/depth_envelope.h"
+#include "trench_finder/core/drift_estimator.h"
 #include "trench_finder/core/min_altitude_behavior.h"
 #include "trench_finder/core/mission_timer_behavior.h"
 #include "trench_finder/core/operating_region_behavior.h"
@@ -55,7 +56,11 @@ namespace trench_finder::core {
 constexpr int kPriorityMissionTimer = 400;
 constexpr int kPriorityMinAltitude = 300;
 constexpr int kPriorityOperatingRegion = 200;
-constexpr int kPriorityTrenchFinder = 100;  ///< the adaptive slot, whichever behavior holds it
+constexpr int kPriorityTrenchFinder = 100;
+/// [m/s] How fast the drift correction may move the position the behaviors see (a new
+/// estimate is taken in gradually, so that neither the maps nor the navigation jump gate see
+/// a jump).
+constexpr double kCorrectionSlewMps = 1.0;  ///< the adaptive slot, whichever behavior holds it
 
 class BehaviorStack {
  public:
@@ -63,8 +68,10 @@ class BehaviorStack {
   BehaviorStack(const BehaviorStack&) = delete;
   BehaviorStack& operator=(const BehaviorStack&) = delete;
 
-  /// Sensor input; false when the sample was rejected (and counted).
-  bool addNavigation(const NavigationSample& s) noexcept { return sensors_.addNavigation(s); }
+  /// Sensor input; false when the sample was rejected (and counted). With drift.enabled the
+  /// navigation's position is corrected by the drift estimate (drift()) before any behavior
+  /// sees it; the correction moves towards a new estimate at kCorrectionSlewMps at most.
+  bool addNavigation(const NavigationSample& s) noexcept;
   bool addAltimeter(const AltimeterSample& s) noexcept { return sensors_.addAltimeter(s); }
 
   /// One control cycle at `now` (call once per period()). The command is the
@@ -96,6 +103,11 @@ class BehaviorStack {
   /// The depth envelope: depthLimit_m(), limiting(), limitedTicks().
   [[nodiscard]] const DepthEnvelope& depthEnvelope() const noexcept { return envelope_; }
   [[nodiscard]] const SensorProcessor& sensors() const noexcept { return sensors_; }
+  /// The dead-reckoning drift estimator (idle when drift.enabled is false).
+  [[nodiscard]] const DriftEstimator& drift() const noexcept { return drift_; }
+  [[nodiscard]] bool driftEnabled() const noexcept { return drift_enabled_; }
+  /// The correction in force: the behaviors' position = the navigation's + this [m].
+  [[nodiscard]] const Point2& positionCorrection_m() const noexcept { return correction_m_; }
 
   /// Checkpoints (core/checkpoint.h): the whole mutable state of the stack (the sensor
   /// filters and gates, every behavior's maps, candidates, state machine and pattern
@@ -128,6 +140,12 @@ class BehaviorStack {
   MissionTimerBehavior timer_;
   Arbiter arbiter_;
   DepthEnvelope envelope_;
+  DriftEstimator drift_;
+  bool drift_enabled_ = false;
+  bool nav_started_ = false;      ///< a navigation sample was accepted (the epoch started)
+  Time last_nav_stamp_;           ///< of the last accepted navigation sample
+  std::uint64_t fixes_seen_ = 0;  ///< navigation fixes already handed to the estimator
+  Point2 correction_m_{0.0, 0.0};
   Blackboard board_;
   bool ticked_ = false;
   Time last_tick_;

@@ -19,9 +19,10 @@ constexpr int kMaxDetectionsPerTick = 8;  ///< detections carried per tick
 /// A valid, filtered sample: where it was taken (estimated) and what it read.
 struct SensedPoint {
   Time stamp;
-  Point2 position_m{0.0, 0.0};
-  double bottom_depth_m = 0.0;  ///< filtered altitude + vehicle depth [m]
-  double signal = 0.0;          ///< detector input: bottom depth [m] or along-path slope [m/m]
+  Point2 position_m{0.0, 0.0};     ///< corrected for the estimated drift (drift_estimator.h)
+  double bottom_depth_m = 0.0;     ///< filtered altitude + vehicle depth [m]
+  double signal = 0.0;             ///< detector input: bottom depth [m] or along-path slope [m/m]
+  Point2 dr_position_m{0.0, 0.0};  ///< position_m as the navigation gave it (uncorrected)
 };
 
 /// A feature detection: where the filtered signal met the detection rule.
@@ -68,6 +69,11 @@ struct Blackboard {
   int detection_count = 0;
   RejectCounters rejected;
   std::uint64_t accepted_samples = 0;
+  /// Navigation jumps confirmed as fixes (sensor.nav_jump_confirm_samples): the filters
+  /// restarted, and the drift estimate's epoch with them.
+  std::uint64_t navigation_fixes = 0;
+  /// The drift correction in force: pose = the navigation's position + this [m].
+  Point2 position_correction_m{0.0, 0.0};
   // The stack's own state.
   /// The minimum-altitude reflex held control after the previous tick (BehaviorStack sets it;
   /// with safety.shoaling_lookahead_s it can act before the altitude is below the minimum).

@@ -197,6 +197,35 @@ struct SafetyConfig {
   double shoaling_lookahead_s = 10.0;
 };
 
+/// The dead-reckoning drift estimator (drift_estimator.h): the current the navigation cannot
+/// sense, found where the track crosses itself, corrects the positions the behavior uses.
+struct DriftConfig {
+  /// false: no estimate, positions as the navigation gives them. Off by default until the
+  /// closed loop gains from it (issue 14: the maps are not yet rebuilt after a correction).
+  bool enabled = false;
+  double sample_spacing_m = 5.0;       ///< [m] path between stored samples
+  int max_samples = 8192;              ///< the store; when full, every other sample is dropped
+  double slope_window_m = 10.0;        ///< [m] a sample's along-track slope, over this much path
+  double min_separation_s = 400.0;     ///< [s] crossovers only between passes this far apart
+  double min_crossing_rad = 0.2;       ///< segments crossing at a smaller angle are not used
+  double min_slope = 0.01;             ///< [m/m] crossovers flatter than this are not judged
+  double update_interval_s = 120.0;    ///< [s] between fits
+  double search_interval_s = 600.0;    ///< [s] between global searches until locked
+  double recheck_interval_s = 3600.0;  ///< [s] between global searches once locked
+  /// [m] a shift of the track that still keeps the crossovers' depths agreeing: the global
+  /// search's grid step is this over the time span of the store
+  double basin_m = 15.0;
+  int search_half_steps = 25;        ///< the global grid: (2 x this + 1)^2 trial currents at most
+  double progress_window_s = 600.0;  ///< [s] the track's net progress, over windows this long
+  /// A trial current that leaves the corrected track less than this share of its
+  /// dead-reckoned net progress folds the track onto itself and is not believed.
+  double min_progress_ratio = 0.35;
+  double prior_sigma_mps = 0.3;         ///< [m/s] what an unobservable component is worth
+  double max_current_mps = 0.3;         ///< [m/s] the global search covers +/- this per axis
+  double observable_sigma_mps = 0.004;  ///< [m/s] a component this well known is corrected
+  int min_crossovers = 20;              ///< fewer: a trial current is not judged
+};
+
 struct ArbiterConfig {
   double tick_rate_hz = 10.0;  ///< fixed control rate [Hz]
 };
@@ -237,6 +266,7 @@ struct TrenchFinderConfig {
   MissionConfig mission;
   SafetyConfig safety;
   AdaptiveConfig adaptive;
+  DriftConfig drift;
 };
 
 }  // namespace trench_finder::core

@@ -53,25 +53,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "trench_finder/core/checkpoint.h"
+#include "trench_finder/core/config.h"
 #include "trench_finder/core/geometry.h"
 #include "trench_finder/core/time.h"
 
 namespace trench_finder::core {
-
-struct DriftConfig {
-  double sample_spacing_m = 5.0;        ///< [m] path between stored samples
-  int max_samples = 8192;               ///< the store; when full, every other sample is dropped
-  double slope_window_m = 10.0;         ///< [m] a sample's along-track slope, over this much path
-  double min_separation_s = 120.0;      ///< [s] crossovers only between passes this far apart
-  double min_crossing_rad = 0.2;        ///< segments crossing at a smaller angle are not used
-  double min_slope = 0.01;              ///< [m/m] crossovers flatter than this are not judged
-  double update_interval_s = 60.0;      ///< [s] between fits
-  double search_interval_s = 600.0;     ///< [s] between global searches (until locked)
-  double prior_sigma_mps = 0.3;         ///< [m/s] what an unobservable component is worth
-  double max_current_mps = 0.3;         ///< [m/s] the global search covers +/- this per axis
-  double observable_sigma_mps = 0.004;  ///< [m/s] a component this well known is corrected
-  int min_crossovers = 20;              ///< fewer: a trial current is not judged
-};
 
 /// What the estimator believes (DriftEstimator::estimate()).
 struct DriftEstimate {
@@ -82,10 +69,11 @@ struct DriftEstimate {
   int observable_directions = 0;  ///< 0, 1 (a bottom sloping one way) or 2
   /// Projection onto the observable directions (offsets use only these components).
   Eigen::Matrix2d observable_projection = Eigen::Matrix2d::Zero();
-  int crossovers = 0;                                  ///< at the estimate, in the last fit
-  double rms_residual_m = 0.0;                         ///< the crossovers' depth disagreement there
-  std::uint64_t updates = 0;                           ///< local fits made
-  std::uint64_t searches = 0;                          ///< global searches made
+  int crossovers = 0;           ///< at the estimate, in the last fit
+  double rms_residual_m = 0.0;  ///< the crossovers' depth disagreement there
+  std::uint64_t updates = 0;    ///< local fits made
+  std::uint64_t searches = 0;   ///< global searches made
+  std::uint64_t switches = 0;   ///< rechecks that moved the lock to a much better minimum
   [[nodiscard]] double sigmaMax_mps() const noexcept;  ///< along the weakest direction
 };
 
@@ -112,6 +100,12 @@ class DriftEstimator {
   [[nodiscard]] Point2 offsetAt_m(double tau_s) const noexcept;
   [[nodiscard]] int sampleCount() const noexcept { return count_; }
   [[nodiscard]] const DriftConfig& config() const noexcept { return config_; }
+  /// The epoch's start (init(), reset(), resetEpoch()).
+  [[nodiscard]] Time epochStart() const noexcept { return Time::fromNanoseconds(epoch_start_ns_); }
+
+  /// The mutable state, for checkpoints (core/checkpoint.h): the store and the estimate (the
+  /// search's scratch is rebuilt by every search).
+  void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
   struct Sample {
@@ -122,6 +116,15 @@ class DriftEstimator {
     double path_m = 0.0;  ///< path travelled since reset() when stored
     bool joins = false;   ///< a segment joins it to the previous stored sample
     double slope = 0.0;   ///< along-track slope over the preceding slope_window_m (0: none)
+    void checkpoint(CheckpointArchive& a) noexcept {
+      a.field(t_ns);
+      a.field(tau_s);
+      a.field(dr_m);
+      a.field(z_m);
+      a.field(path_m);
+      a.field(joins);
+      a.field(slope);
+    }
   };
   struct Trial {
     Point2 current{0.0, 0.0};
@@ -133,8 +136,15 @@ class DriftEstimator {
   void decimate() noexcept;
   /// The cost of a trial current over the crossovers of the store; false when fewer than
   /// min_crossovers were found.
-  bool judge(const Point2& c, Trial* out) noexcept;
+  /// Only pairs of passes at most `max_lag_s` apart are judged (a current c moves them by at
+  /// most c x max_lag_s: the cost's basin is about basin_m / max_lag_s wide).
+  bool judge(const Point2& c, Trial* out, double max_lag_s = 1e300) noexcept;
   void globalSearch() noexcept;
+  /// The corrected track's net progress over progress_window_s windows under `c`, as a share
+  /// of the dead-reckoned track's (1 when the track makes no net progress to judge).
+  [[nodiscard]] double progressRatio(const Point2& c) const noexcept;
+  /// The store's span of time since the epoch started, newest minus oldest [s].
+  [[nodiscard]] double span_s() const noexcept;
   void localFit() noexcept;
   /// The spatial hash of the segments' midpoints under `c`.
   void buildIndex(const Point2& c) noexcept;
@@ -157,12 +167,21 @@ class DriftEstimator {
   std::int64_t last_search_ns_ = 0;
   double local_step_mps_ = 0.004;  ///< [m/s] the local fit's grid step
   double typical_cost_ = 0.0;      ///< the global search's median cost (what "stands out" means)
+  // The bottom's roughness at the sample spacing: the stored depths' second differences.
+  double rough_sum_m2_ = 0.0;
+  std::int64_t rough_count_ = 0;
+  int weak_fits_ = 0;  ///< consecutive local fits that saw fewer directions than the estimate
+  /// [m] the largest rms crossover disagreement a fit may have (from the roughness)
+  [[nodiscard]] double maxResidual_m() const noexcept;
   // The spatial hash: heads_[bucket] -> first segment (by its end sample), next_[sample] ->
   // the next in its bucket.
   std::vector<std::int32_t> heads_;
   std::vector<std::int32_t> next_;
-  std::vector<Trial> trials_;  ///< the global grid's judged currents
-  std::vector<double> costs_;  ///< their costs, for the median
+  std::vector<Trial> trials_;          ///< the global grid's judged currents
+  std::vector<double> costs_;          ///< their costs, for the median
+  std::vector<std::int32_t> anchors_;  ///< samples progress_window_s apart (progressRatio)
+  int anchor_count_ = 0;
+  double dr_progress_m_ = 0.0;  ///< the dead-reckoned net progress summed over the windows
   DriftEstimate estimate_;
 };
 

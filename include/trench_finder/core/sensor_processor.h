@@ -92,8 +92,14 @@ class SensorProcessor {
   /// Back to the just-constructed state (counters included).
   void reset() noexcept;
 
-  /// Returns false when the sample was rejected (and counted).
+  /// Returns false when the sample was rejected (and counted). The jump gate judges the
+  /// position as given; the pose the behaviors see is it plus the position correction.
   bool addNavigation(const NavigationSample& sample) noexcept;
+  /// The drift correction (drift_estimator.h) added to every navigation position from the
+  /// next sample on; SensedPoint::dr_position_m keeps the uncorrected one.
+  void setPositionCorrection(const Point2& correction_m) noexcept {
+    board_.position_correction_m = correction_m;
+  }
   /// Returns false when the sample was rejected (and counted). The sample is
   /// taken at the latest navigation estimate (the SensedPoint is placed at the
   /// filter window's mean of those positions).
@@ -104,6 +110,7 @@ class SensorProcessor {
   void publish(Time now, Blackboard* out) noexcept;
 
   [[nodiscard]] const RejectCounters& rejected() const noexcept { return board_.rejected; }
+  [[nodiscard]] std::uint64_t navigationFixes() const noexcept { return board_.navigation_fixes; }
 
   /// The mutable state, for checkpoints (core/checkpoint.h).
   void checkpoint(CheckpointArchive& a) noexcept;
@@ -122,6 +129,9 @@ class SensorProcessor {
   MovingAverage filter_;
   MovingAverage filter_x_;  // positions of the samples in the altitude window
   MovingAverage filter_y_;
+  MovingAverage filter_dr_x_;  // the same, uncorrected
+  MovingAverage filter_dr_y_;
+  Point2 dr_position_m_{0.0, 0.0};  // the latest accepted navigation position, uncorrected
   FeatureDetector detector_;
   Duration max_gap_;
   double hist_spacing_m_ = 0.0;  // [m] minimum path between stored gradient samples
