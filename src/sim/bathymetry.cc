@@ -36,6 +36,9 @@ constexpr std::int64_t kMaxRasterCells = 100000000;
 constexpr double kSquareCellTolerance = 1e-6;
 // [m] Tolerance of the sidecar's upper-left vs lower-left origin consistency check.
 constexpr double kOriginTolerance_m = 1e-3;
+// [m] Largest coordinate of a grid's corner: beyond, a double no longer resolves a cell of
+// the grid (1e9 m keeps 1e-7 m steps; UTM and every projected frame stay below 1e8 m).
+constexpr double kMaxGridCoordinate_m = 1e9;
 // [cells] Most cells loadAsc reserves from the header before reading them.
 constexpr std::int64_t kAscReserveCells = std::int64_t{1} << 20;
 // The ESRI ASCII grid's no-data value when its header gives none.
@@ -487,6 +490,27 @@ Bathymetry::Bathymetry(int rows, int cols, double cell_size_m, double x0_m, doub
   }
 }
 
+namespace {
+/// Why a grid's georeferencing cannot be used ("" when it can): its corners must be finite,
+/// within kMaxGridCoordinate_m, and distinct (the cell size not lost to rounding).
+std::string georeferenceProblem(int rows, int cols, double cell_m, double x_ll_m, double y_ll_m) {
+  const double x_ur = x_ll_m + cols * cell_m;
+  const double y_ur = y_ll_m + rows * cell_m;
+  for (double v : {x_ll_m, y_ll_m, x_ur, y_ur}) {
+    if (!std::isfinite(v) || std::fabs(v) > kMaxGridCoordinate_m) {
+      std::ostringstream m;
+      m << "the grid's corners (" << x_ll_m << ", " << y_ll_m << ") to (" << x_ur << ", " << y_ur
+        << ") m lie beyond +/-" << kMaxGridCoordinate_m
+        << " m (or are not finite): the cell size is lost to rounding there";
+      return m.str();
+    }
+  }
+  if (!(x_ur > x_ll_m && y_ur > y_ll_m))
+    return "the grid has no extent (cell size lost to rounding)";
+  return "";
+}
+}  // namespace
+
 void Bathymetry::assign(int rows, int cols, double cell_size_m, double x_ll_m, double y_ll_m,
                         const BathymetryLoadOptions& options, std::vector<float> depth_m,
                         std::string name) {
@@ -606,6 +630,10 @@ bool Bathymetry::loadSidecar(const std::string& yaml_path, const BathymetryLoadO
       if (!tiff_path.empty()) missing = tiff_path;
       if (!png_path.empty()) missing += (missing.empty() ? "" : " and ") + png_path;
       setError(error, yaml_path + ": missing file: " + missing + " (named in 'files')");
+      return false;
+    }
+    if (const std::string bad = georeferenceProblem(rows, cols, cell, x_ll, y_ll); !bad.empty()) {
+      setError(error, yaml_path + ": " + bad);
       return false;
     }
     out->assign(rows, cols, cell, x_ll, y_ll, options, std::move(data), std::move(name));
@@ -737,6 +765,11 @@ bool Bathymetry::loadAsc(const std::string& path, const BathymetryLoadOptions& o
     }
     const double x_ll = x_centre ? xll - 0.5 * cell : xll;
     const double y_ll = y_centre ? yll - 0.5 * cell : yll;
+    if (const std::string bad =
+            georeferenceProblem(static_cast<int>(nrows), static_cast<int>(ncols), cell, x_ll, y_ll);
+        !bad.empty()) {
+      return fail(data_start_line, bad);
+    }
     out->assign(static_cast<int>(nrows), static_cast<int>(ncols), cell, x_ll, y_ll, options,
                 std::move(data), stemOf(path));
     return true;
@@ -865,6 +898,12 @@ bool Bathymetry::loadRaster(const std::string& path, const BathymetryLoadOptions
     const double cell = gt[1] * unit;
     const double x_ll = gt[0] * unit;
     const double y_ll = (gt[3] + static_cast<double>(rows) * gt[5]) * unit;
+    if (const std::string bad =
+            georeferenceProblem(static_cast<int>(rows), static_cast<int>(cols), cell, x_ll, y_ll);
+        !bad.empty()) {
+      setError(error, path + ": " + bad);
+      return false;
+    }
     out->assign(static_cast<int>(rows), static_cast<int>(cols), cell, x_ll, y_ll, options,
                 std::move(data), stemOf(path));
     return true;

@@ -393,6 +393,12 @@ TEST(Bathymetry, GivenBadAscWhenLoadedThenErrorNamesFileAndLine) {
       {"ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize -5\n1 2\n3 4\n", ":6:", "cellsize"},
       {"ncols 2\nnrows abc\n", ":2:", "nrows"},
       {header, ":5:", "no data values"},
+      // Found by the bathymetry fuzzer: an origin so far out that the cell size is lost to
+      // rounding (the grid had no extent); the corner of the data's first line is named.
+      {"ncols 3\nnrows 2\nxllcenter 5e152\nyllcenter 5\ncellsize 10\n-1 -2 -3\n-4 -5 6\n",
+       ":6:", "lie beyond"},
+      {"ncols 3\nnrows 2\nxllcorner 2e9\nyllcorner 5\ncellsize 10\n-1 -2 -3\n-4 -5 6\n",
+       ":6:", "lie beyond"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string path = dir + "case" + std::to_string(i) + ".asc";
