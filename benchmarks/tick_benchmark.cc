@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <random>
 
 #include "support/closed_loop.h"
 #include "trench_finder/core/behavior_stack.h"
+#include "trench_finder/core/drift_estimator.h"
 #include "trench_finder/core/unmapped_region.h"
 
 namespace {
@@ -120,5 +122,54 @@ void BM_LargestUnmappedRegion(benchmark::State& state) {
 BENCHMARK(BM_LargestUnmappedRegion)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// The drift estimator alone (issue 14), as the stack calls it every tick: a sample and an
+// update() (a fit when due, every drift.update_interval_s; a global search until locked and
+// at each recheck). 8 h of 1 m/s legs between waypoints in a 600 m square over a rolling
+// bottom, in a 0.011 m/s current; every tick is timed. mean_tick_us and worst_tick_us over
+// the whole mission; worst_at_h: when the worst came.
+void BM_DriftEstimatorTicks(benchmark::State& state) {
+  for (auto _ : state) {
+    trench_finder::core::DriftEstimator e;
+    e.init(trench_finder::core::DriftConfig{}, trench_finder::core::Time());
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> box(0.0, 600.0);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    Point2 dr(300.0, 300.0);
+    Point2 truth = dr;
+    Point2 goal(box(rng), box(rng));
+    const Point2 current(0.011, 0.004);
+    double total_us = 0.0;
+    double worst_us = 0.0;
+    double worst_at_s = 0.0;
+    const int ticks = 8 * 36000;
+    for (int k = 1; k <= ticks; ++k) {
+      if ((goal - dr).norm() < 5.0) goal = Point2(box(rng), box(rng));
+      const Point2 h = (goal - dr).normalized();
+      dr += h * 0.1;
+      truth += (h + current) * 0.1;
+      const auto t = trench_finder::core::Time::fromNanoseconds(100'000'000LL * k);
+      const double z =
+          8.0 + 3.0 * std::sin(truth.x() / 80.0) * std::cos(truth.y() / 60.0) + noise(rng);
+      const auto t0 = std::chrono::steady_clock::now();
+      e.addSample(t, dr, z);
+      benchmark::DoNotOptimize(e.update(t));
+      const double us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      total_us += us;
+      if (us > worst_us) {
+        worst_us = us;
+        worst_at_s = t.seconds();
+      }
+    }
+    state.counters["mean_tick_us"] = total_us / ticks;
+    state.counters["worst_tick_us"] = worst_us;
+    state.counters["worst_at_h"] = worst_at_s / 3600.0;
+    state.counters["searches"] = static_cast<double>(e.estimate().searches);
+    state.counters["fits"] = static_cast<double>(e.estimate().updates);
+    state.counters["error_mps"] = (e.estimate().current_mps - current).norm();
+  }
+}
+BENCHMARK(BM_DriftEstimatorTicks)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -12,34 +12,36 @@ namespace {
 
 constexpr double kTruncateM = 1.0;       // [m] a crossover's disagreement counts at most this
 constexpr double kCoarseStepMps = 0.02;  // the global search's grid step at most
-constexpr int kLocalHalf = 3;            // the local fit's grid: 7 x 7 trials
-constexpr int kLocalSide = 2 * kLocalHalf + 1;
-constexpr auto kLocalTrials =
-    static_cast<std::size_t>(kLocalSide) * static_cast<std::size_t>(kLocalSide);
-
-std::size_t localIndex(int ix, int iy) {
-  return static_cast<std::size_t>(iy + kLocalHalf) * static_cast<std::size_t>(kLocalSide) +
-         static_cast<std::size_t>(ix + kLocalHalf);
-}
-constexpr double kMinLocalStepMps = 0.0005;
-constexpr double kMaxLocalStepMps = 0.004;
-constexpr double kMaxLocalShiftM =
-    30.0;  // [m] the local grid's edge moves the oldest samples this far
+constexpr double kMinStepMps = 0.0005;   // the search's finest grid step
+// [m] one fit moves the oldest samples this far at most
+constexpr double kMaxLocalShiftM = 30.0;
 // The lock: the best cost at most this share of the typical one, and below it by at least
 // kMinContrastM2 (a flat bottom agrees under every current).
 constexpr double kLockRatio = 0.5;
 constexpr double kMinContrastM2 = 0.01;
-constexpr double kMinRiseOverScatter = 4.0;
-constexpr double kDescendRatio = 0.8;
+// Neighbouring crossovers share the bottom's interpolation error: their information is
+// counted this many times less (a covariance this much wider than independent ones give).
+constexpr double kCorrelatedCrossovers = 4.0;
+// The probe of a direction: the oldest samples moved this far along it must raise the cost
+// by this share of the cost at the estimate (or of kMinProbeRiseM2, whichever is larger).
+// Measured: along a straight trench's axis 0.1-0.16, across or on a rolling bottom 1-50.
+constexpr double kProbeShiftM = 10.0;
+constexpr double kProbeRise = 0.5;
+constexpr double kMinProbeRiseM2 = 0.0001;
 // At the right current two passes disagree by about the bottom's roughness at the sample
 // spacing (interpolation along the segments, the altimeter's noise after filtering); a fit
 // disagreeing by more than this many times that is not a fit (a trial current that folds
 // the track, or crossings that agree by chance, disagree by 5-10 times).
 constexpr double kResidualOverRoughness = 4.0;
 constexpr double kMinResidualM = 0.05;
-constexpr int kMaxWeakFits =
-    5;  // fits seeing fewer directions before the estimate gives way  // a grid trial this much
-        // better than the centre wins  // a curvature must rise this far above the jitter
+// Local fits seeing fewer directions than the estimate before the estimate gives way.
+constexpr int kMaxWeakFits = 5;
+// A fit's crossovers must span lags (standard deviation at least this share of the mean) and
+// not disagree more at the longer ones (growth over one standard deviation at most this much
+// of the mean cost): measured on folds of the zig-zag (spread 0.1, growth 3.7) against the
+// right current (spread 0.3-0.6, growth -0.5 to 0.6).
+constexpr double kMinLagSpread = 0.2;
+constexpr double kMaxLagGrowth = 1.5;
 
 std::size_t nextPowerOfTwo(std::size_t n) {
   std::size_t p = 1;
@@ -48,6 +50,10 @@ std::size_t nextPowerOfTwo(std::size_t n) {
 }
 
 }  // namespace
+
+bool DriftEstimator::Trial::lagConsistent() const noexcept {
+  return lag_spread >= kMinLagSpread && lag_growth <= kMaxLagGrowth;
+}
 
 double DriftEstimate::sigmaMax_mps() const noexcept {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance, Eigen::EigenvaluesOnly);
@@ -177,7 +183,12 @@ void DriftEstimator::buildIndex(const Point2& c) noexcept {
   }
 }
 
-bool DriftEstimator::judge(const Point2& c, Trial* out, double max_lag_s) noexcept {
+bool DriftEstimator::judge(const Point2& c, Trial* out, double max_lag_s,
+                           bool with_jacobian) noexcept {
+  out->normal.setZero();
+  out->gradient.setZero();
+  out->jacobian_terms = 0;
+  out->jacobian_sq = 0.0;
   buildIndex(c);
   const double cell = cellSize_m();
   const auto min_sep_ns = static_cast<std::int64_t>(config_.min_separation_s * 1e9);
@@ -185,6 +196,9 @@ bool DriftEstimator::judge(const Point2& c, Trial* out, double max_lag_s) noexce
   const double sin_min = std::sin(config_.min_crossing_rad);
   double sum = 0.0;
   int n = 0;
+  double lag_sum = 0.0;  // [s] lag statistics: sums of the lag, its square, and lag x e^2
+  double lag_sq = 0.0;
+  double lag_cost = 0.0;
   for (int i = 1; i < count_; ++i) {
     const Sample& a1 = samples_[static_cast<std::size_t>(i)];
     if (!a1.joins) continue;
@@ -217,6 +231,34 @@ bool DriftEstimator::judge(const Point2& c, Trial* out, double max_lag_s) noexce
           const double e = std::min(std::fabs(za - zb), kTruncateM);
           sum += e * e;
           ++n;
+          if (with_jacobian && std::fabs(za - zb) < kTruncateM) {
+            // The bottom's gradient from the two along-track slopes (directions r and s).
+            const double la = r.norm();
+            const double lb = s.norm();
+            Eigen::Matrix2d dirs;
+            dirs << r.x() / la, r.y() / la, s.x() / lb, s.y() / lb;
+            // Slopes below min_slope are the noise of a level pass: zero (else they would
+            // lend information to a direction the bottom does not constrain).
+            auto level = [this](double slope) {
+              return std::fabs(slope) < config_.min_slope ? 0.0 : slope;
+            };
+            const Eigen::Vector2d slopes(level((a1.z_m - a0.z_m) / la),
+                                         level((b1.z_m - b0.z_m) / lb));
+            const Eigen::Vector2d g = dirs.inverse() * slopes;
+            const double tau_a = a0.tau_s + u * (a1.tau_s - a0.tau_s);
+            const double tau_b = b0.tau_s + v * (b1.tau_s - b0.tau_s);
+            const Eigen::Vector2d jac = g * (tau_a - tau_b);
+            if (jac.allFinite()) {
+              out->normal += jac * jac.transpose();
+              out->gradient += jac * (za - zb);
+              out->jacobian_terms += 1;
+              out->jacobian_sq += (za - zb) * (za - zb);
+            }
+          }
+          const double lag_s = 1e-9 * static_cast<double>(lag_ns);
+          lag_sum += lag_s;
+          lag_sq += lag_s * lag_s;
+          lag_cost += lag_s * e * e;
         }
       }
     }
@@ -224,6 +266,17 @@ bool DriftEstimator::judge(const Point2& c, Trial* out, double max_lag_s) noexce
   out->current = c;
   out->crossovers = n;
   out->cost = n > 0 ? sum / n : 0.0;
+  out->lag_spread = 0.0;
+  out->lag_growth = 0.0;
+  if (n >= 2) {
+    const double mean = lag_sum / n;
+    const double var = std::max(0.0, lag_sq / n - mean * mean);
+    const double sd = std::sqrt(var);
+    out->lag_spread = mean > 0.0 ? sd / mean : 0.0;
+    const double cov = lag_cost / n - mean * out->cost;
+    // Relative to the cost, or to a centimetre's disagreement on a noise-free bottom.
+    if (var > 0.0) out->lag_growth = (cov / var) * sd / std::max(out->cost, kMinProbeRiseM2);
+  }
   return n >= config_.min_crossovers;
 }
 
@@ -263,31 +316,43 @@ void DriftEstimator::globalSearch() noexcept {
   // cost's basin only over pairs of passes at most basin_m / step apart: the coarse grid
   // judges those (a lag window); each refinement doubles the window and halves the step
   // around the best so far (a continuation), until the window holds the whole span.
+  // Where no pair of passes lies within the window (the track has not come back that soon),
+  // the window doubles and the step halves: the grid then covers a smaller range (a strong
+  // current is found only where the track revisits itself soon enough to tell).
   const double span = std::max(span_s(), 1.0);
-  const int n = std::max(config_.search_half_steps, 1);
-  double step = std::max(std::max(config_.max_current_mps, 0.0) / n, kMinLocalStepMps);
+  const int half = std::max(config_.search_half_steps, 1);
+  const double range = std::max(config_.max_current_mps, 0.0);
+  double step = std::max(range / half, kMinStepMps);
   double window_s = config_.basin_m / step;
-  std::size_t judged = 0;
-  for (int iy = -n; iy <= n; ++iy) {
-    for (int ix = -n; ix <= n; ++ix) {
-      if (judged >= trials_.size()) break;
-      const Point2 c(ix * step, iy * step);
-      if (progressRatio(c) < config_.min_progress_ratio) continue;
-      if (judge(c, &trials_[judged], window_s)) ++judged;
-    }
-  }
-  // The best trial; one on the grid's edge is not believed (the current is beyond the
-  // search, or the track is smeared into crossings that agree by chance).
-  const double edge = (n - 0.5) * step;
   const Trial* best = nullptr;
   std::size_t eligible = 0;
-  for (std::size_t i = 0; i < judged; ++i) {
-    const Trial& t = trials_[i];
-    costs_[eligible++] = t.cost;
-    if (std::fabs(t.current.x()) > edge || std::fabs(t.current.y()) > edge) continue;
-    if (best == nullptr || t.cost < best->cost) best = &t;
+  for (;;) {
+    const int n = std::min(half, static_cast<int>(std::floor(range / step + 1e-9)));
+    std::size_t judged = 0;
+    for (int iy = -n; iy <= n; ++iy) {
+      for (int ix = -n; ix <= n; ++ix) {
+        if (judged >= trials_.size()) break;
+        const Point2 c(ix * step, iy * step);
+        if (progressRatio(c) < config_.min_progress_ratio) continue;
+        if (judge(c, &trials_[judged], window_s)) ++judged;
+      }
+    }
+    // The best trial; one on the grid's edge is not believed (the current is beyond the
+    // search, or the track is smeared into crossings that agree by chance).
+    const double edge = (n - 0.5) * step;
+    best = nullptr;
+    eligible = 0;
+    for (std::size_t i = 0; i < judged; ++i) {
+      const Trial& t = trials_[i];
+      costs_[eligible++] = t.cost;
+      if (std::fabs(t.current.x()) > edge || std::fabs(t.current.y()) > edge) continue;
+      if (best == nullptr || t.cost < best->cost) best = &t;
+    }
+    if (best != nullptr && eligible >= 9) break;
+    if (window_s >= span || step <= kMinStepMps) return;
+    window_s *= 2.0;
+    step *= 0.5;
   }
-  if (best == nullptr || eligible < 9) return;
   const auto mid = costs_.begin() + static_cast<std::ptrdiff_t>(eligible / 2);
   std::nth_element(costs_.begin(), mid, costs_.begin() + static_cast<std::ptrdiff_t>(eligible));
   double typical = *mid;
@@ -330,6 +395,7 @@ void DriftEstimator::globalSearch() noexcept {
     }
   }
   if (!(found.cost <= kLockRatio * typical && typical - found.cost >= kMinContrastM2)) return;
+  if (!found.lagConsistent() || std::sqrt(found.cost) > maxResidual_m()) return;
   if (estimate_.locked) {
     // A recheck: the lock moves only to a minimum far from it that is much better than the
     // estimate is now.
@@ -343,134 +409,86 @@ void DriftEstimator::globalSearch() noexcept {
   }
   typical_cost_ = typical;
   estimate_.locked = true;
-  local_step_mps_ = std::clamp(step, kMinLocalStepMps, kMaxLocalStepMps);
   estimate_.current_mps = found.current;
   estimate_.covariance = Eigen::Matrix2d::Identity() * (step * step);
 }
 
 void DriftEstimator::localFit() noexcept {
-  // No wider than moves the oldest samples kMaxLocalShiftM (beyond, the depths no longer
-  // correlate and the cost saturates).
-  const double tau_span =
-      count_ > 0 ? std::fabs(samples_[static_cast<std::size_t>(count_ - 1)].tau_s) : 0.0;
-  const double widest = std::clamp(kMaxLocalShiftM / std::max(tau_span * kLocalHalf, 1.0),
-                                   kMinLocalStepMps, kMaxLocalStepMps);
-  const double step = std::min(local_step_mps_, widest);
-  const Point2 centre = estimate_.current_mps;
-  // Least squares for cost = a + b.x + x^T H x / 2 over the grid (x = trial - centre, in
-  // steps), 6 unknowns: a, bx, by, hxx, hxy, hyy.
-  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
-  Trial best;
-  bool has_best = false;
-  int judged = 0;
-  Trial at_centre;
-  bool has_centre = false;
-  std::array<bool, kLocalTrials> judged_at{};
-  std::array<double, kLocalTrials> cost_at{};
-  for (int iy = -kLocalHalf; iy <= kLocalHalf; ++iy) {
-    for (int ix = -kLocalHalf; ix <= kLocalHalf; ++ix) {
-      Trial t;
-      if (!judge(centre + Point2(ix * step, iy * step), &t)) continue;
-      const std::size_t at = localIndex(ix, iy);
-      judged_at[at] = true;
-      cost_at[at] = t.cost;
-      if (ix == 0 && iy == 0) {
-        at_centre = t;
-        has_centre = true;
-      }
-      if (!has_best || t.cost < best.cost) {
-        best = t;
-        has_best = true;
-      }
-      const double x = ix;
-      const double y = iy;
-      Eigen::Matrix<double, 6, 1> row;
-      row << 1.0, x, y, 0.5 * x * x, x * y, 0.5 * y * y;
-      ata += row * row.transpose();
-      atb += row * t.cost;
-      ++judged;
-    }
-  }
   estimate_.updates += 1;
-  if (!has_best || !has_centre || judged < 12 ||
-      !(best.cost <= kLockRatio * typical_cost_ && typical_cost_ - best.cost >= kMinContrastM2) ||
-      std::sqrt(best.cost) > maxResidual_m()) {
-    // The minimum no longer stands out: the lock is lost, nothing is corrected.
+  const Point2 centre = estimate_.current_mps;
+  Trial at;
+  const bool judged = judge(centre, &at, 1e300, true);
+  if (!judged || at.jacobian_terms < config_.min_crossovers ||
+      !(at.cost <= kLockRatio * typical_cost_ && typical_cost_ - at.cost >= kMinContrastM2) ||
+      std::sqrt(at.cost) > maxResidual_m() || !at.lagConsistent()) {
+    // The minimum no longer stands out (or no longer fits): the lock is lost, nothing is
+    // corrected until a search finds one again.
     estimate_.locked = false;
     estimate_.observable_directions = 0;
     estimate_.observable = false;
     estimate_.observable_projection.setZero();
+    weak_fits_ = 0;
     return;
   }
-  const Eigen::Matrix<double, 6, 1> q = ata.colPivHouseholderQr().solve(atb);
-  // The fit's own scatter: a curvature that does not rise above it over the grid is noise
-  // (a trial current moves which crossings exist, so the cost jitters even where the bottom
-  // says nothing, as along a straight trench).
-  double scatter = 0.0;
-  for (int iy = -kLocalHalf; iy <= kLocalHalf; ++iy) {
-    for (int ix = -kLocalHalf; ix <= kLocalHalf; ++ix) {
-      const std::size_t at = localIndex(ix, iy);
-      if (!judged_at[at]) continue;
-      const double x = ix;
-      const double y = iy;
-      const double fit =
-          q(0) + q(1) * x + q(2) * y + 0.5 * q(3) * x * x + q(4) * x * y + 0.5 * q(5) * y * y;
-      scatter += (cost_at[at] - fit) * (cost_at[at] - fit);
-    }
-  }
-  scatter = std::sqrt(scatter / judged);
-  Eigen::Matrix2d h;  // per step^2
-  h << q(3), q(4), q(4), q(5);
-  const Eigen::Vector2d g(q(1), q(2));
-  // Laplace: information = N * H / (2 sigma^2), H per (m/s)^2.
-  const double sigma2 = std::max(at_centre.cost, 1e-6);
-  const Eigen::Matrix2d info =
-      (static_cast<double>(at_centre.crossovers) / (2.0 * sigma2)) * h / (step * step);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(info);
+  // Gauss-Newton on the crossovers' disagreements: the step, the information and the
+  // observable directions from the normal matrix's eigen-decomposition (a direction the
+  // bottom does not constrain, along a straight trench or on flat ground, has no information
+  // and takes no step).
+  const double sigma2 = std::max(at.jacobian_sq / at.jacobian_terms, 1e-6);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(at.normal);
   const double prior_var = config_.prior_sigma_mps * config_.prior_sigma_mps;
   const double limit = config_.observable_sigma_mps * config_.observable_sigma_mps;
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   Eigen::Matrix2d projection = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d move = Eigen::Vector2d::Zero();  // [steps]
+  Eigen::Vector2d step = Eigen::Vector2d::Zero();
   int directions = 0;
+  const double probe = kProbeShiftM / std::max(span_s(), 1.0);
   for (int k = 0; k < 2; ++k) {
     const Eigen::Vector2d v = eig.eigenvectors().col(k);
-    const double lambda = eig.eigenvalues()(k);
-    // The rise of the cost over the grid's half-width along v, in cost units (h per step^2).
-    const double rise = 0.5 * v.dot(h * v) * kLocalHalf * kLocalHalf;
-    const bool curved = rise >= kMinRiseOverScatter * scatter;
-    const double var = curved && lambda > 1.0 / prior_var ? 1.0 / lambda : prior_var;
+    const double normal_k = eig.eigenvalues()(k);
+    const double info = normal_k / (sigma2 * kCorrelatedCrossovers);
+    // The linearisation can lend information to a direction the cost does not see (a
+    // gradient solved from two nearly parallel noisy slopes): the cost itself must rise when
+    // the oldest samples move kProbeShiftM along it, both ways.
+    bool informed = info > 1.0 / prior_var;
+    if (informed) {
+      Trial plus;
+      Trial minus;
+      const Point2 d(v.x() * probe, v.y() * probe);
+      const bool seen = judge(centre + d, &plus) && judge(centre - d, &minus);
+      const double floor = std::max(at.cost, kMinProbeRiseM2);
+      informed = seen && std::min(plus.cost, minus.cost) - at.cost >= kProbeRise * floor;
+    }
+    const double var = informed ? 1.0 / info : prior_var;
     cov += var * v * v.transpose();
     if (var <= limit) {
       projection += v * v.transpose();
       ++directions;
     }
-    // The quadratic's minimum along this direction (curved up), within the grid.
-    const double hk = v.dot(h * v);
-    if (curved && hk > 0.0)
-      move += std::clamp(-v.dot(g) / hk, -1.0 * kLocalHalf, 1.0 * kLocalHalf) * v;
+    if (informed) step += v * (v.dot(at.gradient) / normal_k);
   }
-  Point2 next = centre + Point2(move.x(), move.y()) * step;
-  // A grid trial clearly better than the centre: the minimum is there (the cost is a narrow
-  // well on a plateau more than a quadratic), the centre moves to it.
-  const bool descend = best.cost < kDescendRatio * at_centre.cost;
-  if (descend || directions == 0 || !next.allFinite()) next = best.current;
-  // The next grid: wider while a direction is not curved above the jitter, else about twice
-  // the estimate's uncertainty.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> spread(cov, Eigen::EigenvaluesOnly);
-  local_step_mps_ = directions < 2 ? std::min(2.0 * step, widest)
-                                   : std::clamp(2.0 * std::sqrt(spread.eigenvalues()(1)),
-                                                kMinLocalStepMps, kMaxLocalStepMps);
+  // At most kMaxLocalShiftM of movement for the oldest samples per fit, and only if the
+  // cost does not rise (halved twice, else no step).
+  const double tau_span = std::max(span_s(), 1.0);
+  const double most = kMaxLocalShiftM / tau_span;
+  if (step.norm() > most) step *= most / step.norm();
+  Point2 next = centre;
+  for (int h = 0; h < 3; ++h) {
+    Trial t;
+    const Point2 trial = centre + Point2(step.x(), step.y());
+    if (trial.allFinite() && judge(trial, &t) && t.cost <= at.cost) {
+      next = trial;
+      break;
+    }
+    step *= 0.5;
+  }
+  estimate_.crossovers = at.crossovers;
+  estimate_.rms_residual_m = std::sqrt(at.cost);
   if (directions < estimate_.observable_directions && weak_fits_ < kMaxWeakFits) {
-    // Fewer directions than the estimate has: one fit does not undo it (the grid may have
-    // come out too fine or too coarse); the estimate stays, moving only to a clearly better
-    // trial within the directions it has.
+    // Fewer directions than the estimate has: one fit does not undo it; the estimate stays,
+    // moving only within the directions it has.
     ++weak_fits_;
-    if (descend) estimate_.current_mps += estimate_.observable_projection * (best.current - centre);
-    local_step_mps_ = std::min(2.0 * step, widest);
-    estimate_.crossovers = at_centre.crossovers;
-    estimate_.rms_residual_m = std::sqrt(at_centre.cost);
+    estimate_.current_mps += estimate_.observable_projection * (next - centre);
     return;
   }
   weak_fits_ = 0;
@@ -479,8 +497,6 @@ void DriftEstimator::localFit() noexcept {
   estimate_.observable_projection = projection;
   estimate_.observable_directions = directions;
   estimate_.observable = directions == 2;
-  estimate_.crossovers = at_centre.crossovers;
-  estimate_.rms_residual_m = std::sqrt(at_centre.cost);
 }
 
 void DriftEstimator::checkpoint(CheckpointArchive& a) noexcept {
@@ -494,7 +510,6 @@ void DriftEstimator::checkpoint(CheckpointArchive& a) noexcept {
   a.field(last_update_ns_);
   a.field(has_search_);
   a.field(last_search_ns_);
-  a.field(local_step_mps_);
   a.field(typical_cost_);
   a.field(rough_sum_m2_);
   a.field(rough_count_);

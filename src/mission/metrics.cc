@@ -31,7 +31,8 @@ MetricsAccumulator::MetricsAccumulator(const core::GridGeometry& geometry,
 }
 
 void MetricsAccumulator::onTick(double t_s, const core::Point2& truth_m,
-                                const core::Point2& estimate_m, double dt_s) {
+                                const core::Point2& estimate_m, const core::Point2& believed_m,
+                                double dt_s) {
   sim_time_s_ = t_s;
   if (has_last_) path_m_ += (truth_m - last_truth_).norm();
   has_last_ = true;
@@ -39,6 +40,9 @@ void MetricsAccumulator::onTick(double t_s, const core::Point2& truth_m,
   const double err = (truth_m - estimate_m).norm();
   nav_error_final_m_ = err;
   nav_error_max_m_ = std::max(nav_error_max_m_, err);
+  const double corrected_err = (truth_m - believed_m).norm();
+  corrected_nav_error_final_m_ = corrected_err;
+  corrected_nav_error_max_m_ = std::max(corrected_nav_error_max_m_, corrected_err);
   core::Cell c;
   if (geometry_.cellAt(truth_m, &c) && geometry_.zone().contains(truth_m)) {
     const int i = geometry_.index(c);
@@ -125,6 +129,8 @@ Metrics MetricsAccumulator::finish(int behavior_feature_cells, int visited_cells
   }
   m.nav_error_final_m = nav_error_final_m_;
   m.nav_error_max_m = nav_error_max_m_;
+  m.corrected_nav_error_final_m = corrected_nav_error_final_m_;
+  m.corrected_nav_error_max_m = corrected_nav_error_max_m_;
   m.grounded = grounded_;
   m.sim_time_s = sim_time_s_;
   m.contour_cells = contour_count_;
@@ -159,6 +165,8 @@ void MetricsAccumulator::checkpoint(core::CheckpointArchive& a) noexcept {
   a.field(tracked_cells_);
   a.field(nav_error_final_m_);
   a.field(nav_error_max_m_);
+  a.field(corrected_nav_error_final_m_);
+  a.field(corrected_nav_error_max_m_);
   a.field(grounded_);
 }
 

@@ -93,6 +93,8 @@ void fillBehaviorTick(const core::BehaviorStack& stack, const core::ArbiterResul
   out->detection_count = board.detection_count;
   out->sensed = board.sensed.data();
   out->sensed_count = board.sensed_count;
+  out->position_correction_m = stack.positionCorrection_m();
+  out->drift = stack.driftEnabled() ? &stack.drift().estimate() : nullptr;
 }
 
 MissionRecorder::MissionRecorder(const MissionSpec& config, const sim::Bathymetry& world,
@@ -160,6 +162,19 @@ void MissionRecorder::checkpoint(core::CheckpointArchive& a) {
   a.field(last_point_.truth_m);
   a.field(last_point_.estimate_m);
   a.field(has_last_point_);
+  a.field(drift_seen_);
+  core::DriftEstimate& d = drift_last_;
+  a.field(d.current_mps);
+  a.raw(d.covariance.data(), sizeof(double) * 4);
+  a.field(d.locked);
+  a.field(d.observable);
+  a.bounded(d.observable_directions, 0, 2);
+  a.raw(d.observable_projection.data(), sizeof(double) * 4);
+  a.field(d.crossovers);
+  a.field(d.rms_residual_m);
+  a.field(d.updates);
+  a.field(d.searches);
+  a.field(d.switches);
 }
 
 void MissionRecorder::addEvent(MissionEvent event) {
@@ -200,10 +215,13 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
   const double t_s = step.t_s;
   const core::Point2& truth_xy = step.truth.pose.position_m;
   const core::Point2& est_xy = step.nav.pose.position_m;
+  // Where the behavior believes the vehicle is: the navigation's position corrected for the
+  // estimated drift (zero correction without drift estimation).
+  const core::Point2 believed_xy = est_xy + tick.position_correction_m;
 
-  // Detections: the mapped point, and where the vehicle truly was (the
-  // estimated point moved by the navigation error of its moment).
-  const core::Point2 nav_offset = truth_xy - est_xy;
+  // Detections: the mapped point, and where the vehicle truly was (the believed point moved
+  // by the error of its moment).
+  const core::Point2 nav_offset = truth_xy - believed_xy;
   offsets_.emplace_back(step.now.nanoseconds(), nav_offset);
   if (offsets_.size() > kOffsetHistory) offsets_.pop_front();
   for (int i = 0; i < tick.detection_count; ++i) {
@@ -232,10 +250,31 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
   if (step.has_altimeter) {
     last_altitude_ = step.altimeter.valid ? step.altimeter.altitude_m : kNaN;
   }
-  metrics_.onTick(t_s, truth_xy, est_xy, step.dt_s);
+  metrics_.onTick(t_s, truth_xy, est_xy, believed_xy, step.dt_s);
   metrics_.onTrueDepth(truth_xy, step.bottom_depth_m, config_.output.target_level_m);
 
   // Events.
+  if (tick.drift != nullptr) {
+    const core::DriftEstimate& d = *tick.drift;
+    const bool changed = !drift_seen_ || d.locked != drift_last_.locked ||
+                         d.switches != drift_last_.switches ||
+                         d.observable_directions != drift_last_.observable_directions;
+    if (changed && (drift_seen_ || d.locked)) {
+      char detail[200];
+      std::snprintf(detail, sizeof detail,
+                    "%s: current (%.4f E, %.4f N) m/s, sigma %.4f m/s, %d observable "
+                    "direction(s), %d crossovers, rms %.3f m",
+                    !d.locked                            ? "lock lost"
+                    : d.switches != drift_last_.switches ? "moved to a better minimum"
+                    : !drift_last_.locked                ? "locked"
+                                                         : "observability changed",
+                    d.current_mps.x(), d.current_mps.y(), d.sigmaMax_mps(), d.observable_directions,
+                    d.crossovers, d.rms_residual_m);
+      addEvent({t_s, "drift", detail, truth_xy, believed_xy});
+    }
+    drift_seen_ = true;
+    drift_last_ = d;
+  }
   for (const std::string& transition : tick.transitions) {
     addEvent({t_s, "state", transition, truth_xy, est_xy});
   }
@@ -329,6 +368,13 @@ MissionResult MissionRecorder::finish(int feature_cells, int visited_cells, doub
   result.metrics.coverage_over_time = result.record.coverage_over_time;
   result.true_feature_cells = metrics_.trueFeatureCells();
   result.true_crossed_cells = metrics_.crossedCells();
+  if (drift_seen_) {
+    result.metrics.drift_enabled = true;
+    result.metrics.drift_current_east_mps = drift_last_.current_mps.x();
+    result.metrics.drift_current_north_mps = drift_last_.current_mps.y();
+    result.metrics.drift_sigma_mps = drift_last_.sigmaMax_mps();
+    result.metrics.drift_observable_directions = drift_last_.observable_directions;
+  }
   result.metrics.wall_time_s = wall_s;
   result.metrics.real_time_factor = wall_s > 0.0 ? result.metrics.sim_time_s / wall_s : 0.0;
   result.ok = true;

@@ -437,6 +437,20 @@ std::vector<MetricEntry> metricEntries(const Metrics& m) {
        "true contour cells mapped per hour from the first detection to 0.9 coverage (or the "
        "end; -1 = never detected)",
        "cells/h"},
+      {"corrected_nav_error_final_m", m.corrected_nav_error_final_m,
+       "error of the position the behavior used (the estimate corrected for the estimated "
+       "drift, drift.enabled) at the end",
+       "m"},
+      {"corrected_nav_error_max_m", m.corrected_nav_error_max_m,
+       "largest error of the position the behavior used", "m"},
+      {"drift_enabled", m.drift_enabled, "the drift estimator ran (drift.enabled)", ""},
+      {"drift_current_east_mps", m.drift_current_east_mps,
+       "estimated current, East, in the navigation's frame (0 without drift estimation)", "m/s"},
+      {"drift_current_north_mps", m.drift_current_north_mps, "estimated current, North", "m/s"},
+      {"drift_sigma_mps", m.drift_sigma_mps,
+       "the estimate's standard deviation along its weakest direction", "m/s"},
+      {"drift_observable_directions", m.drift_observable_directions,
+       "directions of the estimate that were corrected (0: none, 2: both)", ""},
   };
 }
 
@@ -462,6 +476,13 @@ void readMetricScalars(const JsonFields& f, Metrics* m) {
   f.number("time_to_first_detection_s", true, &m->time_to_first_detection_s);
   f.number("nav_error_final_m", false, &m->nav_error_final_m);
   f.number("nav_error_max_m", false, &m->nav_error_max_m);
+  f.number("corrected_nav_error_final_m", false, &m->corrected_nav_error_final_m);
+  f.number("corrected_nav_error_max_m", false, &m->corrected_nav_error_max_m);
+  f.boolean("drift_enabled", false, &m->drift_enabled);
+  f.number("drift_current_east_mps", false, &m->drift_current_east_mps);
+  f.number("drift_current_north_mps", false, &m->drift_current_north_mps);
+  f.number("drift_sigma_mps", false, &m->drift_sigma_mps);
+  f.count("drift_observable_directions", false, &m->drift_observable_directions);
   f.boolean("grounded", false, &m->grounded);
   f.number("sim_time_s", false, &m->sim_time_s);
   f.number("wall_time_s", false, &m->wall_time_s);

@@ -29,6 +29,7 @@ struct World {
   std::mt19937_64 rng{7};
   std::normal_distribution<double> noise{0.0, 0.03};
   std::int64_t tick = 0;
+  Point2 current_mps{0.0, 0.0};  ///< the navigation drifts from the truth at minus this
 };
 
 ArbiterResult step(BehaviorStack& stack, World& w, const TrenchFinderConfig& c) {
@@ -38,6 +39,7 @@ ArbiterResult step(BehaviorStack& stack, World& w, const TrenchFinderConfig& c) 
   NavigationSample nav;
   nav.stamp = now;
   nav.pose = w.vehicle.pose;
+  nav.pose.position_m -= w.current_mps * now.seconds();
   nav.vehicle_depth_m = c.mission.vehicle_depth_m;
   nav.speed_mps = w.vehicle.speed_mps;
   (void)stack.addNavigation(nav);
@@ -118,9 +120,11 @@ void expectSameObservables(const BehaviorStack& a, const BehaviorStack& b) {
 /// ticks on the same world; every tick must agree bit for bit.
 /// The first tick (1-based) after which `when` holds for the stack, -1 if not within `max`.
 template <class Predicate>
-int firstTick(const TrenchFinderConfig& c, int max, Predicate when) {
+int firstTick(const TrenchFinderConfig& c, int max, Predicate when,
+              const Point2& current_mps = Point2(0.0, 0.0)) {
   BehaviorStack a(c);
   World w;
+  w.current_mps = current_mps;
   w.vehicle.pose = Pose2{Point2(150.0, 500.0), 0.3};
   for (int i = 1; i <= max; ++i) {
     (void)step(a, w, c);
@@ -131,10 +135,11 @@ int firstTick(const TrenchFinderConfig& c, int max, Predicate when) {
 
 /// Returns the reflex triggers of the original after the checkpoint (the shallow case needs them).
 std::uint64_t expectResumedEqual(const TrenchFinderConfig& c, int before, int after,
-                                 const char* what) {
+                                 const char* what, const Point2& current_mps = Point2(0.0, 0.0)) {
   SCOPED_TRACE(what);
   BehaviorStack a(c);
   World wa;
+  wa.current_mps = current_mps;
   wa.vehicle.pose = Pose2{Point2(150.0, 500.0), 0.3};
   for (int i = 0; i < before; ++i) (void)step(a, wa, c);
   const std::vector<std::uint8_t> ckpt = save(a);
@@ -243,6 +248,19 @@ TEST(BehaviorStackCheckpoint, GivenThePlannerOptionsWhenResumedThenEveryTickIsId
   c.detection.range_min = 0.02;
   c.detection.range_max = 0.2;
   expectResumedEqual(c, 5000, 8000, "gradient range detection");
+}
+
+TEST(BehaviorStackCheckpoint, GivenDriftEstimationCorrectingWhenResumedThenEveryTickIsIdentical) {
+  TrenchFinderConfig c = baseConfig();
+  c.drift.enabled = true;
+  c.safety.mission_time_limit_s = 20000.0;
+  const Point2 current(0.02, 0.01);
+  const int t = firstTick(
+      c, 150000,
+      [](const BehaviorStack& s) { return s.drift().estimate().observable_directions > 0; },
+      current);
+  ASSERT_GT(t, 0) << "the estimate must correct for this case to mean anything";
+  expectResumedEqual(c, t + 50, 10000, "drift estimation, correcting", current);
 }
 
 TEST(BehaviorStackCheckpoint, GivenEachBaselineWhenResumedThenEveryTickIsIdentical) {

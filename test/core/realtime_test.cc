@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <random>
 #include <vector>
 
 #include "support/closed_loop.h"
@@ -151,23 +152,33 @@ TEST(Realtime, GivenABufferWhenCheckpointingAndRestoringMidMissionThenNoAllocati
 TEST(Realtime, GivenAnInitialisedDriftEstimatorWhenFedAndFittedThenNoAllocation) {
   DriftEstimator e;
   DriftConfig dc;
-  dc.max_samples = 512;  // the store fills and decimates within the run
+  dc.max_samples = 1024;  // the store fills and decimates within the run
   e.init(dc, Time());
   auto bottom = [](const Point2& p) {  // slopes every way: the fits run
-    return 8.0 + 3.0 * std::sin(p.x() / 80.0) * std::cos(p.y() / 60.0);
+    return 8.0 + 3.0 * std::sin(p.x() / 80.0) * std::cos(p.y() / 60.0) + 0.002 * p.x();
   };
+  // 3 h of 1 m/s legs between waypoints in a 600 m square (dead reckoning), in a current.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> box(0.0, 600.0);
+  Point2 dr(300.0, 300.0);
+  Point2 truth = dr;
+  Point2 goal(box(rng), box(rng));
+  const Point2 current(0.011, 0.004);
   g_allocations = 0;
   g_counting = true;
-  for (int k = 1; k <= 72000; ++k) {  // 2 h at 10 Hz on a Lissajous figure, in a current
-    const double s = 0.1 * k;
-    const Point2 p(300.0 + 250.0 * std::sin(s / 400.0), 500.0 + 250.0 * std::sin(s / 290.0));
-    const Time t = Time::fromNanoseconds(100'000'000LL * k);
-    e.addSample(t, p, bottom(p + Point2(0.01, 0.0) * t.seconds()));
+  for (int k = 1; k <= 54000; ++k) {
+    if ((goal - dr).norm() < 5.0) goal = Point2(box(rng), box(rng));
+    const Point2 h = (goal - dr).normalized();
+    dr += h * 0.2;
+    truth += (h + current) * 0.2;
+    const Time t = Time::fromNanoseconds(200'000'000LL * k);
+    e.addSample(t, dr, bottom(truth));
     (void)e.update(t);
   }
   g_counting = false;
   EXPECT_EQ(g_allocations, 0);
-  EXPECT_GT(e.estimate().searches + e.estimate().updates, 1u);
+  EXPECT_GT(e.estimate().searches, 0u);
+  EXPECT_GT(e.estimate().updates, 0u) << "the Gauss-Newton fits ran";
 }
 
 }  // namespace

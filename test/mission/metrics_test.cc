@@ -37,7 +37,7 @@ TEST(Metrics, GivenDetectionsThenCoverageCountsDistinctTrueContourCells) {
 TEST(Metrics, GivenSteadyTrackingThenRateCountsCellsUntilNinetyPercent) {
   Fixture f;
   MetricsAccumulator m(f.geometry, f.contour());
-  m.onTick(50.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
+  m.onTick(50.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
   m.onDetection(80.0, core::Point2(95.0, 95.0));  // off the contour: the first detection
   // One new contour cell every 360 s from t = 80 s: 10 cells per hour.
   for (int row = 0; row < 10; ++row) {
@@ -45,7 +45,7 @@ TEST(Metrics, GivenSteadyTrackingThenRateCountsCellsUntilNinetyPercent) {
     m.onDetection(t, core::Point2(55.0, 10.0 * row + 5.0));
     m.onDetection(t + 1.0, core::Point2(56.0, 10.0 * row + 4.0));  // the same cell: no count
   }
-  m.onTick(7200.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
+  m.onTick(7200.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
   const Metrics out = m.finish(0, 0);
   // 9 of 10 cells (0.9) at 80 + 8 * 360 = 2960 s; the tenth, later, does not count.
   EXPECT_DOUBLE_EQ(out.time_to_90pct_s, 2960.0);
@@ -60,13 +60,13 @@ TEST(Metrics, GivenCoverageNeverAtNinetyPercentThenRateRunsToTheMissionEnd) {
   MetricsAccumulator m(f.geometry, f.contour());
   for (int row = 0; row < 5; ++row)
     m.onDetection(100.0 + 10.0 * row, core::Point2(55.0, 10.0 * row + 5.0));
-  m.onTick(7300.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
+  m.onTick(7300.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
   const Metrics out = m.finish(0, 0);
   EXPECT_DOUBLE_EQ(out.time_to_90pct_s, -1.0);
   EXPECT_NEAR(out.tracking_rate_cells_per_h, 5.0 / 2.0, 1e-9);  // 5 cells over 2 h
 
   MetricsAccumulator never(f.geometry, f.contour());
-  never.onTick(3600.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
+  never.onTick(3600.0, core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), core::Point2(5.0, 5.0), 1.0);
   const Metrics none = never.finish(0, 0);
   EXPECT_DOUBLE_EQ(none.time_to_90pct_s, -1.0);
   EXPECT_DOUBLE_EQ(none.tracking_rate_cells_per_h, -1.0);
@@ -78,7 +78,8 @@ TEST(Metrics, GivenTrackThenPathTimeOnTargetRevisitsAndNavErrors) {
   // 100 s going East along row 0 at 1 m/s: x = 0..100; cells 4, 5, 6 are within one cell (30 s).
   for (int i = 0; i <= 100; ++i) {
     const double x = std::min(99.9, static_cast<double>(i));
-    m.onTick(i, core::Point2(x, 5.0), core::Point2(x, 5.0 + 0.1 * i), 1.0);
+    m.onTick(i, core::Point2(x, 5.0), core::Point2(x, 5.0 + 0.1 * i),
+             core::Point2(x, 5.0 + 0.1 * i), 1.0);
   }
   Metrics out = m.finish(0, 10);
   EXPECT_NEAR(out.path_length_m, 99.9, 1e-9);
@@ -88,7 +89,8 @@ TEST(Metrics, GivenTrackThenPathTimeOnTargetRevisitsAndNavErrors) {
   EXPECT_NEAR(out.nav_error_max_m, 10.0, 1e-9);
   // Back West over the same cells: every entry is a revisit.
   for (int i = 101; i <= 200; ++i) {
-    m.onTick(i, core::Point2(200.0 - i, 5.0), core::Point2(200.0 - i, 5.0), 1.0);
+    m.onTick(i, core::Point2(200.0 - i, 5.0), core::Point2(200.0 - i, 5.0),
+             core::Point2(200.0 - i, 5.0), 1.0);
   }
   out = m.finish(0, 10);
   EXPECT_NEAR(out.revisit_ratio, 2.0, 0.11);

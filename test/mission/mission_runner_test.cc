@@ -460,6 +460,29 @@ TEST(MissionFloors, GivenMission3WeakCurrentOverFiveSeedsThenPaperSizedDriftAndH
   EXPECT_EQ(m.grounded, 0);
 }
 
+TEST(MissionRunner, GivenMission3WeakCurrentWithDriftEstimationThenTheCurrentFoundAndTheMapTrue) {
+  // Issue 14: the estimator on the closed loop. The track's drift rate is the current plus
+  // the biases' similarity, (0.0110, 0.0040) m/s in the navigation's frame (measured on the
+  // uncorrected track); detections are placed where the vehicle truly was, whatever the
+  // correction in force.
+  const MissionResult r =
+      runMission("mission3_weak_current",
+                 {{"duration_s", "21600"}, {"behavior.overrides.drift.enabled", "true"}});
+  ASSERT_TRUE(r.ok);
+  const Metrics& m = r.metrics;
+  EXPECT_TRUE(m.drift_enabled);
+  EXPECT_EQ(m.drift_observable_directions, 2);
+  EXPECT_NEAR(m.drift_current_east_mps, 0.0110, 0.002) << "measured 0.0105";
+  EXPECT_NEAR(m.drift_current_north_mps, 0.0040, 0.002) << "measured 0.0036";
+  EXPECT_LT(m.corrected_nav_error_final_m, 0.5 * m.nav_error_final_m)
+      << "navigation " << m.nav_error_final_m << " m";
+  EXPECT_GE(m.feature_precision, 0.95) << "detections placed at the believed, not true, point";
+  EXPECT_FALSE(m.grounded);
+  const auto drift_events = std::count_if(r.record.events.begin(), r.record.events.end(),
+                                          [](const MissionEvent& e) { return e.kind == "drift"; });
+  EXPECT_GE(drift_events, 1);
+}
+
 TEST(MissionFloors, GivenMerimbulaOverFiveSeedsThenFloorsAtFiveAndTenHours) {
   const SeedMeans m = meansOverSeeds("merimbula");
   EXPECT_GE(m.coverage_at_5h, 0.35) << "measured 0.433";

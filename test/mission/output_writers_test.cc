@@ -617,9 +617,9 @@ TEST(DumpJson, GivenLayoutsWhenDumpedThenSeparatorsDepthAndNumberStyles) {
   EXPECT_EQ(dumpJson(k, by_key), "{\n  \"x\": [0.1234567, null],\n  \"y\": 0.123457\n}");
 }
 
-TEST(MetricEntries, GivenMetricsWhenListedThenTwentyOneKeysWithMeanings) {
+TEST(MetricEntries, GivenMetricsWhenListedThenTwentyEightKeysWithMeanings) {
   const auto entries = metricEntries(sampleMetrics());
-  ASSERT_EQ(entries.size(), 21u);
+  ASSERT_EQ(entries.size(), 28u);
   for (const auto& e : entries) {
     EXPECT_FALSE(e.meaning.empty()) << e.key;
   }
@@ -633,6 +633,12 @@ TEST(MetricEntries, GivenMetricsWhenListedThenTwentyOneKeysWithMeanings) {
   EXPECT_EQ(entries[19].unit, "s");
   EXPECT_EQ(entries[20].key, "tracking_rate_cells_per_h");
   EXPECT_EQ(entries[20].unit, "cells/h");
+  EXPECT_EQ(entries[21].key, "corrected_nav_error_final_m");
+  EXPECT_EQ(entries[23].key, "drift_enabled");
+  EXPECT_TRUE(entries[23].value.is_boolean());
+  EXPECT_EQ(entries[24].unit, "m/s");
+  EXPECT_EQ(entries[27].key, "drift_observable_directions");
+  EXPECT_TRUE(entries[27].value.is_number_integer());
 }
 
 // ---------------------------------------------------------------------------

@@ -19,34 +19,45 @@
 // (truncated at 1 m), over the crossovers where the bottom slopes (on flat ground every
 // current agrees).
 //
-// Fit. A global search over +/- max_current_mps (a coarse grid, then a finer one around its
-// best) locks on when the best cost stands well below the typical one; from then on, every
-// update searches a small grid around the estimate, fits a quadratic to the cost there and
-// takes its minimum. The quadratic's curvature, with the crossovers' own noise, is the
-// information (a Laplace approximation): covariance = (N * H / (2 sigma^2))^-1, where H is the
-// cost's Hessian, N the crossovers and sigma^2 the mean squared disagreement at the minimum.
-// Each direction is judged on its own: observable when its standard deviation is at most
-// observable_sigma_mps. A flat bottom makes none observable and offset_m() stays zero; a
-// bottom sloping one way only (a straight trench) makes the across-slope component observable
-// and corrects only that. The lock is dropped when the minimum stops standing out.
+// Search. A global grid over +/- max_current_mps judges only pairs of passes at most
+// basin_m / step apart in time (a current c moves passes dt apart by c * dt, so the cost's
+// basin is about basin_m / dt wide: the lag window keeps it wider than the grid step); a
+// continuation then doubles the window and halves the step around the best, until the window
+// holds every pair. The result locks when its cost stands well below the typical one, its
+// rms disagreement is within kResidualOverRoughness of the bottom's own roughness at the
+// sample spacing (second differences of the stored depths), and its crossovers are
+// consistent over lags (they spread over lags and do not disagree more at the longer ones: a
+// current that cancels the zig-zag's progress over one period folds the track onto itself,
+// and its crossings agree at that lag only). Searches repeat every search_interval_s until a
+// lock, then every recheck_interval_s; a recheck moves the lock to a far minimum that is
+// much better than the estimate.
 //
-// Status (issue 14, first part): not yet wired into the BehaviorStack. Tested on synthetic
-// missions (test/core/drift_estimator_test.cc): on a rolling bottom the current within 0.002
-// m/s (4 seeds) and the drift removed; the printed 0.11 m/s found; no current reported as
-// none; a flat bottom and a straight trench's axis judged unobservable and left alone.
-// Replayed offline on mission3_weak_current's Charles basin track (seed 1; its drift is
-// exactly current (0.0110, 0.0040) m/s plus a similarity, scale 5.2 % and rotation 1.1 deg,
-// about the start), the crossover cost has its clear minimum at the true current (0.13 m
-// mean disagreement against 0.23 at zero and 0.72 typical, offline), but the global search
-// still locks onto a false minimum, (-0.24, -0.09) m/s, where a strong trial current smears
-// the track into crossings that agree by chance; its local fits then find no direction
-// observable and correct nothing (no harm, no gain). Next: a search range bounded by what
-// the time span can tell (max current x span), locks confirmed by later searches.
+// Fit. Each update is one Gauss-Newton step on the crossovers' disagreements r = z_a - z_b:
+// r ~ g^T (tau_a - tau_b) e for an error e of the current, g the bottom's gradient at the
+// crossing (solved from the two segments' along-track slopes; level slopes count as zero).
+// The normal matrix's eigen-decomposition gives the information per direction (counted
+// kCorrelatedCrossovers times less, the crossovers sharing interpolation error); a direction
+// is observable when its standard deviation is at most observable_sigma_mps and the cost
+// itself rises when the oldest samples move kProbeShiftM along it (a linearised gradient can
+// lend information the cost does not see). A flat bottom makes none observable and
+// offset_m() stays zero; a bottom sloping one way only (a straight trench) makes the
+// across-slope component observable and corrects only that. A fit seeing fewer directions
+// than the estimate has keeps the estimate (kMaxWeakFits times at most); the lock is dropped
+// when the minimum stops standing out or fitting.
+//
+// Status (issue 14): wired into the BehaviorStack (drift.enabled, off by default: see
+// docs/CONFIG.md). Synthetic missions (test/core/drift_estimator_test.cc): on a rolling
+// bottom the current within 0.002 m/s (4 seeds) and the drift removed; the printed 0.11 m/s
+// found; no current reported as none; a flat bottom and a straight trench's axis judged
+// unobservable and left alone. Closed loop (mission_runner_test): Mission 3 with the weak
+// current finds (0.0105, 0.0036) m/s against the track's (0.0110, 0.0040) in both
+// directions, the corrected position within half the navigation's error.
 //
 // Real-time: init() allocates the store and the search grids; addSample(), resetEpoch() and
 // update() allocate nothing and throw nothing. update() does its work only when due
-// (update_interval_s): O(samples) per trial current, a global search (about 1100 trials)
-// until locked, then 49 trials per update.
+// (update_interval_s): O(samples) per trial current; a global search (up to
+// (2 search_half_steps + 1)^2 trials plus 81 per continuation level) until locked and at
+// each recheck, else one Gauss-Newton fit (about 7 trials).
 #pragma once
 
 #include <Eigen/Core>
@@ -130,6 +141,21 @@ class DriftEstimator {
     Point2 current{0.0, 0.0};
     double cost = 0.0;  ///< mean truncated squared disagreement [m^2]
     int crossovers = 0;
+    double lag_spread = 0.0;  ///< the crossovers' lags: standard deviation over mean
+    /// How the disagreement grows with the lag: the regression slope of the squared
+    /// disagreement on the lag, times the lags' standard deviation, over the mean cost.
+    double lag_growth = 0.0;
+    /// A constant current explains crossings at every lag alike: true when the lags spread
+    /// and the disagreement does not grow with them (a trial current that cancels the
+    /// track's progress over one lag folds a periodic track onto itself at that lag only).
+    [[nodiscard]] bool lagConsistent() const noexcept;
+    /// Gauss-Newton terms (with_jacobian): a crossover's disagreement r = z_a - z_b moves with
+    /// an error e of the current as r ~ J e, J = g^T (tau_a - tau_b), g the bottom's gradient
+    /// there (from the two segments' slopes); normal = sum J^T J, gradient = sum J^T r.
+    Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+    int jacobian_terms = 0;
+    double jacobian_sq = 0.0;  ///< sum of r^2 over those terms [m^2]
   };
 
   void store(const Sample& s) noexcept;
@@ -138,7 +164,8 @@ class DriftEstimator {
   /// min_crossovers were found.
   /// Only pairs of passes at most `max_lag_s` apart are judged (a current c moves them by at
   /// most c x max_lag_s: the cost's basin is about basin_m / max_lag_s wide).
-  bool judge(const Point2& c, Trial* out, double max_lag_s = 1e300) noexcept;
+  bool judge(const Point2& c, Trial* out, double max_lag_s = 1e300,
+             bool with_jacobian = false) noexcept;
   void globalSearch() noexcept;
   /// The corrected track's net progress over progress_window_s windows under `c`, as a share
   /// of the dead-reckoned track's (1 when the track makes no net progress to judge).
@@ -165,8 +192,7 @@ class DriftEstimator {
   std::int64_t last_update_ns_ = 0;
   bool has_search_ = false;
   std::int64_t last_search_ns_ = 0;
-  double local_step_mps_ = 0.004;  ///< [m/s] the local fit's grid step
-  double typical_cost_ = 0.0;      ///< the global search's median cost (what "stands out" means)
+  double typical_cost_ = 0.0;  ///< the global search's median cost (what "stands out" means)
   // The bottom's roughness at the sample spacing: the stored depths' second differences.
   double rough_sum_m2_ = 0.0;
   std::int64_t rough_count_ = 0;

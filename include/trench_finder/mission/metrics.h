@@ -21,6 +21,18 @@ struct Metrics {
   double time_to_first_detection_s = -1.0;  ///< -1: never
   double nav_error_final_m = 0.0;
   double nav_error_max_m = 0.0;
+  /// The same for the position the behavior used: the navigation's corrected by the drift
+  /// estimate (drift.enabled; equal to nav_error_* without it).
+  double corrected_nav_error_final_m = 0.0;
+  double corrected_nav_error_max_m = 0.0;
+  /// The drift estimator's last estimate (drift.enabled; drift_enabled false and zeros
+  /// without): the current in the navigation's frame, East and North [m/s], its standard
+  /// deviation along the weakest direction, and the directions it corrected (0-2).
+  bool drift_enabled = false;
+  double drift_current_east_mps = 0.0;
+  double drift_current_north_mps = 0.0;
+  double drift_sigma_mps = 0.0;
+  int drift_observable_directions = 0;
   bool grounded = false;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
@@ -64,7 +76,9 @@ class MetricsAccumulator {
   MetricsAccumulator(const core::GridGeometry& geometry, std::vector<std::uint8_t> contour_cells);
 
   /// Once per tick, with the true and estimated positions and the tick length.
-  void onTick(double t_s, const core::Point2& truth_m, const core::Point2& estimate_m, double dt_s);
+  /// `believed_m`: the estimate corrected for the drift (estimate_m without drift estimation).
+  void onTick(double t_s, const core::Point2& truth_m, const core::Point2& estimate_m,
+              const core::Point2& believed_m, double dt_s);
   /// A detection, placed where the vehicle truly was.
   void onDetection(double t_s, const core::Point2& true_point_m);
   /// Once per tick, the true bottom depth under the true position (NaN over land): a change
@@ -113,6 +127,8 @@ class MetricsAccumulator {
   int tracked_cells_ = 0;    // contour_mapped_ then
   double nav_error_final_m_ = 0.0;
   double nav_error_max_m_ = 0.0;
+  double corrected_nav_error_final_m_ = 0.0;
+  double corrected_nav_error_max_m_ = 0.0;
   bool grounded_ = false;
 };
 

@@ -50,6 +50,12 @@ struct BehaviorTick {
   int detection_count = 0;
   const core::SensedPoint* sensed = nullptr;  ///< valid filtered samples this step
   int sensed_count = 0;
+  /// The drift correction in force (BehaviorStack::positionCorrection_m(); drift.enabled):
+  /// the behavior's positions (detections, sensed points) = the navigation's + this.
+  core::Point2 position_correction_m{0.0, 0.0};
+  /// The drift estimate (drift.enabled; nullptr without): events when it locks, switches or
+  /// changes its observable directions, and its last value in metrics.json.
+  const core::DriftEstimate* drift = nullptr;
 };
 
 /// `*out` from an in-process stack after tick() returned `result` (reuses out's strings).
@@ -145,6 +151,9 @@ class MissionRecorder {
   /// Recent (stamp, truth - estimate) pairs: detections stamped at an earlier step
   /// (free-running ROS) are placed with the navigation error of their own moment.
   std::deque<std::pair<std::int64_t, core::Point2>> offsets_;
+  // The drift estimate as last recorded (its events are its changes).
+  bool drift_seen_ = false;
+  core::DriftEstimate drift_last_;
   RecordStream stream_;
   std::int64_t path_rows_ = 0;    ///< track rows recorded
   std::int64_t path_stride_ = 1;  ///< every path_stride_-th row is in record.path

@@ -155,7 +155,9 @@ struct MetricEntry {
 /// time_to_first_detection_s, nav_error_final_m, nav_error_max_m, grounded, sim_time_s,
 /// wall_time_s, real_time_factor, contour_cells, contour_cells_mapped, contour_cells_crossed,
 /// contour_crossed, feature_cells, visited_cells, contour_length_m, time_to_90pct_s,
-/// tracking_rate_cells_per_h.
+/// tracking_rate_cells_per_h, corrected_nav_error_final_m, corrected_nav_error_max_m,
+/// drift_enabled, drift_current_east_mps, drift_current_north_mps, drift_sigma_mps,
+/// drift_observable_directions.
 [[nodiscard]] std::vector<MetricEntry> metricEntries(const Metrics& metrics);
 
 /// The metrics as metrics.json has them: metricEntries() in order, then
