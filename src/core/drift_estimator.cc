@@ -11,7 +11,6 @@ namespace trench_finder::core {
 namespace {
 
 constexpr double kTruncateM = 1.0;       // [m] a crossover's disagreement counts at most this
-constexpr double kCoarseStepMps = 0.02;  // the global search's grid step at most
 constexpr double kMinStepMps = 0.0005;   // the search's finest grid step
 // [m] one fit moves the oldest samples this far at most
 constexpr double kMaxLocalShiftM = 30.0;
@@ -388,9 +387,9 @@ void DriftEstimator::globalSearch() noexcept {
     }
     if (!has_level) return;  // the wider window found too few crossovers: nothing to lock
     found = level_best;
-    // What "typical" means over the last window: the global median where the window held
-    // every pair already, else the level's mean (its grid spans the basin's shoulders).
-    if (last && window_s > span && level_n > 0 && step * 4.0 * 4.0 < 2.0 * config_.basin_m / span) {
+    // What "typical" means for the last refinement: at least that grid's mean cost when the
+    // grid (4 quarter steps each way) is narrower than the basin's width at the whole span.
+    if (last && level_n > 0 && step * 4.0 * 4.0 < 2.0 * config_.basin_m / span) {
       typical = std::max(typical, level_sum / level_n);
     }
   }
@@ -514,18 +513,21 @@ void DriftEstimator::checkpoint(CheckpointArchive& a) noexcept {
   a.field(rough_sum_m2_);
   a.field(rough_count_);
   a.bounded(weak_fits_, 0, kMaxWeakFits);
-  DriftEstimate& e = estimate_;
-  a.field(e.current_mps);
-  a.raw(e.covariance.data(), sizeof(double) * 4);
-  a.field(e.locked);
-  a.field(e.observable);
-  a.bounded(e.observable_directions, 0, 2);
-  a.raw(e.observable_projection.data(), sizeof(double) * 4);
-  a.field(e.crossovers);
-  a.field(e.rms_residual_m);
-  a.field(e.updates);
-  a.field(e.searches);
-  a.field(e.switches);
+  estimate_.checkpoint(a);
+}
+
+void DriftEstimate::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(current_mps);
+  a.raw(covariance.data(), sizeof(double) * 4);
+  a.field(locked);
+  a.field(observable);
+  a.bounded(observable_directions, 0, 2);
+  a.raw(observable_projection.data(), sizeof(double) * 4);
+  a.field(crossovers);
+  a.field(rms_residual_m);
+  a.field(updates);
+  a.field(searches);
+  a.field(switches);
 }
 
 bool DriftEstimator::update(Time now) noexcept {

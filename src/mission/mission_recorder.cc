@@ -163,18 +163,7 @@ void MissionRecorder::checkpoint(core::CheckpointArchive& a) {
   a.field(last_point_.estimate_m);
   a.field(has_last_point_);
   a.field(drift_seen_);
-  core::DriftEstimate& d = drift_last_;
-  a.field(d.current_mps);
-  a.raw(d.covariance.data(), sizeof(double) * 4);
-  a.field(d.locked);
-  a.field(d.observable);
-  a.bounded(d.observable_directions, 0, 2);
-  a.raw(d.observable_projection.data(), sizeof(double) * 4);
-  a.field(d.crossovers);
-  a.field(d.rms_residual_m);
-  a.field(d.updates);
-  a.field(d.searches);
-  a.field(d.switches);
+  drift_last_.checkpoint(a);
 }
 
 void MissionRecorder::addEvent(MissionEvent event) {

@@ -86,6 +86,8 @@ struct DriftEstimate {
   std::uint64_t searches = 0;   ///< global searches made
   std::uint64_t switches = 0;   ///< rechecks that moved the lock to a much better minimum
   [[nodiscard]] double sigmaMax_mps() const noexcept;  ///< along the weakest direction
+  /// Every member, for checkpoints (core/checkpoint.h).
+  void checkpoint(CheckpointArchive& a) noexcept;
 };
 
 class DriftEstimator {
