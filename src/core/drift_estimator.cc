@@ -10,8 +10,8 @@
 namespace trench_finder::core {
 namespace {
 
-constexpr double kTruncateM = 1.0;       // [m] a crossover's disagreement counts at most this
-constexpr double kMinStepMps = 0.0005;   // the search's finest grid step
+constexpr double kTruncateM = 1.0;      // [m] a crossover's disagreement counts at most this
+constexpr double kMinStepMps = 0.0005;  // the search's finest grid step
 // [m] one fit moves the oldest samples this far at most
 constexpr double kMaxLocalShiftM = 30.0;
 // The lock: the best cost at most this share of the typical one, and below it by at least
