@@ -7,7 +7,9 @@
 #
 # Environment: FUZZ_SECONDS (per target, default 30), FUZZ_RUNS (also stop after this many
 # executions; default none), FUZZ_TIMEOUT (seconds one input may take, default 10: longer is
-# a hang), FUZZ_JOBS (build jobs, default nproc), FUZZ_BUILD_DIR (default build/fuzz).
+# a hang), FUZZ_JOBS (build jobs, default nproc), FUZZ_BUILD_DIR (default build/fuzz),
+# FUZZ_SEED (libFuzzer's -seed, default 1: the same inputs in the same order on every run, so
+# that a failure found by CI is found again by the same command; set another for a long run).
 #
 # Each target starts from its seeds (test/fuzz/corpus/<target>) and the working corpus the
 # earlier runs grew (<build>/corpus/<target>); YAML targets use test/fuzz/yaml.dict. A target
@@ -57,7 +59,7 @@ for t in "${targets[@]}"; do
   artifacts=$build/artifacts/$t
   log=$build/$t.fuzz.log
   mkdir -p "$work" "$artifacts"
-  args=(-max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb=2048
+  args=(-max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb=2048 -seed="${FUZZ_SEED:-1}"
     -print_final_stats=1 -artifact_prefix="$artifacts/")
   [ -n "${FUZZ_RUNS:-}" ] && args+=(-runs="$FUZZ_RUNS")
   case $t in

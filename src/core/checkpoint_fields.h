@@ -1,8 +1,8 @@
 // Copyright 2026 trench_finder developers. Apache-2.0.
 //
-// The checkpoint layout of the core's plain structs that are not bit-copyable (they hold a
-// Point2, an enumeration to check or a static string): one checkpointFields() per struct,
-// found by CheckpointArchive::field() (core/checkpoint.h). Private to src/core.
+// What the checkpoint layouts of the core's plain structs share (checkpoint_fields.cc; the
+// overloads are declared in core/checkpoint.h, before CheckpointArchive::field()). Private
+// to src/core.
 //
 // Static strings (a transition's reason, a status's state name) are not saved: a loaded
 // transition's texts read "restored from a checkpoint" (a transition is reported in the tick
@@ -30,24 +30,6 @@ namespace trench_finder::core {
 constexpr const char* kRestoredText = "restored from a checkpoint";
 constexpr int kSearchPhaseCount = 7;
 
-void checkpointFields(CheckpointArchive& a, SensedPoint& p) noexcept;
-void checkpointFields(CheckpointArchive& a, Detection& d) noexcept;
-void checkpointFields(CheckpointArchive& a, Blackboard& b) noexcept;
-void checkpointFields(CheckpointArchive& a, TrenchFinderStatus& s) noexcept;
-void checkpointFields(CheckpointArchive& a, StateTransition& t) noexcept;
-void checkpointFields(CheckpointArchive& a, AdaptiveStatus& s) noexcept;  ///< not `state`
-void checkpointFields(CheckpointArchive& a, AdaptiveTransition& t) noexcept;
-void checkpointFields(CheckpointArchive& a, SearchStatus& s) noexcept;
-void checkpointFields(CheckpointArchive& a, ArbiterResult& r) noexcept;  ///< not winner_name
-void checkpointFields(CheckpointArchive& a, TrackLine& l) noexcept;
-void checkpointFields(CheckpointArchive& a, TrackHole& h) noexcept;
-void checkpointFields(CheckpointArchive& a, PatternParams& p) noexcept;
-void checkpointFields(CheckpointArchive& a, SpiralPath& p) noexcept;
-void checkpointFields(CheckpointArchive& a, BoxPath& p) noexcept;
-void checkpointFields(CheckpointArchive& a, WagonWheelPath& p) noexcept;
-void checkpointFields(CheckpointArchive& a, CarrotState& c) noexcept;
-void checkpointFields(CheckpointArchive& a, UnmappedRegion& r) noexcept;
-void checkpointFields(CheckpointArchive& a, FeatureEnd& e) noexcept;
-void checkpointFields(CheckpointArchive& a, Breadcrumb& b) noexcept;
+// The checkpointFields() overloads themselves are declared in core/checkpoint.h.
 
 }  // namespace trench_finder::core

@@ -9,11 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <new>
 #include <random>
 #include <vector>
 
 #include "support/kinematic_vehicle.h"
+#include "trench_finder/core/arbiter.h"
 #include "trench_finder/core/behavior_stack.h"
 
 namespace trench_finder::core {
@@ -250,13 +253,18 @@ TEST(BehaviorStackCheckpoint, GivenThePlannerOptionsWhenResumedThenEveryTickIsId
   expectResumedEqual(c, 5000, 8000, "gradient range detection");
 }
 
-// Drift estimation (drift.enabled) resumed while correcting: not asserted yet. The case
-// (World::current_mps = (0.02, 0.01), resumed 50 ticks after the first observable direction)
-// passes in the default and firmware builds, but under ASan the resumed stack's checkpoint
-// differs from the original's at byte 111145 of 580704 after 10000 ticks whose every command
-// agrees. The bytes are the arbiter's `last_` (ArbiterResult): CheckpointArchive::field()
-// saves a trivially copyable struct raw, before any checkpointFields() overload, so its
-// winner_name pointer and padding bytes are saved as they are (issue 13 item 7, open).
+TEST(BehaviorStackCheckpoint, GivenDriftEstimationCorrectingWhenResumedThenEveryTickIsIdentical) {
+  TrenchFinderConfig c = baseConfig();
+  c.drift.enabled = true;
+  c.safety.mission_time_limit_s = 20000.0;
+  const Point2 current(0.02, 0.01);
+  const int t = firstTick(
+      c, 150000,
+      [](const BehaviorStack& s) { return s.drift().estimate().observable_directions > 0; },
+      current);
+  ASSERT_GT(t, 0) << "the estimate must correct for this case to mean anything";
+  expectResumedEqual(c, t + 50, 10000, "drift estimation, correcting", current);
+}
 
 TEST(BehaviorStackCheckpoint, GivenEachBaselineWhenResumedThenEveryTickIsIdentical) {
   for (BehaviorKind k : {BehaviorKind::kReactive, BehaviorKind::kSclc, BehaviorKind::kLawnmower}) {
@@ -325,6 +333,38 @@ TEST(BehaviorStackCheckpoint, GivenTooSmallABufferThenNothingIsWritten) {
   EXPECT_EQ(s.saveCheckpoint(1, buf.data(), buf.size()), 0u);
   EXPECT_EQ(s.saveCheckpoint(1, nullptr, 0), 0u);
   EXPECT_GT(s.checkpointBytes(), 180u * 140u * 3u) << "at least the maps of the paper's zone";
+}
+
+// A struct holding a static string pointer and padding (ArbiterResult) is written field by field:
+// two equal values whose padding bytes and name pointers differ give the same checkpoint bytes.
+// (Saved as its bytes, a pointer would be wrong after a restart in another process, and the
+// padding made two equal stacks' checkpoints differ under AddressSanitizer.)
+TEST(CheckpointArchive, GivenAStructWithAPointerAndPaddingThenOnlyItsValuesAreSaved) {
+  auto saved = [](std::uint8_t fill, const char* name) {
+    alignas(ArbiterResult) std::uint8_t storage[sizeof(ArbiterResult)];
+    std::memset(storage, fill, sizeof storage);
+    auto* r = new (storage) ArbiterResult;
+    r->has_command = true;
+    r->winner = 2;
+    r->winner_name = name;
+    r->tick = 77;
+    r->rejected = true;
+    std::vector<std::uint8_t> out(sizeof(ArbiterResult) + 64, 0);
+    CheckpointArchive a = CheckpointArchive::saver(out.data(), out.size());
+    a.field(*r);
+    EXPECT_TRUE(a.ok());
+    out.resize(a.bytes());
+    return out;
+  };
+  static const char kOne[] = "one";
+  static const char kTwo[] = "two";
+  const std::vector<std::uint8_t> a = saved(0x00, kOne);
+  EXPECT_EQ(a, saved(0xFF, kTwo));
+  const auto* p = reinterpret_cast<const std::uint8_t*>(&kOne);
+  std::uint8_t pointer_bytes[sizeof p];
+  std::memcpy(pointer_bytes, static_cast<const void*>(&p), sizeof p);
+  EXPECT_EQ(std::search(a.begin(), a.end(), pointer_bytes, pointer_bytes + sizeof p), a.end())
+      << "the name pointer is not saved";
 }
 
 }  // namespace

@@ -75,8 +75,20 @@ void checkGrid(const tf::sim::Bathymetry& g) {
     for (int c = 0; c < g.cols(); c += step_c) {
       const double at = static_cast<double>(g.at(r, c));
       const double d = g.depth(g.cellCentre(r, c));
-      const bool same = (std::isnan(at) && std::isnan(d)) ||
-                        std::fabs(at - d) <= 1e-6 * std::max(1.0, std::fabs(at));
+      // The centre is rounded to the coordinates' precision (at 6e6 m, 1e-9 m), so the
+      // neighbours weigh in by about 1e-10: a tolerance scaled by the largest value around
+      // the cell still catches a centre that lands in the wrong cell (an error of order 1).
+      double scale = 1.0;
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr;
+          const int cc = c + dc;
+          if (rr < 0 || cc < 0 || rr >= g.rows() || cc >= g.cols()) continue;
+          const double v = std::fabs(static_cast<double>(g.at(rr, cc)));
+          if (std::isfinite(v)) scale = std::max(scale, v);
+        }
+      }
+      const bool same = (std::isnan(at) && std::isnan(d)) || std::fabs(at - d) <= 1e-6 * scale;
       // An inner cell's centre interpolates exactly at its own value; with a huge grid origin
       // (1e15 m) the centre may round into the neighbour: only check when representable.
       if (std::fabs(e.west_m) < 1e9 && std::fabs(e.south_m) < 1e9 && g.cellSize_m() > 1e-3) {

@@ -72,6 +72,54 @@ struct CheckpointInfo {
   Time time;  ///< the time of the checkpoint (its last tick)
 };
 
+class CheckpointArchive;
+
+// The core's structs whose checkpoint layout is written field by field (they hold a Point2,
+// an enumeration to check, a static string pointer or padding), defined in
+// src/core/checkpoint_fields.cc. They are declared here, before CheckpointArchive::field(),
+// so that every translation unit sees the same set: field() prefers them to a raw copy, and a
+// struct with a pointer or padding is never saved as its bytes (a pointer would not survive a
+// restart in another process; padding bytes would make two equal states' checkpoints differ).
+struct SensedPoint;
+struct Detection;
+struct Blackboard;
+struct TrenchFinderStatus;
+struct StateTransition;
+struct AdaptiveStatus;
+struct AdaptiveTransition;
+struct SearchStatus;
+struct ArbiterResult;
+struct TrackLine;
+struct TrackHole;
+struct PatternParams;
+struct SpiralPath;
+struct BoxPath;
+struct WagonWheelPath;
+struct CarrotState;
+struct UnmappedRegion;
+struct FeatureEnd;
+struct Breadcrumb;
+void checkpointFields(CheckpointArchive& a, Pose2& p) noexcept;
+void checkpointFields(CheckpointArchive& a, SensedPoint& p) noexcept;
+void checkpointFields(CheckpointArchive& a, Detection& d) noexcept;
+void checkpointFields(CheckpointArchive& a, Blackboard& b) noexcept;
+void checkpointFields(CheckpointArchive& a, TrenchFinderStatus& s) noexcept;
+void checkpointFields(CheckpointArchive& a, StateTransition& t) noexcept;
+void checkpointFields(CheckpointArchive& a, AdaptiveStatus& s) noexcept;  ///< not `state`
+void checkpointFields(CheckpointArchive& a, AdaptiveTransition& t) noexcept;
+void checkpointFields(CheckpointArchive& a, SearchStatus& s) noexcept;
+void checkpointFields(CheckpointArchive& a, ArbiterResult& r) noexcept;  ///< not winner_name
+void checkpointFields(CheckpointArchive& a, TrackLine& l) noexcept;
+void checkpointFields(CheckpointArchive& a, TrackHole& h) noexcept;
+void checkpointFields(CheckpointArchive& a, PatternParams& p) noexcept;
+void checkpointFields(CheckpointArchive& a, SpiralPath& p) noexcept;
+void checkpointFields(CheckpointArchive& a, BoxPath& p) noexcept;
+void checkpointFields(CheckpointArchive& a, WagonWheelPath& p) noexcept;
+void checkpointFields(CheckpointArchive& a, CarrotState& c) noexcept;
+void checkpointFields(CheckpointArchive& a, UnmappedRegion& r) noexcept;
+void checkpointFields(CheckpointArchive& a, FeatureEnd& e) noexcept;
+void checkpointFields(CheckpointArchive& a, Breadcrumb& b) noexcept;
+
 /// Sizes, saves, verifies or loads the members of an object; see the file comment.
 class CheckpointArchive {
  public:
@@ -95,19 +143,21 @@ class CheckpointArchive {
   [[nodiscard]] bool ok() const noexcept { return ok_; }
   void fail() noexcept { ok_ = false; }
 
-  /// A member that is a plain value (arithmetic, enumeration, or a trivially copyable
-  /// struct without pointers): its bytes. Any other type calls its own
-  /// `checkpoint(CheckpointArchive&)` member or a free `checkpointFields(CheckpointArchive&, T&)`.
+  /// A member: a type with a free `checkpointFields(CheckpointArchive&, T&)` (declared above)
+  /// or its own `checkpoint(CheckpointArchive&)` member writes itself field by field; any
+  /// other plain value (arithmetic, enumeration, or a trivially copyable struct of such values
+  /// without padding) is saved as its bytes.
   template <class T>
   void field(T& v) noexcept {
     if constexpr (std::is_same_v<T, bool>) {
       boolean(v);
-    } else if constexpr (std::is_trivially_copyable_v<T> && !std::is_pointer_v<T>) {
-      raw(&v, sizeof(T));
+    } else if constexpr (HasFields<T>::value) {
+      checkpointFields(*this, v);
     } else if constexpr (HasMember<T>::value) {
       v.checkpoint(*this);
     } else {
-      checkpointFields(*this, v);
+      static_assert(isRaw<T>(), "a checkpoint member that is neither plain nor checkpointed");
+      raw(&v, sizeof(T));
     }
   }
   void field(Point2& p) noexcept {
@@ -119,8 +169,7 @@ class CheckpointArchive {
   }
   template <class T, std::size_t N>
   void field(std::array<T, N>& a) noexcept {
-    if constexpr (std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool> &&
-                  !std::is_pointer_v<T>) {
+    if constexpr (isRaw<T>()) {
       raw(a.data(), sizeof(T) * N);
     } else {
       for (T& v : a) field(v);
@@ -139,8 +188,7 @@ class CheckpointArchive {
       if (stored != n) ok_ = false;
     }
     if (!ok_) return;
-    if constexpr (std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool> &&
-                  !std::is_pointer_v<T>) {
+    if constexpr (isRaw<T>()) {
       raw(v.data(), sizeof(T) * v.size());
     } else {
       for (T& x : v) field(x);
@@ -212,6 +260,12 @@ class CheckpointArchive {
   CheckpointArchive(Mode mode, std::uint8_t* data, std::size_t capacity) noexcept
       : mode_(mode), data_(data), cap_(capacity) {}
   template <class T, class = void>
+  struct HasFields : std::false_type {};
+  template <class T>
+  struct HasFields<T, std::void_t<decltype(checkpointFields(std::declval<CheckpointArchive&>(),
+                                                            std::declval<T&>()))>>
+      : std::true_type {};
+  template <class T, class = void>
   struct HasMember : std::false_type {};
   template <class T>
   struct HasMember<
@@ -233,14 +287,20 @@ class CheckpointArchive {
     pos_ += n;
   }
 
+  /// Saved as its bytes: trivially copyable, no pointer, no bool, not checkpointed field
+  /// by field.
+  template <class T>
+  static constexpr bool isRaw() noexcept {
+    return std::is_trivially_copyable_v<T> && !std::is_pointer_v<T> && !std::is_same_v<T, bool> &&
+           !HasFields<T>::value && !HasMember<T>::value;
+  }
+
   Mode mode_;
   std::uint8_t* data_;
   std::size_t cap_;
   std::size_t pos_ = 0;
   bool ok_ = true;
 };
-
-void checkpointFields(CheckpointArchive& a, Pose2& p) noexcept;
 
 /// FNV-1a 64 of `n` bytes.
 std::uint64_t checkpointHash(const std::uint8_t* data, std::size_t n) noexcept;
