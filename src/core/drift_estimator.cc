@@ -41,6 +41,10 @@ constexpr int kMaxWeakFits = 5;
 // right current (spread 0.3-0.6, growth -0.5 to 0.6).
 constexpr double kMinLagSpread = 0.2;
 constexpr double kMaxLagGrowth = 1.5;
+// A search's work per update(): trials of about this many stored samples in all (one trial
+// of a full default store, about 1 ms on x86), at least one.
+constexpr int kSearchVisitsPerUpdate = 8192;
+constexpr int kRefineTrials = 81;  // a refinement level's 9 x 9 grid
 
 std::size_t nextPowerOfTwo(std::size_t n) {
   std::size_t p = 1;
@@ -66,8 +70,7 @@ void DriftEstimator::init(const DriftConfig& config, Time start) {
   heads_.assign(nextPowerOfTwo(2 * n), -1);
   next_.assign(n, -1);
   const int g = 2 * std::max(config.search_half_steps, 1) + 1;
-  trials_.assign(static_cast<std::size_t>(g) * static_cast<std::size_t>(g), Trial{});
-  costs_.assign(trials_.size(), 0.0);
+  costs_.assign(static_cast<std::size_t>(g) * static_cast<std::size_t>(g), 0.0);
   anchors_.assign(n, 0);
   reset(start);
 }
@@ -85,6 +88,9 @@ void DriftEstimator::reset(Time start) noexcept {
   rough_sum_m2_ = 0.0;
   rough_count_ = 0;
   weak_fits_ = 0;
+  search_ = Search{};
+  anchor_count_ = 0;
+  dr_progress_m_ = 0.0;
   estimate_ = DriftEstimate{};
   estimate_.covariance =
       Eigen::Matrix2d::Identity() * (config_.prior_sigma_mps * config_.prior_sigma_mps);
@@ -142,7 +148,14 @@ double DriftEstimator::maxResidual_m() const noexcept {
 }
 
 void DriftEstimator::store(const Sample& s) noexcept {
-  if (count_ >= static_cast<int>(samples_.size())) decimate();
+  if (count_ >= static_cast<int>(samples_.size())) {
+    decimate();
+    // A search under way indexes the store as it was: it starts again at the next update.
+    if (search_.phase != Search::Phase::kIdle) {
+      search_.phase = Search::Phase::kIdle;
+      has_search_ = false;
+    }
+  }
   samples_[static_cast<std::size_t>(count_)] = s;
   ++count_;
 }
@@ -167,10 +180,10 @@ std::size_t DriftEstimator::bucket(std::int64_t ix, std::int64_t iy) const noexc
   return static_cast<std::size_t>((h ^ (h >> 29U)) & (heads_.size() - 1));
 }
 
-void DriftEstimator::buildIndex(const Point2& c) noexcept {
+void DriftEstimator::buildIndex(const Point2& c, int count) noexcept {
   std::fill(heads_.begin(), heads_.end(), -1);
   const double cell = cellSize_m();
-  for (int i = 1; i < count_; ++i) {
+  for (int i = 1; i < count; ++i) {
     const Sample& b = samples_[static_cast<std::size_t>(i)];
     if (!b.joins) continue;
     const Point2 m =
@@ -182,13 +195,14 @@ void DriftEstimator::buildIndex(const Point2& c) noexcept {
   }
 }
 
-bool DriftEstimator::judge(const Point2& c, Trial* out, double max_lag_s,
+bool DriftEstimator::judge(const Point2& c, int count, Trial* out, double max_lag_s,
                            bool with_jacobian) noexcept {
   out->normal.setZero();
   out->gradient.setZero();
   out->jacobian_terms = 0;
   out->jacobian_sq = 0.0;
-  buildIndex(c);
+  count = std::min(count, count_);
+  buildIndex(c, count);
   const double cell = cellSize_m();
   const auto min_sep_ns = static_cast<std::int64_t>(config_.min_separation_s * 1e9);
   const auto max_lag_ns = static_cast<std::int64_t>(std::min(max_lag_s, 1e9) * 1e9);
@@ -198,7 +212,7 @@ bool DriftEstimator::judge(const Point2& c, Trial* out, double max_lag_s,
   double lag_sum = 0.0;  // [s] lag statistics: sums of the lag, its square, and lag x e^2
   double lag_sq = 0.0;
   double lag_cost = 0.0;
-  for (int i = 1; i < count_; ++i) {
+  for (int i = 1; i < count; ++i) {
     const Sample& a1 = samples_[static_cast<std::size_t>(i)];
     if (!a1.joins) continue;
     const Sample& a0 = samples_[static_cast<std::size_t>(i - 1)];
@@ -296,8 +310,11 @@ double DriftEstimator::progressRatio(const Point2& c) const noexcept {
   return corrected_m / dr_progress_m_;
 }
 
-void DriftEstimator::globalSearch() noexcept {
+void DriftEstimator::startSearch() noexcept {
   estimate_.searches += 1;
+  Search& z = search_;
+  z = Search{};
+  z.count = count_;
   // The windows of net progress (progressRatio), from the store as it is now.
   anchor_count_ = 0;
   dr_progress_m_ = 0.0;
@@ -318,105 +335,151 @@ void DriftEstimator::globalSearch() noexcept {
   // Where no pair of passes lies within the window (the track has not come back that soon),
   // the window doubles and the step halves: the grid then covers a smaller range (a strong
   // current is found only where the track revisits itself soon enough to tell).
-  const double span = std::max(span_s(), 1.0);
+  z.span_s = std::max(span_s(), 1.0);
   const int half = std::max(config_.search_half_steps, 1);
   const double range = std::max(config_.max_current_mps, 0.0);
-  double step = std::max(range / half, kMinStepMps);
-  double window_s = config_.basin_m / step;
-  const Trial* best = nullptr;
-  std::size_t eligible = 0;
-  for (;;) {
-    const int n = std::min(half, static_cast<int>(std::floor(range / step + 1e-9)));
-    std::size_t judged = 0;
-    for (int iy = -n; iy <= n; ++iy) {
-      for (int ix = -n; ix <= n; ++ix) {
-        if (judged >= trials_.size()) break;
-        const Point2 c(ix * step, iy * step);
+  z.step = std::max(range / half, kMinStepMps);
+  z.window_s = config_.basin_m / z.step;
+  z.n = std::min(half, static_cast<int>(std::floor(range / z.step + 1e-9)));
+  z.phase = Search::Phase::kCoarse;
+}
+
+bool DriftEstimator::stepSearch(int trials) noexcept {
+  Search& z = search_;
+  while (z.phase != Search::Phase::kIdle && trials > 0) {
+    if (z.phase == Search::Phase::kCoarse) {
+      const int width = 2 * z.n + 1;
+      if (z.next < width * width) {
+        const int iy = z.next / width - z.n;
+        const int ix = z.next % width - z.n;
+        ++z.next;
+        const Point2 c(ix * z.step, iy * z.step);
         if (progressRatio(c) < config_.min_progress_ratio) continue;
-        if (judge(c, &trials_[judged], window_s)) ++judged;
-      }
-    }
-    // The best trial; one on the grid's edge is not believed (the current is beyond the
-    // search, or the track is smeared into crossings that agree by chance).
-    const double edge = (n - 0.5) * step;
-    best = nullptr;
-    eligible = 0;
-    for (std::size_t i = 0; i < judged; ++i) {
-      const Trial& t = trials_[i];
-      costs_[eligible++] = t.cost;
-      if (std::fabs(t.current.x()) > edge || std::fabs(t.current.y()) > edge) continue;
-      if (best == nullptr || t.cost < best->cost) best = &t;
-    }
-    if (best != nullptr && eligible >= 9) break;
-    if (window_s >= span || step <= kMinStepMps) return;
-    window_s *= 2.0;
-    step *= 0.5;
-  }
-  const auto mid = costs_.begin() + static_cast<std::ptrdiff_t>(eligible / 2);
-  std::nth_element(costs_.begin(), mid, costs_.begin() + static_cast<std::ptrdiff_t>(eligible));
-  double typical = *mid;
-  Trial found = *best;
-  // The continuation, then a last refinement over every pair at a quarter step.
-  bool last = false;
-  while (!last) {
-    last = window_s >= span;
-    if (last) {
-      step *= 0.25;
-      window_s = 1e300;
-    } else {
-      step *= 0.5;
-      window_s *= 2.0;
-    }
-    const Point2 centre = found.current;
-    Trial level_best;
-    bool has_level = false;
-    double level_sum = 0.0;
-    int level_n = 0;
-    for (int iy = -4; iy <= 4; ++iy) {
-      for (int ix = -4; ix <= 4; ++ix) {
+        --trials;
         Trial t;
-        const Point2 c = centre + Point2(ix * step, iy * step);
-        if (progressRatio(c) < config_.min_progress_ratio || !judge(c, &t, window_s)) continue;
-        level_sum += t.cost;
-        ++level_n;
-        if (!has_level || t.cost < level_best.cost) {
-          level_best = t;
-          has_level = true;
+        if (!judge(c, z.count, &t, z.window_s)) continue;
+        costs_[static_cast<std::size_t>(z.judged++)] = t.cost;
+        // One on the grid's edge is not believed (the current is beyond the search, or the
+        // track is smeared into crossings that agree by chance).
+        const double edge = (z.n - 0.5) * z.step;
+        if (std::fabs(c.x()) > edge || std::fabs(c.y()) > edge) continue;
+        if (!z.has_best || t.cost < z.best.cost) {
+          z.best = t;
+          z.has_best = true;
         }
+        continue;
       }
+      if (!(z.has_best && z.judged >= 9)) {
+        if (z.window_s >= z.span_s || z.step <= kMinStepMps) {
+          z.phase = Search::Phase::kIdle;  // nothing to lock
+          return true;
+        }
+        z.window_s *= 2.0;
+        z.step *= 0.5;
+        const int half = std::max(config_.search_half_steps, 1);
+        const double range = std::max(config_.max_current_mps, 0.0);
+        z.n = std::min(half, static_cast<int>(std::floor(range / z.step + 1e-9)));
+        z.next = 0;
+        z.judged = 0;
+        z.has_best = false;
+        continue;
+      }
+      const auto mid = costs_.begin() + static_cast<std::ptrdiff_t>(z.judged / 2);
+      std::nth_element(costs_.begin(), mid, costs_.begin() + static_cast<std::ptrdiff_t>(z.judged));
+      z.typical = *mid;
+      z.found = z.best;
+      z.phase = Search::Phase::kRefine;
+      nextLevel();
+      continue;
     }
-    if (!has_level) return;  // the wider window found too few crossovers: nothing to lock
-    found = level_best;
+    // The continuation, then a last refinement over every pair at a quarter step: 9 x 9
+    // trials around the best so far at each level.
+    if (z.next < kRefineTrials) {
+      const int iy = z.next / 9 - 4;
+      const int ix = z.next % 9 - 4;
+      ++z.next;
+      const Point2 c = z.centre + Point2(ix * z.step, iy * z.step);
+      if (progressRatio(c) < config_.min_progress_ratio) continue;
+      --trials;
+      Trial t;
+      if (!judge(c, z.count, &t, z.window_s)) continue;
+      z.level_sum += t.cost;
+      ++z.level_n;
+      if (!z.has_best || t.cost < z.best.cost) {
+        z.best = t;
+        z.has_best = true;
+      }
+      continue;
+    }
+    if (!z.has_best) {
+      z.phase = Search::Phase::kIdle;  // the wider window found too few crossovers: nothing to lock
+      return true;
+    }
+    z.found = z.best;
     // What "typical" means for the last refinement: at least that grid's mean cost when the
     // grid (4 quarter steps each way) is narrower than the basin's width at the whole span.
-    if (last && level_n > 0 && step * 4.0 * 4.0 < 2.0 * config_.basin_m / span) {
-      typical = std::max(typical, level_sum / level_n);
+    if (z.last && z.level_n > 0 && z.step * 4.0 * 4.0 < 2.0 * config_.basin_m / z.span_s) {
+      z.typical = std::max(z.typical, z.level_sum / z.level_n);
     }
+    if (!z.last) {
+      nextLevel();
+      continue;
+    }
+    z.phase = Search::Phase::kIdle;
+    return finishSearch();
   }
-  if (!(found.cost <= kLockRatio * typical && typical - found.cost >= kMinContrastM2)) return;
-  if (!found.lagConsistent() || std::sqrt(found.cost) > maxResidual_m()) return;
+  return false;
+}
+
+void DriftEstimator::nextLevel() noexcept {
+  Search& z = search_;
+  z.last = z.window_s >= z.span_s;
+  if (z.last) {
+    z.step *= 0.25;
+    z.window_s = 1e300;
+  } else {
+    z.step *= 0.5;
+    z.window_s *= 2.0;
+  }
+  z.centre = z.found.current;
+  z.next = 0;
+  z.has_best = false;
+  z.level_sum = 0.0;
+  z.level_n = 0;
+}
+
+bool DriftEstimator::finishSearch() noexcept {
+  const Search& z = search_;
+  const Trial& found = z.found;
+  const double typical = z.typical;
+  if (!(found.cost <= kLockRatio * typical && typical - found.cost >= kMinContrastM2)) {
+    return false;
+  }
+  if (!found.lagConsistent() || std::sqrt(found.cost) > maxResidual_m()) return false;
   if (estimate_.locked) {
     // A recheck: the lock moves only to a minimum far from it that is much better than the
     // estimate is now.
     Trial held;
-    const bool far = (found.current - estimate_.current_mps).norm() > 12.0 * step;
-    if (!far || (judge(estimate_.current_mps, &held) && found.cost > kLockRatio * held.cost)) {
+    const bool far = (found.current - estimate_.current_mps).norm() > 12.0 * z.step;
+    if (!far ||
+        (judge(estimate_.current_mps, z.count, &held) && found.cost > kLockRatio * held.cost)) {
       typical_cost_ = typical;
-      return;
+      return false;
     }
     estimate_.switches += 1;
   }
   typical_cost_ = typical;
   estimate_.locked = true;
   estimate_.current_mps = found.current;
-  estimate_.covariance = Eigen::Matrix2d::Identity() * (step * step);
+  estimate_.covariance = Eigen::Matrix2d::Identity() * (z.step * z.step);
+  return true;
 }
 
 void DriftEstimator::localFit() noexcept {
   estimate_.updates += 1;
   const Point2 centre = estimate_.current_mps;
   Trial at;
-  const bool judged = judge(centre, &at, 1e300, true);
+  const bool judged = judge(centre, count_, &at, 1e300, true);
   if (!judged || at.jacobian_terms < config_.min_crossovers ||
       !(at.cost <= kLockRatio * typical_cost_ && typical_cost_ - at.cost >= kMinContrastM2) ||
       std::sqrt(at.cost) > maxResidual_m() || !at.lagConsistent()) {
@@ -454,7 +517,7 @@ void DriftEstimator::localFit() noexcept {
       Trial plus;
       Trial minus;
       const Point2 d(v.x() * probe, v.y() * probe);
-      const bool seen = judge(centre + d, &plus) && judge(centre - d, &minus);
+      const bool seen = judge(centre + d, count_, &plus) && judge(centre - d, count_, &minus);
       const double floor = std::max(at.cost, kMinProbeRiseM2);
       informed = seen && std::min(plus.cost, minus.cost) - at.cost >= kProbeRise * floor;
     }
@@ -475,7 +538,7 @@ void DriftEstimator::localFit() noexcept {
   for (int h = 0; h < 3; ++h) {
     Trial t;
     const Point2 trial = centre + Point2(step.x(), step.y());
-    if (trial.allFinite() && judge(trial, &t) && t.cost <= at.cost) {
+    if (trial.allFinite() && judge(trial, count_, &t) && t.cost <= at.cost) {
       next = trial;
       break;
     }
@@ -513,7 +576,45 @@ void DriftEstimator::checkpoint(CheckpointArchive& a) noexcept {
   a.field(rough_sum_m2_);
   a.field(rough_count_);
   a.bounded(weak_fits_, 0, kMaxWeakFits);
+  // A search under way (it spans updates): where it is, and what it has judged so far.
+  // (Bounds from the sizes fixed at init: a verifying pass does not load count_.)
+  search_.checkpoint(a, static_cast<int>(costs_.size()), static_cast<int>(samples_.size()));
+  a.field(costs_);
+  a.field(anchors_);
+  a.bounded(anchor_count_, 0, static_cast<int>(anchors_.size()));
+  a.field(dr_progress_m_);
   estimate_.checkpoint(a);
+}
+
+void DriftEstimator::Trial::checkpoint(CheckpointArchive& a) noexcept {
+  a.field(current);
+  a.field(cost);
+  a.field(crossovers);
+  a.field(lag_spread);
+  a.field(lag_growth);
+  a.raw(normal.data(), sizeof(double) * 4);
+  a.raw(gradient.data(), sizeof(double) * 2);
+  a.field(jacobian_terms);
+  a.field(jacobian_sq);
+}
+
+void DriftEstimator::Search::checkpoint(CheckpointArchive& a, int grid, int samples) noexcept {
+  a.enumeration(phase, 3);
+  a.bounded(count, 0, samples);
+  a.field(span_s);
+  a.field(step);
+  a.field(window_s);
+  a.bounded(n, 0, grid);
+  a.bounded(next, 0, std::max(grid, kRefineTrials));
+  a.bounded(judged, 0, grid);
+  a.field(has_best);
+  best.checkpoint(a);
+  a.field(typical);
+  found.checkpoint(a);
+  a.field(last);
+  a.field(centre);
+  a.field(level_sum);
+  a.field(level_n);
 }
 
 void DriftEstimate::checkpoint(CheckpointArchive& a) noexcept {
@@ -533,6 +634,18 @@ void DriftEstimate::checkpoint(CheckpointArchive& a) noexcept {
 bool DriftEstimator::update(Time now) noexcept {
   if (samples_.empty()) return false;
   const std::int64_t t = now.nanoseconds();
+  // A search under way advances by a bounded number of trials per call (about
+  // kSearchVisitsPerUpdate samples' worth of work); a lock it finds is fitted at once.
+  const auto budget = [this] {
+    return std::max(1, kSearchVisitsPerUpdate / std::max(search_.count, 1));
+  };
+  if (search_.phase != Search::Phase::kIdle) {
+    if (stepSearch(budget())) {
+      last_update_ns_ = t;
+      localFit();
+    }
+    return true;
+  }
   const auto interval_ns = static_cast<std::int64_t>(config_.update_interval_s * 1e9);
   if (t - last_update_ns_ < interval_ns) return false;
   last_update_ns_ = t;
@@ -541,7 +654,12 @@ bool DriftEstimator::update(Time now) noexcept {
   if (!has_search_ || t - last_search_ns_ >= static_cast<std::int64_t>(interval_s * 1e9)) {
     has_search_ = true;
     last_search_ns_ = t;
-    globalSearch();
+    startSearch();
+    if (stepSearch(budget())) {
+      localFit();
+      return true;
+    }
+    if (search_.phase != Search::Phase::kIdle) return true;
   }
   if (!estimate_.locked) return true;
   localFit();

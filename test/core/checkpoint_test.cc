@@ -266,6 +266,28 @@ TEST(BehaviorStackCheckpoint, GivenDriftEstimationCorrectingWhenResumedThenEvery
   expectResumedEqual(c, t + 50, 10000, "drift estimation, correcting", current);
 }
 
+// A global search spans ticks: one resumed in its middle goes on where it was.
+TEST(BehaviorStackCheckpoint, GivenADriftSearchUnderWayWhenResumedThenEveryTickIsIdentical) {
+  TrenchFinderConfig c = baseConfig();
+  c.drift.enabled = true;
+  c.safety.mission_time_limit_s = 20000.0;
+  const Point2 current(0.02, 0.01);
+  auto mid_search = [](const BehaviorStack& s) {
+    return s.drift().searching() && s.drift().estimate().searches >= 4;
+  };
+  const int t = firstTick(c, 150000, mid_search, current);
+  ASSERT_GT(t, 0) << "a fourth search (on a store whose coarse grid judges pairs) must start";
+  expectResumedEqual(c, t + 5, 10000, "drift estimation, mid-search",
+                     current);  // fails without costs_ saved
+  // The checkpoint was taken with the search under way (it is still so 5 ticks in).
+  BehaviorStack a(c);
+  World w;
+  w.current_mps = current;
+  w.vehicle.pose = Pose2{Point2(150.0, 500.0), 0.3};
+  for (int i = 0; i < t + 5; ++i) (void)step(a, w, c);
+  EXPECT_TRUE(a.drift().searching());
+}
+
 TEST(BehaviorStackCheckpoint, GivenEachBaselineWhenResumedThenEveryTickIsIdentical) {
   for (BehaviorKind k : {BehaviorKind::kReactive, BehaviorKind::kSclc, BehaviorKind::kLawnmower}) {
     TrenchFinderConfig c = baseConfig();

@@ -54,10 +54,12 @@
 // directions, the corrected position within half the navigation's error.
 //
 // Real-time: init() allocates the store and the search grids; addSample(), resetEpoch() and
-// update() allocate nothing and throw nothing. update() does its work only when due
-// (update_interval_s): O(samples) per trial current; a global search (up to
-// (2 search_half_steps + 1)^2 trials plus 81 per continuation level) until locked and at
-// each recheck, else one Gauss-Newton fit (about 7 trials).
+// update() allocate nothing and throw nothing. A trial current costs O(samples). A global
+// search (up to (2 search_half_steps + 1)^2 trials plus 81 per continuation level: about
+// 2,900, until locked and at each recheck) is spread over update() calls, about one full
+// store's worth of trials per call (the search judges the store as it was when it started).
+// Otherwise update() works only when due (update_interval_s): one Gauss-Newton fit, about
+// 7 trials.
 #pragma once
 
 #include <Eigen/Core>
@@ -112,6 +114,8 @@ class DriftEstimator {
   /// The same for a time `tau_s` since its epoch started.
   [[nodiscard]] Point2 offsetAt_m(double tau_s) const noexcept;
   [[nodiscard]] int sampleCount() const noexcept { return count_; }
+  /// A global search is under way (it spans update() calls).
+  [[nodiscard]] bool searching() const noexcept { return search_.phase != Search::Phase::kIdle; }
   [[nodiscard]] const DriftConfig& config() const noexcept { return config_; }
   /// The epoch's start (init(), reset(), resetEpoch()).
   [[nodiscard]] Time epochStart() const noexcept { return Time::fromNanoseconds(epoch_start_ns_); }
@@ -151,6 +155,7 @@ class DriftEstimator {
     /// and the disagreement does not grow with them (a trial current that cancels the
     /// track's progress over one lag folds a periodic track onto itself at that lag only).
     [[nodiscard]] bool lagConsistent() const noexcept;
+    void checkpoint(CheckpointArchive& a) noexcept;
     /// Gauss-Newton terms (with_jacobian): a crossover's disagreement r = z_a - z_b moves with
     /// an error e of the current as r ~ J e, J = g^T (tau_a - tau_b), g the bottom's gradient
     /// there (from the two segments' slopes); normal = sum J^T J, gradient = sum J^T r.
@@ -160,15 +165,45 @@ class DriftEstimator {
     double jacobian_sq = 0.0;  ///< sum of r^2 over those terms [m^2]
   };
 
+  /// A global search under way: it spans update() calls, judging a bounded number of trial
+  /// currents per call over the store as it was when the search started (the first `count`
+  /// samples; a decimation of the store restarts it).
+  struct Search {
+    enum class Phase : std::int32_t { kIdle, kCoarse, kRefine };
+    Phase phase = Phase::kIdle;
+    int count = 0;          ///< the samples it judges
+    double span_s = 1.0;    ///< their span of time
+    double step = 0.0;      ///< [m/s] the grid's step
+    double window_s = 0.0;  ///< the lag window
+    int n = 0;              ///< the coarse grid's half width in steps
+    int next = 0;           ///< the next trial of the grid (row-major)
+    int judged = 0;         ///< coarse trials judged (their costs in costs_)
+    bool has_best = false;  ///< best: of the grid or level so far
+    Trial best;
+    double typical = 0.0;  ///< the coarse grid's median cost
+    Trial found;           ///< the best of the previous level
+    bool last = false;     ///< the level is the final refinement
+    Point2 centre{0.0, 0.0};
+    double level_sum = 0.0;
+    int level_n = 0;
+    void checkpoint(CheckpointArchive& a, int grid, int samples) noexcept;
+  };
+
   void store(const Sample& s) noexcept;
   void decimate() noexcept;
   /// The cost of a trial current over the crossovers of the store; false when fewer than
   /// min_crossovers were found.
   /// Only pairs of passes at most `max_lag_s` apart are judged (a current c moves them by at
   /// most c x max_lag_s: the cost's basin is about basin_m / max_lag_s wide).
-  bool judge(const Point2& c, Trial* out, double max_lag_s = 1e300,
+  /// The first `count` samples of the store are judged.
+  bool judge(const Point2& c, int count, Trial* out, double max_lag_s = 1e300,
              bool with_jacobian = false) noexcept;
-  void globalSearch() noexcept;
+  void startSearch() noexcept;
+  /// Judges up to `trials` trial currents of the search under way; true when it ended with a
+  /// new lock (or a lock moved).
+  bool stepSearch(int trials) noexcept;
+  void nextLevel() noexcept;
+  bool finishSearch() noexcept;
   /// The corrected track's net progress over progress_window_s windows under `c`, as a share
   /// of the dead-reckoned track's (1 when the track makes no net progress to judge).
   [[nodiscard]] double progressRatio(const Point2& c) const noexcept;
@@ -176,7 +211,7 @@ class DriftEstimator {
   [[nodiscard]] double span_s() const noexcept;
   void localFit() noexcept;
   /// The spatial hash of the segments' midpoints under `c`.
-  void buildIndex(const Point2& c) noexcept;
+  void buildIndex(const Point2& c, int count) noexcept;
   [[nodiscard]] std::size_t bucket(std::int64_t ix, std::int64_t iy) const noexcept;
   [[nodiscard]] Point2 corrected(const Sample& s, const Point2& c) const noexcept {
     return s.dr_m + c * s.tau_s;
@@ -205,8 +240,8 @@ class DriftEstimator {
   // the next in its bucket.
   std::vector<std::int32_t> heads_;
   std::vector<std::int32_t> next_;
-  std::vector<Trial> trials_;          ///< the global grid's judged currents
-  std::vector<double> costs_;          ///< their costs, for the median
+  Search search_;
+  std::vector<double> costs_;          ///< the coarse grid's judged costs, for the median
   std::vector<std::int32_t> anchors_;  ///< samples progress_window_s apart (progressRatio)
   int anchor_count_ = 0;
   double dr_progress_m_ = 0.0;  ///< the dead-reckoned net progress summed over the windows
