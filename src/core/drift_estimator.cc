@@ -33,8 +33,12 @@ constexpr double kMinProbeRiseM2 = 0.0001;
 // the track, or crossings that agree by chance, disagree by 5-10 times).
 constexpr double kResidualOverRoughness = 4.0;
 constexpr double kMinResidualM = 0.05;
-// Local fits seeing fewer directions than the estimate before the estimate gives way.
-constexpr int kMaxWeakFits = 5;
+// Local fits in a row seeing fewer directions than the estimate before the estimate gives way
+// (half an hour at the default update_interval_s): long enough to hold a direction while the
+// track has turned away from the slopes that showed it (Mission 3 as printed: 0.42 of the
+// contour against 0.32 with 5; never giving way, 0.59), short enough to undo a direction the
+// first fits saw by chance (a straight trench's axis: 16 such fits, then 55 that see one).
+constexpr int kMaxWeakFits = 15;
 // A fit's crossovers must span lags (standard deviation at least this share of the mean) and
 // not disagree more at the longer ones (growth over one standard deviation at most this much
 // of the mean cost): measured on folds of the zig-zag (spread 0.1, growth 3.7) against the
@@ -483,12 +487,11 @@ void DriftEstimator::localFit() noexcept {
   if (!judged || at.jacobian_terms < config_.min_crossovers ||
       !(at.cost <= kLockRatio * typical_cost_ && typical_cost_ - at.cost >= kMinContrastM2) ||
       std::sqrt(at.cost) > maxResidual_m() || !at.lagConsistent()) {
-    // The minimum no longer stands out (or no longer fits): the lock is lost, nothing is
-    // corrected until a search finds one again.
+    // The minimum no longer stands out (or no longer fits): the lock is lost and the
+    // searches resume (every search_interval_s). The estimate and its correction are held
+    // until a search locks again (a current does not stop because one fit lost it; dropping
+    // the correction would move the believed position back by the whole drift).
     estimate_.locked = false;
-    estimate_.observable_directions = 0;
-    estimate_.observable = false;
-    estimate_.observable_projection.setZero();
     weak_fits_ = 0;
     return;
   }

@@ -253,7 +253,7 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
       std::snprintf(detail, sizeof detail,
                     "%s: current (%.4f E, %.4f N) m/s, sigma %.4f m/s, %d observable "
                     "direction(s), %d crossovers, rms %.3f m",
-                    !d.locked                            ? "lock lost"
+                    !d.locked                            ? "lock lost, correction held"
                     : d.switches != drift_last_.switches ? "moved to a better minimum"
                     : !drift_last_.locked                ? "locked"
                                                          : "observability changed",

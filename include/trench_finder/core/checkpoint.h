@@ -234,6 +234,7 @@ class CheckpointArchive {
   }
   /// `n` bytes at `p`, saved or loaded as they are.
   void raw(void* p, std::size_t n) noexcept {
+    if (n == 0) return;  // an empty buffer's data() may be null, which memcpy may not take
     switch (mode_) {
       case Mode::kSize:
         pos_ += n;

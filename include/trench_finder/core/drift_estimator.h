@@ -42,8 +42,9 @@
 // lend information the cost does not see). A flat bottom makes none observable and
 // offset_m() stays zero; a bottom sloping one way only (a straight trench) makes the
 // across-slope component observable and corrects only that. A fit seeing fewer directions
-// than the estimate has keeps the estimate (kMaxWeakFits times at most); the lock is dropped
-// when the minimum stops standing out or fitting.
+// than the estimate has keeps the estimate (kMaxWeakFits times in a row at most); the lock is
+// dropped when the minimum stops standing out or fitting, and the searches resume: the
+// estimate and its correction are held until a search locks again.
 //
 // Status (issue 14): wired into the BehaviorStack (drift.enabled, off by default: see
 // docs/CONFIG.md). Synthetic missions (test/core/drift_estimator_test.cc): on a rolling
