@@ -62,3 +62,15 @@ bool resumed                     # this node restored a checkpoint at its first 
 float64 resumed_from_s           # [s] the time of that checkpoint (its last tick), when resumed
 uint64 checkpoints_written       # by this node since it started
 uint64 checkpoint_failures       # writes that failed (each logged, throttled, as ROS_ERROR)
+# Drift estimation (drift.enabled; core/drift_estimator.h, docs/CONFIG.md "drift"): the
+# unsensed current the behavior estimates from where its track crosses itself, and the
+# correction it adds to the navigation's position (odom, REP 103: x east, y north); false and
+# 0 when off. metrics.json's drift_* report the same at the end of a run.
+bool drift_enabled
+bool drift_locked                # the search found a minimum that stands out (the fits run)
+uint8 drift_observable_directions  # 0 (a flat bottom: nothing corrected), 1 or 2
+geometry_msgs/Vector3 drift_current   # [m/s] x east, y north (z 0)
+float64 drift_sigma_mps          # [m/s] the standard deviation along the weakest direction
+geometry_msgs/Vector3 position_correction  # [m] added to the navigation's position (z 0)
+uint64 drift_searches            # global searches started
+uint64 drift_fits                # Gauss-Newton fits made

@@ -377,6 +377,23 @@ void fillBehaviorState(const core::BehaviorStack& stack, const core::ArbiterResu
   s.shoaling_anticipation = tf.config().safety.shoaling_lookahead_s > 0.0;
   s.min_altitude_triggers = stack.minAltitude().triggerCount();
   s.min_altitude_anticipated = stack.minAltitude().anticipatedCount();
+
+  // Drift estimation (metrics.json drift_*: mission_recorder.cc); the core's frame is odom's (ENU).
+  s.drift_enabled = stack.driftEnabled();
+  const core::DriftEstimate& d = stack.drift().estimate();
+  const bool on = s.drift_enabled;
+  s.drift_locked = on && d.locked;
+  s.drift_observable_directions = on ? static_cast<std::uint8_t>(d.observable_directions) : 0U;
+  s.drift_current.x = on ? d.current_mps.x() : 0.0;
+  s.drift_current.y = on ? d.current_mps.y() : 0.0;
+  s.drift_current.z = 0.0;
+  s.drift_sigma_mps = on ? d.sigmaMax_mps() : 0.0;
+  const core::Point2 correction = stack.positionCorrection_m();
+  s.position_correction.x = on ? correction.x() : 0.0;
+  s.position_correction.y = on ? correction.y() : 0.0;
+  s.position_correction.z = 0.0;
+  s.drift_searches = on ? d.searches : 0U;
+  s.drift_fits = on ? d.updates : 0U;
 }
 
 core::ContourTrackerCounters trackerCounters(const trench_finder::BehaviorState& s) {

@@ -290,6 +290,20 @@ void SimNode::takeTick(mission::BehaviorTick* tick) {
   tick->detection_count = static_cast<int>(detections_.size());
   tick->sensed = sensed_.data();
   tick->sensed_count = static_cast<int>(sensed_.size());
+  // Drift estimation: the correction places detections at the true point (the recorder
+  // subtracts the navigation's error from the believed position, nav + correction).
+  tick->position_correction_m = core::Point2(s.position_correction.x, s.position_correction.y);
+  tick->drift = nullptr;
+  if (s.drift_enabled) {
+    drift_.current_mps = core::Point2(s.drift_current.x, s.drift_current.y);
+    drift_.covariance = Eigen::Matrix2d::Identity() * (s.drift_sigma_mps * s.drift_sigma_mps);
+    drift_.locked = s.drift_locked;
+    drift_.observable_directions = s.drift_observable_directions;
+    drift_.observable = s.drift_observable_directions == 2;
+    drift_.searches = s.drift_searches;
+    drift_.updates = s.drift_fits;
+    tick->drift = &drift_;
+  }
 }
 
 int SimNode::run() {

@@ -495,5 +495,48 @@ TEST(SearchModeName, GivenEveryModeWhenNamedThenTheConfigFilesSpelling) {
   EXPECT_STREQ(searchModeName(core::SearchMode::kReactive), "reactive");
 }
 
+TEST(BehaviorStateConversion, GivenDriftEstimationWhenFilledThenTheEstimateAndCorrectionInOdom) {
+  // Four hours of Mission 1 with Mission 3's weak current and biases (the track drifts at
+  // about (0.011 E, 0.004 N) m/s) and the estimator on: it locks and corrects.
+  const auto on = runMission1({{"duration_s", "14400"},
+                               {"navigation.heading_bias_deg", "-1.1"},
+                               {"navigation.speed_bias_mps", "-0.05"},
+                               {"current.north_mps", "0.004"},
+                               {"current.east_mps", "0.011"},
+                               {"behavior.overrides.drift.enabled", "true"}});
+  const core::BehaviorStack& stack = on->runner->stack();
+  const core::DriftEstimate& d = stack.drift().estimate();
+  ASSERT_GT(d.observable_directions, 0) << "the estimate must correct for this case to mean "
+                                           "anything";
+  trench_finder::BehaviorState s;
+  fillBehaviorState(stack, core::ArbiterResult{}, InputStatus{}, "odom", ros::Time(14400, 0), &s);
+  EXPECT_TRUE(s.drift_enabled);
+  EXPECT_EQ(s.drift_locked, d.locked);
+  EXPECT_EQ(s.drift_observable_directions, d.observable_directions);
+  // ENU: the current is mostly east (x), a little north (y).
+  EXPECT_EQ(s.drift_current.x, d.current_mps.x());
+  EXPECT_EQ(s.drift_current.y, d.current_mps.y());
+  EXPECT_GT(s.drift_current.x, 0.005);
+  EXPECT_GT(s.drift_current.x, s.drift_current.y);
+  EXPECT_EQ(s.drift_current.z, 0.0);
+  EXPECT_EQ(s.drift_sigma_mps, d.sigmaMax_mps());
+  EXPECT_EQ(s.position_correction.x, stack.positionCorrection_m().x());
+  EXPECT_EQ(s.position_correction.y, stack.positionCorrection_m().y());
+  EXPECT_GT(s.position_correction.x, 20.0) << "hours of an eastward current, corrected";
+  EXPECT_EQ(s.drift_searches, d.searches);
+  EXPECT_EQ(s.drift_fits, d.updates);
+
+  const auto off = runMission1({{"duration_s", "900"}});
+  s.drift_fits = 7;  // reused messages are overwritten
+  s.drift_current.x = 1.0;
+  fillBehaviorState(off->runner->stack(), core::ArbiterResult{}, InputStatus{}, "odom",
+                    ros::Time(900, 0), &s);
+  EXPECT_FALSE(s.drift_enabled);
+  EXPECT_FALSE(s.drift_locked);
+  EXPECT_EQ(s.drift_fits, 0U);
+  EXPECT_EQ(s.drift_current.x, 0.0);
+  EXPECT_EQ(s.position_correction.x, 0.0);
+}
+
 }  // namespace
 }  // namespace trench_finder::ros1

@@ -32,6 +32,7 @@
 
 #include "trench_finder/BehaviorCommand.h"
 #include "trench_finder/BehaviorState.h"
+#include "trench_finder/core/drift_estimator.h"
 #include "trench_finder/mission/mission_config.h"
 #include "trench_finder/mission/mission_plant.h"
 #include "trench_finder/mission/mission_recorder.h"
@@ -102,6 +103,9 @@ class SimNode {
   bool has_state_stamp_ = false;
   core::Time state_stamp_;
   trench_finder::BehaviorState last_state_;
+  /// The drift estimate as the last BehaviorState told it (drift.enabled), for the recorder's
+  /// events and metrics (crossovers and rms are not on the wire: 0).
+  core::DriftEstimate drift_;
   // Everything the behavior reported since the previous recorded step.
   std::vector<core::Detection> detections_;
   std::vector<core::SensedPoint> sensed_;
