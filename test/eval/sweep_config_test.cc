@@ -434,7 +434,8 @@ TEST(SweepConfig, GivenTheShippedSweepsThenTheyLoadWithTheirRunCounts) {
     const char* name;
     std::size_t runs;
   } sweeps[] = {{"main", 600},       {"lawnmower", 6},    {"navigation", 240},
-                {"parameters", 300}, {"procedural", 300}, {"beyond_paper", 120}};
+                {"parameters", 300}, {"procedural", 300}, {"beyond_paper", 120},
+                {"drift", 120}};
   for (const auto& s : sweeps) {
     const SweepLoadResult r = loadSweep(kRoot + "/config/sweeps/" + s.name + ".yaml");
     ASSERT_TRUE(r.ok()) << s.name << ": " << allErrors(r.errors);
