@@ -39,6 +39,9 @@ constexpr double kMinResidualM = 0.05;
 // contour against 0.32 with 5; never giving way, 0.59), short enough to undo a direction the
 // first fits saw by chance (a straight trench's axis: 16 such fits, then 55 that see one).
 constexpr int kMaxWeakFits = 15;
+// Fits a lock must pass before a lost lock holds its correction (10 min at the default
+// update_interval_s).
+constexpr int kMinFitsToHold = 5;
 // A fit's crossovers must span lags (standard deviation at least this share of the mean) and
 // not disagree more at the longer ones (growth over one standard deviation at most this much
 // of the mean cost): measured on folds of the zig-zag (spread 0.1, growth 3.7) against the
@@ -92,6 +95,7 @@ void DriftEstimator::reset(Time start) noexcept {
   rough_sum_m2_ = 0.0;
   rough_count_ = 0;
   weak_fits_ = 0;
+  lock_fits_ = 0;
   search_ = Search{};
   anchor_count_ = 0;
   dr_progress_m_ = 0.0;
@@ -473,6 +477,7 @@ bool DriftEstimator::finishSearch() noexcept {
     estimate_.switches += 1;
   }
   typical_cost_ = typical;
+  if (!estimate_.locked) lock_fits_ = 0;
   estimate_.locked = true;
   estimate_.current_mps = found.current;
   estimate_.covariance = Eigen::Matrix2d::Identity() * (z.step * z.step);
@@ -488,13 +493,22 @@ void DriftEstimator::localFit() noexcept {
       !(at.cost <= kLockRatio * typical_cost_ && typical_cost_ - at.cost >= kMinContrastM2) ||
       std::sqrt(at.cost) > maxResidual_m() || !at.lagConsistent()) {
     // The minimum no longer stands out (or no longer fits): the lock is lost and the
-    // searches resume (every search_interval_s). The estimate and its correction are held
-    // until a search locks again (a current does not stop because one fit lost it; dropping
-    // the correction would move the believed position back by the whole drift).
+    // searches resume (every search_interval_s). A lock the fits confirmed for
+    // kMinFitsToHold updates keeps its estimate and correction until a search locks again (a
+    // current does not stop because one fit lost it; dropping the correction would move the
+    // believed position back by the whole drift); a younger one is dropped (a false lock
+    // dies within a few fits: Mission 3's weak current, (0.23, 0.05) m/s, lost after 2).
     estimate_.locked = false;
     weak_fits_ = 0;
+    if (lock_fits_ < kMinFitsToHold) {
+      estimate_.observable_directions = 0;
+      estimate_.observable = false;
+      estimate_.observable_projection.setZero();
+    }
+    lock_fits_ = 0;
     return;
   }
+  lock_fits_ = std::min(lock_fits_ + 1, kMinFitsToHold);
   // Gauss-Newton on the crossovers' disagreements: the step, the information and the
   // observable directions from the normal matrix's eigen-decomposition (a direction the
   // bottom does not constrain, along a straight trench or on flat ground, has no information
@@ -579,6 +593,7 @@ void DriftEstimator::checkpoint(CheckpointArchive& a) noexcept {
   a.field(rough_sum_m2_);
   a.field(rough_count_);
   a.bounded(weak_fits_, 0, kMaxWeakFits);
+  a.bounded(lock_fits_, 0, kMinFitsToHold);
   // A search under way (it spans updates): where it is, and what it has judged so far.
   // (Bounds from the sizes fixed at init: a verifying pass does not load count_.)
   search_.checkpoint(a, static_cast<int>(costs_.size()), static_cast<int>(samples_.size()));

@@ -43,8 +43,9 @@
 // offset_m() stays zero; a bottom sloping one way only (a straight trench) makes the
 // across-slope component observable and corrects only that. A fit seeing fewer directions
 // than the estimate has keeps the estimate (kMaxWeakFits times in a row at most); the lock is
-// dropped when the minimum stops standing out or fitting, and the searches resume: the
-// estimate and its correction are held until a search locks again.
+// dropped when the minimum stops standing out or fitting, and the searches resume: a lock
+// the fits confirmed a while holds its estimate and correction until a search locks again, a
+// younger one is dropped.
 //
 // Status (issue 14): wired into the BehaviorStack (drift.enabled, off by default: see
 // docs/CONFIG.md). Synthetic missions (test/core/drift_estimator_test.cc): on a rolling
@@ -238,6 +239,7 @@ class DriftEstimator {
   double rough_sum_m2_ = 0.0;
   std::int64_t rough_count_ = 0;
   int weak_fits_ = 0;  ///< consecutive local fits that saw fewer directions than the estimate
+  int lock_fits_ = 0;  ///< fits the lock passed since it was made (at most kMinFitsToHold)
   /// [m] the largest rms crossover disagreement a fit may have (from the roughness)
   [[nodiscard]] double maxResidual_m() const noexcept;
   // The spatial hash: heads_[bucket] -> first segment (by its end sample), next_[sample] ->
