@@ -348,8 +348,14 @@ void DriftEstimator::startSearch() noexcept {
   const double range = std::max(config_.max_current_mps, 0.0);
   z.step = std::max(range / half, kMinStepMps);
   z.window_s = config_.basin_m / z.step;
-  z.n = std::min(half, static_cast<int>(std::floor(range / z.step + 1e-9)));
+  z.n = coarseHalf(z.step);
   z.phase = Search::Phase::kCoarse;
+}
+
+int DriftEstimator::coarseHalf(double step) const noexcept {
+  const double range = std::max(config_.max_current_mps, 0.0);
+  return std::min(std::max(config_.search_half_steps, 1),
+                  static_cast<int>(std::floor(range / step + 1e-9)));
 }
 
 bool DriftEstimator::stepSearch(int trials) noexcept {
@@ -384,9 +390,7 @@ bool DriftEstimator::stepSearch(int trials) noexcept {
         }
         z.window_s *= 2.0;
         z.step *= 0.5;
-        const int half = std::max(config_.search_half_steps, 1);
-        const double range = std::max(config_.max_current_mps, 0.0);
-        z.n = std::min(half, static_cast<int>(std::floor(range / z.step + 1e-9)));
+        z.n = coarseHalf(z.step);
         z.next = 0;
         z.judged = 0;
         z.has_best = false;
@@ -434,7 +438,8 @@ bool DriftEstimator::stepSearch(int trials) noexcept {
       continue;
     }
     z.phase = Search::Phase::kIdle;
-    return finishSearch();
+    finishSearch();
+    return true;
   }
   return false;
 }
@@ -456,14 +461,12 @@ void DriftEstimator::nextLevel() noexcept {
   z.level_n = 0;
 }
 
-bool DriftEstimator::finishSearch() noexcept {
+void DriftEstimator::finishSearch() noexcept {
   const Search& z = search_;
   const Trial& found = z.found;
   const double typical = z.typical;
-  if (!(found.cost <= kLockRatio * typical && typical - found.cost >= kMinContrastM2)) {
-    return false;
-  }
-  if (!found.lagConsistent() || std::sqrt(found.cost) > maxResidual_m()) return false;
+  if (!(found.cost <= kLockRatio * typical && typical - found.cost >= kMinContrastM2)) return;
+  if (!found.lagConsistent() || std::sqrt(found.cost) > maxResidual_m()) return;
   if (estimate_.locked) {
     // A recheck: the lock moves only to a minimum far from it that is much better than the
     // estimate is now.
@@ -472,7 +475,7 @@ bool DriftEstimator::finishSearch() noexcept {
     if (!far ||
         (judge(estimate_.current_mps, z.count, &held) && found.cost > kLockRatio * held.cost)) {
       typical_cost_ = typical;
-      return false;
+      return;
     }
     estimate_.switches += 1;
   }
@@ -481,7 +484,6 @@ bool DriftEstimator::finishSearch() noexcept {
   estimate_.locked = true;
   estimate_.current_mps = found.current;
   estimate_.covariance = Eigen::Matrix2d::Identity() * (z.step * z.step);
-  return true;
 }
 
 void DriftEstimator::localFit() noexcept {
@@ -653,31 +655,25 @@ bool DriftEstimator::update(Time now) noexcept {
   if (samples_.empty()) return false;
   const std::int64_t t = now.nanoseconds();
   // A search under way advances by a bounded number of trials per call (about
-  // kSearchVisitsPerUpdate samples' worth of work); a lock it finds is fitted at once.
+  // kSearchVisitsPerUpdate samples' worth of work); when it ends, a lock is fitted at once.
   const auto budget = [this] {
     return std::max(1, kSearchVisitsPerUpdate / std::max(search_.count, 1));
   };
   if (search_.phase != Search::Phase::kIdle) {
-    if (stepSearch(budget())) {
-      last_update_ns_ = t;
-      localFit();
+    if (!stepSearch(budget())) return true;
+    last_update_ns_ = t;
+  } else {
+    const auto interval_ns = static_cast<std::int64_t>(config_.update_interval_s * 1e9);
+    if (t - last_update_ns_ < interval_ns) return false;
+    last_update_ns_ = t;
+    const double interval_s =
+        estimate_.locked ? config_.recheck_interval_s : config_.search_interval_s;
+    if (!has_search_ || t - last_search_ns_ >= static_cast<std::int64_t>(interval_s * 1e9)) {
+      has_search_ = true;
+      last_search_ns_ = t;
+      startSearch();
+      if (!stepSearch(budget())) return true;
     }
-    return true;
-  }
-  const auto interval_ns = static_cast<std::int64_t>(config_.update_interval_s * 1e9);
-  if (t - last_update_ns_ < interval_ns) return false;
-  last_update_ns_ = t;
-  const double interval_s =
-      estimate_.locked ? config_.recheck_interval_s : config_.search_interval_s;
-  if (!has_search_ || t - last_search_ns_ >= static_cast<std::int64_t>(interval_s * 1e9)) {
-    has_search_ = true;
-    last_search_ns_ = t;
-    startSearch();
-    if (stepSearch(budget())) {
-      localFit();
-      return true;
-    }
-    if (search_.phase != Search::Phase::kIdle) return true;
   }
   if (!estimate_.locked) return true;
   localFit();

@@ -204,11 +204,14 @@ class DriftEstimator {
   bool judge(const Point2& c, int count, Trial* out, double max_lag_s = 1e300,
              bool with_jacobian = false) noexcept;
   void startSearch() noexcept;
-  /// Judges up to `trials` trial currents of the search under way; true when it ended with a
-  /// new lock (or a lock moved).
+  /// Judges up to `trials` trial currents of the search under way; true when it ended (with
+  /// or without a lock).
   bool stepSearch(int trials) noexcept;
+  /// The coarse grid's half width in steps of `step` (search_half_steps at most).
+  [[nodiscard]] int coarseHalf(double step) const noexcept;
   void nextLevel() noexcept;
-  bool finishSearch() noexcept;
+  /// Locks on (or moves the lock to) the search's result when it passes the lock's gates.
+  void finishSearch() noexcept;
   /// The corrected track's net progress over progress_window_s windows under `c`, as a share
   /// of the dead-reckoned track's (1 when the track makes no net progress to judge).
   [[nodiscard]] double progressRatio(const Point2& c) const noexcept;
