@@ -274,7 +274,7 @@ TEST(FrameConversion, GivenTheAltimeterMountWhenAppliedThenTheRangeAxisPointsDow
 
 // --- The behavior node's messages --------------------------------------------------------------
 
-// Mission 1 (the bundled basin) for `duration_s`, with `overrides`, run by the headless runner:
+// A bundled mission (config/missions/NAME.yaml) with `overrides`, run by the headless runner:
 // a stack in a real mid-mission state.
 struct RanMission {
   mission::MissionSpec config;
@@ -282,10 +282,11 @@ struct RanMission {
   std::unique_ptr<mission::MissionRunner> runner;
 };
 
-std::unique_ptr<RanMission> runMission1(std::vector<std::pair<std::string, std::string>> ov) {
+std::unique_ptr<RanMission> runMission(const std::string& name,
+                                       std::vector<std::pair<std::string, std::string>> ov) {
   auto m = std::make_unique<RanMission>();
   const mission::MissionLoadResult loaded = mission::loadMission(
-      std::string(TRENCH_FINDER_SOURCE_DIR) + "/config/missions/mission1.yaml", ov);
+      std::string(TRENCH_FINDER_SOURCE_DIR) + "/config/missions/" + name + ".yaml", ov);
   EXPECT_TRUE(loaded.ok()) << (loaded.errors.empty() ? "" : loaded.errors.front());
   m->config = loaded.config;
   std::string error;
@@ -293,6 +294,10 @@ std::unique_ptr<RanMission> runMission1(std::vector<std::pair<std::string, std::
   m->runner = std::make_unique<mission::MissionRunner>(m->config, m->world);
   (void)m->runner->run();
   return m;
+}
+
+std::unique_ptr<RanMission> runMission1(std::vector<std::pair<std::string, std::string>> ov) {
+  return runMission("mission1", std::move(ov));
 }
 
 TEST(BehaviorStateConversion,
@@ -496,14 +501,12 @@ TEST(SearchModeName, GivenEveryModeWhenNamedThenTheConfigFilesSpelling) {
 }
 
 TEST(BehaviorStateConversion, GivenDriftEstimationWhenFilledThenTheEstimateAndCorrectionInOdom) {
-  // Four hours of Mission 1 with Mission 3's weak current and biases (the track drifts at
-  // about (0.011 E, 0.004 N) m/s) and the estimator on: it locks and corrects.
-  const auto on = runMission1({{"duration_s", "14400"},
-                               {"navigation.heading_bias_deg", "-1.1"},
-                               {"navigation.speed_bias_mps", "-0.05"},
-                               {"current.north_mps", "0.004"},
-                               {"current.east_mps", "0.011"},
-                               {"behavior.overrides.drift.enabled", "true"}});
+  // Six hours of Mission 3's weak current and biases (the track drifts at about
+  // (0.011 E, 0.004 N) m/s) with the estimator on: the case the headless suite pins
+  // (MissionRunner.GivenMission3WeakCurrentWithDriftEstimation...), so it locks and corrects.
+  const auto on =
+      runMission("mission3_weak_current",
+                 {{"duration_s", "21600"}, {"behavior.overrides.drift.enabled", "true"}});
   const core::BehaviorStack& stack = on->runner->stack();
   const core::DriftEstimate& d = stack.drift().estimate();
   ASSERT_GT(d.observable_directions, 0) << "the estimate must correct for this case to mean "
