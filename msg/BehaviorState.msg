@@ -74,3 +74,4 @@ float64 drift_sigma_mps          # [m/s] the standard deviation along the weakes
 geometry_msgs/Vector3 position_correction  # [m] added to the navigation's position (z 0)
 uint64 drift_searches            # global searches started
 uint64 drift_fits                # Gauss-Newton fits made
+uint64 drift_map_rebuilds        # the maps rebuilt under a new estimate (drift.map_history_records)

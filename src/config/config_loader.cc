@@ -669,6 +669,14 @@ schema::Key makeSchema(core::TrenchFinderConfig* c) {
                       .range("> 0")
                       .doc("a component of the current known at least this well is corrected; "
                            "others (a flat bottom, along a straight trench) are left alone"),
+                  integer("map_history_records", &c->drift.map_history_records)
+                      .unit("records")
+                      .range("[0, 4194304]")
+                      .doc("the map's history (`map_history.h`, 32 bytes a record, allocated at "
+                           "start-up): every detection and a visit record every half cell of "
+                           "track, so that a new estimate moves the cells mapped before it (the "
+                           "maps and the candidates are rebuilt); when full the visit records "
+                           "are thinned; 0: no history, a correction places new samples only"),
               }),
       });
 }

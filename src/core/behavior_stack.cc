@@ -18,7 +18,13 @@ BehaviorStack::BehaviorStack(const TrenchFinderConfig& config)
       arbiter_(config.arbiter),
       envelope_(config.safety, config.mission) {
   drift_enabled_ = config.drift.enabled;
-  if (drift_enabled_) drift_.init(config.drift, Time());
+  if (drift_enabled_) {
+    drift_.init(config.drift, Time());
+    // A visit record every half cell of track; a rebuild once a new estimate would move some
+    // record by a quarter of a cell.
+    history_.init(config.drift.map_history_records, 0.5 * config.mission.cell_size_m);
+    rebuild_shift_m_ = 0.25 * config.mission.cell_size_m;
+  }
   end_when_exhausted_ = config.safety.on_zone_exhausted == ZoneExhaustedAction::kEnd;
   switch (kind_) {
     case BehaviorKind::kReactive:
@@ -90,6 +96,7 @@ ArbiterResult BehaviorStack::tick(Time now) noexcept {
       drift_.addSample(p.stamp, p.dr_position_m, p.bottom_depth_m);
     }
     (void)drift_.update(now);
+    updateMapHistory();
   }
   board_.min_altitude_engaged = min_altitude_.engaged();
   ArbiterResult result = arbiter_.tick(board_);
@@ -100,6 +107,37 @@ ArbiterResult BehaviorStack::tick(Time now) noexcept {
     timer_.endNow();
   }
   return result;
+}
+
+void BehaviorStack::updateMapHistory() noexcept {
+  // The maps move with the estimate once the correction has slewed to it (until then the
+  // position the behaviors see is between the two), before this tick's points are mapped
+  // (the history holds the earlier ticks' points only: none is mapped twice).
+  if (history_.complete() && nav_started_) {
+    const Point2 rate = drift_.offsetAt_m(1.0);
+    const Point2 target = drift_.offset_m(last_nav_stamp_);
+    const bool settled = (target - correction_m_).norm() <= kSettledCorrectionM;
+    if (settled && (rate - maps_rate_mps_).norm() * history_.maxTau_s() > rebuild_shift_m_) {
+      adaptive_->rebuildMaps(history_, rate);
+      maps_rate_mps_ = rate;
+      ++map_rebuilds_;
+    }
+  }
+  // This tick's points, as the navigation gave them (a detection's point less the
+  // correction in force: the correction moves at most kCorrectionSlewMps x a navigation
+  // period within a tick).
+  const std::int64_t epoch_ns = drift_.epochStart().nanoseconds();
+  const auto tau_s = [epoch_ns](Time t) {
+    return Duration::fromNanoseconds(Duration::saturatingSub(t.nanoseconds(), epoch_ns)).seconds();
+  };
+  for (int i = 0; i < board_.sensed_count; ++i) {
+    const SensedPoint& p = board_.sensed[static_cast<std::size_t>(i)];
+    history_.addVisit(tau_s(p.stamp), p.dr_position_m);
+  }
+  for (int i = 0; i < board_.detection_count; ++i) {
+    const Detection& d = board_.detections[static_cast<std::size_t>(i)];
+    history_.addDetection(tau_s(d.stamp), d.position_m - board_.position_correction_m);
+  }
 }
 
 void BehaviorStack::checkpoint(CheckpointArchive& a) noexcept {
@@ -121,6 +159,9 @@ void BehaviorStack::checkpoint(CheckpointArchive& a) noexcept {
   a.field(last_nav_stamp_);
   a.field(fixes_seen_);
   a.field(correction_m_);
+  history_.checkpoint(a);
+  a.field(maps_rate_mps_);
+  a.field(map_rebuilds_);
   a.field(board_);
   a.field(ticked_);
   a.field(last_tick_);

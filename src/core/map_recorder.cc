@@ -38,6 +38,17 @@ MapUpdate MapRecorder::update(const Blackboard& board, MapListener* listener) no
   return u;
 }
 
+void MapRecorder::rebuild(const MapHistory& history, const Point2& drift_rate_mps) noexcept {
+  maps_.clear();
+  for (int i = 0; i < history.size(); ++i) {
+    const MapHistoryRecord& r = history.at(i);
+    Cell c;
+    if (!geometry_.cellAt(r.dr_m + drift_rate_mps * r.tau_s, &c)) continue;
+    for (int v = 0; v < r.visits; ++v) (void)maps_.markVisited(c);
+    if (r.detection) (void)maps_.markFeature(c);
+  }
+}
+
 void MapRecorder::checkpoint(CheckpointArchive& a) noexcept { maps_.checkpoint(a); }
 
 }  // namespace trench_finder::core

@@ -95,6 +95,15 @@ void TrenchFinderBehavior::updateMaps(const Blackboard& board) noexcept {
   (void)recorder_.update(board, this);
 }
 
+void TrenchFinderBehavior::rebuildMaps(const MapHistory& history,
+                                       const Point2& drift_rate_mps) noexcept {
+  recorder_.rebuild(history, drift_rate_mps);
+  candidates_.rebuild(recorder_.maps());
+  status_.candidate_count = candidates_.size();
+  status_.feature_cells = recorder_.maps().featureCount();
+  status_.visited_cells = recorder_.maps().visitedCount();
+}
+
 void TrenchFinderBehavior::onVisited(const Cell& cell) noexcept { candidates_.onVisited(cell); }
 
 void TrenchFinderBehavior::onFeature(const Cell& cell, const Detection& d) noexcept {

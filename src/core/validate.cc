@@ -15,6 +15,7 @@
 #include "trench_finder/core/contour_tracker.h"
 #include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/frames.h"
+#include "trench_finder/core/map_history.h"
 #include "trench_finder/core/moving_average.h"
 
 namespace trench_finder::core {
@@ -120,6 +121,8 @@ void checkDrift(const DriftConfig& c, Checker* k) {
   k->range("drift.max_current_mps", "drift search range", "m/s", c.max_current_mps, 0.0, true,
            kMaxDriftCurrentMps);
   k->positive("drift.observable_sigma_mps", "drift observability", "m/s", c.observable_sigma_mps);
+  k->intRange("drift.map_history_records", "drift map history", "records", c.map_history_records, 0,
+              kMaxMapHistoryRecords);
 }
 
 void checkSensor(const SensorConfig& c, Checker* k) {

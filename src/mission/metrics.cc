@@ -99,6 +99,23 @@ void MetricsAccumulator::onTrueDepth(const core::Point2& truth_m, double bottom_
   last_depth_point_ = truth_m;
 }
 
+void MetricsAccumulator::judgeBehaviorMap(const std::vector<std::uint8_t>& behavior_features,
+                                          Metrics* m) const {
+  const std::size_t n = std::min(behavior_features.size(), contour_.size());
+  int features = 0;
+  int near = 0;
+  int on_contour = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (behavior_features[i] == 0) continue;
+    ++features;
+    if (near_contour_[i] != 0) ++near;
+    if (contour_[i] != 0) ++on_contour;
+  }
+  m->map_precision = features > 0 ? static_cast<double>(near) / features : 0.0;
+  m->map_contour_coverage =
+      contour_count_ > 0 ? static_cast<double>(on_contour) / contour_count_ : 0.0;
+}
+
 double MetricsAccumulator::coverage() const {
   return contour_count_ > 0 ? static_cast<double>(contour_mapped_) / contour_count_ : 0.0;
 }

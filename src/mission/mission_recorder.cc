@@ -95,6 +95,7 @@ void fillBehaviorTick(const core::BehaviorStack& stack, const core::ArbiterResul
   out->sensed_count = board.sensed_count;
   out->position_correction_m = stack.positionCorrection_m();
   out->drift = stack.driftEnabled() ? &stack.drift().estimate() : nullptr;
+  out->map_rebuilds = stack.mapRebuilds();
 }
 
 MissionRecorder::MissionRecorder(const MissionSpec& config, const sim::Bathymetry& world,
@@ -164,6 +165,7 @@ void MissionRecorder::checkpoint(core::CheckpointArchive& a) {
   a.field(has_last_point_);
   a.field(drift_seen_);
   drift_last_.checkpoint(a);
+  a.field(map_rebuilds_);
 }
 
 void MissionRecorder::addEvent(MissionEvent event) {
@@ -253,16 +255,18 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
       std::snprintf(detail, sizeof detail,
                     "%s: current (%.4f E, %.4f N) m/s, sigma %.4f m/s, %d observable "
                     "direction(s), %d crossovers, rms %.3f m",
-                    !d.locked                            ? "lock lost, correction held"
-                    : d.switches != drift_last_.switches ? "moved to a better minimum"
-                    : !drift_last_.locked                ? "locked"
-                                                         : "observability changed",
+                    !d.locked && d.observable_directions > 0 ? "lock lost, correction held"
+                    : !d.locked                              ? "lock lost, correction dropped"
+                    : d.switches != drift_last_.switches     ? "moved to a better minimum"
+                    : !drift_last_.locked                    ? "locked"
+                                                             : "observability changed",
                     d.current_mps.x(), d.current_mps.y(), d.sigmaMax_mps(), d.observable_directions,
                     d.crossovers, d.rms_residual_m);
       addEvent({t_s, "drift", detail, truth_xy, believed_xy});
     }
     drift_seen_ = true;
     drift_last_ = d;
+    map_rebuilds_ = tick.map_rebuilds;
   }
   for (const std::string& transition : tick.transitions) {
     addEvent({t_s, "state", transition, truth_xy, est_xy});
@@ -341,7 +345,7 @@ void MissionRecorder::markInterrupted(const PlantStep& step) {
   addEvent({step.t_s, "interrupted", detail, step.truth.pose.position_m, step.nav.pose.position_m});
 }
 
-MissionResult MissionRecorder::finish(int feature_cells, int visited_cells, double wall_s) {
+MissionResult MissionRecorder::finish(const core::FeatureMaps& behavior_maps, double wall_s) {
   if (stream_.isOpen()) {
     result_.streamed = true;
     (void)stream_.close(&result_.stream_error);
@@ -349,7 +353,8 @@ MissionResult MissionRecorder::finish(int feature_cells, int visited_cells, doub
   if (has_last_point_) result_.record.path.push_back(last_point_);
   has_last_point_ = false;
   MissionResult result = std::move(result_);
-  result.metrics = metrics_.finish(feature_cells, visited_cells);
+  result.metrics = metrics_.finish(behavior_maps.featureCount(), behavior_maps.visitedCount());
+  metrics_.judgeBehaviorMap(behavior_maps.featureLayer(), &result.metrics);
   result.metrics.contour_length_m =
       lengthInside(result.target_contour, config_.behavior.mission.zone);
   result.zone_coverage = zone_metrics_.coverage();
@@ -363,6 +368,7 @@ MissionResult MissionRecorder::finish(int feature_cells, int visited_cells, doub
     result.metrics.drift_current_north_mps = drift_last_.current_mps.y();
     result.metrics.drift_sigma_mps = drift_last_.sigmaMax_mps();
     result.metrics.drift_observable_directions = drift_last_.observable_directions;
+    result.metrics.drift_map_rebuilds = static_cast<int>(map_rebuilds_);
   }
   result.metrics.wall_time_s = wall_s;
   result.metrics.real_time_factor = wall_s > 0.0 ? result.metrics.sim_time_s / wall_s : 0.0;

@@ -269,7 +269,7 @@ MissionResult MissionRunner::run(const std::function<void(double)>& progress,
   const core::FeatureMaps& maps = stack_->adaptive().adaptiveMaps();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  MissionResult result = recorder.finish(maps.featureCount(), maps.visitedCount(), wall_s);
+  MissionResult result = recorder.finish(maps, wall_s);
   result.faults = faults.counters();
   result.resumed_from = resumed_from_;
   result.resumed_from_s = resumed_from_s_;

@@ -451,6 +451,14 @@ std::vector<MetricEntry> metricEntries(const Metrics& m) {
        "the estimate's standard deviation along its weakest direction", "m/s"},
       {"drift_observable_directions", m.drift_observable_directions,
        "directions of the estimate that were corrected (0: none, 2: both)", ""},
+      {"map_precision", m.map_precision,
+       "the behavior's own feature cells (its navigation frame) within one cell of a true "
+       "contour cell, over its feature cells",
+       ""},
+      {"map_contour_coverage", m.map_contour_coverage,
+       "true contour cells the behavior's own feature map holds, over all true contour cells", ""},
+      {"drift_map_rebuilds", m.drift_map_rebuilds,
+       "times the behavior's maps were rebuilt under a new estimate", ""},
   };
 }
 
@@ -483,6 +491,9 @@ void readMetricScalars(const JsonFields& f, Metrics* m) {
   f.number("drift_current_north_mps", false, &m->drift_current_north_mps);
   f.number("drift_sigma_mps", false, &m->drift_sigma_mps);
   f.count("drift_observable_directions", false, &m->drift_observable_directions);
+  f.number("map_precision", false, &m->map_precision);
+  f.number("map_contour_coverage", false, &m->map_contour_coverage);
+  f.count("drift_map_rebuilds", false, &m->drift_map_rebuilds);
   f.boolean("grounded", false, &m->grounded);
   f.number("sim_time_s", false, &m->sim_time_s);
   f.number("wall_time_s", false, &m->wall_time_s);

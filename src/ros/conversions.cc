@@ -394,6 +394,7 @@ void fillBehaviorState(const core::BehaviorStack& stack, const core::ArbiterResu
   s.position_correction.z = 0.0;
   s.drift_searches = on ? d.searches : 0U;
   s.drift_fits = on ? d.updates : 0U;
+  s.drift_map_rebuilds = on ? stack.mapRebuilds() : 0U;
 }
 
 core::ContourTrackerCounters trackerCounters(const trench_finder::BehaviorState& s) {

@@ -303,6 +303,7 @@ void SimNode::takeTick(mission::BehaviorTick* tick) {
     drift_.searches = s.drift_searches;
     drift_.updates = s.drift_fits;
     tick->drift = &drift_;
+    tick->map_rebuilds = s.drift_map_rebuilds;
   }
 }
 
@@ -417,8 +418,7 @@ int SimNode::finish(const std::string& run_error) {
   }
   if (!maps_error.empty()) ROS_ERROR("trench_finder_sim: %s", maps_error.c_str());
 
-  const mission::MissionResult result =
-      recorder_->finish(products.maps.featureCount(), products.maps.visitedCount(), wall_s);
+  const mission::MissionResult result = recorder_->finish(products.maps, wall_s);
   std::vector<std::string> errors;
   const int failures =
       mission::writeMissionOutputs(&folder_, params_.spec, world_, result, products, &errors);

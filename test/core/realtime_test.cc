@@ -16,6 +16,7 @@
 #include "support/counting_allocator.h"
 #include "trench_finder/core/behavior_stack.h"
 #include "trench_finder/core/drift_estimator.h"
+#include "trench_finder/core/map_history.h"
 
 namespace trench_finder::core {
 namespace {
@@ -147,6 +148,31 @@ TEST(Realtime, GivenABufferWhenCheckpointingAndRestoringMidMissionThenNoAllocati
   EXPECT_EQ(n, buffer.size());
   EXPECT_EQ(s, CheckpointStatus::kOk);
   EXPECT_EQ(g_allocations, 0);
+}
+
+TEST(Realtime, GivenAMapHistoryWhenTheMapsAreRebuiltMidMissionThenNoAllocation) {
+  // Drift estimation's rebuild (map_history.h): the maps and the candidates built again
+  // under a drift rate, then the mission goes on.
+  TrenchFinderConfig c = baseConfig();
+  const StraightTrench trench;
+  ClosedLoop<StraightTrench> loop(c, trench, Pose2{Point2(150.0, 500.0), 0.0}, 11);
+  for (int i = 0; i < 8000; ++i) (void)loop.step();
+  MapHistory history;
+  history.init(64, 5.0);  // thinned within the test
+  TrenchFinderBehavior& tf = loop.stack.trenchFinder();
+  const int features_before = tf.maps().featureCount();
+  ASSERT_GT(features_before, 0) << "the run must have mapped features for this to mean anything";
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 200; ++i) {
+    history.addVisit(10.0 * i, Point2(150.0 + 2.0 * i, 500.0));
+    if (i % 10 == 0) history.addDetection(10.0 * i, Point2(150.0 + 2.0 * i, 500.0));
+  }
+  tf.rebuildMaps(history, Point2(0.01, 0.0));
+  for (int i = 0; i < 2000; ++i) (void)loop.step();
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0);
+  EXPECT_GT(history.thinnings(), 0);
 }
 
 TEST(Realtime, GivenAnInitialisedDriftEstimatorWhenFedAndFittedThenNoAllocation) {

@@ -34,6 +34,25 @@ TEST(Metrics, GivenDetectionsThenCoverageCountsDistinctTrueContourCells) {
   EXPECT_DOUBLE_EQ(out.time_to_first_detection_s, 10.0);
 }
 
+TEST(Metrics, GivenTheBehaviorsOwnMapThenItsPrecisionAndCoverageAgainstTheTrueContour) {
+  // The behavior's map (its navigation frame) is judged as it stands, whatever the true
+  // points of its detections: 4 cells on column 5 (contour), 1 on column 6 (near), 1 on 8.
+  Fixture f;
+  MetricsAccumulator m(f.geometry, f.contour());
+  std::vector<std::uint8_t> map(static_cast<std::size_t>(f.geometry.cellCount()), 0);
+  for (int row = 0; row < 4; ++row) map[static_cast<std::size_t>(f.geometry.index({5, row}))] = 1;
+  map[static_cast<std::size_t>(f.geometry.index({6, 7}))] = 1;
+  map[static_cast<std::size_t>(f.geometry.index({8, 7}))] = 1;
+  Metrics out = m.finish(6, 6);
+  m.judgeBehaviorMap(map, &out);
+  EXPECT_NEAR(out.map_precision, 5.0 / 6.0, 1e-12);
+  EXPECT_DOUBLE_EQ(out.map_contour_coverage, 0.4);
+  EXPECT_DOUBLE_EQ(out.contour_coverage, 0.0) << "no true-position detection";
+  m.judgeBehaviorMap(std::vector<std::uint8_t>(map.size(), 0), &out);
+  EXPECT_DOUBLE_EQ(out.map_precision, 0.0);
+  EXPECT_DOUBLE_EQ(out.map_contour_coverage, 0.0);
+}
+
 TEST(Metrics, GivenSteadyTrackingThenRateCountsCellsUntilNinetyPercent) {
   Fixture f;
   MetricsAccumulator m(f.geometry, f.contour());

@@ -202,8 +202,8 @@ TEST(MissionCheckpoint, GivenAPlantAndRecorderRestoredMidMissionThenTheyStepOnBi
 
   // The recorders end alike.
   const core::FeatureMaps& maps = stack.adaptive().adaptiveMaps();
-  const MissionResult a = recorder.finish(maps.featureCount(), maps.visitedCount(), 1.0);
-  const MissionResult b = replayed_recorder.finish(maps.featureCount(), maps.visitedCount(), 1.0);
+  const MissionResult a = recorder.finish(maps, 1.0);
+  const MissionResult b = replayed_recorder.finish(maps, 1.0);
   ASSERT_EQ(a.record.track.size(), b.record.track.size());
   ASSERT_GT(a.record.track.size(), 2000U);
   for (std::size_t i = 0; i < a.record.track.size(); ++i) {

@@ -478,6 +478,10 @@ TEST(MissionRunner, GivenMission3WeakCurrentWithDriftEstimationThenTheCurrentFou
       << "navigation " << m.nav_error_final_m << " m";
   EXPECT_GE(m.feature_precision, 0.95) << "detections placed at the believed, not true, point";
   EXPECT_FALSE(m.grounded);
+  // The maps move with the estimate (map_history.h): the behavior's own map, judged where it
+  // believes the features are, measured 0.85 (0.72 with drift.map_history_records 0).
+  EXPECT_GE(m.drift_map_rebuilds, 1);
+  EXPECT_GE(m.map_precision, 0.8);
   const auto drift_events = std::count_if(r.record.events.begin(), r.record.events.end(),
                                           [](const MissionEvent& e) { return e.kind == "drift"; });
   EXPECT_GE(drift_events, 1);

@@ -617,9 +617,9 @@ TEST(DumpJson, GivenLayoutsWhenDumpedThenSeparatorsDepthAndNumberStyles) {
   EXPECT_EQ(dumpJson(k, by_key), "{\n  \"x\": [0.1234567, null],\n  \"y\": 0.123457\n}");
 }
 
-TEST(MetricEntries, GivenMetricsWhenListedThenTwentyEightKeysWithMeanings) {
+TEST(MetricEntries, GivenMetricsWhenListedThenThirtyOneKeysWithMeanings) {
   const auto entries = metricEntries(sampleMetrics());
-  ASSERT_EQ(entries.size(), 28u);
+  ASSERT_EQ(entries.size(), 31u);
   for (const auto& e : entries) {
     EXPECT_FALSE(e.meaning.empty()) << e.key;
   }
@@ -639,6 +639,10 @@ TEST(MetricEntries, GivenMetricsWhenListedThenTwentyEightKeysWithMeanings) {
   EXPECT_EQ(entries[24].unit, "m/s");
   EXPECT_EQ(entries[27].key, "drift_observable_directions");
   EXPECT_TRUE(entries[27].value.is_number_integer());
+  EXPECT_EQ(entries[28].key, "map_precision");
+  EXPECT_EQ(entries[29].key, "map_contour_coverage");
+  EXPECT_EQ(entries[30].key, "drift_map_rebuilds");
+  EXPECT_TRUE(entries[30].value.is_number_integer());
 }
 
 // ---------------------------------------------------------------------------

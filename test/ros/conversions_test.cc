@@ -528,15 +528,19 @@ TEST(BehaviorStateConversion, GivenDriftEstimationWhenFilledThenTheEstimateAndCo
   EXPECT_GT(s.position_correction.x, 20.0) << "hours of an eastward current, corrected";
   EXPECT_EQ(s.drift_searches, d.searches);
   EXPECT_EQ(s.drift_fits, d.updates);
+  EXPECT_EQ(s.drift_map_rebuilds, stack.mapRebuilds());
+  EXPECT_GT(s.drift_map_rebuilds, 0U) << "a lock moves the maps";
 
   const auto off = runMission1({{"duration_s", "900"}});
   s.drift_fits = 7;  // reused messages are overwritten
   s.drift_current.x = 1.0;
+  s.drift_map_rebuilds = 3;
   fillBehaviorState(off->runner->stack(), core::ArbiterResult{}, InputStatus{}, "odom",
                     ros::Time(900, 0), &s);
   EXPECT_FALSE(s.drift_enabled);
   EXPECT_FALSE(s.drift_locked);
   EXPECT_EQ(s.drift_fits, 0U);
+  EXPECT_EQ(s.drift_map_rebuilds, 0U);
   EXPECT_EQ(s.drift_current.x, 0.0);
   EXPECT_EQ(s.position_correction.x, 0.0);
 }

@@ -18,6 +18,7 @@
 #include "trench_finder/core/behavior.h"
 #include "trench_finder/core/geometry.h"
 #include "trench_finder/core/grid_map.h"
+#include "trench_finder/core/map_history.h"
 #include "trench_finder/core/time.h"
 
 namespace trench_finder::core {
@@ -49,6 +50,9 @@ class AdaptiveBehavior : public Behavior {
  public:
   /// The behavior's visitation and feature maps (the grid is maps().geometry()).
   [[nodiscard]] virtual const FeatureMaps& adaptiveMaps() const noexcept = 0;
+  /// Drift estimation moved the map (issue 14): rebuild the maps from `history` under the
+  /// new drift rate (MapRecorder::rebuild) and whatever the behavior derives from them.
+  virtual void rebuildMaps(const MapHistory& history, const Point2& drift_rate_mps) noexcept = 0;
   [[nodiscard]] virtual AdaptiveStatus adaptiveStatus() const noexcept = 0;
   /// True when the last tick changed state; then adaptiveTransition() describes it.
   [[nodiscard]] virtual bool adaptiveTransitioned() const noexcept = 0;

@@ -44,6 +44,7 @@
 #include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/depth_envelope.h"
 #include "trench_finder/core/drift_estimator.h"
+#include "trench_finder/core/map_history.h"
 #include "trench_finder/core/min_altitude_behavior.h"
 #include "trench_finder/core/mission_timer_behavior.h"
 #include "trench_finder/core/operating_region_behavior.h"
@@ -56,11 +57,13 @@ namespace trench_finder::core {
 constexpr int kPriorityMissionTimer = 400;
 constexpr int kPriorityMinAltitude = 300;
 constexpr int kPriorityOperatingRegion = 200;
-constexpr int kPriorityTrenchFinder = 100;
+constexpr int kPriorityTrenchFinder = 100;  ///< the adaptive slot, whichever behavior holds it
 /// [m/s] How fast the drift correction may move the position the behaviors see (a new
 /// estimate is taken in gradually, so that neither the maps nor the navigation jump gate see
 /// a jump).
-constexpr double kCorrectionSlewMps = 1.0;  ///< the adaptive slot, whichever behavior holds it
+constexpr double kCorrectionSlewMps = 1.0;
+/// [m] The correction has reached the estimate's (the maps may then be rebuilt under it).
+constexpr double kSettledCorrectionM = 0.01;
 
 class BehaviorStack {
  public:
@@ -108,6 +111,10 @@ class BehaviorStack {
   [[nodiscard]] bool driftEnabled() const noexcept { return drift_enabled_; }
   /// The correction in force: the behaviors' position = the navigation's + this [m].
   [[nodiscard]] const Point2& positionCorrection_m() const noexcept { return correction_m_; }
+  /// The map's history (drift.map_history_records; empty without drift estimation).
+  [[nodiscard]] const MapHistory& mapHistory() const noexcept { return history_; }
+  /// Times the adaptive behavior's maps were rebuilt under a new drift estimate.
+  [[nodiscard]] std::uint64_t mapRebuilds() const noexcept { return map_rebuilds_; }
 
   /// Checkpoints (core/checkpoint.h): the whole mutable state of the stack (the sensor
   /// filters and gates, every behavior's maps, candidates, state machine and pattern
@@ -127,6 +134,10 @@ class BehaviorStack {
   void checkpoint(CheckpointArchive& a) noexcept;
 
  private:
+  /// Drift estimation: the maps rebuilt under a new estimate (once the correction has
+  /// reached it), then this tick's points added to the history.
+  void updateMapHistory() noexcept;
+
   SensorProcessor sensors_;
   BehaviorKind kind_;
   TrenchFinderBehavior trench_finder_;
@@ -146,6 +157,12 @@ class BehaviorStack {
   Time last_nav_stamp_;           ///< of the last accepted navigation sample
   std::uint64_t fixes_seen_ = 0;  ///< navigation fixes already handed to the estimator
   Point2 correction_m_{0.0, 0.0};
+  MapHistory history_;
+  /// The drift rate (DriftEstimator::offsetAt_m per second of tau) the maps were last built
+  /// under (zero: as the records were first mapped, before any correction).
+  Point2 maps_rate_mps_{0.0, 0.0};
+  std::uint64_t map_rebuilds_ = 0;
+  double rebuild_shift_m_ = 0.0;  ///< a rebuild when the rate would move a record this far
   Blackboard board_;
   bool ticked_ = false;
   Time last_tick_;

@@ -201,7 +201,7 @@ struct SafetyConfig {
 /// sense, found where the track crosses itself, corrects the positions the behavior uses.
 struct DriftConfig {
   /// false: no estimate, positions as the navigation gives them. Off by default until the
-  /// closed loop gains from it (issue 14: the maps are not yet rebuilt after a correction).
+  /// closed loop gains from it on every world judged (issue 14; docs/CONFIG.md "drift").
   bool enabled = false;
   double sample_spacing_m = 5.0;       ///< [m] path between stored samples
   int max_samples = 8192;              ///< the store; when full, every other sample is dropped
@@ -224,6 +224,9 @@ struct DriftConfig {
   double max_current_mps = 0.3;         ///< [m/s] the global search covers +/- this per axis
   double observable_sigma_mps = 0.004;  ///< [m/s] a component this well known is corrected
   int min_crossovers = 20;              ///< fewer: a trial current is not judged
+  /// The map's history (map_history.h), so that a correction moves the cells mapped before
+  /// it: records kept (32 B each; 0: no history, a correction places new samples only).
+  int map_history_records = 32768;
 };
 
 struct ArbiterConfig {

@@ -53,7 +53,9 @@
 // found; no current reported as none; a flat bottom and a straight trench's axis judged
 // unobservable and left alone. Closed loop (mission_runner_test): Mission 3 with the weak
 // current finds (0.0105, 0.0036) m/s against the track's (0.0110, 0.0040) in both
-// directions, the corrected position within half the navigation's error. Over 10 random
+// directions, the corrected position within half the navigation's error; the stack then
+// rebuilds the maps from their history (map_history.h), so that the cells mapped before a
+// correction move with it (BehaviorStack::mapRebuilds). Over 10 random
 // starts per world (config/sweeps/drift.yaml; figures in docs/CONFIG.md "drift"), as printed
 // (0.11 m/s): (0.1046, 0.0018) m/s on most starts, median coverage 0.00 -> 0.48 (basin) and
 // 0.11 -> 0.46 (Merimbula).

@@ -17,6 +17,7 @@
 #include "trench_finder/core/checkpoint.h"
 #include "trench_finder/core/grid_geometry.h"
 #include "trench_finder/core/grid_map.h"
+#include "trench_finder/core/map_history.h"
 
 namespace trench_finder::core {
 
@@ -57,6 +58,12 @@ class MapRecorder {
   /// Records the sensed points and detections of `board`, telling `listener` (if any) of
   /// each change.
   MapUpdate update(const Blackboard& board, MapListener* listener = nullptr) noexcept;
+
+  /// Drift estimation (issue 14): both maps built again from `history`, each record placed
+  /// at its dead-reckoned point plus `drift_rate_mps` times its tau (DriftEstimator's
+  /// offsetAt_m). No listener hears of it: a planner rebuilds what it derives from the maps.
+  /// O(records + visits); no allocation.
+  void rebuild(const MapHistory& history, const Point2& drift_rate_mps) noexcept;
 
   [[nodiscard]] const FeatureMaps& maps() const noexcept { return maps_; }
   [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }

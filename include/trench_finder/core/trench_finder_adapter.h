@@ -19,6 +19,9 @@ class TrenchFinderAdapter final : public AdaptiveBehavior {
   std::optional<Command> tick(const Blackboard& board) noexcept override { return tf_.tick(board); }
 
   [[nodiscard]] const FeatureMaps& adaptiveMaps() const noexcept override { return tf_.maps(); }
+  void rebuildMaps(const MapHistory& history, const Point2& drift_rate_mps) noexcept override {
+    tf_.rebuildMaps(history, drift_rate_mps);
+  }
   [[nodiscard]] AdaptiveStatus adaptiveStatus() const noexcept override {
     const TrenchFinderStatus& s = tf_.status();
     AdaptiveStatus a;

@@ -162,6 +162,12 @@ class TrenchFinderBehavior final : public Behavior, private MapListener {
     return ranker_.rank(candidates_, pose, out, capacity);
   }
 
+  /// Drift estimation moved the map (issue 14): the maps rebuilt from `history`
+  /// (MapRecorder::rebuild) and the candidates from them (CandidateSet::rebuild; abandoned
+  /// cells stay out); the planner ranks again at its next decision. The shallow-water map,
+  /// the searched areas and the tracker's recent crossings keep the frame they were made in.
+  void rebuildMaps(const MapHistory& history, const Point2& drift_rate_mps) noexcept;
+
   /// The mutable state, for checkpoints (core/checkpoint.h).
   void checkpoint(CheckpointArchive& a) noexcept;
 

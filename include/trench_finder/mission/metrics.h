@@ -33,6 +33,8 @@ struct Metrics {
   double drift_current_north_mps = 0.0;
   double drift_sigma_mps = 0.0;
   int drift_observable_directions = 0;
+  /// Times the behavior's maps were rebuilt under a new estimate (drift.map_history_records).
+  int drift_map_rebuilds = 0;
   bool grounded = false;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
@@ -46,6 +48,11 @@ struct Metrics {
   int contour_cells_crossed = 0;
   double contour_crossed = 0.0;  ///< contour_cells_crossed / contour_cells
   int feature_cells = 0;
+  /// The behavior's own feature map as it stands at the end (where it believes the features
+  /// are, in its navigation frame; drift estimation moves it): its cells within one cell of a
+  /// true contour cell over all its cells, and the true contour cells it holds over all.
+  double map_precision = 0.0;
+  double map_contour_coverage = 0.0;
   int visited_cells = 0;
   double contour_length_m = 0.0;  ///< true target contour inside the zone
   /// First time [s] contour_coverage reached kTrackedCoverage (0.9); -1: never.
@@ -92,6 +99,9 @@ class MetricsAccumulator {
   /// Fills every field but wall_time_s / real_time_factor. `behavior_feature_cells` and
   /// `visited_cells` come from the behavior's own maps.
   [[nodiscard]] Metrics finish(int behavior_feature_cells, int visited_cells) const;
+  /// map_precision and map_contour_coverage of `*m` from the behavior's own feature layer
+  /// (FeatureMaps::featureLayer(), the same grid), as it stands: in its navigation frame.
+  void judgeBehaviorMap(const std::vector<std::uint8_t>& behavior_features, Metrics* m) const;
 
   [[nodiscard]] const std::vector<std::uint8_t>& trueFeatureCells() const { return features_; }
   [[nodiscard]] const std::vector<std::uint8_t>& contourCells() const { return contour_; }

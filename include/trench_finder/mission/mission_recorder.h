@@ -56,6 +56,8 @@ struct BehaviorTick {
   /// The drift estimate (drift.enabled; nullptr without): events when it locks, switches or
   /// changes its observable directions, and its last value in metrics.json.
   const core::DriftEstimate* drift = nullptr;
+  /// Times the behavior's maps were rebuilt under a new estimate (BehaviorStack::mapRebuilds).
+  std::uint64_t map_rebuilds = 0;
 };
 
 /// `*out` from an in-process stack after tick() returned `result` (reuses out's strings).
@@ -128,7 +130,7 @@ class MissionRecorder {
   [[nodiscard]] double firstDetectionTime_s() const;
 
   /// Ends the record: the metrics with the behavior's final map counts.
-  MissionResult finish(int feature_cells, int visited_cells, double wall_s);
+  MissionResult finish(const core::FeatureMaps& behavior_maps, double wall_s);
 
  private:
   void addEvent(MissionEvent event);
@@ -154,6 +156,7 @@ class MissionRecorder {
   // The drift estimate as last recorded (its events are its changes).
   bool drift_seen_ = false;
   core::DriftEstimate drift_last_;
+  std::uint64_t map_rebuilds_ = 0;
   RecordStream stream_;
   std::int64_t path_rows_ = 0;    ///< track rows recorded
   std::int64_t path_stride_ = 1;  ///< every path_stride_-th row is in record.path

@@ -157,7 +157,7 @@ struct MetricEntry {
 /// contour_crossed, feature_cells, visited_cells, contour_length_m, time_to_90pct_s,
 /// tracking_rate_cells_per_h, corrected_nav_error_final_m, corrected_nav_error_max_m,
 /// drift_enabled, drift_current_east_mps, drift_current_north_mps, drift_sigma_mps,
-/// drift_observable_directions.
+/// drift_observable_directions, map_precision, map_contour_coverage, drift_map_rebuilds.
 [[nodiscard]] std::vector<MetricEntry> metricEntries(const Metrics& metrics);
 
 /// The metrics as metrics.json has them: metricEntries() in order, then

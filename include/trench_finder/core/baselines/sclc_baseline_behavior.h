@@ -71,6 +71,10 @@ class SclcBaselineBehavior final : public AdaptiveBehavior {
   [[nodiscard]] const FeatureMaps& adaptiveMaps() const noexcept override {
     return recorder_.maps();
   }
+  /// The maps only (the baseline does not plan with them).
+  void rebuildMaps(const MapHistory& history, const Point2& drift_rate_mps) noexcept override {
+    recorder_.rebuild(history, drift_rate_mps);
+  }
   [[nodiscard]] AdaptiveStatus adaptiveStatus() const noexcept override;
   [[nodiscard]] bool adaptiveTransitioned() const noexcept override { return transitioned_; }
   [[nodiscard]] AdaptiveTransition adaptiveTransition() const noexcept override {
