@@ -61,6 +61,7 @@ const cv::Scalar kOrange(0, 140, 255);
 const cv::Scalar kMagenta(255, 0, 255);
 const cv::Scalar kGreen(0, 190, 0);
 const cv::Scalar kBlue(220, 90, 0);
+const cv::Scalar kCyan(230, 200, 0);
 const cv::Scalar kOverlayGrey(200, 200, 200);
 const cv::Scalar kSymbolGrey(90, 90, 90);
 const cv::Vec3b kLandGrey(170, 170, 170);
@@ -553,6 +554,7 @@ core::Box2 defaultTrackView(const sim::Bathymetry& b, const core::Box2& zone,
   for (const TrackPoint& s : record.path) {
     grow(&box, &empty, s.truth_m);
     grow(&box, &empty, s.estimate_m);
+    grow(&box, &empty, s.corrected_m);
   }
   return empty ? core::Box2{} : padDegenerate(box);
 }
@@ -612,13 +614,21 @@ bool drawTrackFigure(const std::string& path, const sim::Bathymetry& bathymetry,
 
     std::vector<core::Point2> truth;
     std::vector<core::Point2> estimate;
+    std::vector<core::Point2> corrected;
     truth.reserve(record.path.size());
     estimate.reserve(record.path.size());
+    corrected.reserve(record.path.size());
+    bool any_correction = false;
     for (const TrackPoint& s : record.path) {
       truth.push_back(s.truth_m);
       estimate.push_back(s.estimate_m);
+      corrected.push_back(s.corrected_m);
+      any_correction = any_correction || s.corrected_m != s.estimate_m;
     }
+    // Drift estimation: the position the behavior used, where it differs from the estimate.
+    const bool show_corrected = options.show_corrected_track && any_correction;
     if (options.show_estimated_track) drawDashed(plot, pixelRuns(layout, estimate), kMagenta, 2);
+    if (show_corrected) drawDashed(plot, pixelRuns(layout, corrected), kCyan, 2);
     if (options.show_true_track) {
       // Thin, so that hours of zig-zag along the contour stay readable: a crisp 1 px black
       // line on a 3 px white edge (visible on dark and light depths alike).
@@ -646,6 +656,9 @@ bool drawTrackFigure(const std::string& path, const sim::Bathymetry& bathymetry,
     if (options.show_true_track) legend.push_back({"true track", kBlack, LegendStyle::kEdgedLine});
     if (options.show_estimated_track) {
       legend.push_back({"estimated track", kMagenta, LegendStyle::kDashed});
+    }
+    if (show_corrected) {
+      legend.push_back({"corrected track", kCyan, LegendStyle::kDashed});
     }
     legend.push_back(
         {levelLabel(options.target_level_m, "contour (true)"), kRed, LegendStyle::kLine});

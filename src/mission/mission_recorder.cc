@@ -35,6 +35,7 @@ void checkpointTrackSample(core::CheckpointArchive& a, TrackSample& s) {
   a.field(s.true_altitude_m);
   a.field(s.measured_altitude_m);
   a.field(s.measured_depth_m);
+  a.field(s.corrected_m);
   checkpointString(a, s.state);
   a.field(s.has_waypoint);
   a.field(s.waypoint_m);
@@ -45,6 +46,7 @@ void checkpointTrackPoint(core::CheckpointArchive& a, TrackPoint& p) {
   a.field(p.t_s);
   a.field(p.truth_m);
   a.field(p.estimate_m);
+  a.field(p.corrected_m);
 }
 
 void checkpointEvent(core::CheckpointArchive& a, MissionEvent& e) {
@@ -162,6 +164,7 @@ void MissionRecorder::checkpoint(core::CheckpointArchive& a) {
   a.field(last_point_.t_s);
   a.field(last_point_.truth_m);
   a.field(last_point_.estimate_m);
+  a.field(last_point_.corrected_m);
   a.field(has_last_point_);
   a.field(drift_seen_);
   drift_last_.checkpoint(a);
@@ -179,7 +182,8 @@ void MissionRecorder::addEvent(MissionEvent event) {
 
 void MissionRecorder::addTrack(TrackSample sample) {
   MissionRecord& rec = result_.record;
-  TrackPoint point{sample.t_s, sample.truth.position_m, sample.estimate.position_m};
+  TrackPoint point{sample.t_s, sample.truth.position_m, sample.estimate.position_m,
+                   sample.corrected_m};
   if (stream_.isOpen()) {
     stream_.track(sample);
   } else {
@@ -304,6 +308,7 @@ bool MissionRecorder::record(const PlantStep& step, const BehaviorTick& tick, bo
     s.has_waypoint = tick.has_waypoint;
     s.waypoint_m = tick.waypoint_m;
     s.winner = tick.winner;
+    s.corrected_m = believed_xy;
     addTrack(std::move(s));
     next_record_s_ += config_.output.record_interval_s;
   }

@@ -194,7 +194,7 @@ bool writeTextFile(const std::string& path, const std::string& content, std::str
 const char* const kTrackCsvHeader =
     "t_s,true_x_m,true_y_m,true_heading_rad,est_x_m,est_y_m,est_heading_rad,speed_mps,"
     "true_altitude_m,measured_altitude_m,measured_depth_m,state,waypoint_x_m,waypoint_y_m,"
-    "winner\n";
+    "winner,corrected_x_m,corrected_y_m\n";
 const char* const kEventsCsvHeader = "t_s,kind,detail,true_x_m,true_y_m,est_x_m,est_y_m\n";
 
 void appendTrackRow(const TrackSample& s, std::string* row) {
@@ -232,6 +232,10 @@ void appendTrackRow(const TrackSample& s, std::string* row) {
   }
   out += ',';
   out += csvField(s.winner);
+  out += ',';
+  out += metres(s.corrected_m.x());
+  out += ',';
+  out += metres(s.corrected_m.y());
   out += '\n';
 }
 

@@ -35,6 +35,7 @@ bool isRed(const cv::Vec3b& c) { return c[2] > 200 && c[1] < 80 && c[0] < 80; }
 bool isBlue(const cv::Vec3b& c) { return c[0] > 180 && c[2] < 60; }
 bool isGreen(const cv::Vec3b& c) { return c[1] > 150 && c[0] < 80 && c[2] < 80; }
 bool isMagenta(const cv::Vec3b& c) { return c[0] > 200 && c[2] > 200 && c[1] < 80; }
+bool isCyan(const cv::Vec3b& c) { return c[0] > 200 && c[1] > 170 && c[2] < 60; }
 bool isBlack(const cv::Vec3b& c) { return c[0] < 60 && c[1] < 60 && c[2] < 60; }
 bool isWhite(const cv::Vec3b& c) { return c[0] > 230 && c[1] > 230 && c[2] > 230; }
 int luminance(const cv::Vec3b& c) { return (c[0] + 2 * c[1] + c[2]) / 4; }
@@ -74,7 +75,8 @@ sim::Bathymetry northDeepBathymetry() {
 }
 
 // A straight run north along x = 500 from y = 150 to y = 850; the estimate 200 m east.
-MissionRecord northboundRecord() {
+// `corrected_x_m` east of the estimate: the drift correction the behavior used (none: 0).
+MissionRecord northboundRecord(double corrected_x_m = 0.0) {
   MissionRecord r;
   for (int i = 0; i <= 700; ++i) {
     TrackSample s;
@@ -82,8 +84,9 @@ MissionRecord northboundRecord() {
     s.truth.position_m = {500.0, 150.0 + i};
     s.truth.heading_rad = core::kPi / 2.0;
     s.estimate.position_m = {700.0, 150.0 + i};
+    s.corrected_m = s.estimate.position_m + core::Point2(corrected_x_m, 0.0);
     r.track.push_back(s);
-    r.path.push_back({s.t_s, s.truth.position_m, s.estimate.position_m});
+    r.path.push_back({s.t_s, s.truth.position_m, s.estimate.position_m, s.corrected_m});
   }
   return r;
 }
@@ -144,10 +147,10 @@ class TrackFigure : public ::testing::Test {
     options_.target_level_m = 7.0;
     ASSERT_TRUE(figureLayout(kWorld, options_.plot_width_px, &layout_));
   }
-  cv::Mat drawAndRead() {
+  cv::Mat drawAndRead(double corrected_x_m = 0.0) {
     std::string error;
-    EXPECT_TRUE(drawTrackFigure(path_, northDeepBathymetry(), kZone, kContour, northboundRecord(),
-                                options_, &error))
+    EXPECT_TRUE(drawTrackFigure(path_, northDeepBathymetry(), kZone, kContour,
+                                northboundRecord(corrected_x_m), options_, &error))
         << error;
     return cv::imread(path_, cv::IMREAD_COLOR);
   }
@@ -213,6 +216,27 @@ TEST_F(TrackFigure, GivenEstimatedTrackWhenDrawnThenDashedMagenta) {
   }
   EXPECT_GT(on, 100) << "mostly drawn";
   EXPECT_GT(off, 40) << "with gaps: dashed";
+}
+
+TEST_F(TrackFigure, GivenADriftCorrectionWhenDrawnThenTheCorrectedTrackDashedCyanOnlyThen) {
+  // Drift estimation: the position the behavior used, 100 m east of the estimate.
+  const cv::Mat corrected = drawAndRead(100.0);
+  ASSERT_FALSE(corrected.empty());
+  int on = 0;
+  for (double y = 200.0; y <= 800.0; y += 2.0) {
+    if (anyNear(corrected, layout_, {800.0, y}, 1, isCyan)) ++on;
+  }
+  EXPECT_GT(on, 100) << "the corrected track drawn";
+  EXPECT_LT(on, 300) << "dashed";
+  // Without a correction (the corrected position is the estimate) no cyan track at all.
+  const cv::Mat plain = drawAndRead(0.0);
+  int cyan = 0;
+  for (int y = 0; y < plain.rows; ++y) {
+    for (int x = 0; x < plain.cols; ++x) {
+      if (isCyan(plain.at<cv::Vec3b>(y, x))) ++cyan;
+    }
+  }
+  EXPECT_EQ(cyan, 0);
 }
 
 TEST_F(TrackFigure, GivenOnlyEstimatedTrackWhenDrawnThenNoTrueTrackAndStartAtEstimate) {

@@ -90,6 +90,7 @@ TrackSample sampleAt(double t) {
   s.has_waypoint = true;
   s.waypoint_m = {250.0, 300.5};
   s.winner = "trench_finder";
+  s.corrected_m = {111.5, -7.75};
   return s;
 }
 
@@ -178,12 +179,12 @@ TEST(WriteTrackCsv, GivenOneSampleWhenWrittenThenHeaderAndFixedPrecisionRow) {
   EXPECT_EQ(rows[0],
             "t_s,true_x_m,true_y_m,true_heading_rad,est_x_m,est_y_m,est_heading_rad,speed_mps,"
             "true_altitude_m,measured_altitude_m,measured_depth_m,state,waypoint_x_m,"
-            "waypoint_y_m,winner");
+            "waypoint_y_m,winner,corrected_x_m,corrected_y_m");
   EXPECT_EQ(rows[1],
             "12.500,100.123,0.000,1.57080,101.500,2.250,-3.14159,1.000,4.568,,7.000,follow,"
-            "250.000,300.500,trench_finder");
-  EXPECT_EQ(parseCsvLine(rows[0]).size(), 15u);
-  EXPECT_EQ(parseCsvLine(rows[1]).size(), 15u);
+            "250.000,300.500,trench_finder,111.500,-7.750");
+  EXPECT_EQ(parseCsvLine(rows[0]).size(), 17u);
+  EXPECT_EQ(parseCsvLine(rows[1]).size(), 17u);
 }
 
 TEST(WriteTrackCsv, GivenNoWaypointAndNoWinnerWhenWrittenThenEmptyFields) {
@@ -201,7 +202,7 @@ TEST(WriteTrackCsv, GivenNoWaypointAndNoWinnerWhenWrittenThenEmptyFields) {
   const auto rows = lines(readFile(path));
   ASSERT_EQ(rows.size(), 2u);
   const auto f = parseCsvLine(rows[1]);
-  ASSERT_EQ(f.size(), 15u);
+  ASSERT_EQ(f.size(), 17u);
   EXPECT_EQ(f[10], "") << "NaN measured depth";
   EXPECT_EQ(f[11], "a,b");
   EXPECT_EQ(f[12], "");

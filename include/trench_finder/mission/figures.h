@@ -74,13 +74,18 @@ struct TrackFigureOptions {
   double target_level_m = std::numeric_limits<double>::quiet_NaN();
   bool show_true_track = true;       ///< Fig. 25: the actual path
   bool show_estimated_track = true;  ///< Fig. 26: the dead-reckoned path
+  /// The position the behavior used (TrackPoint::corrected_m), drawn only where drift
+  /// estimation moved it from the estimate.
+  bool show_corrected_track = true;
 };
 
 /// The vehicle path over the bathymetry. Depth as a colour map (viridis, shallow = light
 /// yellow, deep = dark purple, scaled to the grid's depth range), land (no data) grey,
 /// outside the grid white; the search `zone` as an orange rectangle (skipped when not a
 /// valid box); the true track as a thin black line with a white edge; the estimated track
-/// as a dashed magenta line; `target_contour` (true contour polylines) in red over the
+/// as a dashed magenta line; the corrected track (drift estimation: the position the behavior
+/// used), where it differs from the estimate, as a dashed cyan line; `target_contour` (true
+/// contour polylines) in red over the
 /// tracks; the start (first
 /// track sample) as a green disc and the end as a white square, both at the TRUE position
 /// (at the estimated one when only the estimated track is shown); axis ticks every 200 or

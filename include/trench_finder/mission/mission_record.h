@@ -27,6 +27,9 @@ struct TrackSample {
   bool has_waypoint = false;
   core::Point2 waypoint_m{0.0, 0.0};
   std::string winner;  ///< winning behavior ("" if none)
+  /// The position the behavior used: the estimate plus the drift correction in force
+  /// (drift.enabled; the estimate's position without drift estimation).
+  core::Point2 corrected_m{0.0, 0.0};
 };
 
 /// Where the vehicle was and believed it was at one track row: the track figure's data.
@@ -34,6 +37,7 @@ struct TrackPoint {
   double t_s = 0.0;
   core::Point2 truth_m{0.0, 0.0};
   core::Point2 estimate_m{0.0, 0.0};
+  core::Point2 corrected_m{0.0, 0.0};  ///< TrackSample::corrected_m
 };
 
 /// One row of events.csv.
