@@ -96,6 +96,8 @@ void DriftEstimator::reset(Time start) noexcept {
   rough_count_ = 0;
   weak_fits_ = 0;
   lock_fits_ = 0;
+  has_confirmed_ = false;
+  confirmed_ = DriftEstimate{};
   search_ = Search{};
   anchor_count_ = 0;
   dr_progress_m_ = 0.0;
@@ -499,13 +501,24 @@ void DriftEstimator::localFit() noexcept {
     // kMinFitsToHold updates keeps its estimate and correction until a search locks again (a
     // current does not stop because one fit lost it; dropping the correction would move the
     // believed position back by the whole drift); a younger one is dropped (a false lock
-    // dies within a few fits: Mission 3's weak current, (0.23, 0.05) m/s, lost after 2).
+    // dies within a few fits: Mission 3's weak current, (0.23, 0.05) m/s, lost after 2),
+    // giving back the last confirmed estimate if there was one (a new lock replaced a held
+    // one and did not last: Mission 3 as printed on the basin, from one of the random starts,
+    // dropped a correction of about 1 km that way and grounded).
     estimate_.locked = false;
     weak_fits_ = 0;
     if (lock_fits_ < kMinFitsToHold) {
-      estimate_.observable_directions = 0;
-      estimate_.observable = false;
-      estimate_.observable_projection.setZero();
+      if (has_confirmed_) {
+        estimate_.current_mps = confirmed_.current_mps;
+        estimate_.covariance = confirmed_.covariance;
+        estimate_.observable_directions = confirmed_.observable_directions;
+        estimate_.observable = confirmed_.observable;
+        estimate_.observable_projection = confirmed_.observable_projection;
+      } else {
+        estimate_.observable_directions = 0;
+        estimate_.observable = false;
+        estimate_.observable_projection.setZero();
+      }
     }
     lock_fits_ = 0;
     return;
@@ -570,6 +583,7 @@ void DriftEstimator::localFit() noexcept {
     // moving only within the directions it has.
     ++weak_fits_;
     estimate_.current_mps += estimate_.observable_projection * (next - centre);
+    finishFit();
     return;
   }
   weak_fits_ = 0;
@@ -578,6 +592,14 @@ void DriftEstimator::localFit() noexcept {
   estimate_.observable_projection = projection;
   estimate_.observable_directions = directions;
   estimate_.observable = directions == 2;
+  finishFit();
+}
+
+void DriftEstimator::finishFit() noexcept {
+  if (lock_fits_ >= kMinFitsToHold && estimate_.observable_directions > 0) {
+    confirmed_ = estimate_;
+    has_confirmed_ = true;
+  }
 }
 
 void DriftEstimator::checkpoint(CheckpointArchive& a) noexcept {
@@ -596,6 +618,8 @@ void DriftEstimator::checkpoint(CheckpointArchive& a) noexcept {
   a.field(rough_count_);
   a.bounded(weak_fits_, 0, kMaxWeakFits);
   a.bounded(lock_fits_, 0, kMinFitsToHold);
+  a.field(has_confirmed_);
+  confirmed_.checkpoint(a);
   // A search under way (it spans updates): where it is, and what it has judged so far.
   // (Bounds from the sizes fixed at init: a verifying pass does not load count_.)
   search_.checkpoint(a, static_cast<int>(costs_.size()), static_cast<int>(samples_.size()));

@@ -220,6 +220,8 @@ class DriftEstimator {
   /// The store's span of time since the epoch started, newest minus oldest [s].
   [[nodiscard]] double span_s() const noexcept;
   void localFit() noexcept;
+  /// After a fit that kept the lock: a lock confirmed kMinFitsToHold times is remembered.
+  void finishFit() noexcept;
   /// The spatial hash of the segments' midpoints under `c`.
   void buildIndex(const Point2& c, int count) noexcept;
   [[nodiscard]] std::size_t bucket(std::int64_t ix, std::int64_t iy) const noexcept;
@@ -245,6 +247,10 @@ class DriftEstimator {
   std::int64_t rough_count_ = 0;
   int weak_fits_ = 0;  ///< consecutive local fits that saw fewer directions than the estimate
   int lock_fits_ = 0;  ///< fits the lock passed since it was made (at most kMinFitsToHold)
+  /// The latest estimate a lock's fits confirmed (kMinFitsToHold of them): a younger lock
+  /// that replaced it and was lost gives it back instead of no correction at all.
+  bool has_confirmed_ = false;
+  DriftEstimate confirmed_;
   /// [m] the largest rms crossover disagreement a fit may have (from the roughness)
   [[nodiscard]] double maxResidual_m() const noexcept;
   // The spatial hash: heads_[bucket] -> first segment (by its end sample), next_[sample] ->
