@@ -388,7 +388,7 @@ void fillBehaviorState(const core::BehaviorStack& stack, const core::ArbiterResu
   s.drift_current.y = on ? d.current_mps.y() : 0.0;
   s.drift_current.z = 0.0;
   s.drift_sigma_mps = on ? d.sigmaMax_mps() : 0.0;
-  const core::Point2 correction = stack.positionCorrection_m();
+  const core::Point2& correction = stack.positionCorrection_m();
   s.position_correction.x = on ? correction.x() : 0.0;
   s.position_correction.y = on ? correction.y() : 0.0;
   s.position_correction.z = 0.0;
