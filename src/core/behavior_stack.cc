@@ -126,17 +126,13 @@ void BehaviorStack::updateMapHistory() noexcept {
   // This tick's points, as the navigation gave them (a detection's point less the
   // correction in force: the correction moves at most kCorrectionSlewMps x a navigation
   // period within a tick).
-  const std::int64_t epoch_ns = drift_.epochStart().nanoseconds();
-  const auto tau_s = [epoch_ns](Time t) {
-    return Duration::fromNanoseconds(Duration::saturatingSub(t.nanoseconds(), epoch_ns)).seconds();
-  };
   for (int i = 0; i < board_.sensed_count; ++i) {
     const SensedPoint& p = board_.sensed[static_cast<std::size_t>(i)];
-    history_.addVisit(tau_s(p.stamp), p.dr_position_m);
+    history_.addVisit(drift_.tau_s(p.stamp), p.dr_position_m);
   }
   for (int i = 0; i < board_.detection_count; ++i) {
     const Detection& d = board_.detections[static_cast<std::size_t>(i)];
-    history_.addDetection(tau_s(d.stamp), d.position_m - board_.position_correction_m);
+    history_.addDetection(drift_.tau_s(d.stamp), d.position_m - board_.position_correction_m);
   }
 }
 

@@ -708,10 +708,11 @@ Point2 DriftEstimator::offsetAt_m(double tau_s) const noexcept {
   return estimate_.observable_projection * estimate_.current_mps * tau_s;
 }
 
-Point2 DriftEstimator::offset_m(Time t) const noexcept {
-  return offsetAt_m(
-      Duration::fromNanoseconds(Duration::saturatingSub(t.nanoseconds(), epoch_start_ns_))
-          .seconds());
+double DriftEstimator::tau_s(Time t) const noexcept {
+  return Duration::fromNanoseconds(Duration::saturatingSub(t.nanoseconds(), epoch_start_ns_))
+      .seconds();
 }
+
+Point2 DriftEstimator::offset_m(Time t) const noexcept { return offsetAt_m(tau_s(t)); }
 
 }  // namespace trench_finder::core

@@ -7,14 +7,6 @@
 
 namespace trench_finder::core {
 
-namespace {
-
-bool finite(double tau_s, const Point2& p) {
-  return std::isfinite(tau_s) && std::isfinite(p.x()) && std::isfinite(p.y());
-}
-
-}  // namespace
-
 void MapHistoryRecord::checkpoint(CheckpointArchive& a) noexcept {
   a.field(tau_s);
   a.field(dr_m);
@@ -40,7 +32,7 @@ void MapHistory::clear() noexcept {
 }
 
 void MapHistory::addVisit(double tau_s, const Point2& dr_m) noexcept {
-  if (!finite(tau_s, dr_m)) return;
+  if (!std::isfinite(tau_s) || !dr_m.allFinite()) return;
   if (last_visit_ >= 0) {
     MapHistoryRecord& r = records_[static_cast<std::size_t>(last_visit_)];
     if (tau_s >= r.tau_s && (dr_m - r.dr_m).norm() < spacing_m_) {
@@ -56,7 +48,7 @@ void MapHistory::addVisit(double tau_s, const Point2& dr_m) noexcept {
 }
 
 void MapHistory::addDetection(double tau_s, const Point2& dr_m) noexcept {
-  if (!finite(tau_s, dr_m)) return;
+  if (!std::isfinite(tau_s) || !dr_m.allFinite()) return;
   MapHistoryRecord r;
   r.tau_s = tau_s;
   r.dr_m = dr_m;

@@ -120,6 +120,8 @@ class DriftEstimator {
   [[nodiscard]] Point2 offset_m(Time t) const noexcept;
   /// The same for a time `tau_s` since its epoch started.
   [[nodiscard]] Point2 offsetAt_m(double tau_s) const noexcept;
+  /// The time since the current epoch started at `t` [s] (0 before it).
+  [[nodiscard]] double tau_s(Time t) const noexcept;
   [[nodiscard]] int sampleCount() const noexcept { return count_; }
   /// A global search is under way (it spans update() calls).
   [[nodiscard]] bool searching() const noexcept { return search_.phase != Search::Phase::kIdle; }
