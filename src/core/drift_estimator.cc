@@ -21,12 +21,15 @@ constexpr double kMinContrastM2 = 0.01;
 // Neighbouring crossovers share the bottom's interpolation error: their information is
 // counted this many times less (a covariance this much wider than independent ones give).
 constexpr double kCorrelatedCrossovers = 4.0;
-// The probe of a direction: the oldest samples moved this far along it must raise the cost
-// by this share of the cost at the estimate (or of kMinProbeRiseM2, whichever is larger).
-// Measured: along a straight trench's axis 0.1-0.16, across or on a rolling bottom 1-50.
+// The probe of a direction: crossovers at the lag the fit's crossovers span moved this far
+// along it must raise the cost by this share of the cost at the estimate (or of
+// kMinProbeRiseM2, whichever is larger). Measured: along a straight trench's axis 0.1-0.16,
+// across or on a rolling bottom 1-50.
 constexpr double kProbeShiftM = 10.0;
 constexpr double kProbeRise = 0.5;
 constexpr double kMinProbeRiseM2 = 0.0001;
+// The span of lags spread evenly from zero, in units of their rms (sqrt(3)).
+constexpr double kLagsSpanPerRms = 1.7320508075688772;
 // At the right current two passes disagree by about the bottom's roughness at the sample
 // spacing (interpolation along the segments, the altimeter's noise after filtering); a fit
 // disagreeing by more than this many times that is not a fit (a trial current that folds
@@ -296,6 +299,7 @@ bool DriftEstimator::judge(const Point2& c, int count, Trial* out, double max_la
     const double var = std::max(0.0, lag_sq / n - mean * mean);
     const double sd = std::sqrt(var);
     out->lag_spread = mean > 0.0 ? sd / mean : 0.0;
+    out->lag_rms_s = std::sqrt(lag_sq / n);
     const double cov = lag_cost / n - mean * out->cost;
     // Relative to the cost, or to a centimetre's disagreement on a noise-free bottom.
     if (var > 0.0) out->lag_growth = (cov / var) * sd / std::max(out->cost, kMinProbeRiseM2);
@@ -469,6 +473,11 @@ void DriftEstimator::finishSearch() noexcept {
   const double typical = z.typical;
   if (!(found.cost <= kLockRatio * typical && typical - found.cost >= kMinContrastM2)) return;
   if (!found.lagConsistent() || std::sqrt(found.cost) > maxResidual_m()) return;
+  // The refinement can walk past the grid's range; a minimum there is beyond what the
+  // search covers (Mission 3 as printed on the basin, start 8: a recheck moved a right lock,
+  // 0.105 m/s E, to 0.32 m/s N, on 53 crossovers, and the vehicle left the zone).
+  const double range = std::max(config_.max_current_mps, 0.0);
+  if (std::fabs(found.current.x()) > range || std::fabs(found.current.y()) > range) return;
   if (estimate_.locked) {
     // A recheck: the lock moves only to a minimum far from it that is much better than the
     // estimate is now.
@@ -536,7 +545,10 @@ void DriftEstimator::localFit() noexcept {
   Eigen::Matrix2d projection = Eigen::Matrix2d::Zero();
   Eigen::Vector2d step = Eigen::Vector2d::Zero();
   int directions = 0;
-  const double probe = kProbeShiftM / std::max(span_s(), 1.0);
+  // The probe's shift is kProbeShiftM at the lag the crossovers span (sqrt(3) times their rms
+  // lag: the whole span when the lags spread evenly over it; a few minutes when the crossings
+  // are all of passes close in time, as where the vehicle bounces along a bank).
+  const double probe = kProbeShiftM / std::max(kLagsSpanPerRms * at.lag_rms_s, 1.0);
   for (int k = 0; k < 2; ++k) {
     const Eigen::Vector2d v = eig.eigenvectors().col(k);
     const double normal_k = eig.eigenvalues()(k);
@@ -636,6 +648,7 @@ void DriftEstimator::Trial::checkpoint(CheckpointArchive& a) noexcept {
   a.field(crossovers);
   a.field(lag_spread);
   a.field(lag_growth);
+  a.field(lag_rms_s);
   a.raw(normal.data(), sizeof(double) * 4);
   a.raw(gradient.data(), sizeof(double) * 2);
   a.field(jacobian_terms);

@@ -55,6 +55,43 @@ Flight fly(DriftEstimator& est, Bottom bottom, const Point2& current, double hou
   return Flight{current, truth, dr, t};
 }
 
+double bank(const Point2& p) {  // deep to the West, shoaling to 2 m across x = 500 m
+  return 2.0 + 8.0 / (1.0 + std::exp((p.x() - 500.0) / 80.0));
+}
+
+/// A vehicle pressed against a bank by the current (Mission 3 as printed): 2.5 h North in
+/// deep water (a track that never crosses itself), then 1.5 h against the bank: East across
+/// the slope, 40 s back West where the bottom is shallower than 5 m, East again, working
+/// North and South along the bank in turn. Its passes cross only those minutes older.
+Flight bounce(DriftEstimator& est, const Point2& current) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.04);  // a rough bottom
+  const double dt = 0.2;
+  Point2 truth(300.0, -9000.0);
+  Point2 dr = truth;
+  double away_s = 0.0;
+  const auto ticks = static_cast<std::int64_t>(4.0 * 3600.0 / dt);
+  const auto deep = static_cast<std::int64_t>(2.5 * 3600.0 / dt);
+  Time t;
+  for (std::int64_t k = 1; k <= ticks; ++k) {
+    double heading = 0.5 * kPi;
+    if (k > deep) {
+      // North for 15 min, then South for 15 min, and so on.
+      const double north = (k * 200 / 900'000) % 2 == 0 ? 1.0 : -1.0;
+      if (away_s <= 0.0 && bank(truth) < 5.0) away_s = 40.0;
+      heading = away_s > 0.0 ? kPi - 0.6 * north : 0.6 * north;
+      away_s -= dt;
+    }
+    const Point2 h(std::cos(heading), std::sin(heading));
+    dr += h * dt;
+    truth += (h + current) * dt;
+    t = Time::fromNanoseconds(k * 200'000'000LL);
+    est.addSample(t, dr, bank(truth) + noise(rng));
+    (void)est.update(t);
+  }
+  return Flight{current, truth, dr, t};
+}
+
 DriftEstimator make() {
   DriftEstimator e;
   e.init(DriftConfig{}, Time());
@@ -126,6 +163,25 @@ TEST(DriftEstimator, GivenAStraightTrenchThenOnlyTheAcrossTrenchComponentIsCorre
   const Point2 drift = r.end_truth - r.end_dr;
   EXPECT_LT(std::fabs(off.y()), 5.0) << "nothing along the trench's axis";
   EXPECT_LT(std::fabs(drift.x() - off.x()), 15.0) << "across: " << drift.x() << " vs " << off.x();
+}
+
+TEST(DriftEstimator, GivenCrossingsOnlyOfPassesMinutesApartThenTheAcrossBankDriftIsCorrected) {
+  // The probe of a direction moves the crossings by its shift at the lag they span, not at
+  // the store's whole span: here minutes of hours. Judged at the whole span, the across-bank
+  // direction looked unconstrained and nothing was corrected (Mission 3 as printed on the
+  // basin, starts 7 and 8, stayed pressed against the East bank that way).
+  // Not asserted: the along-bank part of the correction. On this rough bottom the gradients
+  // solved at the crossovers tilt the corrected direction by about 0.1 rad, and the
+  // unconstrained along-bank current leaks through it (about 1 km over the 1.5 h here).
+  DriftEstimator e = make();
+  const Flight r = bounce(e, Point2(0.11, 0.004));
+  const DriftEstimate& d = e.estimate();
+  EXPECT_TRUE(d.locked);
+  EXPECT_GE(d.observable_directions, 1) << d.current_mps.transpose();
+  const Point2 off = e.offset_m(r.end);
+  const Point2 drift = r.end_truth - r.end_dr;
+  EXPECT_GT(drift.x(), 1000.0);
+  EXPECT_LT(std::fabs(drift.x() - off.x()), 50.0) << "across: " << drift.x() << " vs " << off.x();
 }
 
 }  // namespace

@@ -160,6 +160,7 @@ class DriftEstimator {
     /// How the disagreement grows with the lag: the regression slope of the squared
     /// disagreement on the lag, times the lags' standard deviation, over the mean cost.
     double lag_growth = 0.0;
+    double lag_rms_s = 0.0;  ///< [s] the crossovers' root-mean-square lag
     /// A constant current explains crossings at every lag alike: true when the lags spread
     /// and the disagreement does not grow with them (a trial current that cancels the
     /// track's progress over one lag folds a periodic track onto itself at that lag only).
