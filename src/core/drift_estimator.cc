@@ -478,6 +478,13 @@ void DriftEstimator::finishSearch() noexcept {
   // 0.105 m/s E, to 0.32 m/s N, on 53 crossovers, and the vehicle left the zone).
   const double range = std::max(config_.max_current_mps, 0.0);
   if (std::fabs(found.current.x()) > range || std::fabs(found.current.y()) > range) return;
+  // No current is the other hypothesis: the minimum must explain the crossovers much better
+  // than it (a chance alignment of a few passes under perfect navigation locked at 0.09 m/s
+  // in both directions on Merimbula, start 9 of the drift sweep, and grounded the vehicle).
+  Trial none;
+  if (judge(Point2(0.0, 0.0), z.count, &none) && !(found.cost <= kLockRatio * none.cost)) {
+    return;
+  }
   if (estimate_.locked) {
     // A recheck: the lock moves only to a minimum far from it that is much better than the
     // estimate is now.

@@ -153,6 +153,24 @@ TEST(MissionRunner, GivenMission3WithATenthOfTheCurrentThenPaperSizedDriftAndFea
   EXPECT_FALSE(r.metrics.grounded);
 }
 
+TEST(MissionRunner, GivenPerfectNavigationWithDriftEstimationThenNoFalseLockCorrects) {
+  // Merimbula from the drift sweep's random start 9, perfect navigation: a chance alignment
+  // of passes locked at (0.092 E, -0.031 N) m/s in both directions at 5079 s, the 470 m
+  // correction sent the vehicle ashore and it grounded at 1.5 h. A lock must now explain the
+  // crossovers much better than no current does.
+  const MissionResult r = runMission(
+      "merimbula", {{"duration_s", "6000"},
+                    {"start.north_m", "1003.6005867876521"},
+                    {"start.east_m", "1270.0840156887284"},
+                    {"start.compass_heading_deg", "148.34330385657674"},
+                    {"behavior.overrides.mission.search_origin.north_m", "1003.6005867876521"},
+                    {"behavior.overrides.mission.search_origin.east_m", "1270.0840156887284"},
+                    {"behavior.overrides.drift.enabled", "true"}});
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.metrics.grounded);
+  EXPECT_LT(r.metrics.corrected_nav_error_max_m, 5.0);
+}
+
 TEST(MissionRunner, GivenMission3AsPrintedThenDriftIsKilometres) {
   const MissionResult r = runMission("mission3");
   ASSERT_TRUE(r.ok);
