@@ -30,6 +30,28 @@ struct Flight {
   Time end;
 };
 
+constexpr double kTickS = 0.2;
+
+/// A vehicle flying 1 m/s legs through a current it cannot sense; every tick the estimator
+/// gets the bottom depth under the true position (+ noise) at the dead-reckoned one.
+struct Vehicle {
+  Point2 truth;
+  Point2 dr;
+  Point2 current;
+  Time t;
+
+  /// Tick `k` along the unit heading `h`.
+  void step(DriftEstimator& est, Bottom bottom, const Point2& h, std::int64_t k,
+            std::normal_distribution<double>& noise, std::mt19937_64& rng) {
+    dr += h * kTickS;
+    truth += (h + current) * kTickS;
+    t = Time::fromNanoseconds(k * 200'000'000LL);
+    est.addSample(t, dr, bottom(truth) + noise(rng));
+    (void)est.update(t);
+  }
+  [[nodiscard]] Flight flight() const { return Flight{current, truth, dr, t}; }
+};
+
 /// `hours` of 1 m/s legs between seeded waypoints in a 600 m square (in dead reckoning),
 /// through `current`; the estimator gets the bottom depth (+ noise) every 0.2 s.
 Flight fly(DriftEstimator& est, Bottom bottom, const Point2& current, double hours,
@@ -37,22 +59,14 @@ Flight fly(DriftEstimator& est, Bottom bottom, const Point2& current, double hou
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> box(0.0, 600.0);
   std::normal_distribution<double> noise(0.0, 0.02);
-  const double dt = 0.2;
-  Point2 truth(300.0, 300.0);
-  Point2 dr = truth;
+  Vehicle v{Point2(300.0, 300.0), Point2(300.0, 300.0), current, Time()};
   Point2 goal(box(rng), box(rng));
-  const auto ticks = static_cast<std::int64_t>(hours * 3600.0 / dt);
-  Time t;
+  const auto ticks = static_cast<std::int64_t>(hours * 3600.0 / kTickS);
   for (std::int64_t k = 1; k <= ticks; ++k) {
-    if ((goal - dr).norm() < 5.0) goal = Point2(box(rng), box(rng));
-    const Point2 h = (goal - dr).normalized();
-    dr += h * dt;
-    truth += (h + current) * dt;
-    t = Time::fromNanoseconds(k * 200'000'000LL);
-    est.addSample(t, dr, bottom(truth) + noise(rng));
-    (void)est.update(t);
+    if ((goal - v.dr).norm() < 5.0) goal = Point2(box(rng), box(rng));
+    v.step(est, bottom, (goal - v.dr).normalized(), k, noise, rng);
   }
-  return Flight{current, truth, dr, t};
+  return v.flight();
 }
 
 double bank(const Point2& p) {  // deep to the West, shoaling to 2 m across x = 500 m
@@ -66,30 +80,23 @@ double bank(const Point2& p) {  // deep to the West, shoaling to 2 m across x = 
 Flight bounce(DriftEstimator& est, const Point2& current) {
   std::mt19937_64 rng(5);
   std::normal_distribution<double> noise(0.0, 0.04);  // a rough bottom
-  const double dt = 0.2;
-  Point2 truth(300.0, -9000.0);
-  Point2 dr = truth;
+  const Point2 start(300.0, -9000.0);
+  Vehicle v{start, start, current, Time()};
   double away_s = 0.0;
-  const auto ticks = static_cast<std::int64_t>(4.0 * 3600.0 / dt);
-  const auto deep = static_cast<std::int64_t>(2.5 * 3600.0 / dt);
-  Time t;
+  const auto ticks = static_cast<std::int64_t>(4.0 * 3600.0 / kTickS);
+  const auto deep = static_cast<std::int64_t>(2.5 * 3600.0 / kTickS);
   for (std::int64_t k = 1; k <= ticks; ++k) {
     double heading = 0.5 * kPi;
     if (k > deep) {
       // North for 15 min, then South for 15 min, and so on.
       const double north = (k * 200 / 900'000) % 2 == 0 ? 1.0 : -1.0;
-      if (away_s <= 0.0 && bank(truth) < 5.0) away_s = 40.0;
+      if (away_s <= 0.0 && bank(v.truth) < 5.0) away_s = 40.0;
       heading = away_s > 0.0 ? kPi - 0.6 * north : 0.6 * north;
-      away_s -= dt;
+      away_s -= kTickS;
     }
-    const Point2 h(std::cos(heading), std::sin(heading));
-    dr += h * dt;
-    truth += (h + current) * dt;
-    t = Time::fromNanoseconds(k * 200'000'000LL);
-    est.addSample(t, dr, bank(truth) + noise(rng));
-    (void)est.update(t);
+    v.step(est, bank, Point2(std::cos(heading), std::sin(heading)), k, noise, rng);
   }
-  return Flight{current, truth, dr, t};
+  return v.flight();
 }
 
 DriftEstimator make() {
