@@ -55,6 +55,13 @@ constexpr double kMaxLagGrowth = 1.5;
 // of a full default store, about 1 ms on x86), at least one.
 constexpr int kSearchVisitsPerUpdate = 8192;
 constexpr int kRefineTrials = 81;  // a refinement level's 9 x 9 grid
+// No current refuses a lock that does not explain its crossovers much better than no current
+// explains its own, once no current has this many (fewer than min_crossovers included).
+constexpr int kMinRivalCrossovers = 2;
+// A recheck's minimum no worse than the lock, on this many times its crossovers, replaces it.
+constexpr int kSupportRatio = 4;
+// Two minima closer than this many of the last refinement's steps are one.
+constexpr double kResolvedSteps = 12.0;
 
 std::size_t nextPowerOfTwo(std::size_t n) {
   std::size_t p = 1;
@@ -481,21 +488,52 @@ void DriftEstimator::finishSearch() noexcept {
   // No current is the other hypothesis: the minimum must explain the crossovers much better
   // than it (a chance alignment of a few passes under perfect navigation locked at 0.09 m/s
   // in both directions on Merimbula, start 9 of the drift sweep, and grounded the vehicle).
+  // That holds where the uncorrected track crosses itself too seldom to judge a current
+  // (spirals, a contour followed one way): its few crossings still speak, and a minimum must
+  // agree much better than they do (under perfect navigation, basin start 0: 4 crossings
+  // agreeing to 0.03 m refuse a fold at 0.21 m/s, 41 crossings agreeing to 0.14 m; start 5:
+  // 6 agreeing to 0.014 m refuse one at 0.027 m/s, 21 agreeing to 0.017 m). A minimum at no
+  // current itself is nothing to lock, but a recheck may move a false lock there.
+  const double resolved = kResolvedSteps * z.step;
+  const bool at_zero = found.current.norm() <= resolved;
   Trial none;
-  if (judge(Point2(0.0, 0.0), z.count, &none) && !(found.cost <= kLockRatio * none.cost)) {
+  if (!at_zero) {
+    static_cast<void>(judge(Point2(0.0, 0.0), z.count, &none));  // judged or not: its crossings
+    if (none.crossovers >= kMinRivalCrossovers && !(found.cost <= kLockRatio * none.cost)) return;
+  } else if (!estimate_.locked) {
     return;
   }
   if (estimate_.locked) {
     // A recheck: the lock moves only to a minimum far from it that is much better than the
-    // estimate is now.
+    // estimate is now: half its cost, or no worse on many times its crossovers (a fold of the
+    // track locked before it crossed itself, 23 crossings agreeing to 0.02 m at 0.23 m/s, and
+    // held against no current agreeing as well on 584 and then 14,000: Mission 3's biases
+    // without a current on the basin, drift sweep start 6, 0.11 of the contour against 0.81).
     Trial held;
-    const bool far = (found.current - estimate_.current_mps).norm() > 12.0 * z.step;
-    if (!far ||
-        (judge(estimate_.current_mps, z.count, &held) && found.cost > kLockRatio * held.cost)) {
+    const bool far = (found.current - estimate_.current_mps).norm() > resolved;
+    const bool better =
+        !judge(estimate_.current_mps, z.count, &held) || found.cost <= kLockRatio * held.cost ||
+        (found.cost <= held.cost && found.crossovers >= kSupportRatio * held.crossovers);
+    if (!far || !better) {
       typical_cost_ = typical;
       return;
     }
     estimate_.switches += 1;
+    if (at_zero) {
+      // No current explains the crossings better: the lock and its correction are dropped
+      // (a lock at zero would only add fits and map rebuilds of a few metres).
+      typical_cost_ = typical;
+      estimate_.locked = false;
+      estimate_.current_mps = Point2(0.0, 0.0);
+      estimate_.covariance = Eigen::Matrix2d::Identity() * (z.step * z.step);
+      estimate_.observable_directions = 0;
+      estimate_.observable = false;
+      estimate_.observable_projection.setZero();
+      has_confirmed_ = false;
+      lock_fits_ = 0;
+      weak_fits_ = 0;
+      return;
+    }
   }
   typical_cost_ = typical;
   if (!estimate_.locked) lock_fits_ = 0;

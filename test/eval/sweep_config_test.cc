@@ -435,7 +435,7 @@ TEST(SweepConfig, GivenTheShippedSweepsThenTheyLoadWithTheirRunCounts) {
     std::size_t runs;
   } sweeps[] = {{"main", 600},       {"lawnmower", 6},    {"navigation", 240},
                 {"parameters", 300}, {"procedural", 300}, {"beyond_paper", 120},
-                {"drift", 120}};
+                {"drift", 160}};
   for (const auto& s : sweeps) {
     const SweepLoadResult r = loadSweep(kRoot + "/config/sweeps/" + s.name + ".yaml");
     ASSERT_TRUE(r.ok()) << s.name << ": " << allErrors(r.errors);

@@ -40,6 +40,22 @@ MissionResult runMission(const std::string& name,
   return runner.run({}, nullptr, stream_dir);
 }
 
+// A mission from one of the drift sweep's random starts (config/sweeps/drift.yaml: the search
+// origin at the start too), drift estimation on, for `duration_s`; `extra` overrides more keys.
+MissionResult runFromDriftSweepStart(const std::string& name, const std::string& duration_s,
+                                     const std::string& north_m, const std::string& east_m,
+                                     const std::string& heading_deg,
+                                     std::vector<std::pair<std::string, std::string>> extra = {}) {
+  extra.insert(extra.end(), {{"duration_s", duration_s},
+                             {"start.north_m", north_m},
+                             {"start.east_m", east_m},
+                             {"start.compass_heading_deg", heading_deg},
+                             {"behavior.overrides.mission.search_origin.north_m", north_m},
+                             {"behavior.overrides.mission.search_origin.east_m", east_m},
+                             {"behavior.overrides.drift.enabled", "true"}});
+  return runMission(name, extra);
+}
+
 std::string fileText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
@@ -154,21 +170,56 @@ TEST(MissionRunner, GivenMission3WithATenthOfTheCurrentThenPaperSizedDriftAndFea
 }
 
 TEST(MissionRunner, GivenPerfectNavigationWithDriftEstimationThenNoFalseLockCorrects) {
-  // Merimbula from the drift sweep's random start 9, perfect navigation: a chance alignment
-  // of passes locked at (0.092 E, -0.031 N) m/s in both directions at 5079 s, the 470 m
-  // correction sent the vehicle ashore and it grounded at 1.5 h. A lock must now explain the
-  // crossovers much better than no current does.
-  const MissionResult r = runMission(
-      "merimbula", {{"duration_s", "6000"},
-                    {"start.north_m", "1003.6005867876521"},
-                    {"start.east_m", "1270.0840156887284"},
-                    {"start.compass_heading_deg", "148.34330385657674"},
-                    {"behavior.overrides.mission.search_origin.north_m", "1003.6005867876521"},
-                    {"behavior.overrides.mission.search_origin.east_m", "1270.0840156887284"},
-                    {"behavior.overrides.drift.enabled", "true"}});
+  const struct {
+    const char* why;
+    const char* mission;
+    const char* duration_s;
+    const char* north_m;
+    const char* east_m;
+    const char* heading_deg;
+  } cases[] = {
+      // Merimbula from the drift sweep's random start 9: a chance alignment of passes locked
+      // at (0.092 E, -0.031 N) m/s in both directions at 5079 s, the 470 m correction sent the
+      // vehicle ashore and it grounded at 1.5 h. A lock must explain the crossovers much
+      // better than no current does.
+      {"Merimbula start 9", "merimbula", "6000", "1003.6005867876521", "1270.0840156887284",
+       "148.34330385657674"},
+      // The basin from start 0: the spirals and the contour's zig-zag cross their own track
+      // only 4 times in 3.7 h (too few to judge no current), and a current of (0.21 E,
+      // 0.05 N) m/s folded passes into 41 agreeing crossings and locked at 13268 s; its
+      // correction was held to the end (0.84 of the contour against 0.89 without the
+      // estimator). The few crossings no current has refuse a minimum that explains its own
+      // crossings much worse than they agree.
+      {"basin start 0", "mission1", "14000", "590.251721263298", "1461.0376679234412",
+       "302.26588627551115"},
+  };
+  for (const auto& c : cases) {
+    const MissionResult r =
+        runFromDriftSweepStart(c.mission, c.duration_s, c.north_m, c.east_m, c.heading_deg);
+    ASSERT_TRUE(r.ok) << c.why;
+    EXPECT_FALSE(r.metrics.grounded) << c.why;
+    EXPECT_LT(r.metrics.corrected_nav_error_max_m, 5.0) << c.why;
+  }
+}
+
+TEST(MissionRunner, GivenAFoldLockedBeforeTheTrackCrossedItselfThenARecheckMovesItToNoCurrent) {
+  // The basin from the drift sweep's random start 6 with Mission 3's heading and speed biases
+  // and no current: before the track had crossed itself, a current of (-0.233 E, -0.033 N) m/s
+  // folded it into 23 crossings agreeing to 0.02 m and locked at 3217 s; the hourly rechecks
+  // found no current agreeing as well on 584 crossings and more, but not at half the cost, and
+  // the lock and its kilometres of correction were held to the end (0.11 of the contour
+  // against 0.81 without the estimator). A minimum no worse on many times the crossovers now
+  // replaces the lock; at no current, the lock and its correction are dropped (at 10421 s;
+  // the correction then slews back at 1 m/s).
+  const MissionResult r = runFromDriftSweepStart(
+      "mission1", "13500", "387.18233597352594", "481.6998353863966", "61.71351571859193",
+      {{"navigation.heading_bias_deg", "-1.1"}, {"navigation.speed_bias_mps", "-0.05"}});
   ASSERT_TRUE(r.ok);
   EXPECT_FALSE(r.metrics.grounded);
-  EXPECT_LT(r.metrics.corrected_nav_error_max_m, 5.0);
+  EXPECT_LT(std::hypot(r.metrics.drift_current_east_mps, r.metrics.drift_current_north_mps), 0.005);
+  // The biases alone (unobservable to the crossings: they rotate and scale the track about
+  // its start) leave the dead-reckoned error; the correction must not add to it.
+  EXPECT_LT(r.metrics.corrected_nav_error_final_m, 1.5 * r.metrics.nav_error_final_m + 5.0);
 }
 
 TEST(MissionRunner, GivenMission3AsPrintedThenDriftIsKilometres) {

@@ -28,9 +28,14 @@
 // sample spacing (second differences of the stored depths), and its crossovers are
 // consistent over lags (they spread over lags and do not disagree more at the longer ones: a
 // current that cancels the zig-zag's progress over one period folds the track onto itself,
-// and its crossings agree at that lag only). Searches repeat every search_interval_s until a
+// and its crossings agree at that lag only). No current is the rival hypothesis: a minimum
+// must explain its crossovers at least twice as well as no current explains its own, once no
+// current has a few (a track that seldom crosses itself, spirals or a contour followed one
+// way, is otherwise folded by a trial current into crossings that agree by chance); a
+// minimum at no current is nothing to lock. Searches repeat every search_interval_s until a
 // lock, then every recheck_interval_s; a recheck moves the lock to a far minimum that is
-// much better than the estimate.
+// much better than the estimate (half its cost, or no worse on four times its crossovers),
+// and drops the lock and its correction when that minimum is no current.
 //
 // Fit. Each update is one Gauss-Newton step on the crossovers' disagreements r = z_a - z_b:
 // r ~ g^T (tau_a - tau_b) e for an error e of the current, g the bottom's gradient at the
