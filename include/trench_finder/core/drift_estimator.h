@@ -62,8 +62,10 @@
 // rebuilds the maps from their history (map_history.h), so that the cells mapped before a
 // correction move with it (BehaviorStack::mapRebuilds). Over 10 random
 // starts per world (config/sweeps/drift.yaml; figures in docs/CONFIG.md "drift"), as printed
-// (0.11 m/s): (0.1046, 0.0018) m/s on most starts, median coverage 0.00 -> 0.48 (basin) and
-// 0.11 -> 0.46 (Merimbula).
+// (0.11 m/s): (0.1046, 0.0018) m/s on 16 of 20 starts (the true current turned by the heading
+// bias and scaled by the speed bias, which rotate and scale the whole track about its start
+// and so are invisible to crossovers), median coverage 0.00 -> 0.77 (basin) and 0.11 -> 0.79
+// (Merimbula); with perfect navigation 19 of 20 runs as with the estimator off.
 //
 // Real-time: init() allocates the store and the search grids; addSample(), resetEpoch() and
 // update() allocate nothing and throw nothing. A trial current costs O(samples). A global
