@@ -503,6 +503,7 @@ void DriftEstimator::finishSearch() noexcept {
   } else if (!estimate_.locked) {
     return;
   }
+  typical_cost_ = typical;
   if (estimate_.locked) {
     // A recheck: the lock moves only to a minimum far from it that is much better than the
     // estimate is now: half its cost, or no worse on many times its crossovers (a fold of the
@@ -510,32 +511,25 @@ void DriftEstimator::finishSearch() noexcept {
     // held against no current agreeing as well on 584 and then 14,000: Mission 3's biases
     // without a current on the basin, drift sweep start 6, 0.11 of the contour against 0.81).
     Trial held;
-    const bool far = (found.current - estimate_.current_mps).norm() > resolved;
+    if ((found.current - estimate_.current_mps).norm() <= resolved) return;  // not far
     const bool better =
         !judge(estimate_.current_mps, z.count, &held) || found.cost <= kLockRatio * held.cost ||
         (found.cost <= held.cost && found.crossovers >= kSupportRatio * held.crossovers);
-    if (!far || !better) {
-      typical_cost_ = typical;
-      return;
-    }
+    if (!better) return;
     estimate_.switches += 1;
     if (at_zero) {
       // No current explains the crossings better: the lock and its correction are dropped
       // (a lock at zero would only add fits and map rebuilds of a few metres).
-      typical_cost_ = typical;
       estimate_.locked = false;
       estimate_.current_mps = Point2(0.0, 0.0);
       estimate_.covariance = Eigen::Matrix2d::Identity() * (z.step * z.step);
-      estimate_.observable_directions = 0;
-      estimate_.observable = false;
-      estimate_.observable_projection.setZero();
+      clearObservability();
       has_confirmed_ = false;
       lock_fits_ = 0;
       weak_fits_ = 0;
       return;
     }
   }
-  typical_cost_ = typical;
   if (!estimate_.locked) lock_fits_ = 0;
   estimate_.locked = true;
   estimate_.current_mps = found.current;
@@ -569,9 +563,7 @@ void DriftEstimator::localFit() noexcept {
         estimate_.observable = confirmed_.observable;
         estimate_.observable_projection = confirmed_.observable_projection;
       } else {
-        estimate_.observable_directions = 0;
-        estimate_.observable = false;
-        estimate_.observable_projection.setZero();
+        clearObservability();
       }
     }
     lock_fits_ = 0;
@@ -650,6 +642,12 @@ void DriftEstimator::localFit() noexcept {
   estimate_.observable_directions = directions;
   estimate_.observable = directions == 2;
   finishFit();
+}
+
+void DriftEstimator::clearObservability() noexcept {
+  estimate_.observable_directions = 0;
+  estimate_.observable = false;
+  estimate_.observable_projection.setZero();
 }
 
 void DriftEstimator::finishFit() noexcept {

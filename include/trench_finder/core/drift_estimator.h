@@ -232,6 +232,8 @@ class DriftEstimator {
   void localFit() noexcept;
   /// After a fit that kept the lock: a lock confirmed kMinFitsToHold times is remembered.
   void finishFit() noexcept;
+  /// No direction observable: offset_m() is zero.
+  void clearObservability() noexcept;
   /// The spatial hash of the segments' midpoints under `c`.
   void buildIndex(const Point2& c, int count) noexcept;
   [[nodiscard]] std::size_t bucket(std::int64_t ix, std::int64_t iy) const noexcept;
